@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(HierarchicalSkeleton VERSION 0.1.0 DESCRIPTION "Hierarchical skeleton viewer and poser"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SKELETON_WERROR "Treat compiler warnings as errors" OFF)
+include(CTest)
+include(GNUInstallDirs)
+include(cmake/Warnings.cmake)
+
+find_package(glm CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+
+# One target per room (see readme: core -> render -> front ends).
+add_subdirectory(src/core)
+add_subdirectory(src/cli)
+
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+endif()
+
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skeleton)

@@ -1,0 +1,18 @@
+// Joint: one node of the skeleton tree, as the assignment defines it.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <vector>
+
+struct Joint {
+    // Local transform relative to the parent joint: the translation read from
+    // the .skel file times the pose rotation set by setJointTransform.
+    glm::mat4 transform{1.0f};
+
+    // The joints whose parent this is, in file order. Not owned: the
+    // SkeletalModel that made the joint owns every joint.
+    std::vector<Joint*> children;
+
+    // Zero-based order of this joint's line among the joint lines of the file.
+    int index = -1;
+};

@@ -1,0 +1,49 @@
+// Pose: the joint angles of a skeleton, and the .pose text format.
+//
+// Format: one line per joint,   joint angleX angleY angleZ
+//   angles in degrees, applied as R = Rz(angleZ) * Ry(angleY) * Rx(angleX)
+//   (Blender's "XYZ Euler"). `#` comments and blank lines are allowed; when a
+//   joint appears twice the later line wins; joints not listed are at rest.
+// Parsing validates the whole file before anything is applied.
+#pragma once
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "skeleton/Diagnostic.h"
+
+namespace skel {
+
+inline constexpr std::size_t kMaxPoseFileBytes = std::size_t{64} << 20;  // 64 MiB
+
+struct Pose {
+    // Euler angles in degrees (x, y, z), one per joint, index i = joint i.
+    std::vector<glm::vec3> angles;
+
+    bool operator==(const Pose& other) const { return angles == other.angles; }
+    bool operator!=(const Pose& other) const { return !(*this == other); }
+};
+
+// R = Rz(z) * Ry(y) * Rx(x), angles in degrees.
+glm::mat3 eulerXYZDegrees(const glm::vec3& degrees);
+
+// Parses .pose text for a skeleton of jointCount joints. On failure returns
+// false, fills diag and leaves `out` untouched.
+bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,
+               Diagnostic& diag);
+
+// .pose text for `pose`, one line per joint, numbers in the shortest form that
+// reads back to the same float. parsePose(formatPose(p)) == p.
+std::string formatPose(const Pose& pose);
+
+// Writes `contents` to a temporary file beside `path`, then renames it over
+// `path`: a failure leaves any old file as it was.
+bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag);
+
+// The shortest decimal text that reads back to exactly `value`.
+std::string shortestFloat(float value);
+
+}  // namespace skel

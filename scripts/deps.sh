@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages this project builds and tests with, if any
+# are missing. Uses apt-get (through sudo when not root) and says so first.
+set -euo pipefail
+
+packages=(
+    build-essential cmake pkg-config
+    libglm-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+    libglfw3-dev libosmesa6-dev libstb-dev libimgui-dev python3-glad
+    xvfb xdotool imagemagick clang-format
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "deps: all ${#packages[@]} Debian packages are installed."
+    exit 0
+fi
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+    sudo=(sudo)
+fi
+echo "deps: installing missing Debian packages with apt-get: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

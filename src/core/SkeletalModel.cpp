@@ -1,0 +1,222 @@
+#include "skeleton/SkeletalModel.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <utility>
+
+namespace skel {
+
+glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
+    const float d = glm::length(offset);
+    if (!(d > 0.0f)) {
+        return glm::mat4(0.0f, 0.0f, 0.0f, 0.0f,  //
+                         0.0f, 0.0f, 0.0f, 0.0f,  //
+                         0.0f, 0.0f, 0.0f, 0.0f,  //
+                         0.0f, 0.0f, 0.0f, 1.0f);
+    }
+    const glm::vec3 z = offset / d;
+    glm::vec3 r(0.0f, 0.0f, 1.0f);
+    glm::vec3 zr = glm::cross(z, r);
+    if (glm::length(zr) < 1e-4f) {
+        r = glm::vec3(0.0f, 1.0f, 0.0f);
+        zr = glm::cross(z, r);
+    }
+    const glm::vec3 y = glm::normalize(zr);
+    const glm::vec3 x = glm::normalize(glm::cross(y, z));
+    // rotate * scale(r, r, d) * translate(0, 0, 0.5), multiplied out.
+    return glm::mat4(glm::vec4(x * kBoneRadius, 0.0f), glm::vec4(y * kBoneRadius, 0.0f),
+                     glm::vec4(z * d, 0.0f), glm::vec4(z * (0.5f * d), 1.0f));
+}
+
+}  // namespace skel
+
+SkeletalModel::~SkeletalModel() {
+    destroyJoints();
+}
+
+SkeletalModel::SkeletalModel(SkeletalModel&& other) noexcept {
+    swap(other);
+}
+
+SkeletalModel& SkeletalModel::operator=(SkeletalModel&& other) noexcept {
+    if (this != &other) {
+        SkeletalModel old;
+        old.swap(*this);
+        swap(other);
+    }
+    return *this;
+}
+
+void SkeletalModel::swap(SkeletalModel& other) noexcept {
+    std::swap(m_joints, other.m_joints);
+    std::swap(m_rootJoint, other.m_rootJoint);
+    std::swap(m_matrixStack, other.m_matrixStack);
+    std::swap(m_data, other.m_data);
+    std::swap(m_angles, other.m_angles);
+    std::swap(m_source, other.m_source);
+    jointMatList.swap(other.jointMatList);
+    boneMatList.swap(other.boneMatList);
+}
+
+void SkeletalModel::destroyJoints() {
+    for (Joint* j : m_joints) {
+        delete j;
+    }
+    m_joints.clear();
+    m_rootJoint = nullptr;
+}
+
+bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
+    if (!filename) {
+        return skel::fail(&d, "(null)", 0, "no file name given");
+    }
+    std::string text;
+    if (!skel::readTextFile(filename, skel::kMaxFileBytes, text, d)) {
+        return false;
+    }
+    return loadSkeletonFromText(text, filename, &d);
+}
+
+bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view name,
+                                         skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::SkelData data;
+    if (!skel::parseSkel(text, name, data, diag ? *diag : local)) {
+        return false;
+    }
+
+    // Build the whole new model aside, then swap it in: a failure above (or an
+    // allocation failure here) leaves *this untouched.
+    SkeletalModel next;
+    const std::size_t n = data.size();
+    next.m_joints.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Joint* joint = new Joint;
+        next.m_joints.push_back(joint);
+        joint->index = static_cast<int>(i);
+        joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (data.parents[i] >= 0) {
+            next.m_joints[data.parents[i]]->children.push_back(next.m_joints[i]);
+        }
+    }
+    next.m_rootJoint = next.m_joints[data.root];
+    next.m_angles.assign(n, glm::vec3(0.0f));
+    next.m_data = std::move(data);
+    next.m_source = std::string(name);
+    next.computeTransforms();
+    swap(next);
+    return true;
+}
+
+void SkeletalModel::computeTransforms() {
+    jointMatList.assign(m_joints.size(), glm::mat4(1.0f));
+    boneMatList.assign(boneCount(), glm::mat4(1.0f));
+    if (!m_rootJoint) {
+        return;
+    }
+    m_matrixStack.clear();
+    computeJointTransforms(m_rootJoint, m_matrixStack);
+    computeBoneTransforms(m_rootJoint, m_matrixStack);
+}
+
+void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
+    matrixStack.push(joint->transform);
+    jointMatList[joint->index] = matrixStack.top();
+    for (Joint* child : joint->children) {
+        computeJointTransforms(child, matrixStack);
+    }
+}
+
+void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
+    matrixStack.push(joint->transform);
+    for (Joint* child : joint->children) {
+        // The bone's own matrix is not part of the hierarchy: push it, record
+        // the bone, pop it again before descending.
+        matrixStack.push(skel::boneLocalMatrix(glm::vec3(child->transform[3])));
+        const int bone = child->index - (child->index > m_data.root ? 1 : 0);
+        boneMatList[bone] = matrixStack.top();
+        matrixStack.pop();
+        computeBoneTransforms(child, matrixStack);
+    }
+}
+
+int SkeletalModel::boneChild(std::size_t bone) const {
+    const int k = static_cast<int>(bone);
+    return k < m_data.root ? k : k + 1;
+}
+
+bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY, float angleZ,
+                                      skel::Diagnostic* diag) {
+    if (jointIndex < 0 || static_cast<std::size_t>(jointIndex) >= m_joints.size()) {
+        return skel::fail(diag, m_source, 0,
+                          "joint index " + std::to_string(jointIndex) +
+                              (m_joints.empty() ? std::string(" is invalid: no skeleton is loaded")
+                                                : " is out of range: valid joints are 0.." +
+                                                      std::to_string(m_joints.size() - 1)));
+    }
+    if (!std::isfinite(angleX) || !std::isfinite(angleY) || !std::isfinite(angleZ)) {
+        return skel::fail(diag, m_source, 0, "joint angles must be finite numbers of degrees");
+    }
+    setRotation(jointIndex, glm::vec3(angleX, angleY, angleZ));
+    computeTransforms();
+    return true;
+}
+
+// Replaces the rotation part of the joint's local transform; the translation
+// column (the .skel offset) is never touched.
+void SkeletalModel::setRotation(int joint, const glm::vec3& degrees) {
+    const glm::mat3 r = skel::eulerXYZDegrees(degrees);
+    glm::mat4& t = m_joints[joint]->transform;
+    t[0] = glm::vec4(r[0], 0.0f);
+    t[1] = glm::vec4(r[1], 0.0f);
+    t[2] = glm::vec4(r[2], 0.0f);
+    m_angles[joint] = degrees;
+}
+
+skel::Pose SkeletalModel::pose() const {
+    return skel::Pose{m_angles};
+}
+
+bool SkeletalModel::applyPose(const skel::Pose& pose, skel::Diagnostic* diag) {
+    if (pose.angles.size() != m_joints.size()) {
+        return skel::fail(diag, m_source, 0,
+                          "the pose has " + std::to_string(pose.angles.size()) +
+                              " joints but the skeleton has " + std::to_string(m_joints.size()));
+    }
+    for (const glm::vec3& a : pose.angles) {
+        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
+            return skel::fail(diag, m_source, 0, "joint angles must be finite numbers of degrees");
+        }
+    }
+    for (std::size_t i = 0; i < m_joints.size(); ++i) {
+        setRotation(static_cast<int>(i), pose.angles[i]);
+    }
+    computeTransforms();
+    return true;
+}
+
+bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
+    if (!filename) {
+        return skel::fail(&d, "(null)", 0, "no file name given");
+    }
+    std::string text;
+    if (!skel::readTextFile(filename, skel::kMaxPoseFileBytes, text, d)) {
+        return false;
+    }
+    skel::Pose pose;
+    if (!skel::parsePose(text, filename, m_joints.size(), pose, d)) {
+        return false;
+    }
+    return applyPose(pose, &d);
+}
+
+bool SkeletalModel::savePose(const char* filename, skel::Diagnostic* diag) const {
+    skel::Diagnostic local;
+    return skel::writeFileAtomically(filename, skel::formatPose(pose()), diag ? *diag : local);
+}

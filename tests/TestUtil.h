@@ -1,0 +1,79 @@
+// Helpers shared by the test programs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <random>
+#include <string>
+
+namespace skeltest {
+
+inline std::string dataPath(const std::string& name) {
+    return std::string(SKELETON_DATA_DIR) + "/" + name;
+}
+
+// A folder of the running test's own (ctest runs tests in parallel), made on
+// first use inside the test build's tmp folder.
+inline std::string tmpDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string dir =
+        std::string(SKELETON_TEST_TMP) + "/" +
+        (info ? std::string(info->test_suite_name()) + "." + info->name() : std::string("global"));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+inline std::string tmpPath(const std::string& name) {
+    return tmpDir() + "/" + name;
+}
+
+inline std::string writeTmp(const std::string& name, const std::string& contents) {
+    const std::string path = tmpPath(name);
+    std::ofstream(path, std::ios::binary) << contents;
+    return path;
+}
+
+inline std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline ::testing::AssertionResult near(const glm::vec3& a, const glm::vec3& b, float tol) {
+    const float d = std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+    if (d <= tol) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "(" << a.x << ", " << a.y << ", " << a.z << ") vs ("
+                                         << b.x << ", " << b.y << ", " << b.z << "), off by " << d;
+}
+
+inline ::testing::AssertionResult near(const glm::mat4& a, const glm::mat4& b, float tol) {
+    float d = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            d = std::max(d, std::abs(a[c][r] - b[c][r]));
+        }
+    }
+    if (d <= tol) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "matrices differ by " << d;
+}
+
+inline bool allFinite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            if (!std::isfinite(m[c][r])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+}  // namespace skeltest

@@ -1,0 +1,121 @@
+// skeleton-cli end to end: the real binary, its output, messages and exit codes.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "TestUtil.h"
+#include "skeleton/SkeletalModel.h"
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string out;  // stdout
+    std::string err;  // stderr
+};
+
+// Runs skeleton-cli with `args` (already shell-quoted where needed).
+CliRun cli(const std::string& args) {
+    const std::string errPath = skeltest::tmpPath("cli-stderr.txt");
+    const std::string cmd = std::string(SKELETON_CLI) + " " + args + " 2>" + errPath;
+    CliRun r;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) {
+        return r;
+    }
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) {
+        r.out.append(buf.data(), n);
+    }
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.err = skeltest::readAll(errPath);
+    return r;
+}
+
+}  // namespace
+
+TEST(CliCheck, PrintsASummaryLine) {
+    const std::string path = skeltest::dataPath("human.skel");
+    const CliRun r = cli("check " + path);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, path + ": 13 joints, 12 bones, depth 5, root joint 0\n");
+}
+
+TEST(CliCheck, DefaultsToTheBuiltInFigure) {
+    const CliRun r = cli("check");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "<built-in human.skel>: 13 joints, 12 bones, depth 5, root joint 0\n");
+}
+
+TEST(CliCheck, BadFileIsExitOneWithFileAndLine) {
+    const std::string path = skeltest::writeTmp("cli-bad.skel", "0 0 0 -1\n0 0 abc 0\n");
+    const CliRun r = cli("check " + path);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, path + ":2: error: field 3 (tz) 'abc' is not a number\n");
+    EXPECT_EQ(r.out, "");
+    const CliRun missing = cli("check " + skeltest::tmpPath("nope.skel"));
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("nope.skel: error: cannot open file"), std::string::npos);
+}
+
+TEST(CliUsage, HelpAndUsageErrors) {
+    for (const char* args : {"--help", "check --help", "dump --help"}) {
+        const CliRun r = cli(args);
+        EXPECT_EQ(r.status, 0) << args;
+        EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
+    }
+    for (const char* args : {"", "frobnicate", "check --bogus", "dump --pose", "check a b"}) {
+        const CliRun r = cli(args);
+        EXPECT_EQ(r.status, 2) << "'" << args << "'";
+        EXPECT_NE((r.out + r.err).find("Usage"), std::string::npos) << args;
+    }
+}
+
+TEST(CliDump, JsonMatchesTheModel) {
+    const std::string skelPath = skeltest::dataPath("human.skel");
+    const std::string posePath = skeltest::writeTmp("cli.pose", "4 30 0 0\n9 0 0 -60.5\n");
+    const CliRun r = cli("dump " + skelPath + " --pose " + posePath);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(skelPath.c_str()));
+    ASSERT_TRUE(m.loadPose(posePath.c_str()));
+    ASSERT_EQ(j["joints"].size(), 13u);
+    ASSERT_EQ(j["bones"].size(), 12u);
+    for (std::size_t i = 0; i < 13; ++i) {
+        const auto& joint = j["joints"][i];
+        EXPECT_EQ(joint["index"], i);
+        EXPECT_EQ(joint["parent"], m.parent(static_cast<int>(i)));
+        ASSERT_EQ(joint["world"].size(), 16u);
+        for (int e = 0; e < 16; ++e) {
+            // Column-major, and the text reads back to the very same float.
+            EXPECT_EQ(joint["world"][e].get<float>(), m.jointMatList[i][e / 4][e % 4]);
+        }
+    }
+    for (std::size_t k = 0; k < 12; ++k) {
+        const auto& bone = j["bones"][k];
+        EXPECT_EQ(bone["child"], m.boneChild(k));
+        EXPECT_EQ(bone["parent"], m.parent(m.boneChild(k)));
+        for (int e = 0; e < 16; ++e) {
+            EXPECT_EQ(bone["world"][e].get<float>(), m.boneMatList[k][e / 4][e % 4]);
+        }
+    }
+    // Numbers are short: 0.24 stays "0.24", not 0.23999999463558197.
+    EXPECT_NE(r.out.find("0.24"), std::string::npos);
+    EXPECT_EQ(r.out.find("0.2399999"), std::string::npos);
+}
+
+TEST(CliDump, BadPoseIsExitOneAndNoOutput) {
+    const std::string posePath = skeltest::writeTmp("cli-bad.pose", "40 0 0 0\n");
+    const CliRun r = cli("dump --pose " + posePath);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, posePath +
+                         ":1: error: joint index 40 is out of range: the skeleton has 13 joints "
+                         "(0..12)\n");
+}

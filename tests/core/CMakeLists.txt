@@ -1,0 +1,6 @@
+skeleton_test(test_matrix_stack MatrixStackTest.cpp LIBS skeleton::core)
+skeleton_test(test_skel_file SkelFileTest.cpp LIBS skeleton::core)
+skeleton_test(test_pose PoseTest.cpp LIBS skeleton::core)
+skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
+skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
+skeleton_test(test_scale ScaleTest.cpp LIBS skeleton::core)
