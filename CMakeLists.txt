@@ -18,6 +18,9 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 # One target per room (see readme: core -> render -> front ends).
 add_subdirectory(src/core)
+add_subdirectory(src/render)
+add_subdirectory(src/image)
+add_subdirectory(src/headless)
 add_subdirectory(src/cli)
 
 if(BUILD_TESTING)

@@ -3,8 +3,10 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "ImageCompare.h"
 #include "TestUtil.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -16,10 +18,12 @@ struct CliRun {
     std::string err;  // stderr
 };
 
-// Runs skeleton-cli with `args` (already shell-quoted where needed).
-CliRun cli(const std::string& args) {
+// Runs skeleton-cli with `args` (already shell-quoted where needed), with
+// `env` (NAME=value ...) set for it.
+CliRun cli(const std::string& args, const std::string& env = "") {
     const std::string errPath = skeltest::tmpPath("cli-stderr.txt");
-    const std::string cmd = std::string(SKELETON_CLI) + " " + args + " 2>" + errPath;
+    const std::string cmd =
+        (env.empty() ? "" : "env " + env + " ") + SKELETON_CLI + " " + args + " 2>" + errPath;
     CliRun r;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) {
@@ -118,4 +122,80 @@ TEST(CliDump, BadPoseIsExitOneAndNoOutput) {
     EXPECT_EQ(r.err, posePath +
                          ":1: error: joint index 40 is out of range: the skeleton has 13 joints "
                          "(0..12)\n");
+}
+
+TEST(CliRender, WritesThePngOfTheGoldenView) {
+    const std::string out = skeltest::tmpPath("human.png");
+    const CliRun r = cli("render " + skeltest::dataPath("human.skel") + " -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, out + "\n");
+    skel::Image actual, golden;
+    skel::Diagnostic d;
+    ASSERT_TRUE(skel::readPng(out, actual, d)) << d.str();
+    ASSERT_TRUE(skel::readPng(std::string(SKELETON_GOLDEN_DIR) + "/human-rest.png", golden, d));
+    EXPECT_TRUE(skeltest::compareImages(golden, actual).matches());
+}
+
+TEST(CliRender, SizeRotateZoomAndPose) {
+    const std::string out = skeltest::tmpPath("small.png");
+    const CliRun r = cli("render " + skeltest::dataPath("snake.skel") + " --pose " +
+                         skeltest::dataPath("poses/snake-coil.pose") +
+                         " --size 320x240 --rotate 10,20,30 --zoom 1.5 --pan 0.1,-0.1 -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    skel::Image image;
+    skel::Diagnostic d;
+    ASSERT_TRUE(skel::readPng(out, image, d)) << d.str();
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 240);
+}
+
+TEST(CliRender, BadValuesAreExitOneWithAMessage) {
+    const std::string out = skeltest::tmpPath("never.png");
+    const std::pair<const char*, const char*> cases[] = {
+        {"--size 0x600", "--size '0x600' is invalid"},
+        {"--size -5x600", "is invalid"},
+        {"--size 20000x10", "each 1..16384"},
+        {"--size big", "expected WIDTHxHEIGHT"},
+        {"--size 800x600x2", "is invalid"},
+        {"--zoom 0", "--zoom must be a finite number above 0"},
+        {"--zoom -2", "--zoom must be"},
+        {"--rotate nan,0,0", "--rotate angles must be finite"},
+    };
+    for (const auto& [args, words] : cases) {
+        const CliRun r = cli("render -o " + out + " " + args);
+        EXPECT_EQ(r.status, 1) << args << ": " << r.err;
+        EXPECT_NE(r.err.find(words), std::string::npos) << args << ": " << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliRender, UnwritableOutputNamesThePath) {
+    const std::string out = skeltest::tmpPath("no/such/folder/out.png");
+    const CliRun r = cli("render -o " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, out + ": error: cannot write: No such file or directory\n");
+    EXPECT_EQ(r.out, "");
+}
+
+TEST(CliRender, BadInputsFailBeforeAnyRendering) {
+    const std::string bad = skeltest::writeTmp("bad.skel", "0 0 0 -1\n0 0 0 -1\n");
+    const CliRun r = cli("render " + bad + " -o " + skeltest::tmpPath("x.png"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(bad + ":2: error: a second root"), std::string::npos) << r.err;
+    const CliRun missing = cli("render " + skeltest::tmpPath("gone.skel") + " -o x.png");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("gone.skel: error: cannot open file"), std::string::npos);
+}
+
+TEST(CliRender, NoGlContextIsExitOne) {
+    // Mesa refuses a 3.3 core context when told it only has GL 2.1.
+    const CliRun r = cli("render -o " + skeltest::tmpPath("x.png"), "MESA_GL_VERSION_OVERRIDE=2.1");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "skeleton-cli: error: cannot create an OpenGL 3.3 core context with OSMesa\n");
+}
+
+TEST(CliRender, MissingOutputIsUsage) {
+    const CliRun r = cli("render");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--output is required"), std::string::npos) << r.err;
 }

@@ -1,0 +1,45 @@
+// renderOffscreen: a model and a view to an Image, without a display. The
+// command-line tool and the golden-image tests both call this, so the tests
+// check exactly what `skeleton-cli render` writes.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "image/Image.h"
+#include "render/Camera.h"
+#include "render/Renderer.h"
+#include "skeleton/SkeletalModel.h"
+
+namespace skel::headless {
+
+// Largest width or height accepted, in pixels.
+inline constexpr int kMaxImageSize = 16384;
+
+// Owns the OSMesa context, the renderer and the render target, so that many
+// frames can be rendered without setting up GL each time.
+class OffscreenRenderer {
+  public:
+    OffscreenRenderer();
+    ~OffscreenRenderer();
+
+    // Creates the context and the renderer. False with a message on failure.
+    bool init(std::string* error);
+
+    // Renders `model` as seen through `view` into a width x height image.
+    bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
+                const render::Style& style, Image& out, std::string* error,
+                int highlightJoint = -1);
+
+    const render::Renderer::Stats& lastStats() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+// The frame for a model: its matrix lists, and its root as the pivot.
+render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
+                       int height);
+
+}  // namespace skel::headless

@@ -1,0 +1,33 @@
+// Image: an RGBA8 picture (rows top to bottom) and PNG files.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skeleton/Diagnostic.h"
+
+namespace skel {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
+
+    const std::uint8_t* pixel(int x, int y) const {
+        return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+    }
+};
+
+// PNG compression: zlib level 1 is several times faster to write than stb's
+// default of 8, and pictures of flat backgrounds barely grow.
+inline constexpr int kPngCompressionLevel = 1;
+
+// Writes a PNG atomically (temporary file, then rename): a failure leaves any
+// old file as it was and names the path and the reason.
+bool writePng(const std::string& path, const Image& image, Diagnostic& diag);
+
+// Reads a PNG (or any format stb_image reads) as RGBA8.
+bool readPng(const std::string& path, Image& image, Diagnostic& diag);
+
+}  // namespace skel

@@ -1,0 +1,49 @@
+// Camera: the fixed eye of the assignment and the model transform that the
+// window's mouse controls change. Pure GLM, so a headless run can reproduce any
+// window view from the same ViewState.
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace skel::render {
+
+// The assignment's camera: at (0, 0, 2.5) looking at the origin, up +y, with a
+// 45 degree vertical field of view. The near and far planes bracket the scene
+// (|model| ~ 1 unit at 2.5 away) tightly enough for 24-bit depth to resolve
+// joints a hundredth of a unit apart.
+struct Camera {
+    static constexpr float kEyeZ = 2.5f;
+    static constexpr float kFovYDegrees = 45.0f;
+    static constexpr float kNear = 0.05f;
+    static constexpr float kFar = 50.0f;
+
+    static glm::mat4 view();
+    static glm::mat4 projection(float aspect);
+};
+
+// What the mouse changes: a rotation and a uniform scale about the pivot (the
+// skeleton's root joint), then a translation in screen space (view units).
+struct ViewState {
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec2 pan{0.0f, 0.0f};
+    float zoom = 1.0f;
+
+    bool operator==(const ViewState& o) const {
+        return rotation == o.rotation && pan == o.pan && zoom == o.zoom;
+    }
+};
+
+// The model matrix: T(pan) * T(pivot) * R * S(zoom) * T(-pivot).
+glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot);
+
+// A view from Euler angles in degrees (R = Rz * Ry * Rx, as poses use) and a zoom.
+ViewState viewFromEuler(const glm::vec3& degrees, float zoom);
+
+// How many pixels one world unit at the pivot's depth covers on a viewport
+// `heightPx` tall, after the view's zoom (used to choose mesh detail).
+float pixelsPerUnitAtPivot(const ViewState& view, const glm::vec3& pivot, int heightPx);
+
+}  // namespace skel::render

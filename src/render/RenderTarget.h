@@ -1,0 +1,48 @@
+// RenderTarget: the multisampled framebuffer every frame is drawn into, in the
+// window and headless alike, so both paths sample pixels the same way. The
+// result is resolved into the window's back buffer, or read back as pixels.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/Gl.h"
+
+namespace skel::render {
+
+class RenderTarget {
+  public:
+    static constexpr int kWantedSamples = 4;
+
+    RenderTarget() = default;
+    RenderTarget(const RenderTarget&) = delete;
+    RenderTarget& operator=(const RenderTarget&) = delete;
+    ~RenderTarget();
+
+    // (Re)allocates for a width x height frame; a no-op when the size is the
+    // same. Uses 4x MSAA, or the most the context offers.
+    bool resize(int width, int height, std::string* error);
+
+    // Binds the multisampled framebuffer and sets the viewport to all of it.
+    void bind() const;
+
+    // Resolves the frame into framebuffer `target` (0: the window's back buffer).
+    void resolveTo(GLuint target) const;
+
+    // Resolves and reads the frame back: RGBA8, rows top to bottom.
+    std::vector<std::uint8_t> readPixels() const;
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    int samples() const { return m_samples; }
+
+  private:
+    void release();
+
+    int m_width = 0, m_height = 0, m_samples = 0;
+    GLuint m_msaaFbo = 0, m_msaaColor = 0, m_msaaDepth = 0;
+    GLuint m_resolveFbo = 0, m_resolveColor = 0;
+};
+
+}  // namespace skel::render

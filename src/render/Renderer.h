@@ -1,0 +1,96 @@
+// Renderer: turns jointMatList, boneMatList and a view into draw calls.
+//
+// The only place in the program that calls glDraw*. Joints are the unit sphere
+// scaled to Style::jointRadius at each joint matrix; bones are the unit
+// cylinder drawn with each bone matrix as it is. All joints go in one
+// instanced draw call and all bones in another, whatever their number. The
+// mesh detail follows the on-screen size of a joint: more segments when zoomed
+// in, fewer when a joint is a few pixels wide.
+//
+// Needs a current GL 3.3 core context whose entry points glad has loaded;
+// construct, init() and destroy the Renderer with that context current.
+#pragma once
+
+#include <cstddef>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "render/Camera.h"
+#include "render/Gl.h"
+#include "render/Shader.h"
+
+namespace skel::render {
+
+// How the skeleton looks. The defaults are the assignment's.
+struct Style {
+    glm::vec3 background{0.95f, 0.95f, 0.95f};
+    glm::vec3 skeleton{0.6f, 1.0f, 0.6f};
+    glm::vec3 highlight{1.0f, 0.55f, 0.1f};
+    float jointRadius = 0.02f;
+    bool showJoints = true;
+    bool showBones = true;
+};
+
+// One frame's input: the two matrix lists (not copied, not kept), the view and
+// the size of the framebuffer it is drawn into.
+struct Frame {
+    const glm::mat4* joints = nullptr;
+    std::size_t jointCount = 0;
+    const glm::mat4* bones = nullptr;
+    std::size_t boneCount = 0;
+    ViewState view;
+    glm::vec3 pivot{0.0f};  // The root joint's world position: what the view turns about.
+    int width = 0;
+    int height = 0;
+    int highlightJoint = -1;  // Joint drawn in Style::highlight; -1 for none.
+};
+
+class Renderer {
+  public:
+    Renderer() = default;
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+    ~Renderer();
+
+    // Compiles the shaders and uploads the meshes. Returns false with the
+    // shader log in *error when the driver refuses them.
+    bool init(std::string* error);
+
+    // Clears the bound framebuffer to the background and draws the frame.
+    void draw(const Frame& frame, const Style& style);
+
+    // What the last draw() did (for tests and benchmarks).
+    struct Stats {
+        int drawCalls = 0;
+        std::size_t vertices = 0;
+        int sphereLevel = -1;  // Index into kSliceLevels.
+        int cylinderLevel = -1;
+    };
+    const Stats& lastStats() const { return m_stats; }
+
+  private:
+    struct Mesh {
+        GLint baseVertex = 0;
+        std::size_t firstIndex = 0;
+        GLsizei indexCount = 0;
+        GLsizei vertexCount = 0;
+    };
+    struct Batch {
+        GLuint vao = 0;
+        GLuint instances = 0;
+        std::vector<Mesh> levels;
+    };
+    void setUp(Batch& batch, GLuint vbo, GLuint ibo);
+    void drawBatch(Batch& batch, const Mesh& mesh, const glm::mat4* matrices, std::size_t count);
+
+    ShaderProgram m_program;
+    GLint m_uModelView = -1, m_uProjection = -1, m_uMeshScale = -1;
+    GLint m_uColor = -1, m_uHighlightColor = -1, m_uHighlight = -1;
+    GLuint m_vbo = 0, m_ibo = 0;
+    Batch m_spheres, m_cylinders;
+    Stats m_stats;
+};
+
+}  // namespace skel::render

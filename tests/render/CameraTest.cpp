@@ -1,0 +1,75 @@
+// Camera and view math: the assignment's camera, and the mouse's model matrix
+// turning and scaling about the pivot.
+#include "render/Camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "TestUtil.h"
+
+using namespace skel::render;
+
+namespace {
+
+// Window coordinates (pixels, y down) of a world point.
+glm::vec2 project(const glm::mat4& model, const glm::vec3& p, int w, int h) {
+    const glm::vec4 clip =
+        Camera::projection(float(w) / float(h)) * Camera::view() * model * glm::vec4(p, 1.0f);
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    return {(ndc.x * 0.5f + 0.5f) * float(w), (0.5f - ndc.y * 0.5f) * float(h)};
+}
+
+}  // namespace
+
+TEST(Camera, LooksAtTheOriginFrom2point5) {
+    const glm::mat4 v = Camera::view();
+    EXPECT_TRUE(skeltest::near(glm::vec3(v * glm::vec4(0, 0, 2.5f, 1)), glm::vec3(0), 1e-6f));
+    EXPECT_TRUE(skeltest::near(glm::vec3(v * glm::vec4(0, 1, 0, 0)), glm::vec3(0, 1, 0), 1e-6f));
+    EXPECT_EQ(project(glm::mat4(1.0f), glm::vec3(0), 800, 600), glm::vec2(400, 300));
+}
+
+TEST(Camera, FortyFiveDegreesVertically) {
+    // A point at the top of the frustum at depth 2.5 projects to the top edge.
+    const float top = 2.5f * std::tan(glm::radians(22.5f));
+    EXPECT_NEAR(project(glm::mat4(1.0f), glm::vec3(0, top, 0), 800, 600).y, 0.0f, 1e-3f);
+}
+
+TEST(ViewState, IdentityByDefault) {
+    EXPECT_EQ(modelMatrix(ViewState{}, glm::vec3(0.3f, 0.2f, 0.5f)), glm::mat4(1.0f));
+}
+
+TEST(ViewState, RotationAndZoomKeepThePivotFixed) {
+    const glm::vec3 pivot(0.1f, 0.24f, 0.5f);
+    ViewState v = viewFromEuler(glm::vec3(20, -70, 35), 2.5f);
+    const glm::mat4 m = modelMatrix(v, pivot);
+    EXPECT_TRUE(skeltest::near(glm::vec3(m * glm::vec4(pivot, 1)), pivot, 1e-6f));
+    // And scale distances from it by the zoom.
+    const glm::vec3 q = pivot + glm::vec3(0, -0.5f, 0);
+    EXPECT_NEAR(glm::length(glm::vec3(m * glm::vec4(q, 1)) - pivot), 1.25f, 1e-5f);
+}
+
+TEST(ViewState, PanMovesInScreenSpace) {
+    ViewState v;
+    v.pan = glm::vec2(0.1f, 0);
+    const glm::vec2 a = project(glm::mat4(1.0f), glm::vec3(0), 800, 600);
+    const glm::vec2 b = project(modelMatrix(v, glm::vec3(0)), glm::vec3(0), 800, 600);
+    EXPECT_GT(b.x, a.x);
+    EXPECT_NEAR(b.y, a.y, 1e-4f);
+}
+
+TEST(ViewState, EulerMatchesPoseConvention) {
+    const ViewState v = viewFromEuler(glm::vec3(0, 0, 90), 1.0f);
+    EXPECT_TRUE(skeltest::near(v.rotation * glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), 1e-6f));
+}
+
+TEST(ViewState, PixelsPerUnitFollowsZoomAndDepth) {
+    ViewState v;
+    const glm::vec3 pivot(0, 0, 0.5f);  // 2 units from the eye
+    const float base = pixelsPerUnitAtPivot(v, pivot, 600);
+    EXPECT_NEAR(base, 300.0f / (2.0f * std::tan(glm::radians(22.5f))), 1e-3f);
+    v.zoom = 3.0f;
+    EXPECT_NEAR(pixelsPerUnitAtPivot(v, pivot, 600), 3.0f * base, 1e-3f);
+    // Cross-check against the projection: a unit bar at the pivot's depth.
+    const float y0 = project(glm::mat4(1.0f), pivot, 800, 600).y;
+    const float y1 = project(glm::mat4(1.0f), pivot + glm::vec3(0, 0.1f, 0), 800, 600).y;
+    EXPECT_NEAR((y0 - y1) * 10.0f, base, 0.01f);
+}

@@ -1,0 +1,187 @@
+// Golden images: every data/ model at rest and in two poses, rendered headless
+// exactly as `skeleton-cli render` does, compared with tests/golden/*.png.
+//
+// To regenerate after an intended change: scripts/update-goldens.sh (then
+// open every image in tests/golden/ and look at it before committing).
+#include <cstdlib>
+
+#include "ImageCompare.h"
+#include "TestUtil.h"
+#include "headless/OffscreenRender.h"
+
+using namespace skel;
+
+namespace {
+
+struct GoldenCase {
+    const char* name;
+    const char* skel;
+    const char* pose;  // "" for the rest pose
+    glm::vec3 rotate;  // view rotation, degrees
+    float zoom;
+};
+
+const GoldenCase kCases[] = {
+    {"human-rest", "human.skel", "", {0, 0, 0}, 1.0f},
+    {"human-kick", "human.skel", "poses/human-kick.pose", {0, 0, 0}, 1.0f},
+    {"human-wave", "human.skel", "poses/human-wave.pose", {0, -35, 0}, 1.0f},
+    {"quadruped-rest", "quadruped.skel", "", {0, 0, 0}, 1.0f},
+    {"quadruped-sit", "quadruped.skel", "poses/quadruped-sit.pose", {0, 0, 0}, 1.0f},
+    {"quadruped-walk", "quadruped.skel", "poses/quadruped-walk.pose", {20, -35, 0}, 1.3f},
+    {"hand-rest", "hand.skel", "", {0, 0, 0}, 1.5f},
+    {"hand-fist", "hand.skel", "poses/hand-fist.pose", {0, 0, 0}, 1.5f},
+    {"hand-point", "hand.skel", "poses/hand-point.pose", {0, -40, 0}, 1.5f},
+    {"snake-rest", "snake.skel", "", {0, 0, 0}, 1.0f},
+    {"snake-coil", "snake.skel", "poses/snake-coil.pose", {0, 0, 0}, 1.0f},
+    {"snake-rear", "snake.skel", "poses/snake-rear.pose", {15, 30, 0}, 1.0f},
+};
+
+constexpr int kWidth = 800;
+constexpr int kHeight = 600;
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {
+  protected:
+    static void SetUpTestSuite() {
+        renderer = new headless::OffscreenRenderer;
+        std::string error;
+        ASSERT_TRUE(renderer->init(&error)) << error;
+    }
+    static void TearDownTestSuite() {
+        delete renderer;
+        renderer = nullptr;
+    }
+    static headless::OffscreenRenderer* renderer;
+};
+headless::OffscreenRenderer* Golden::renderer = nullptr;
+
+Image renderCase(headless::OffscreenRenderer& r, const GoldenCase& c, const SkeletalModel& m) {
+    Image image;
+    std::string error;
+    EXPECT_TRUE(r.render(m, render::viewFromEuler(c.rotate, c.zoom), kWidth, kHeight,
+                         render::Style{}, image, &error))
+        << error;
+    return image;
+}
+
+SkeletalModel loadCase(const GoldenCase& c) {
+    SkeletalModel m;
+    Diagnostic d;
+    EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath(c.skel).c_str(), &d)) << d.str();
+    if (*c.pose) {
+        EXPECT_TRUE(m.loadPose(skeltest::dataPath(c.pose).c_str(), &d)) << d.str();
+    }
+    return m;
+}
+
+std::string goldenPath(const char* name) {
+    return std::string(SKELETON_GOLDEN_DIR) + "/" + name + ".png";
+}
+
+bool updating() {
+    const char* v = std::getenv("SKELETON_UPDATE_GOLDENS");
+    return v && *v && std::string(v) != "0";
+}
+
+}  // namespace
+
+TEST_P(Golden, MatchesTheCommittedImage) {
+    const GoldenCase& c = GetParam();
+    const Image actual = renderCase(*renderer, c, loadCase(c));
+    Diagnostic d;
+    if (updating()) {
+        ASSERT_TRUE(writePng(goldenPath(c.name), actual, d)) << d.str();
+        std::cout << "updated " << goldenPath(c.name) << "\n";
+        return;
+    }
+    Image expected;
+    ASSERT_TRUE(readPng(goldenPath(c.name), expected, d))
+        << d.str() << "\n(regenerate with scripts/update-goldens.sh)";
+    const skeltest::Comparison cmp = skeltest::compareImages(expected, actual);
+    if (!cmp.matches()) {
+        const std::string actualPath = skeltest::tmpPath(std::string(c.name) + "-actual.png");
+        const std::string diffPath = skeltest::tmpPath(std::string(c.name) + "-diff.png");
+        writePng(actualPath, actual, d);
+        if (cmp.sameSize) {
+            writePng(diffPath, cmp.diff, d);
+        }
+        ADD_FAILURE() << c.name << ": " << cmp.differing << " of " << cmp.total
+                      << " pixels differ (at most " << skeltest::kMaxDifferingFraction * 100
+                      << "% may)\n  expected: " << goldenPath(c.name)
+                      << "\n  actual:   " << actualPath << "\n  diff:     " << diffPath;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(DataModels, Golden, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<GoldenCase>& param) {
+                             std::string n = param.param.name;
+                             for (char& ch : n) {
+                                 ch = ch == '-' ? '_' : ch;
+                             }
+                             return n;
+                         });
+
+// The tolerance must not hide real changes: turning one joint by 5 degrees,
+// or moving the camera a little, fails the comparison...
+TEST_F(Golden, ToleranceCatchesSmallRealChanges) {
+    const GoldenCase& rest = kCases[0];
+    SkeletalModel m = loadCase(rest);
+    const Image base = renderCase(*renderer, rest, m);
+    ASSERT_TRUE(skeltest::compareImages(base, base).matches());
+
+    for (const int joint : {3, 4, 9, 11, 1}) {
+        SkeletalModel turned = loadCase(rest);
+        ASSERT_TRUE(turned.setJointTransform(joint, 0, 0, 5));
+        const skeltest::Comparison c =
+            skeltest::compareImages(base, renderCase(*renderer, rest, turned));
+        EXPECT_FALSE(c.matches()) << "joint " << joint << " turned 5 degrees: only " << c.differing
+                                  << " pixels differ";
+    }
+    const struct {
+        const char* what;
+        render::ViewState view;
+    } moved[] = {
+        {"camera tilted 1 degree", render::viewFromEuler({1, 0, 0}, 1.0f)},
+        {"camera turned 2 degrees about the spine", render::viewFromEuler({0, 2, 0}, 1.0f)},
+        {"camera zoomed 1%", render::viewFromEuler({0, 0, 0}, 1.01f)},
+        {"camera panned 0.005",
+         [] {
+             render::ViewState v;
+             v.pan = {0.005f, 0.0f};
+             return v;
+         }()},
+    };
+    for (const auto& mv : moved) {
+        Image image;
+        std::string error;
+        ASSERT_TRUE(renderer->render(m, mv.view, kWidth, kHeight, render::Style{}, image, &error));
+        const skeltest::Comparison c = skeltest::compareImages(base, image);
+        EXPECT_FALSE(c.matches()) << mv.what << ": only " << c.differing << " pixels differ";
+    }
+}
+
+// ...while what differs between rasterisers passes: a shade off everywhere,
+// and a scatter of edge pixels.
+TEST_F(Golden, ToleranceAbsorbsRasteriserNoise) {
+    const GoldenCase& rest = kCases[0];
+    const Image base = renderCase(*renderer, rest, loadCase(rest));
+    Image shaded = base;
+    for (std::size_t i = 0; i < shaded.rgba.size(); ++i) {
+        if (i % 4 != 3) {
+            shaded.rgba[i] = static_cast<std::uint8_t>(std::max(0, shaded.rgba[i] - 12));
+        }
+    }
+    EXPECT_TRUE(skeltest::compareImages(base, shaded).matches());
+    Image speckled = base;
+    std::mt19937 rng(1);
+    for (int k = 0; k < 150; ++k) {
+        std::uint8_t* p = &speckled.rgba[(rng() % (kWidth * kHeight)) * 4];
+        p[0] = static_cast<std::uint8_t>(255 - p[0]);
+    }
+    EXPECT_TRUE(skeltest::compareImages(base, speckled).matches());
+}
+
+TEST(GoldenFiles, DifferentSizeNeverMatches) {
+    Image a{2, 2, std::vector<std::uint8_t>(16, 0)};
+    Image b{2, 1, std::vector<std::uint8_t>(8, 0)};
+    EXPECT_FALSE(skeltest::compareImages(a, b).matches());
+}
