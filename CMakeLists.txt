@@ -21,6 +21,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/render)
 add_subdirectory(src/image)
 add_subdirectory(src/headless)
+add_subdirectory(src/app)
 add_subdirectory(src/cli)
 
 if(BUILD_TESTING)

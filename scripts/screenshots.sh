@@ -21,3 +21,22 @@ shot human-wave human.skel human-wave.pose --rotate 0,-35,0
 shot quadruped quadruped.skel quadruped-sit.pose --zoom 1.3
 shot hand hand.skel hand-fist.pose --zoom 1.5 --rotate 0,-30,0
 shot snake snake.skel snake-coil.pose
+
+# A real window under a private Xvfb, for the README: the posed figure,
+# turned by a mouse drag, captured from the X server.
+exec 3< <(Xvfb -displayfd 1 -screen 0 1280x1024x24 -nolisten tcp 2>/dev/null)
+xvfb_pid=$!
+read -r display <&3
+export DISPLAY=":$display"
+cmake --build --preset default -j"$(nproc)" --target skeleton
+mkfifo "${tmp_fifo:=$(mktemp -u)}"
+build/default/src/app/skeleton data/human.skel --pose data/poses/human-wave.pose <"$tmp_fifo" >/dev/null &
+viewer_pid=$!
+exec 4>"$tmp_fifo"
+trap 'kill $viewer_pid $xvfb_pid 2>/dev/null; rm -f "$tmp_fifo"' EXIT
+window=$(xdotool search --sync --name 'Hierarchical Skeleton' | head -1)
+xdotool mousemove --window "$window" 400 300 mousedown 1 \
+    mousemove --window "$window" 440 310 mousemove --window "$window" 470 320 mouseup 1
+sleep 0.5
+import -window "$window" screenshots/window.png
+echo "screenshots/window.png"

@@ -20,3 +20,10 @@ file(MAKE_DIRECTORY ${SKELETON_TESTS_TMP})
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(render)
+add_subdirectory(app)
+
+add_test(NAME install_runs_from_any_folder
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/InstallTest.cmake)
+set_tests_properties(install_runs_from_any_folder PROPERTIES LABELS install)

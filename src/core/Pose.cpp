@@ -8,11 +8,11 @@
 #include <cstring>
 #include <glm/gtc/constants.hpp>
 
-#include "TextScan.h"
+#include "skeleton/TextScan.h"
 
 namespace skel {
 
-using detail::NumberError;
+using text::NumberError;
 
 glm::mat3 eulerXYZDegrees(const glm::vec3& degrees) {
     const glm::vec3 r = degrees * (glm::pi<float>() / 180.0f);
@@ -30,7 +30,7 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
     const std::string file(fileName);
     Pose pose;
     pose.angles.assign(jointCount, glm::vec3(0.0f));
-    detail::LineScanner scan(text, fileName, 4096);
+    text::LineScanner scan(text, fileName, 4096);
     while (scan.next(diag)) {
         const int line = scan.lineNumber();
         if (scan.fieldCount() != 4) {
@@ -39,11 +39,11 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
                             std::to_string(scan.fieldCount()));
         }
         int joint = 0;
-        const NumberError je = detail::parseInt(scan.field(0), joint);
+        const NumberError je = text::parseInt(scan.field(0), joint);
         if (je != NumberError::kNone) {
-            return fail(&diag, file, line,
-                        "field 1 (joint) " + detail::quoteField(scan.field(0)) + " " +
-                            detail::describe(je));
+            return fail(
+                &diag, file, line,
+                "field 1 (joint) " + text::quoteField(scan.field(0)) + " " + text::describe(je));
         }
         if (joint < 0 || static_cast<std::size_t>(joint) >= jointCount) {
             return fail(&diag, file, line,
@@ -55,11 +55,11 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
         static const char* const kNames[] = {"angleX", "angleY", "angleZ"};
         glm::vec3 angles;
         for (int k = 0; k < 3; ++k) {
-            const NumberError e = detail::parseFloat(scan.field(k + 1), angles[k]);
+            const NumberError e = text::parseFloat(scan.field(k + 1), angles[k]);
             if (e != NumberError::kNone) {
                 return fail(&diag, file, line,
                             "field " + std::to_string(k + 2) + " (" + kNames[k] + ") " +
-                                detail::quoteField(scan.field(k + 1)) + " " + detail::describe(e));
+                                text::quoteField(scan.field(k + 1)) + " " + text::describe(e));
             }
         }
         pose.angles[joint] = angles;

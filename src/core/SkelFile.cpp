@@ -9,13 +9,13 @@
 #include <memory>
 #include <system_error>
 
-#include "TextScan.h"
+#include "skeleton/TextScan.h"
 
 namespace skel {
 
 namespace {
 
-using detail::NumberError;
+using text::NumberError;
 
 std::string jointAt(int index, int line) {
     return "joint " + std::to_string(index) + " (line " + std::to_string(line) + ")";
@@ -37,7 +37,7 @@ std::string describeCycle(const std::vector<int>& parents, int start) {
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag) {
     const std::string file(fileName);
     out = SkelData{};
-    detail::LineScanner scan(text, fileName, kMaxLineBytes);
+    text::LineScanner scan(text, fileName, kMaxLineBytes);
     // At most one joint per line: reserve once instead of regrowing.
     const std::size_t lineCount =
         std::min<std::size_t>(std::count(text.begin(), text.end(), '\n') + 1, kMaxJoints);
@@ -61,26 +61,25 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
         glm::vec3 offset;
         static const char* const kNames[] = {"tx", "ty", "tz"};
         for (int k = 0; k < 3; ++k) {
-            const NumberError e = detail::parseFloat(scan.field(k), offset[k]);
+            const NumberError e = text::parseFloat(scan.field(k), offset[k]);
             if (e != NumberError::kNone) {
                 return fail(&diag, file, line,
                             std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + detail::quoteField(scan.field(k)) + " " +
-                                detail::describe(e));
+                                ") " + text::quoteField(scan.field(k)) + " " + text::describe(e));
             }
             if (std::abs(offset[k]) > kMaxCoordinate) {
                 return fail(&diag, file, line,
                             std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + detail::quoteField(scan.field(k)) +
+                                ") " + text::quoteField(scan.field(k)) +
                                 " is outside the allowed range of -1e6..1e6");
             }
         }
         int parent = 0;
-        const NumberError e = detail::parseInt(scan.field(3), parent);
+        const NumberError e = text::parseInt(scan.field(3), parent);
         if (e != NumberError::kNone) {
-            return fail(&diag, file, line,
-                        "field 4 (parent) " + detail::quoteField(scan.field(3)) + " " +
-                            detail::describe(e));
+            return fail(
+                &diag, file, line,
+                "field 4 (parent) " + text::quoteField(scan.field(3)) + " " + text::describe(e));
         }
         if (parent < -1) {
             return fail(&diag, file, line,

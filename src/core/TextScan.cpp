@@ -1,4 +1,4 @@
-#include "TextScan.h"
+#include "skeleton/TextScan.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <limits>
 
-namespace skel::detail {
+namespace skel::text {
 
 namespace {
 
@@ -152,4 +152,4 @@ const char* describe(NumberError e) {
     return "is invalid";
 }
 
-}  // namespace skel::detail
+}  // namespace skel::text

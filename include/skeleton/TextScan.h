@@ -1,5 +1,5 @@
-// TextScan: the line and field scanner shared by the .skel and .pose parsers.
-// Internal to the core (not installed).
+// TextScan: the line scanner and number parsing shared by every text input:
+// .skel and .pose files, and the window's terminal prompt.
 #pragma once
 
 #include <cstddef>
@@ -8,7 +8,7 @@
 
 #include "skeleton/Diagnostic.h"
 
-namespace skel::detail {
+namespace skel::text {
 
 // Splits text into lines, stripping a leading UTF-8 BOM, CR before LF and `#`
 // comments, and splitting the rest into whitespace-separated fields.
@@ -61,4 +61,4 @@ std::string quoteField(std::string_view field);
 // "is not a number" etc., for messages.
 const char* describe(NumberError e);
 
-}  // namespace skel::detail
+}  // namespace skel::text

@@ -1,0 +1,20 @@
+skeleton_test(test_view_controls ViewControlsTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_pose_prompt PosePromptTest.cpp LIBS skeleton_app_logic)
+
+# End-to-end: the real window under a private Xvfb, driven by xdotool.
+# Label e2e, to run them alone: ctest --preset ci -L e2e
+find_program(XVFB_EXECUTABLE Xvfb REQUIRED)
+find_program(XDOTOOL_EXECUTABLE xdotool REQUIRED)
+find_program(IMPORT_EXECUTABLE import REQUIRED)
+add_executable(test_viewer_e2e ViewerE2ETest.cpp)
+target_link_libraries(test_viewer_e2e PRIVATE skeleton_headless GTest::gtest_main)
+target_include_directories(test_viewer_e2e PRIVATE ${SKELETON_TESTS_DIR})
+target_compile_definitions(test_viewer_e2e PRIVATE
+    SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    SKELETON_TEST_TMP="${SKELETON_TESTS_TMP}"
+    SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+    SKELETON_VIEWER="$<TARGET_FILE:skeleton>")
+add_dependencies(test_viewer_e2e skeleton)
+skeleton_warnings(test_viewer_e2e)
+gtest_discover_tests(test_viewer_e2e DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;test_viewer_e2e"
+                     TIMEOUT 120)

@@ -1,0 +1,294 @@
+// The window app end to end: the real `skeleton` binary in a real X server
+// (a private Xvfb), driven by xdotool like a person, its pictures compared
+// with the headless goldens of the same model and view.
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "ImageCompare.h"
+#include "TestUtil.h"
+#include "XSession.h"
+#include "headless/OffscreenRender.h"
+
+using namespace std::chrono_literals;
+using skeltest::Viewer;
+
+namespace {
+
+const std::string kReady = "press h in the window for help\n";
+
+class ViewerE2E : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: the window tests need it";
+    }
+
+    // Starts the viewer on `args` and waits until its first frame is shown.
+    void start(const std::vector<std::string>& args) {
+        viewer = std::make_unique<Viewer>(SKELETON_VIEWER, args,
+                                          std::vector<std::string>{"DISPLAY=" + xvfb.display()},
+                                          skeltest::tmpPath("viewer-stderr.txt"));
+        ASSERT_NE(viewer->waitFor(kReady), std::string::npos)
+            << "the viewer did not come up; output:\n"
+            << viewer->output() << "\nstderr:\n"
+            << skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
+        window = xdo("search --sync --name 'Hierarchical Skeleton'");
+        window = window.substr(0, window.find('\n'));
+        ASSERT_FALSE(window.empty());
+        // Without a window manager, keys go to the window under the pointer.
+        xdo("mousemove --window " + window + " 400 300");
+    }
+
+    std::string xdo(const std::string& args) {
+        return skeltest::runWithDisplay(xvfb.display(), "xdotool " + args);
+    }
+
+    void key(const std::string& name) { xdo("key " + name); }
+
+    // Presses 's' and reads the PNG the viewer says it wrote.
+    skel::Image screenshot() {
+        const std::size_t mark = viewer->output().size();
+        key("s");
+        const std::size_t at = viewer->waitFor("screenshot: ", mark);
+        EXPECT_NE(at, std::string::npos) << viewer->output();
+        const std::size_t end = viewer->waitFor("\n", at);
+        skel::Image image;
+        if (at == std::string::npos || end == std::string::npos) {
+            return image;
+        }
+        const std::string path = viewer->output().substr(at, end - 1 - at);
+        skel::Diagnostic d;
+        EXPECT_TRUE(skel::readPng(path, image, d)) << d.str();
+        return image;
+    }
+
+    // Captures the window as the X server shows it (ImageMagick import).
+    skel::Image importWindow() {
+        const std::string path = skeltest::tmpPath("import.png");
+        skeltest::runWithDisplay(xvfb.display(), "import -window " + window + " " + path);
+        skel::Image image;
+        skel::Diagnostic d;
+        EXPECT_TRUE(skel::readPng(path, image, d)) << d.str();
+        return image;
+    }
+
+    // Waits for the pose prompt's question, then answers it.
+    void answer(const std::string& question, const std::string& line) {
+        const std::size_t mark = viewer->output().size();
+        viewer->waitFor(question, mark > 200 ? mark - 200 : 0);
+        viewer->write(line + "\n");
+    }
+
+    void expectMatches(const skel::Image& expected, const skel::Image& actual, const char* what) {
+        const skeltest::Comparison c = skeltest::compareImages(expected, actual);
+        EXPECT_TRUE(c.matches()) << what << ": " << c.differing << " of " << c.total
+                                 << " pixels differ (sizes " << expected.width << "x"
+                                 << expected.height << " / " << actual.width << "x" << actual.height
+                                 << ")";
+    }
+    void expectDiffers(const skel::Image& a, const skel::Image& b, const char* what) {
+        EXPECT_FALSE(skeltest::compareImages(a, b).matches()) << what;
+    }
+
+    static skel::Image golden(const std::string& name) {
+        skel::Image image;
+        skel::Diagnostic d;
+        EXPECT_TRUE(skel::readPng(std::string(SKELETON_GOLDEN_DIR) + "/" + name + ".png", image, d))
+            << d.str();
+        return image;
+    }
+
+    skeltest::Xvfb xvfb;
+    std::unique_ptr<Viewer> viewer;
+    std::string window;
+};
+
+const std::string kHuman = skeltest::dataPath("human.skel");
+
+}  // namespace
+
+TEST_F(ViewerE2E, WindowMatchesTheHeadlessGolden) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    expectMatches(golden("human-rest"), screenshot(), "the app's screenshot");
+    expectMatches(golden("human-rest"), importWindow(), "the X server's picture of the window");
+    EXPECT_NE(xdo("getwindowname " + window).find("human.skel"), std::string::npos)
+        << "the title names the file";
+}
+
+TEST_F(ViewerE2E, PosePromptChangesThePicture) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    // The two-question form, then the one-line form.
+    key("c");
+    answer("Enter a joint index (0..12)", "3");
+    answer("Enter angles X Y Z in degrees for joint 3 (now 0 0 0): ", "-20 0 -55");
+    ASSERT_NE(viewer->waitFor("Joint 3 set to -20 0 -55."), std::string::npos) << viewer->output();
+    key("c");
+    answer("Enter a joint index", "4 50 0 0");
+    ASSERT_NE(viewer->waitFor("Joint 4 set to 50 0 0."), std::string::npos) << viewer->output();
+    expectMatches(golden("human-kick"), screenshot(), "after posing from the prompt");
+    // 'p' prints the pose as a .pose file.
+    const std::size_t mark = viewer->output().size();
+    key("p");
+    ASSERT_NE(viewer->waitFor("12 0 0 0\n", mark), std::string::npos);
+    const std::string printed = viewer->output().substr(mark);
+    EXPECT_NE(printed.find("3 -20 0 -55\n"), std::string::npos) << printed;
+    EXPECT_NE(printed.find("4 50 0 0\n"), std::string::npos) << printed;
+}
+
+TEST_F(ViewerE2E, StartPoseMatchesTheGolden) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-kick.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    expectMatches(golden("human-kick"), screenshot(), "started with --pose");
+}
+
+TEST_F(ViewerE2E, DragScrollAndPanChangeTheViewAndResetRestoresIt) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const skel::Image first = screenshot();
+    xdo("mousemove --window " + window + " 400 300 mousedown 1 mousemove --window " + window +
+        " 430 310 mousemove --window " + window + " 480 330 mouseup 1");
+    const skel::Image dragged = screenshot();
+    expectDiffers(first, dragged, "a drag rotates");
+    xdo("click 4 click 4 click 4");
+    const skel::Image zoomed = screenshot();
+    expectDiffers(dragged, zoomed, "scrolling scales");
+    xdo("keydown Shift_L mousemove --window " + window +
+        " 400 300 mousedown 1 mousemove --window " + window + " 380 280 mousemove --window " +
+        window + " 350 260 mouseup 1 keyup Shift_L");
+    const skel::Image panned = screenshot();
+    expectDiffers(zoomed, panned, "Shift + drag moves");
+    key("r");
+    expectMatches(first, screenshot(), "r resets the view");
+}
+
+TEST_F(ViewerE2E, PanFollowsTheCursor) {
+    // One joint at the origin: after a Shift-drag of (+60, +40) pixels its
+    // sphere is centred 60 px right of and 40 px below the window centre.
+    const std::string dot = skeltest::writeTmp("dot.skel", "0 0 0 -1\n");
+    start({dot, "--screenshot-dir", skeltest::tmpDir()});
+    xdo("keydown Shift_L mousemove --window " + window +
+        " 400 300 mousedown 1 mousemove --window " + window + " 430 320 mousemove --window " +
+        window + " 460 340 mouseup 1 keyup Shift_L");
+    const skel::Image image = screenshot();
+    double sx = 0, sy = 0, n = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            if (image.pixel(x, y)[0] < 230) {
+                sx += x, sy += y, n += 1;
+            }
+        }
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_NEAR(sx / n, 460.0, 1.5);
+    EXPECT_NEAR(sy / n, 340.0, 1.5);
+}
+
+TEST_F(ViewerE2E, GarbageAtThePromptChangesNothing) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const skel::Image first = screenshot();
+    const struct {
+        std::string first, second, message;
+    } cases[] = {
+        {"abc", "", "joint index 'abc' is not a number; nothing changed"},
+        {"99", "", "joint index 99 is out of range (0..12); nothing changed"},
+        {"3", "1 x 2", "angle Y 'x' is not a number; nothing changed"},
+        {"3", "0 inf 0", "angle Y 'inf' is not a finite number; nothing changed"},
+        {"3 1 2", "", "expected a joint index, or an index and three angles; got 3 values"},
+    };
+    for (const auto& c : cases) {
+        const std::size_t mark = viewer->output().size();
+        key("c");
+        answer("Enter a joint index", c.first);
+        if (!c.second.empty()) {
+            answer("Enter angles X Y Z", c.second);
+        }
+        EXPECT_NE(viewer->waitFor(c.message, mark), std::string::npos)
+            << c.first << " / " << c.second << ":\n"
+            << viewer->output().substr(mark);
+    }
+    expectMatches(first, screenshot(), "garbage leaves the pose alone");
+}
+
+TEST_F(ViewerE2E, ClosedStdinKeepsTheWindowAliveWithoutSpinning) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const skel::Image first = screenshot();
+    key("c");
+    viewer->waitFor("Enter a joint index");
+    viewer->closeStdin();
+    ASSERT_NE(viewer->waitFor("Standard input closed: prompt cancelled, nothing changed."),
+              std::string::npos)
+        << viewer->output();
+    key("c");
+    ASSERT_NE(viewer->waitFor("Standard input is closed"), std::string::npos);
+    // Still drawing and answering the mouse.
+    xdo("mousemove --window " + window + " 400 300 mousedown 1 mousemove --window " + window +
+        " 400 360 mouseup 1");
+    expectDiffers(first, screenshot(), "a drag after stdin closed");
+    // And idle: well under a tenth of a core over a second.
+    const auto cpuTicks = [&] {
+        std::ifstream stat("/proc/" + std::to_string(viewer->pid()) + "/stat");
+        std::string s((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+        std::istringstream in(s.substr(s.rfind(')') + 2));
+        std::string field;
+        long ticks = 0;
+        for (int i = 3; i <= 15 && in >> field; ++i) {
+            if (i == 14 || i == 15) {
+                ticks += std::stol(field);  // utime + stime
+            }
+        }
+        return ticks;
+    };
+    const long before = cpuTicks();
+    std::this_thread::sleep_for(1s);
+    EXPECT_LT(cpuTicks() - before, sysconf(_SC_CLK_TCK) / 10) << "the viewer spins while idle";
+}
+
+TEST_F(ViewerE2E, ResizedWindowIsNotStretched) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    xdo("windowsize --sync " + window + " 400 600");
+    viewer->drain(300);
+    const skel::Image image = screenshot();
+    ASSERT_EQ(image.width, 400);
+    ASSERT_EQ(image.height, 600);
+    // The same picture the headless renderer makes at that size.
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(kHuman.c_str()));
+    skel::headless::OffscreenRenderer r;
+    std::string error;
+    ASSERT_TRUE(r.init(&error)) << error;
+    skel::Image expected;
+    ASSERT_TRUE(r.render(m, {}, 400, 600, skel::render::Style{}, expected, &error)) << error;
+    expectMatches(expected, image, "400x600 window");
+}
+
+TEST_F(ViewerE2E, HelpKeyPrintsTheControls) {
+    start({kHuman});
+    const std::size_t mark = viewer->output().size();
+    key("h");
+    EXPECT_NE(viewer->waitFor("Shift + left drag    move the model in screen space", mark),
+              std::string::npos);
+    key("Escape");
+    EXPECT_EQ(viewer->waitForExit(10s), 0);
+}
+
+TEST(ViewerNoDisplay, ExitsOneAndPointsToTheHeadlessRenderer) {
+    Viewer viewer(SKELETON_VIEWER, {skeltest::dataPath("human.skel")},
+                  {"DISPLAY=", "WAYLAND_DISPLAY="}, skeltest::tmpPath("stderr.txt"));
+    EXPECT_EQ(viewer.waitForExit(20s), 1);
+    const std::string err = skeltest::readAll(skeltest::tmpPath("stderr.txt"));
+    EXPECT_NE(err.find("no display"), std::string::npos) << err;
+    EXPECT_NE(err.find("skeleton-cli render"), std::string::npos) << err;
+}
+
+TEST(ViewerInput, BadFileWithoutATerminalExitsOne) {
+    const std::string bad = skeltest::writeTmp("bad.skel", "0 0 0 -1\n1 2\n");
+    Viewer viewer(SKELETON_VIEWER, {bad}, {"DISPLAY="}, skeltest::tmpPath("stderr.txt"));
+    EXPECT_EQ(viewer.waitForExit(20s), 1);
+    EXPECT_EQ(skeltest::readAll(skeltest::tmpPath("stderr.txt")),
+              bad + ":2: error: expected 4 fields 'tx ty tz parent', found 2\n");
+}
+
+TEST(ViewerInput, HelpOption) {
+    Viewer viewer(SKELETON_VIEWER, {"--help"}, {}, skeltest::tmpPath("stderr.txt"));
+    EXPECT_EQ(viewer.waitForExit(20s), 0);
+    EXPECT_NE(viewer.output().find("left drag"), std::string::npos) << viewer.output();
+}
