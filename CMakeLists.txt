@@ -8,6 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SKELETON_WERROR "Treat compiler warnings as errors" OFF)
+option(SKELETON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 include(CTest)
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
@@ -26,6 +27,8 @@ add_subdirectory(src/cli)
 
 if(BUILD_TESTING)
     add_subdirectory(tests)
+elseif(SKELETON_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/skeleton)

@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
-# Sets up everything needed and runs every test: formatting, then the whole
-# ctest suite in the CI preset (warnings are errors).
+# Sets up everything needed and runs every test:
+#   1. formatting (clang-format --dry-run --Werror)
+#   2. the whole ctest suite in the CI preset (warnings are errors)
+#   3. the whole suite again with AddressSanitizer + UBSan (LeakSanitizer on),
+#      the Xvfb window tests included
+#   4. each libFuzzer target for a bounded time
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/deps.sh
+jobs=$(nproc)
 
 echo "== format check (clang-format --dry-run --Werror)"
 git ls-files -- '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
-echo "== configure and build (preset ci)"
+echo "== build and test (preset ci)"
 cmake --preset ci
-cmake --build --preset ci -j"$(nproc)"
+cmake --build --preset ci -j"$jobs"
+ctest --preset ci -j"$jobs"
 
-echo "== tests"
-ctest --preset ci -j"$(nproc)"
+echo "== build and test with sanitizers (preset asan)"
+cmake --preset asan
+cmake --build --preset asan -j"$jobs"
+ctest --preset asan -j"$jobs"
+
+echo "== fuzzing"
+bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-60}"

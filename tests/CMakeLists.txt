@@ -21,6 +21,7 @@ add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(fuzz)
 
 add_test(NAME install_runs_from_any_folder
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -85,6 +85,8 @@ class SkeletalModel {
 
     // .pose files: validated whole before any joint changes; saving is atomic.
     bool loadPose(const char* filename, skel::Diagnostic* diag = nullptr);
+    bool loadPoseFromText(std::string_view text, std::string_view name,
+                          skel::Diagnostic* diag = nullptr);
     bool savePose(const char* filename, skel::Diagnostic* diag = nullptr) const;
 
     std::size_t jointCount() const { return m_joints.size(); }

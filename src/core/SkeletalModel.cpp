@@ -209,8 +209,15 @@ bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag) {
     if (!skel::readTextFile(filename, skel::kMaxPoseFileBytes, text, d)) {
         return false;
     }
+    return loadPoseFromText(text, filename, &d);
+}
+
+bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view name,
+                                     skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
     skel::Pose pose;
-    if (!skel::parsePose(text, filename, m_joints.size(), pose, d)) {
+    if (!skel::parsePose(text, name, m_joints.size(), pose, d)) {
         return false;
     }
     return applyPose(pose, &d);

@@ -16,5 +16,18 @@ target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_VIEWER="$<TARGET_FILE:skeleton>")
 add_dependencies(test_viewer_e2e skeleton)
 skeleton_warnings(test_viewer_e2e)
-gtest_discover_tests(test_viewer_e2e DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "e2e;test_viewer_e2e"
-                     TIMEOUT 120)
+# Under AddressSanitizer: Mesa's GLX driver is dlopen'ed and dlclose'd by
+# libGL, and once it is unloaded LeakSanitizer sees the driver's own global
+# allocations as leaks of "<unknown module>" it cannot attribute or suppress.
+# Preloading the driver (after the ASan runtime, which must come first) keeps
+# it resident, so what it still references counts as reachable.
+set(viewer_env "")
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    find_file(SWRAST_DRI swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri
+              NO_DEFAULT_PATH REQUIRED)
+    set(viewer_env "SKELETON_VIEWER_PRELOAD=${asan_runtime} ${SWRAST_DRI}")
+endif()
+gtest_discover_tests(test_viewer_e2e DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS e2e TIMEOUT 120 ENVIRONMENT "${viewer_env}")

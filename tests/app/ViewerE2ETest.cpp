@@ -17,16 +17,35 @@ namespace {
 
 const std::string kReady = "press h in the window for help\n";
 
+// DISPLAY, plus what the sanitizer build asks to preload (see CMakeLists).
+std::vector<std::string> viewerEnv(const std::string& display = "") {
+    std::vector<std::string> env{"DISPLAY=" + display};
+    if (const char* preload = std::getenv("SKELETON_VIEWER_PRELOAD")) {
+        env.push_back(std::string("LD_PRELOAD=") + preload);
+    }
+    return env;
+}
+
 class ViewerE2E : public ::testing::Test {
   protected:
     void SetUp() override {
         ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: the window tests need it";
     }
 
+    // Every session ends as a person ends it, with Esc, and must exit 0: in
+    // the sanitizer build that is also the leak check.
+    void TearDown() override {
+        if (viewer && viewer->running()) {
+            key("Escape");
+            EXPECT_EQ(viewer->waitForExit(20s), 0)
+                << "stderr:\n"
+                << skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
+        }
+    }
+
     // Starts the viewer on `args` and waits until its first frame is shown.
     void start(const std::vector<std::string>& args) {
-        viewer = std::make_unique<Viewer>(SKELETON_VIEWER, args,
-                                          std::vector<std::string>{"DISPLAY=" + xvfb.display()},
+        viewer = std::make_unique<Viewer>(SKELETON_VIEWER, args, viewerEnv(xvfb.display()),
                                           skeltest::tmpPath("viewer-stderr.txt"));
         ASSERT_NE(viewer->waitFor(kReady), std::string::npos)
             << "the viewer did not come up; output:\n"
@@ -266,8 +285,6 @@ TEST_F(ViewerE2E, HelpKeyPrintsTheControls) {
     key("h");
     EXPECT_NE(viewer->waitFor("Shift + left drag    move the model in screen space", mark),
               std::string::npos);
-    key("Escape");
-    EXPECT_EQ(viewer->waitForExit(10s), 0);
 }
 
 TEST(ViewerNoDisplay, ExitsOneAndPointsToTheHeadlessRenderer) {
@@ -285,6 +302,15 @@ TEST(ViewerInput, BadFileWithoutATerminalExitsOne) {
     EXPECT_EQ(viewer.waitForExit(20s), 1);
     EXPECT_EQ(skeltest::readAll(skeltest::tmpPath("stderr.txt")),
               bad + ":2: error: expected 4 fields 'tx ty tz parent', found 2\n");
+}
+
+TEST(ViewerInput, BadStartPoseExitsOneAndOpensNoWindow) {
+    const std::string bad = skeltest::writeTmp("bad.pose", "0 0 0 0\n3 1 2\n");
+    Viewer viewer(SKELETON_VIEWER, {skeltest::dataPath("human.skel"), "--pose", bad}, {"DISPLAY="},
+                  skeltest::tmpPath("stderr.txt"));
+    EXPECT_EQ(viewer.waitForExit(20s), 1);
+    EXPECT_EQ(skeltest::readAll(skeltest::tmpPath("stderr.txt")),
+              bad + ":2: error: expected 4 fields 'joint angleX angleY angleZ', found 3\n");
 }
 
 TEST(ViewerInput, HelpOption) {

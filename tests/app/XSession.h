@@ -172,6 +172,7 @@ class Viewer {
     Viewer& operator=(const Viewer&) = delete;
 
     pid_t pid() const { return m_pid; }
+    bool running() const { return m_pid > 0 && m_status < 0; }
 
     void write(const std::string& text) {
         if (m_stdin >= 0) {

@@ -1,0 +1,23 @@
+// The properties the fuzz targets check on every input, shared with the
+// corpus test that replays every seed and every past crasher in the normal
+// suite. A violated property prints what broke and aborts, which libFuzzer
+// reports as a crash and gtest as a dead test.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace skelfuzz {
+
+// A .skel text: either rejected with a FILE:LINE message that leaves an
+// already-loaded model exactly as it was, or loaded with one joint per joint
+// line and finite matrices of the right sizes; then a pose from the input's
+// bytes reads back identically through a .pose text.
+void checkSkelInput(const std::uint8_t* data, std::size_t size);
+
+// A .pose text applied to the built-in human: either rejected with a message
+// and no change at all, or applied with finite matrices, and written and read
+// back identically.
+void checkPoseInput(const std::uint8_t* data, std::size_t size);
+
+}  // namespace skelfuzz
