@@ -22,8 +22,8 @@ shot quadruped quadruped.skel quadruped-sit.pose --zoom 1.3
 shot hand hand.skel hand-fist.pose --zoom 1.5 --rotate 0,-30,0
 shot snake snake.skel snake-coil.pose
 
-# A real window under a private Xvfb, for the README: the posed figure,
-# turned by a mouse drag, captured from the X server.
+# A real window under a private Xvfb, for the README: the panel in use, and
+# the posed figure turned by a mouse drag, captured from the X server.
 exec 3< <(Xvfb -displayfd 1 -screen 0 1280x1024x24 -nolisten tcp 2>/dev/null)
 xvfb_pid=$!
 read -r display <&3
@@ -35,6 +35,16 @@ viewer_pid=$!
 exec 4>"$tmp_fifo"
 trap 'kill $viewer_pid $xvfb_pid 2>/dev/null; rm -f "$tmp_fifo"' EXIT
 window=$(xdotool search --sync --name 'Hierarchical Skeleton' | head -1)
+sleep 0.5
+# The panel in use: the right shoulder (joint 9) clicked, so its sliders show.
+xdotool mousemove --window "$window" 346 260 sleep 0.1 mousedown 1 sleep 0.1 mouseup 1
+sleep 0.2
+xdotool mousemove --window "$window" 600 500
+sleep 0.5
+import -window "$window" screenshots/panel.png
+echo "screenshots/panel.png"
+# The view alone (Shift+H hides the panel), turned by a mouse drag.
+xdotool keydown shift+h sleep 0.1 keyup shift+h
 xdotool mousemove --window "$window" 400 300 mousedown 1 \
     mousemove --window "$window" 440 310 mousemove --window "$window" 470 320 mouseup 1
 sleep 0.5

@@ -30,6 +30,11 @@ struct Pose {
 // R = Rz(z) * Ry(y) * Rx(x), angles in degrees.
 glm::mat3 eulerXYZDegrees(const glm::vec3& degrees);
 
+// The angles (degrees) whose eulerXYZDegrees is the rotation `r`:
+// eulerXYZDegrees(eulerXYZFromMatrix(r)) == r up to rounding, with y in
+// [-90, 90] and x, z in (-180, 180]. At y = +-90 (gimbal lock) x is 0.
+glm::vec3 eulerXYZFromMatrix(const glm::mat3& r);
+
 // Parses .pose text for a skeleton of jointCount joints. On failure returns
 // false, fills diag and leaves `out` untouched.
 bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,

@@ -3,13 +3,18 @@
 find_package(glfw3 3.3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(skeleton_app_logic STATIC ViewControls.cpp PosePrompt.cpp StdinReader.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(skeleton_app_logic STATIC ViewControls.cpp PosePrompt.cpp StdinReader.cpp Picking.cpp
+                                      JointDrag.cpp PoseHistory.cpp Session.cpp)
 target_include_directories(skeleton_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_app_logic PUBLIC skeleton_render_math Threads::Threads)
 skeleton_warnings(skeleton_app_logic)
 
-add_executable(skeleton main.cpp)
+# The Dear ImGui panel (Debian's libimgui.a, with its GLFW and OpenGL3 backends).
+add_executable(skeleton main.cpp Panel.cpp)
 target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image glfw
-                                       CLI11::CLI11)
+                                       PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})
 skeleton_warnings(skeleton)
 install(TARGETS skeleton RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

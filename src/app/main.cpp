@@ -1,13 +1,17 @@
 // skeleton: the interactive viewer. Loads a .skel file (or the built-in human
-// figure), shows it in a GLFW window, and lets you pose it.
+// figure), shows it in a GLFW window with a Dear ImGui panel, and lets you
+// pose it: sliders, clicking and Ctrl-dragging joints, the terminal's 'c'
+// prompt, pose files, undo and redo.
 //
 // Reads top to bottom like Dear ImGui's example: parse arguments, load the
-// model, create the window and GL, then one straight loop (wait for events ->
-// apply terminal commands -> draw -> swap), then shut down in reverse order.
+// model, create the window, GL and ImGui, then one straight loop (wait for
+// events -> apply terminal commands -> build the UI -> draw -> swap), then
+// shut down in reverse order.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <string>
@@ -17,11 +21,20 @@
 #include <GLFW/glfw3.h>
 // clang-format on
 
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
 #include "app/Help.h"
+#include "app/JointDrag.h"
+#include "app/Panel.h"
+#include "app/Picking.h"
 #include "app/PosePrompt.h"
+#include "app/Session.h"
 #include "app/StdinReader.h"
 #include "app/ViewControls.h"
 #include "image/Image.h"
+#include "render/Lines.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
 #include "skeleton/DefaultSkeleton.h"
@@ -37,18 +50,27 @@ constexpr int kWindowHeight = 600;
 
 // Everything the callbacks and the loop share; one per window.
 struct App {
-    SkeletalModel model;
+    skel::app::Session session;
     ViewControls controls;
     PosePrompt prompt;
+    skel::app::ViewOptions options;
     skel::app::StdinReader* terminal = nullptr;
     skel::render::Renderer* renderer = nullptr;
     skel::render::RenderTarget* target = nullptr;
+    skel::app::Panel* panel = nullptr;
     std::string screenshotDir = ".";
     int screenshots = 0;
-    glm::vec2 cursor{0.0f};  // From motion events, in event order.
-    bool dirty = true;       // The window needs drawing again.
+    glm::vec2 cursor{0.0f};       // From motion events, in event order (window pixels).
+    glm::vec2 pressedAt{0.0f};    // Where the left button went down.
+    bool clickCandidate = false;  // Pressed and not yet moved more than kClickSlop.
+    bool turningJoint = false;    // A Ctrl drag of the selected joint.
+    int hovered = -1;
+    bool dirty = true;  // The window needs drawing again.
     bool wantScreenshot = false;
 };
+
+// A press and release closer than this (window pixels) is a click, not a drag.
+constexpr float kClickSlop = 4.0f;
 
 void say(const std::string& text) {
     std::fputs(text.c_str(), stdout);
@@ -79,30 +101,29 @@ std::string trim(const std::string& s) {
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
-bool loadDefault(SkeletalModel& model) {
-    return model.loadSkeletonFromText(skel::defaultSkeletonText(), skel::kDefaultSkeletonName);
+bool loadDefault(skel::app::Session& session) {
+    return session.openSkeletonText(skel::defaultSkeletonText(), skel::kDefaultSkeletonName);
 }
 
 // The assignment's start: ask for a file on the terminal. An empty answer, end
 // of input or no terminal loads the built-in figure; a file that fails prints
 // why and asks again.
-bool promptForSkeleton(SkeletalModel& model) {
+bool promptForSkeleton(skel::app::Session& session) {
     if (!::isatty(STDIN_FILENO)) {
         say("No terminal to ask for a file: showing the built-in human figure.\n");
-        return loadDefault(model);
+        return loadDefault(session);
     }
     for (;;) {
         say("Please enter filename.skel: ");
         std::string answer;
         if (!readRawLine(answer) || trim(answer).empty()) {
             say("Showing the built-in human figure.\n");
-            return loadDefault(model);
+            return loadDefault(session);
         }
-        skel::Diagnostic diag;
-        if (model.loadSkeleton(trim(answer).c_str(), &diag)) {
+        if (session.openSkeleton(trim(answer))) {
             return true;
         }
-        std::cerr << diag.str() << '\n';
+        std::cerr << session.message() << '\n';
     }
 }
 
@@ -115,9 +136,42 @@ void updateControlsWindow(GLFWwindow* window, App& app) {
     glfwGetWindowSize(window, &w, &h);
     glfwGetFramebufferSize(window, &fw, &fh);
     skel::render::ViewState unzoomed;
-    app.controls.setWindow(glm::vec2(w, h),
-                           skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(app.model), fh),
-                           w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f);
+    app.controls.setWindow(
+        glm::vec2(w, h),
+        skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(app.session.model()), fh),
+        w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f);
+}
+
+float framebufferScale(GLFWwindow* window) {
+    int w = 0, fw = 0, h = 0, fh = 0;
+    glfwGetWindowSize(window, &w, &h);
+    glfwGetFramebufferSize(window, &fw, &fh);
+    return w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f;
+}
+
+skel::app::PickInput pickInput(GLFWwindow* window, const App& app) {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    const SkeletalModel& m = app.session.model();
+    skel::app::PickInput in;
+    in.joints = m.jointMatList.data();
+    in.jointCount = m.jointMatList.size();
+    in.view = app.controls.view();
+    in.pivot = pivotOf(m);
+    in.framebufferSize = glm::vec2(fw, fh);
+    return in;
+}
+
+// Whether the mouse belongs to the panel. ImGui's WantCaptureMouse is only
+// updated when a frame is built, and frames are built on events, so it can be
+// a motion behind: the panel's own rectangle is checked as well.
+bool mouseOverUi(const App& app) {
+    return ImGui::GetIO().WantCaptureMouse ||
+           (app.options.panel && app.cursor.x < skel::app::Panel::kWidth);
+}
+
+int jointUnder(GLFWwindow* window, const App& app, glm::vec2 cursor) {
+    return skel::app::pickJoint(pickInput(window, app), cursor * framebufferScale(window));
 }
 
 void saveScreenshot(App& app) {
@@ -146,10 +200,22 @@ App& appOf(GLFWwindow* window) {
 }
 
 void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
-    if (action != GLFW_PRESS) {
+    App& app = appOf(window);
+    app.dirty = true;  // Dear ImGui sees keys only in a frame built after them.
+    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) {
         return;
     }
-    App& app = appOf(window);
+    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    if (ctrl) {
+        if (key == GLFW_KEY_Z && !shift) {
+            app.session.undo();
+        } else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y) {
+            app.session.redo();
+        }
+        app.dirty = true;
+        return;
+    }
     switch (key) {
         case GLFW_KEY_ESCAPE:
             glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -158,33 +224,33 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
             if (app.terminal->ended()) {
                 say("Standard input is closed: the 'c' prompt cannot read an answer.\n");
             } else {
-                say("\n" + app.prompt.start(app.model.jointCount()));
+                say("\n" + app.prompt.start(app.session.model().jointCount()));
             }
             break;
         case GLFW_KEY_P:
-            say(skel::formatPose(app.model.pose()));
+            say(skel::formatPose(app.session.model().pose()));
             break;
         case GLFW_KEY_S:
             app.wantScreenshot = true;
-            app.dirty = true;
             break;
         case GLFW_KEY_R:
             app.controls.reset();
-            app.dirty = true;
             break;
         case GLFW_KEY_0:
-            app.model.applyPose(
-                skel::Pose{std::vector<glm::vec3>(app.model.jointCount(), glm::vec3(0.0f))});
-            app.dirty = true;
+            app.session.resetAll();
             say("Pose reset: every joint at rest.\n");
             break;
         case GLFW_KEY_H:
-            say(skel::app::kControlsHelp);
+            if (shift) {
+                app.options.panel = !app.options.panel;
+            } else {
+                say(skel::app::kControlsHelp);
+            }
             break;
         default:
             break;
     }
-    (void)mods;
+    app.dirty = true;
 }
 
 void mouse_button_callback(GLFWwindow* window, int button, int action, int mods) {
@@ -192,33 +258,108 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
         return;
     }
     App& app = appOf(window);
+    app.dirty = true;
     if (action == GLFW_PRESS) {
+        if (mouseOverUi(app)) {
+            return;
+        }
         // The position of the last motion event, not glfwGetCursorPos: on X11
         // that asks the server, where the pointer may already have moved on.
         updateControlsWindow(window, app);
+        app.pressedAt = app.cursor;
+        app.clickCandidate = true;
+        if ((mods & GLFW_MOD_CONTROL) && app.session.selected() >= 0) {
+            app.turningJoint = true;
+            app.session.beginEdit();
+            return;
+        }
         app.controls.press(app.cursor, (mods & GLFW_MOD_SHIFT) ? ViewControls::Drag::kPan
                                                                : ViewControls::Drag::kRotate);
     } else if (action == GLFW_RELEASE) {
+        if (app.turningJoint) {
+            app.turningJoint = false;
+            app.session.endEdit();
+        } else if (app.clickCandidate && app.controls.dragging() == ViewControls::Drag::kRotate) {
+            // A click: select the joint under the cursor, or deselect.
+            const int joint = jointUnder(window, app, app.cursor);
+            app.session.select(joint);
+            say(joint >= 0 ? "selected joint " + std::to_string(joint) + "\n"
+                           : std::string("selection cleared\n"));
+        }
+        app.clickCandidate = false;
         app.controls.release();
     }
 }
 
+// Ctrl drag: turn the selected joint about the view axis by the angle the
+// cursor sweeps around the joint's projected centre.
+void turnSelectedJoint(GLFWwindow* window, App& app, glm::vec2 from, glm::vec2 to) {
+    const SkeletalModel& m = app.session.model();
+    const int joint = app.session.selected();
+    const skel::app::PickInput in = pickInput(window, app);
+    const float scale = framebufferScale(window);
+    const glm::vec3 centre = skel::app::projectToScreen(in, glm::vec3(m.jointMatList[joint][3]));
+    const float angle = skel::app::sweptAngle(glm::vec2(centre) / scale, from, to);
+    const int parent = m.parent(joint);
+    const glm::mat3 parentWorld = parent >= 0 ? glm::mat3(m.jointMatList[parent]) : glm::mat3(1.0f);
+    const glm::mat3 viewRotation = glm::mat3_cast(app.controls.view().rotation);
+    app.session.editJoint(
+        joint, skel::app::twistJoint(parentWorld, m.jointAngles(joint), viewRotation, angle));
+}
+
 void cursor_position_callback(GLFWwindow* window, double x, double y) {
     App& app = appOf(window);
+    const glm::vec2 previous = app.cursor;
     app.cursor = glm::vec2(x, y);
-    if (app.controls.dragging() != ViewControls::Drag::kNone) {
-        app.controls.move(glm::vec2(x, y));
+    if (app.clickCandidate && glm::length(app.cursor - app.pressedAt) > kClickSlop) {
+        app.clickCandidate = false;
+    }
+    if (app.turningJoint) {
+        turnSelectedJoint(window, app, previous, app.cursor);
         app.dirty = true;
+    } else if (app.controls.dragging() != ViewControls::Drag::kNone) {
+        app.controls.move(app.cursor);
+        app.dirty = true;
+    } else if (!mouseOverUi(app)) {
+        const int hovered = jointUnder(window, app, app.cursor);
+        if (hovered != app.hovered) {
+            app.hovered = hovered;
+            app.dirty = true;
+        }
+    } else {
+        app.hovered = -1;
+        app.dirty = true;  // The panel shows hover states too.
     }
 }
 
 void scroll_callback(GLFWwindow* window, double /*dx*/, double dy) {
     App& app = appOf(window);
+    if (mouseOverUi(app)) {
+        app.dirty = true;
+        return;
+    }
     app.controls.scroll(static_cast<float>(dy));
     app.dirty = true;
 }
 
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
+    App& app = appOf(window);
+    // Each file's outcome is shown in the panel and said on the terminal.
+    for (int i = 0; i < count; ++i) {
+        app.session.openFile(paths[i]);
+    }
+    app.dirty = true;
+}
+
+void char_callback(GLFWwindow* window, unsigned int /*codepoint*/) {
+    appOf(window).dirty = true;  // Typed into a panel field: show it.
+}
+
 void refresh_callback(GLFWwindow* window) {
+    appOf(window).dirty = true;
+}
+
+void cursor_enter_callback(GLFWwindow* window, int /*entered*/) {
     appOf(window).dirty = true;
 }
 
@@ -230,30 +371,45 @@ void framebuffer_size_callback(GLFWwindow* window, int, int) {
 
 // Lines typed on the terminal, applied on this (the main) thread.
 void applyTerminalInput(App& app) {
+    const SkeletalModel& m = app.session.model();
     while (std::optional<std::string> line = app.terminal->poll()) {
         const int joint = app.prompt.pendingJoint();
-        const glm::vec3 current =
-            joint >= 0 && static_cast<std::size_t>(joint) < app.model.jointCount()
-                ? app.model.jointAngles(joint)
-                : glm::vec3(0.0f);
+        const glm::vec3 current = joint >= 0 && static_cast<std::size_t>(joint) < m.jointCount()
+                                      ? m.jointAngles(joint)
+                                      : glm::vec3(0.0f);
         const PosePrompt::Reply reply = app.prompt.answer(*line, current);
-        if (reply.command) {
-            skel::Diagnostic diag;
-            if (app.model.setJointTransform(reply.command->joint, reply.command->angles.x,
-                                            reply.command->angles.y, reply.command->angles.z,
-                                            &diag)) {
-                app.dirty = true;
-            } else {
-                say(diag.message + "; nothing changed.\n");
-                continue;
-            }
+        if (reply.command && !app.session.setJoint(reply.command->joint, reply.command->angles)) {
+            say(app.session.message() + "; nothing changed.\n");
+            continue;
         }
         say(reply.text);
+        app.dirty = true;
     }
     if (app.prompt.active() && app.terminal->ended()) {
         app.prompt.cancel();
         say("\nStandard input closed: prompt cancelled, nothing changed.\n");
     }
+}
+
+// The guide lines the panel's toggles ask for, in world space.
+skel::render::LineList guideLines(const App& app) {
+    skel::render::LineList lines;
+    const SkeletalModel& m = app.session.model();
+    if (app.options.grid && !m.empty()) {
+        float lowest = m.jointMatList[0][3].y;
+        for (const glm::mat4& j : m.jointMatList) {
+            lowest = std::min(lowest, j[3].y);
+        }
+        const glm::vec3 root = pivotOf(m);
+        skel::render::appendGrid(lines, root, lowest - 0.02f, 20, 0.1f);
+    }
+    if (app.options.worldAxes) {
+        skel::render::appendAxes(lines, 0.25f);
+    }
+    if (app.options.localAxes) {
+        skel::render::appendJointAxes(lines, m.jointMatList.data(), m.jointMatList.size(), 0.05f);
+    }
+    return lines;
 }
 
 void drawFrame(GLFWwindow* window, App& app) {
@@ -262,27 +418,50 @@ void drawFrame(GLFWwindow* window, App& app) {
     if (fw <= 0 || fh <= 0) {
         return;  // Minimised.
     }
+    // The UI first: it may change the pose this frame.
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (app.options.panel) {
+        app.panel->build(app.session, app.options);
+    }
+    const bool busy = app.controls.dragging() != ViewControls::Drag::kNone || app.turningJoint;
+    app.panel->drawOverlay(app.session, pickInput(window, app), framebufferScale(window),
+                           busy || mouseOverUi(app) ? -1 : app.hovered, app.options);
+    ImGui::Render();
+
     std::string error;
     if (!app.target->resize(fw, fh, &error)) {
         std::cerr << "skeleton: " << error << '\n';
         return;
     }
+    const SkeletalModel& m = app.session.model();
+    const skel::render::LineList lines = guideLines(app);
     skel::render::Frame frame;
-    frame.joints = app.model.jointMatList.data();
-    frame.jointCount = app.model.jointMatList.size();
-    frame.bones = app.model.boneMatList.data();
-    frame.boneCount = app.model.boneMatList.size();
+    frame.joints = m.jointMatList.data();
+    frame.jointCount = m.jointMatList.size();
+    frame.bones = m.boneMatList.data();
+    frame.boneCount = m.boneMatList.size();
     frame.view = app.controls.view();
-    frame.pivot = pivotOf(app.model);
+    frame.pivot = pivotOf(m);
     frame.width = fw;
     frame.height = fh;
+    frame.highlightJoint = app.session.selected();
+    frame.lines = lines.data();
+    frame.lineCount = lines.size();
+    skel::render::Style style;
+    style.showJoints = app.options.joints;
+    style.showBones = app.options.bones;
     app.target->bind();
-    app.renderer->draw(frame, skel::render::Style{});
+    app.renderer->draw(frame, style);
     if (app.wantScreenshot) {
+        // The 3-D view alone, without the panel: a clean picture.
         app.wantScreenshot = false;
         saveScreenshot(app);
     }
     app.target->resolveTo(0);
+    glViewport(0, 0, fw, fh);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window);
 }
 
@@ -310,22 +489,22 @@ int main(int argc, char** argv) {
     App app;
     app.screenshotDir = screenshotDir;
     const bool interactive = ::isatty(STDIN_FILENO);
-    skel::Diagnostic diag;
     if (builtin) {
-        loadDefault(app.model);
+        loadDefault(app.session);
     } else if (skelPath.empty()) {
-        promptForSkeleton(app.model);
-    } else if (!app.model.loadSkeleton(skelPath.c_str(), &diag)) {
-        std::cerr << diag.str() << '\n';
+        promptForSkeleton(app.session);
+    } else if (!app.session.openSkeleton(skelPath)) {
+        std::cerr << app.session.message() << '\n';
         if (!interactive) {
             return 1;
         }
-        promptForSkeleton(app.model);
+        promptForSkeleton(app.session);
     }
-    if (!posePath.empty() && !app.model.loadPose(posePath.c_str(), &diag)) {
-        std::cerr << diag.str() << '\n';
+    if (!posePath.empty() && !app.session.openPose(posePath)) {
+        std::cerr << app.session.message() << '\n';
         return 1;
     }
+    const SkeletalModel& model = app.session.model();
 
     // 2. The window and GL.
     glfwSetErrorCallback(error_callback);
@@ -340,7 +519,7 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SAMPLES, 0);  // Frames are multisampled in the RenderTarget.
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    const std::string title = "Hierarchical Skeleton - " + app.model.sourceName();
+    std::string title = "Hierarchical Skeleton - " + model.sourceName();
     GLFWwindow* window =
         glfwCreateWindow(kWindowWidth, kWindowHeight, title.c_str(), nullptr, nullptr);
     if (!window) {
@@ -367,9 +546,11 @@ int main(int argc, char** argv) {
             exitCode = 1;
         } else {
             skel::app::StdinReader terminal([] { glfwPostEmptyEvent(); });
+            skel::app::Panel panel(std::getenv("SKELETON_TRACE_UI") != nullptr);
             app.renderer = &renderer;
             app.target = &target;
             app.terminal = &terminal;
+            app.panel = &panel;
             glfwSetWindowUserPointer(window, &app);
             glfwSetKeyCallback(window, key_callback);
             glfwSetMouseButtonCallback(window, mouse_button_callback);
@@ -377,25 +558,55 @@ int main(int argc, char** argv) {
             glfwSetScrollCallback(window, scroll_callback);
             glfwSetWindowRefreshCallback(window, refresh_callback);
             glfwSetFramebufferSizeCallback(window, framebuffer_size_callback);
+            glfwSetDropCallback(window, drop_callback);
+            glfwSetCharCallback(window, char_callback);
+            glfwSetCursorEnterCallback(window, cursor_enter_callback);
+
+            // Dear ImGui after our callbacks: its GLFW backend chains to them.
+            IMGUI_CHECKVERSION();
+            ImGui::CreateContext();
+            ImGui::GetIO().IniFilename = nullptr;
+            ImGui::StyleColorsLight();
+            ImGui_ImplGlfw_InitForOpenGL(window, true);
+            ImGui_ImplOpenGL3_Init("#version 330 core");
             double cx = 0, cy = 0;
             glfwGetCursorPos(window, &cx, &cy);
             app.cursor = glm::vec2(cx, cy);
 
             drawFrame(window, app);
-            say("skeleton: showing " + app.model.sourceName() + " (" +
-                std::to_string(app.model.jointCount()) +
-                " joints); press h in the window for help\n");
+            drawFrame(window, app);  // ImGui lays out on its first frame.
+            say("skeleton: showing " + model.sourceName() + " (" +
+                std::to_string(model.jointCount()) + " joints); press h in the window for help\n");
 
             // 3. The loop. It sleeps until something happens: an input event,
             // a terminal line (the reader posts an empty event), or a timeout.
+            std::string toldMessage = app.session.message();
             while (!glfwWindowShouldClose(window)) {
                 glfwWaitEventsTimeout(0.5);
                 applyTerminalInput(app);
                 if (app.dirty) {
+                    // Twice: an ImGui widget shows the effect of an input on
+                    // the frame after the one that received it.
                     app.dirty = false;
                     drawFrame(window, app);
+                    drawFrame(window, app);
+                }
+                // A dropped or loaded skeleton renames the window, and what
+                // the panel says is said on the terminal too.
+                const std::string now = "Hierarchical Skeleton - " + model.sourceName();
+                if (now != title) {
+                    title = now;
+                    glfwSetWindowTitle(window, title.c_str());
+                }
+                if (app.session.message() != toldMessage) {
+                    toldMessage = app.session.message();
+                    std::ostream& out = app.session.messageIsError() ? std::cerr : std::cout;
+                    out << toldMessage << std::endl;
                 }
             }
+            ImGui_ImplOpenGL3_Shutdown();
+            ImGui_ImplGlfw_Shutdown();
+            ImGui::DestroyContext();
             glfwSetWindowUserPointer(window, nullptr);
         }
     }  // GL objects and the terminal thread go while the context and GLFW live.

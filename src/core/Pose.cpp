@@ -1,6 +1,7 @@
 #include "skeleton/Pose.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -23,6 +24,22 @@ glm::mat3 eulerXYZDegrees(const glm::vec3& degrees) {
     return glm::mat3(glm::vec3(cz * cy, sz * cy, -sy),
                      glm::vec3(cz * sy * sx - sz * cx, sz * sy * sx + cz * cx, cy * sx),
                      glm::vec3(cz * sy * cx + sz * sx, sz * sy * cx - cz * sx, cy * cx));
+}
+
+glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
+    // Column 0 of Rz*Ry*Rx is (cz*cy, sz*cy, -sy); row 2 is (-sy, cy*sx, cy*cx).
+    const float cy = std::hypot(r[1][2], r[2][2]);
+    const float y = std::atan2(-r[0][2], cy);
+    float x, z;
+    if (cy > 1e-6f) {
+        x = std::atan2(r[1][2], r[2][2]);
+        z = std::atan2(r[0][1], r[0][0]);
+    } else {
+        // cy = 0: only x - z (or x + z) is determined; put it all in z.
+        x = 0.0f;
+        z = std::atan2(-r[1][0], r[1][1]);
+    }
+    return glm::vec3(x, y, z) * (180.0f / glm::pi<float>());
 }
 
 bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,

@@ -16,7 +16,7 @@ set_target_properties(skeleton_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Shader sources, embedded as strings.
 set(shader_cpp)
-foreach(shader skeleton.vert skeleton.frag)
+foreach(shader skeleton.vert skeleton.frag lines.vert lines.frag)
     string(MAKE_C_IDENTIFIER ${shader} id)
     set(out ${CMAKE_CURRENT_BINARY_DIR}/shader_${id}.cpp)
     add_custom_command(
@@ -28,7 +28,7 @@ foreach(shader skeleton.vert skeleton.frag)
 endforeach()
 
 # The pure half: meshes and camera math (GLM only), testable without GL.
-add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp)
+add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp Lines.cpp)
 target_include_directories(skeleton_render_math PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_render_math PUBLIC skeleton::core)
 skeleton_warnings(skeleton_render_math)

@@ -13,6 +13,8 @@
 namespace skel {
 std::string_view shader_skeleton_vert();
 std::string_view shader_skeleton_frag();
+std::string_view shader_lines_vert();
+std::string_view shader_lines_frag();
 }  // namespace skel
 
 namespace skel::render {
@@ -20,12 +22,14 @@ namespace skel::render {
 Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m_spheres.vao);
     glDeleteVertexArrays(1, &m_cylinders.vao);
-    const GLuint buffers[] = {m_vbo, m_ibo, m_spheres.instances, m_cylinders.instances};
-    glDeleteBuffers(4, buffers);
+    glDeleteVertexArrays(1, &m_lineVao);
+    const GLuint buffers[] = {m_vbo, m_ibo, m_spheres.instances, m_cylinders.instances, m_lineVbo};
+    glDeleteBuffers(5, buffers);
 }
 
 bool Renderer::init(std::string* error) {
-    if (!m_program.build(shader_skeleton_vert(), shader_skeleton_frag(), error)) {
+    if (!m_program.build(shader_skeleton_vert(), shader_skeleton_frag(), error) ||
+        !m_lineProgram.build(shader_lines_vert(), shader_lines_frag(), error)) {
         return false;
     }
     const GLuint p = m_program.id();
@@ -64,6 +68,17 @@ bool Renderer::init(std::string* error) {
                  GL_STATIC_DRAW);
     setUp(m_spheres, m_vbo, m_ibo);
     setUp(m_cylinders, m_vbo, m_ibo);
+
+    glGenVertexArrays(1, &m_lineVao);
+    glBindVertexArray(m_lineVao);
+    glGenBuffers(1, &m_lineVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, m_lineVbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                          reinterpret_cast<void*>(offsetof(LineVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                          reinterpret_cast<void*>(offsetof(LineVertex, color)));
     glBindVertexArray(0);
     checkGl("Renderer::init");
     return true;
@@ -149,9 +164,27 @@ void Renderer::draw(const Frame& frame, const Style& style) {
         drawBatch(m_cylinders, m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)],
                   frame.bones, frame.boneCount);
     }
+    if (frame.lineCount > 0) {
+        drawLines(frame, modelView, projection);
+    }
     glBindVertexArray(0);
     glUseProgram(0);
     checkGl("Renderer::draw");
+}
+
+void Renderer::drawLines(const Frame& frame, const glm::mat4& modelView,
+                         const glm::mat4& projection) {
+    glUseProgram(m_lineProgram.id());
+    glUniformMatrix4fv(m_lineProgram.uniform("u_modelView"), 1, GL_FALSE,
+                       glm::value_ptr(modelView));
+    glUniformMatrix4fv(m_lineProgram.uniform("u_projection"), 1, GL_FALSE,
+                       glm::value_ptr(projection));
+    glBindVertexArray(m_lineVao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_lineVbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(frame.lineCount * sizeof(LineVertex)),
+                 frame.lines, GL_STREAM_DRAW);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(frame.lineCount));
+    ++m_stats.drawCalls;
 }
 
 }  // namespace skel::render

@@ -19,6 +19,7 @@
 
 #include "render/Camera.h"
 #include "render/Gl.h"
+#include "render/Lines.h"
 #include "render/Shader.h"
 
 namespace skel::render {
@@ -45,6 +46,9 @@ struct Frame {
     int width = 0;
     int height = 0;
     int highlightJoint = -1;  // Joint drawn in Style::highlight; -1 for none.
+    // Guide lines (grid, axes) in world space, drawn with depth test; may be empty.
+    const LineVertex* lines = nullptr;
+    std::size_t lineCount = 0;
 };
 
 class Renderer {
@@ -85,7 +89,11 @@ class Renderer {
     void setUp(Batch& batch, GLuint vbo, GLuint ibo);
     void drawBatch(Batch& batch, const Mesh& mesh, const glm::mat4* matrices, std::size_t count);
 
+    void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
+
     ShaderProgram m_program;
+    ShaderProgram m_lineProgram;
+    GLuint m_lineVao = 0, m_lineVbo = 0;
     GLint m_uModelView = -1, m_uProjection = -1, m_uMeshScale = -1;
     GLint m_uColor = -1, m_uHighlightColor = -1, m_uHighlight = -1;
     GLuint m_vbo = 0, m_ibo = 0;

@@ -7,7 +7,7 @@ find_program(XVFB_EXECUTABLE Xvfb REQUIRED)
 find_program(XDOTOOL_EXECUTABLE xdotool REQUIRED)
 find_program(IMPORT_EXECUTABLE import REQUIRED)
 add_executable(test_viewer_e2e ViewerE2ETest.cpp)
-target_link_libraries(test_viewer_e2e PRIVATE skeleton_headless GTest::gtest_main)
+target_link_libraries(test_viewer_e2e PRIVATE skeleton_headless skeleton_app_logic GTest::gtest_main)
 target_include_directories(test_viewer_e2e PRIVATE ${SKELETON_TESTS_DIR})
 target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -31,3 +31,7 @@ if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
 endif()
 gtest_discover_tests(test_viewer_e2e DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS e2e TIMEOUT 120 ENVIRONMENT "${viewer_env}")
+skeleton_test(test_joint_drag JointDragTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_picking PickingTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_pose_history PoseHistoryTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_session SessionTest.cpp LIBS skeleton_app_logic)

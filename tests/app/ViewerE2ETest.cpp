@@ -1,6 +1,7 @@
 // The window app end to end: the real `skeleton` binary in a real X server
 // (a private Xvfb), driven by xdotool like a person, its pictures compared
 // with the headless goldens of the same model and view.
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "ImageCompare.h"
 #include "TestUtil.h"
 #include "XSession.h"
+#include "app/Picking.h"
 #include "headless/OffscreenRender.h"
 
 using namespace std::chrono_literals;
@@ -19,7 +21,8 @@ const std::string kReady = "press h in the window for help\n";
 
 // DISPLAY, plus what the sanitizer build asks to preload (see CMakeLists).
 std::vector<std::string> viewerEnv(const std::string& display = "") {
-    std::vector<std::string> env{"DISPLAY=" + display};
+    // SKELETON_TRACE_UI: the viewer prints where its panel's widgets are.
+    std::vector<std::string> env{"DISPLAY=" + display, "SKELETON_TRACE_UI=1"};
     if (const char* preload = std::getenv("SKELETON_VIEWER_PRELOAD")) {
         env.push_back(std::string("LD_PRELOAD=") + preload);
     }
@@ -109,6 +112,74 @@ class ViewerE2E : public ::testing::Test {
         EXPECT_FALSE(skeltest::compareImages(a, b).matches()) << what;
     }
 
+    // The centre of a panel widget, from the viewer's "ui: NAME x y w h" lines.
+    glm::ivec2 widget(const std::string& name) {
+        const std::string tag = "ui: " + name + " ";
+        const std::size_t at = viewer->waitFor(tag);
+        EXPECT_NE(at, std::string::npos) << "no widget " << name;
+        if (at == std::string::npos) {
+            return {0, 0};
+        }
+        // The last report wins (layouts can move).
+        const std::size_t last = viewer->output().rfind(tag) + tag.size();
+        std::istringstream in(viewer->output().substr(last));
+        int x = 0, y = 0, w = 0, h = 0;
+        in >> x >> y >> w >> h;
+        return {x + w / 2, y + h / 2};
+    }
+
+    // Clicks, drags and keys for the panel take as long as a person's: Dear
+    // ImGui 1.86 reads the button and key state once per frame, so a press
+    // and release inside one frame would go unseen.
+    void click(glm::ivec2 p) {
+        xdo("mousemove --window " + window + " " + std::to_string(p.x) + " " + std::to_string(p.y) +
+            " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1");
+        viewer->drain(150);
+    }
+
+    void hold(const std::string& keys) {
+        xdo("keydown " + keys + " sleep 0.1 keyup " + keys);
+        viewer->drain(100);
+    }
+
+    void drag(glm::ivec2 from, glm::ivec2 to, const std::string& modifier = "") {
+        const std::string down = modifier.empty() ? "" : "keydown " + modifier + " ";
+        const std::string up = modifier.empty() ? "" : " keyup " + modifier;
+        const glm::ivec2 mid = (from + to) / 2;
+        xdo(down + "mousemove --window " + window + " " + std::to_string(from.x) + " " +
+            std::to_string(from.y) + " sleep 0.1 mousedown 1 sleep 0.1 mousemove --window " +
+            window + " " + std::to_string(mid.x) + " " + std::to_string(mid.y) +
+            " sleep 0.1 mousemove --window " + window + " " + std::to_string(to.x) + " " +
+            std::to_string(to.y) + " sleep 0.1 mouseup 1" + up);
+        viewer->drain(150);
+    }
+
+    // The pose the viewer has now, from its 'p' output.
+    skel::Pose printedPose() {
+        const std::size_t mark = viewer->output().size();
+        key("p");
+        const std::size_t end = viewer->waitFor("\n12 ", mark);
+        const std::size_t eol = viewer->waitFor("\n", end);
+        skel::Pose pose;
+        skel::Diagnostic d;
+        const std::string text = viewer->output().substr(mark, eol - mark);
+        const std::size_t start = text.find("# joint");
+        EXPECT_TRUE(skel::parsePose(text.substr(start), "printed.pose", 13, pose, d)) << d.str();
+        return pose;
+    }
+
+    static skel::Image headless(const skel::Pose& pose) {
+        SkeletalModel m;
+        EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+        EXPECT_TRUE(m.applyPose(pose));
+        skel::headless::OffscreenRenderer r;
+        std::string error;
+        EXPECT_TRUE(r.init(&error)) << error;
+        skel::Image image;
+        EXPECT_TRUE(r.render(m, {}, 800, 600, skel::render::Style{}, image, &error)) << error;
+        return image;
+    }
+
     static skel::Image golden(const std::string& name) {
         skel::Image image;
         skel::Diagnostic d;
@@ -129,6 +200,9 @@ const std::string kHuman = skeltest::dataPath("human.skel");
 TEST_F(ViewerE2E, WindowMatchesTheHeadlessGolden) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
     expectMatches(golden("human-rest"), screenshot(), "the app's screenshot");
+    expectDiffers(golden("human-rest"), importWindow(), "the window shows the panel");
+    key("shift+h");  // hide it
+    viewer->drain(300);
     expectMatches(golden("human-rest"), importWindow(), "the X server's picture of the window");
     EXPECT_NE(xdo("getwindowname " + window).find("human.skel"), std::string::npos)
         << "the title names the file";
@@ -285,6 +359,99 @@ TEST_F(ViewerE2E, HelpKeyPrintsTheControls) {
     key("h");
     EXPECT_NE(viewer->waitFor("Shift + left drag    move the model in screen space", mark),
               std::string::npos);
+}
+
+namespace {
+
+// Joint 9 (right shoulder) of the human at rest, in the default view.
+glm::ivec2 shoulderOnScreen() {
+    SkeletalModel m;
+    EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+    skel::app::PickInput in;
+    in.joints = m.jointMatList.data();
+    in.jointCount = m.jointCount();
+    in.pivot = glm::vec3(m.jointMatList[0][3]);
+    const glm::vec3 p = skel::app::projectToScreen(in, glm::vec3(m.jointMatList[9][3]));
+    return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+}
+
+}  // namespace
+
+TEST_F(ViewerE2E, ClickingAJointSelectsItAndEmptySpaceDeselects) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const glm::ivec2 shoulder = shoulderOnScreen();
+    std::size_t mark = viewer->output().size();
+    click(shoulder);
+    ASSERT_NE(viewer->waitFor("selected joint 9\n", mark), std::string::npos) << viewer->output();
+    skel::Image image = screenshot();
+    const std::uint8_t* p = image.pixel(shoulder.x, shoulder.y);
+    EXPECT_GT(p[0], p[2] + 60) << "the selected joint is drawn in the highlight colour";
+    mark = viewer->output().size();
+    click({700, 80});
+    ASSERT_NE(viewer->waitFor("selection cleared\n", mark), std::string::npos);
+    image = screenshot();
+    p = image.pixel(shoulder.x, shoulder.y);
+    EXPECT_GT(p[1], p[0] + 40) << "green again";
+}
+
+TEST_F(ViewerE2E, SliderDragPosesLiveAndUndoRedoRestore) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    click(shoulderOnScreen());
+    const glm::ivec2 slider = widget("slider-z");
+    drag(slider, slider + glm::ivec2(-50, 0));
+    const skel::Pose posed = printedPose();
+    EXPECT_LT(posed.angles[9].z, -10.0f) << "dragging the Z slider left turned joint 9";
+    EXPECT_EQ(posed.angles[9].x, 0.0f);
+    const skel::Image dragged = screenshot();
+    expectMatches(headless(posed), dragged, "the window after a slider drag");
+    key("ctrl+z");
+    viewer->drain(200);
+    expectMatches(golden("human-rest"), screenshot(), "one undo takes back the whole drag");
+    key("ctrl+shift+z");
+    viewer->drain(200);
+    expectMatches(dragged, screenshot(), "redo brings it back");
+}
+
+TEST_F(ViewerE2E, CtrlDragTurnsTheSelectedJointAboutTheViewAxis) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const glm::ivec2 shoulder = shoulderOnScreen();
+    click(shoulder);
+    const skel::Image before = screenshot();
+    // Sweep around the shoulder: from right of it to below it.
+    drag(shoulder + glm::ivec2(60, 0), shoulder + glm::ivec2(0, 60), "Control_L");
+    const skel::Pose pose = printedPose();
+    EXPECT_NEAR(pose.angles[9].z, -90.0f, 8.0f) << "a quarter turn clockwise on screen";
+    EXPECT_NEAR(pose.angles[9].x, 0.0f, 0.01f);
+    EXPECT_NEAR(pose.angles[9].y, 0.0f, 0.01f);
+    expectDiffers(before, screenshot(), "the arm moved");
+    expectMatches(headless(pose), screenshot(), "and matches the headless render of that pose");
+}
+
+TEST_F(ViewerE2E, BadPoseFileFromThePanelChangesNothing) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const skel::Image first = screenshot();
+    const std::string bad = skeltest::writeTmp("bad.pose", "3 0 0 45\n4 oops 0 0\n");
+    click(widget("pose-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + bad + "'");
+    hold("Return");
+    click(widget("load-pose"));
+    viewer->drain(300);
+    const std::string err = skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
+    EXPECT_NE(err.find(bad + ":2: error: field 2 (angleX) 'oops' is not a number"),
+              std::string::npos)
+        << err;
+    expectMatches(first, screenshot(), "the pose is untouched");
+    // A good file from the same field does load, as one undo step.
+    click(widget("pose-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + skeltest::dataPath("poses/human-kick.pose") + "'");
+    hold("Return");
+    click(widget("load-pose"));
+    expectMatches(golden("human-kick"), screenshot(), "a good pose file loads");
+    key("ctrl+z");
+    viewer->drain(200);
+    expectMatches(first, screenshot(), "and undoes");
 }
 
 TEST(ViewerNoDisplay, ExitsOneAndPointsToTheHeadlessRenderer) {

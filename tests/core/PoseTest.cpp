@@ -48,6 +48,29 @@ TEST(Euler, SingleAxesTurnTheRightWay) {
     EXPECT_EQ(skel::eulerXYZDegrees({0, 0, 0}), glm::mat3(1.0f));
 }
 
+TEST(Euler, FromMatrixRoundTrips) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-180.0f, 180.0f);
+    for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 a(u(rng), u(rng) * 0.5f, u(rng));
+        const glm::mat3 r = skel::eulerXYZDegrees(a);
+        const glm::mat3 back = skel::eulerXYZDegrees(skel::eulerXYZFromMatrix(r));
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(skeltest::near(back[c], r[c], 2e-4f)) << a.x << " " << a.y << " " << a.z;
+        }
+    }
+    // Gimbal lock still gives back the rotation.
+    for (const float y : {90.0f, -90.0f}) {
+        const glm::mat3 r = skel::eulerXYZDegrees({30, y, 40});
+        const glm::mat3 back = skel::eulerXYZDegrees(skel::eulerXYZFromMatrix(r));
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_TRUE(skeltest::near(back[c], r[c], 1e-3f));
+        }
+    }
+    EXPECT_TRUE(skeltest::near(skel::eulerXYZFromMatrix(skel::eulerXYZDegrees({10, 20, 30})),
+                               glm::vec3(10, 20, 30), 1e-3f));
+}
+
 TEST(PoseFile, ParsesLinesLaterLinesWinUnlistedJointsAtRest) {
     Pose p;
     Diagnostic d;

@@ -1,0 +1,47 @@
+// PoseHistory: undo and redo of pose changes, whatever made them.
+//
+// Discrete changes (the 'c' prompt, a pose file, a reset) call record() with
+// the pose from before the change. Continuous ones (a slider drag, a Ctrl
+// drag) call begin() when the gesture starts and end() when it stops, so a
+// whole drag is one step however many frames it took. A new change clears
+// the redo steps. The history is bounded in bytes; the oldest steps go first.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <optional>
+
+#include "skeleton/Pose.h"
+
+namespace skel::app {
+
+class PoseHistory {
+  public:
+    static constexpr std::size_t kMaxBytes = std::size_t{256} << 20;
+
+    // The pose before a discrete change. Ignored when equal to `after`.
+    void record(const Pose& before, const Pose& after);
+
+    // A continuous change: `current` at its start, then at its end.
+    void begin(const Pose& current);
+    void end(const Pose& current);
+    bool editing() const { return m_pending.has_value(); }
+
+    // Steps back (or forward) from `current`; false when there is none.
+    bool undo(Pose& current);
+    bool redo(Pose& current);
+
+    std::size_t undoSteps() const { return m_undo.size(); }
+    std::size_t redoSteps() const { return m_redo.size(); }
+    void clear();
+
+  private:
+    void push(const Pose& before);
+    static std::size_t bytes(const Pose& p) { return p.angles.size() * sizeof(glm::vec3); }
+
+    std::deque<Pose> m_undo, m_redo;
+    std::optional<Pose> m_pending;
+    std::size_t m_bytes = 0;
+};
+
+}  // namespace skel::app

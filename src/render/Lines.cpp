@@ -1,0 +1,43 @@
+#include "render/Lines.h"
+
+namespace skel::render {
+
+namespace {
+const glm::vec3 kRed(0.85f, 0.2f, 0.2f), kGreen(0.2f, 0.7f, 0.2f), kBlue(0.25f, 0.35f, 0.9f);
+const glm::vec3 kGridColor(0.78f, 0.78f, 0.78f);
+}  // namespace
+
+void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing) {
+    const float half = 0.5f * static_cast<float>(cells) * spacing;
+    for (int i = 0; i <= cells; ++i) {
+        const float o = -half + static_cast<float>(i) * spacing;
+        out.push_back({{centre.x + o, height, centre.z - half}, kGridColor});
+        out.push_back({{centre.x + o, height, centre.z + half}, kGridColor});
+        out.push_back({{centre.x - half, height, centre.z + o}, kGridColor});
+        out.push_back({{centre.x + half, height, centre.z + o}, kGridColor});
+    }
+}
+
+void appendAxes(LineList& out, float length) {
+    out.push_back({{0, 0, 0}, kRed});
+    out.push_back({{length, 0, 0}, kRed});
+    out.push_back({{0, 0, 0}, kGreen});
+    out.push_back({{0, length, 0}, kGreen});
+    out.push_back({{0, 0, 0}, kBlue});
+    out.push_back({{0, 0, length}, kBlue});
+}
+
+void appendJointAxes(LineList& out, const glm::mat4* joints, std::size_t count, float length) {
+    out.reserve(out.size() + count * 6);
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::mat4& m = joints[i];
+        const glm::vec3 o(m[3]);
+        const glm::vec3 colors[3] = {kRed, kGreen, kBlue};
+        for (int a = 0; a < 3; ++a) {
+            out.push_back({o, colors[a]});
+            out.push_back({o + glm::vec3(m[a]) * length, colors[a]});
+        }
+    }
+}
+
+}  // namespace skel::render
