@@ -4,7 +4,8 @@
 #   2. the whole ctest suite in the CI preset (warnings are errors)
 #   3. the whole suite again with AddressSanitizer + UBSan (LeakSanitizer on),
 #      the Xvfb window tests included
-#   4. each libFuzzer target for a bounded time
+#   4. a build of the benchmarks (bench/run.sh runs them; they assert nothing)
+#   5. each libFuzzer target for a bounded time
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,6 +24,10 @@ echo "== build and test with sanitizers (preset asan)"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
+
+echo "== benchmarks build (run them with bench/run.sh)"
+cmake --preset bench
+cmake --build --preset bench -j"$jobs"
 
 echo "== fuzzing"
 bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-60}"

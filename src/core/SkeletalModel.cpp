@@ -113,8 +113,9 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
 }
 
 void SkeletalModel::computeTransforms() {
-    jointMatList.assign(m_joints.size(), glm::mat4(1.0f));
-    boneMatList.assign(boneCount(), glm::mat4(1.0f));
+    // Every entry is written by the traversal: only the sizes need setting.
+    jointMatList.resize(m_joints.size());
+    boneMatList.resize(boneCount());
     if (!m_rootJoint) {
         return;
     }

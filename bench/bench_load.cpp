@@ -1,0 +1,172 @@
+// Load: the project's loadSkeleton against the textbook loader and a parsing
+// floor, on files of 10^3, 10^5 and 10^6 joints written to a temporary file.
+//   (a) SkeletalModel::loadSkeleton (parse, validate, build, compute)
+//   (b) textbook: ifstream >> tx >> ty >> tz >> parent, new Joint,
+//       m_joints[parent]->children.push_back - no validation, no transforms
+//   (c) floor: read the file into memory and std::from_chars over it
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <unistd.h>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <iostream>
+#include <string>
+
+#include "BenchModels.h"
+#include "skeleton/SkeletalModel.h"
+
+namespace {
+
+std::string fileFor(int joints) {
+    const std::string path = "/tmp/skeleton-bench-" + std::to_string(::getpid()) + "-" +
+                             std::to_string(joints) + ".skel";
+    std::ifstream probe(path);
+    if (!probe) {
+        std::ofstream(path) << skelbench::humanCrowd((joints - 1) / 13);
+    }
+    return path;
+}
+
+int figuresFor(std::int64_t joints) {
+    return static_cast<int>((joints - 1) / 13);
+}
+
+void setCounters(benchmark::State& state, const std::string& path, std::int64_t joints) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const auto bytes = static_cast<double>(in.tellg());
+    state.counters["MB/s"] = benchmark::Counter(
+        bytes * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+    state.counters["ns/joint"] = benchmark::Counter(
+        static_cast<double>(joints) * static_cast<double>(state.iterations()) * 1e-9,
+        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void Project(benchmark::State& state) {
+    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
+    const std::string path = fileFor(static_cast<int>(joints));
+    for (auto _ : state) {
+        SkeletalModel model;
+        if (!model.loadSkeleton(path.c_str())) {
+            state.SkipWithError("load failed");
+        }
+        benchmark::DoNotOptimize(model.jointMatList.data());
+    }
+    setCounters(state, path, joints);
+}
+
+// The textbook loader, as a course solution writes it.
+struct TextbookModel {
+    std::vector<Joint*> m_joints;
+    Joint* m_rootJoint = nullptr;
+    ~TextbookModel() {
+        for (Joint* j : m_joints) {
+            delete j;
+        }
+    }
+    void loadSkeleton(const char* filename) {
+        std::ifstream in(filename);
+        float tx, ty, tz;
+        int parent;
+        while (in >> tx >> ty >> tz >> parent) {
+            Joint* joint = new Joint;
+            joint->transform = glm::translate(glm::mat4(1.0f), glm::vec3(tx, ty, tz));
+            m_joints.push_back(joint);
+            if (parent == -1) {
+                m_rootJoint = joint;
+            } else {
+                m_joints[parent]->children.push_back(joint);
+            }
+        }
+    }
+};
+
+void Baseline(benchmark::State& state) {
+    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
+    const std::string path = fileFor(static_cast<int>(joints));
+    for (auto _ : state) {
+        TextbookModel model;
+        model.loadSkeleton(path.c_str());
+        benchmark::DoNotOptimize(model.m_rootJoint);
+    }
+    setCounters(state, path, joints);
+}
+
+void Floor(benchmark::State& state) {
+    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
+    const std::string path = fileFor(static_cast<int>(joints));
+    for (auto _ : state) {
+        std::FILE* f = std::fopen(path.c_str(), "rb");
+        std::fseek(f, 0, SEEK_END);
+        std::string text(static_cast<std::size_t>(std::ftell(f)), '\0');
+        std::fseek(f, 0, SEEK_SET);
+        const std::size_t got = std::fread(text.data(), 1, text.size(), f);
+        std::fclose(f);
+        const char* p = text.data();
+        const char* end = p + got;
+        float sum = 0;
+        while (p < end) {
+            while (p < end && (*p == ' ' || *p == '\n')) {
+                ++p;
+            }
+            float v = 0;
+            const auto r = std::from_chars(p, end, v);
+            sum += v;
+            p = r.ptr == p ? p + 1 : r.ptr;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    setCounters(state, path, joints);
+}
+
+void cleanUp() {
+    for (const int n : {1000, 100000, 1000000}) {
+        std::remove(fileFor(skelbench::crowdJoints(figuresFor(n))).c_str());
+    }
+}
+
+}  // namespace
+
+BENCHMARK(Project)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(Baseline)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(Floor)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+int main(int argc, char** argv) {
+    // --memory: load and compute a 10^6-joint model once and print the peak
+    // resident memory per joint (the benchmark runs in its own process).
+    if (argc > 1 && std::string(argv[1]) == "--memory") {
+        const std::string text = skelbench::humanCrowd(figuresFor(1000000));
+        rusage before{};
+        ::getrusage(RUSAGE_SELF, &before);
+        SkeletalModel model;
+        model.loadSkeletonFromText(text, "memory.skel");
+        rusage after{};
+        ::getrusage(RUSAGE_SELF, &after);
+        const double bytes = static_cast<double>(after.ru_maxrss - before.ru_maxrss) * 1024.0;
+        std::cout << "{\"peak_rss_bytes_per_joint\": "
+                  << bytes / static_cast<double>(model.jointCount()) << "}\n";
+        return 0;
+    }
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    cleanUp();
+    return 0;
+}

@@ -1,0 +1,203 @@
+// Rendering, headless (OSMesa llvmpipe) at 800x600: one frame including the
+// read-back (glReadPixels, which waits for the GPU work like glFinish), for a
+// 13-joint figure and crowds of 10^4 and 10^5 joints.
+//   (a) the project's Renderer: two instanced draws, detail by on-screen size,
+//       back faces culled
+//   (b) textbook: 50x50-segment spheres and 36-slice cylinders, one draw call
+//       per joint and per bone with per-draw uniforms, no face culling
+// The 13-joint case also reports whether the project's image passes the
+// golden comparison against the baseline's high-detail image.
+#include <benchmark/benchmark.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <memory>
+
+#include "../tests/ImageCompare.h"
+#include "BenchModels.h"
+#include "headless/OffscreenRender.h"
+#include "render/Mesh.h"
+#include "render/RenderTarget.h"
+#include "render/Shader.h"
+#include "skeleton/DefaultSkeleton.h"
+
+namespace {
+
+using namespace skel;
+
+constexpr int kW = 800, kH = 600;
+
+headless::OffscreenRenderer& offscreen() {
+    static headless::OffscreenRenderer* r = [] {
+        auto* p = new headless::OffscreenRenderer;
+        std::string error;
+        if (!p->init(&error)) {
+            std::fprintf(stderr, "bench_render: %s\n", error.c_str());
+            std::exit(1);
+        }
+        return p;
+    }();
+    return *r;
+}
+
+const SkeletalModel& model(int joints) {
+    static std::map<int, std::unique_ptr<SkeletalModel>> cache;
+    auto& slot = cache[joints];
+    if (!slot) {
+        slot = std::make_unique<SkeletalModel>();
+        if (joints == 13) {
+            slot->loadSkeletonFromText(defaultSkeletonText(), "human.skel");
+        } else {
+            slot->loadSkeletonFromText(skelbench::humanCrowd((joints - 1) / 13), "crowd.skel");
+        }
+    }
+    return *slot;
+}
+
+// --- (b) the textbook renderer ------------------------------------------------
+
+const char* const kNaiveVert = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_mvp;
+uniform mat4 u_modelView;
+out vec3 v_normal;
+out vec3 v_viewPos;
+void main() {
+    v_normal = transpose(inverse(mat3(u_modelView))) * a_normal;
+    v_viewPos = (u_modelView * vec4(a_position, 1.0)).xyz;
+    gl_Position = u_mvp * vec4(a_position, 1.0);
+})";
+const char* const kNaiveFrag = R"(#version 330 core
+in vec3 v_normal;
+in vec3 v_viewPos;
+uniform vec3 u_color;
+out vec4 o_color;
+void main() {
+    vec3 n = normalize(v_normal);
+    vec3 v = normalize(-v_viewPos);
+    if (dot(n, v) < 0.0) n = -n;
+    vec3 l = normalize(vec3(-0.3, 0.4, 1.0));
+    vec3 h = normalize(l + v);
+    vec3 c = u_color * (0.3 + 0.7 * max(dot(n, l), 0.0)) + vec3(0.25 * pow(max(dot(n, h), 0.0), 40.0));
+    o_color = vec4(min(c, vec3(1.0)), 1.0);
+})";
+
+struct NaiveMesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei count = 0;
+    explicit NaiveMesh(const render::MeshData& m) {
+        glGenVertexArrays(1, &vao);
+        glBindVertexArray(vao);
+        glGenBuffers(1, &vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m.vertices.size() * sizeof(render::Vertex)),
+                     m.vertices.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &ibo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * 4), m.indices.data(),
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(render::Vertex), nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(render::Vertex),
+                              reinterpret_cast<void*>(sizeof(glm::vec3)));
+        count = GLsizei(m.indices.size());
+        glBindVertexArray(0);
+    }
+};
+
+struct NaiveRenderer {
+    render::ShaderProgram program;
+    std::unique_ptr<NaiveMesh> sphere, cylinder;
+    render::RenderTarget target;
+    NaiveRenderer() {
+        offscreen();  // the context
+        std::string error;
+        program.build(kNaiveVert, kNaiveFrag, &error);
+        sphere = std::make_unique<NaiveMesh>(render::makeSphere(50, 50));
+        cylinder = std::make_unique<NaiveMesh>(render::makeCylinder(36));
+        target.resize(kW, kH, &error);
+    }
+    Image draw(const SkeletalModel& m) {
+        target.bind();
+        glClearColor(0.95f, 0.95f, 0.95f, 1.0f);
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glUseProgram(program.id());
+        const glm::mat4 view = render::Camera::view();
+        const glm::mat4 proj = render::Camera::projection(float(kW) / float(kH));
+        glUniform3f(program.uniform("u_color"), 0.6f, 1.0f, 0.6f);
+        const GLint mvp = program.uniform("u_mvp"), mv = program.uniform("u_modelView");
+        const auto one = [&](const glm::mat4& model, const NaiveMesh& mesh) {
+            const glm::mat4 modelView = view * model;
+            glUniformMatrix4fv(mv, 1, GL_FALSE, glm::value_ptr(modelView));
+            glUniformMatrix4fv(mvp, 1, GL_FALSE, glm::value_ptr(proj * modelView));
+            glBindVertexArray(mesh.vao);
+            glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+        };
+        for (const glm::mat4& j : m.jointMatList) {
+            one(glm::scale(j, glm::vec3(0.02f)), *sphere);
+        }
+        for (const glm::mat4& b : m.boneMatList) {
+            one(b, *cylinder);
+        }
+        return Image{kW, kH, target.readPixels()};
+    }
+};
+
+NaiveRenderer& naive() {
+    static NaiveRenderer* r = new NaiveRenderer;
+    return *r;
+}
+
+void perFrame(benchmark::State& state) {
+    state.counters["ms/frame"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * 1e-3,
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void Project(benchmark::State& state) {
+    const SkeletalModel& m = model(int(state.range(0)));
+    Image image;
+    std::string error;
+    for (auto _ : state) {
+        offscreen().render(m, {}, kW, kH, render::Style{}, image, &error);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    perFrame(state);
+    if (state.range(0) == 13) {
+        const Image reference = naive().draw(m);
+        const skeltest::Comparison c = skeltest::compareImages(reference, image);
+        state.counters["matches_reference"] = c.matches() ? 1 : 0;
+        state.counters["differing_pixels"] = double(c.differing);
+    }
+}
+
+void Baseline(benchmark::State& state) {
+    const SkeletalModel& m = model(int(state.range(0)));
+    for (auto _ : state) {
+        Image image = naive().draw(m);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    perFrame(state);
+}
+
+}  // namespace
+
+BENCHMARK(Project)
+    ->Arg(13)
+    ->Arg(10011)
+    ->Arg(100010)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0)
+    ->UseRealTime();
+BENCHMARK(Baseline)
+    ->Arg(13)
+    ->Arg(10011)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
+BENCHMARK_MAIN();

@@ -1,0 +1,169 @@
+// Transforms: computeTransforms (joints, and joints + bones) against the
+// textbook recursion and the memory-traffic floor, per joint.
+//   (a) the project: SkeletalModel::computeTransforms / computeJointTransforms
+//   (b) textbook: the recursion with a std::vector<glm::mat4>-backed stack
+//       copied at every call, each bone's rotation rebuilt with acos/rotate
+//   (c) floor: read 64 bytes and write 64 (joints) or 128 (with bones) bytes
+//       per joint: the traffic the job cannot avoid
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "BenchModels.h"
+#include "skeleton/SkeletalModel.h"
+
+namespace {
+
+enum Shape { kHuman = 0, kStar = 1, kChain = 2 };
+
+const SkeletalModel& model(Shape shape, int joints) {
+    static std::map<std::pair<int, int>, std::unique_ptr<SkeletalModel>> cache;
+    auto& slot = cache[{shape, joints}];
+    if (!slot) {
+        slot = std::make_unique<SkeletalModel>();
+        const std::string text = shape == kHuman  ? skelbench::humanCrowd((joints - 1) / 13)
+                                 : shape == kStar ? skelbench::star(joints)
+                                                  : skelbench::chain(joints);
+        slot->loadSkeletonFromText(text, "bench.skel");
+    }
+    return *slot;
+}
+
+void perJoint(benchmark::State& state, std::size_t joints) {
+    state.counters["ns/joint"] = benchmark::Counter(
+        static_cast<double>(joints) * static_cast<double>(state.iterations()) * 1e-9,
+        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The project, joints only: computeJointTransforms from the root, as
+// computeTransforms calls it.
+void ProjectJoints(benchmark::State& state) {
+    SkeletalModel& m =
+        const_cast<SkeletalModel&>(model(Shape(state.range(0)), int(state.range(1))));
+    for (auto _ : state) {
+        m.computeJointTransforms(const_cast<Joint*>(m.rootJoint()), MatrixStack());
+        benchmark::DoNotOptimize(m.jointMatList.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
+void ProjectJointsAndBones(benchmark::State& state) {
+    SkeletalModel& m =
+        const_cast<SkeletalModel&>(model(Shape(state.range(0)), int(state.range(1))));
+    for (auto _ : state) {
+        m.computeTransforms();
+        benchmark::DoNotOptimize(m.boneMatList.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
+// --- (b) the textbook recursion ----------------------------------------------
+
+struct VectorStack {
+    std::vector<glm::mat4> m{glm::mat4(1.0f)};
+    void push(const glm::mat4& x) { m.push_back(m.back() * x); }
+    void pop() { m.pop_back(); }
+    const glm::mat4& top() const { return m.back(); }
+};
+
+void textbookJoints(Joint* joint, VectorStack stack, std::vector<glm::mat4>& out) {
+    stack.push(joint->transform);
+    out.push_back(stack.top());
+    for (Joint* child : joint->children) {
+        textbookJoints(child, stack, out);
+    }
+    stack.pop();
+}
+
+void textbookBones(Joint* joint, VectorStack stack, std::vector<glm::mat4>& out) {
+    stack.push(joint->transform);
+    for (Joint* child : joint->children) {
+        const glm::vec3 offset(child->transform[3]);
+        const float d = glm::length(offset);
+        const glm::vec3 dir = offset / d;
+        // Rotation from +z to the bone direction, rebuilt with acos/rotate.
+        glm::vec3 axis = glm::cross(glm::vec3(0, 0, 1), dir);
+        const float angle = std::acos(glm::clamp(dir.z, -1.0f, 1.0f));
+        if (glm::length(axis) < 1e-6f) {
+            axis = glm::vec3(1, 0, 0);
+        }
+        stack.push(glm::rotate(glm::mat4(1.0f), angle, glm::normalize(axis)));
+        stack.push(glm::scale(glm::mat4(1.0f), glm::vec3(0.01f, 0.01f, d)));
+        stack.push(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f)));
+        out.push_back(stack.top());
+        stack.pop();
+        stack.pop();
+        stack.pop();
+        textbookBones(child, stack, out);
+    }
+    stack.pop();
+}
+
+void BaselineJoints(benchmark::State& state) {
+    const SkeletalModel& m = model(Shape(state.range(0)), int(state.range(1)));
+    std::vector<glm::mat4> out;
+    for (auto _ : state) {
+        out.clear();
+        textbookJoints(const_cast<Joint*>(m.rootJoint()), VectorStack(), out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
+void BaselineJointsAndBones(benchmark::State& state) {
+    const SkeletalModel& m = model(Shape(state.range(0)), int(state.range(1)));
+    std::vector<glm::mat4> joints, bones;
+    for (auto _ : state) {
+        joints.clear();
+        bones.clear();
+        textbookJoints(const_cast<Joint*>(m.rootJoint()), VectorStack(), joints);
+        textbookBones(const_cast<Joint*>(m.rootJoint()), VectorStack(), bones);
+        benchmark::DoNotOptimize(bones.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
+// --- (c) the floor ----------------------------------------------------------
+
+void floorLoop(benchmark::State& state, int writes) {
+    const std::size_t n = static_cast<std::size_t>(state.range(1));
+    std::vector<glm::mat4> in(n, glm::mat4(1.0f)), a(n), b(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            a[i] = in[i];
+            if (writes == 2) {
+                b[i] = in[i];
+            }
+        }
+        benchmark::DoNotOptimize(a.data());
+        benchmark::DoNotOptimize(b.data());
+    }
+    perJoint(state, n);
+}
+void FloorJoints(benchmark::State& state) {
+    floorLoop(state, 1);
+}
+void FloorJointsAndBones(benchmark::State& state) {
+    floorLoop(state, 2);
+}
+
+void shapes(benchmark::internal::Benchmark* b) {
+    b->Args({kHuman, 1000})->Args({kHuman, 100000})->Args({kHuman, 1000000});
+    b->Args({kStar, 100000})->Args({kChain, 10000});
+    b->ArgNames({"shape", "joints"});
+    b->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+
+}  // namespace
+
+BENCHMARK(ProjectJoints)->Apply(shapes);
+BENCHMARK(ProjectJointsAndBones)->Apply(shapes);
+BENCHMARK(BaselineJoints)->Apply(shapes);
+BENCHMARK(BaselineJointsAndBones)->Apply(shapes);
+BENCHMARK(FloorJoints)->Apply(shapes);
+BENCHMARK(FloorJointsAndBones)->Apply(shapes);
+BENCHMARK_MAIN();

@@ -1,0 +1,86 @@
+"""Prints the benchmark table from bench/run.sh's JSON results (argv[1])."""
+import json
+import os
+import sys
+
+out = sys.argv[1]
+
+
+def load(name):
+    with open(os.path.join(out, name)) as f:
+        return json.load(f)
+
+
+def by_name(data):
+    return {b["name"]: b for b in data["benchmarks"]}
+
+
+rows = []
+
+
+def row(what, value, unit, baseline=None, floor=None, target="", met=None):
+    ratio_b = f"{baseline / value:.1f}x faster" if baseline else ""
+    ratio_f = f"{value / floor:.1f}x floor" if floor else ""
+    verdict = "" if met is None else ("met" if met else "NOT met")
+    rows.append((what, f"{value:.2f} {unit}", f"{baseline:.2f}" if baseline else "",
+                 f"{floor:.2f}" if floor else "", ratio_b, ratio_f, target, verdict))
+
+
+t = by_name(load("transforms.json"))
+def tr(kind, shape, n):
+    return t[f"{kind}/shape:{shape}/joints:{n}/real_time"]["ns/joint"]
+
+for label, shape, n in [("human 10^3", 0, 1000), ("human 10^5", 0, 100000),
+                        ("human 10^6", 0, 1000000), ("star 10^5", 1, 100000),
+                        ("chain 10^4", 2, 10000)]:
+    pj, bj, fj = tr("ProjectJoints", shape, n), tr("BaselineJoints", shape, n), tr("FloorJoints", shape, n)
+    pb, bb, fb = (tr("ProjectJointsAndBones", shape, n), tr("BaselineJointsAndBones", shape, n),
+                  tr("FloorJointsAndBones", shape, n))
+    if label == "human 10^5":
+        row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj, "<= 1.5x floor", pj <= 1.5 * fj)
+        row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb,
+            "<= 3x floor, >= 8x baseline", pb <= 3 * fb and bb >= 8 * pb)
+    else:
+        row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj)
+        row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb)
+chain, tree = tr("ProjectJoints", 2, 10000), tr("ProjectJoints", 0, 100000)
+row("transforms, chain / tree per joint", chain / tree, "ratio", target="<= 1.5", met=chain / tree <= 1.5)
+big = tr("ProjectJointsAndBones", 0, 1000000) * 1e6
+mid = tr("ProjectJointsAndBones", 0, 100000) * 1e5
+row("transforms, 10^6 / 10^5 total time", big / mid, "ratio", target="<= 11", met=big / mid <= 11)
+
+l = by_name(load("load.json"))
+for n in (1000, 100000, 1000000):
+    p, b, f = (l[f"{k}/{n}/real_time"] for k in ("Project", "Baseline", "Floor"))
+    mbs = p["MB/s"]
+    if n == 1000000:
+        row(f"load 10^6 joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"],
+            ">= 4x baseline, <= 2x floor",
+            b["real_time"] >= 4 * p["real_time"] and p["real_time"] <= 2 * f["real_time"])
+    else:
+        row(f"load 10^{len(str(n)) - 1} joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"])
+    rows.append((f"  load 10^{len(str(n)) - 1}: MB/s project / baseline / floor",
+                 f"{mbs:.0f}", f"{b['MB/s']:.0f}", f"{f['MB/s']:.0f}", "", "", "", ""))
+
+r = by_name(load("render.json"))
+p13 = r["Project/13/min_time:1.000/real_time"]
+b13 = r["Baseline/13/iterations:3/real_time"]
+row("render 13 joints (ms/frame)", p13["real_time"], "ms", b13["real_time"], None,
+    ">= 3x baseline, golden match", b13["real_time"] >= 3 * p13["real_time"] and p13["matches_reference"] == 1)
+p4 = r["Project/10011/min_time:1.000/real_time"]
+b4 = r["Baseline/10011/iterations:3/real_time"]
+row("render 10^4 joints (ms/frame)", p4["real_time"], "ms", b4["real_time"], None, ">= 20x baseline",
+    b4["real_time"] >= 20 * p4["real_time"])
+p5 = r["Project/100010/min_time:1.000/real_time"]
+row("render 10^5 joints (ms/frame)", p5["real_time"], "ms", target="< 2000 ms", met=p5["real_time"] < 2000)
+
+proc = load("process.json")
+row("skeleton-cli render, 13 joints, whole process", proc["render_ms"], "ms")
+row("skeleton-cli check (an empty run of the same binary)", proc["empty_ms"], "ms")
+mem = load("memory.json")["peak_rss_bytes_per_joint"]
+row("memory, loaded + computed 10^6 joints", mem, "B/joint", target="<= 300", met=mem <= 300)
+
+header = ("figure", "project", "baseline", "floor", "vs baseline", "vs floor", "target", "")
+widths = [max(len(str(x[i])) for x in rows + [header]) for i in range(len(header))]
+for line in [header] + rows:
+    print(" | ".join(str(c).ljust(w) for c, w in zip(line, widths)).rstrip())
