@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "ImageCompare.h"
+#include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
 
@@ -41,15 +42,7 @@ constexpr int kHeight = 600;
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {
   protected:
-    static void SetUpTestSuite() {
-        renderer = new headless::OffscreenRenderer;
-        std::string error;
-        ASSERT_TRUE(renderer->init(&error)) << error;
-    }
-    static void TearDownTestSuite() {
-        delete renderer;
-        renderer = nullptr;
-    }
+    static void SetUpTestSuite() { renderer = &skeltest::sharedRenderer(); }
     static headless::OffscreenRenderer* renderer;
 };
 headless::OffscreenRenderer* Golden::renderer = nullptr;

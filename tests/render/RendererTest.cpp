@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
 #include "render/Shader.h"
@@ -17,15 +18,7 @@ namespace {
 
 class RendererTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        renderer = new headless::OffscreenRenderer;
-        std::string error;
-        ASSERT_TRUE(renderer->init(&error)) << error;
-    }
-    static void TearDownTestSuite() {
-        delete renderer;
-        renderer = nullptr;
-    }
+    static void SetUpTestSuite() { renderer = &skeltest::sharedRenderer(); }
 
     static Image draw(const SkeletalModel& m, const ViewState& v = {}, int w = 200, int h = 150,
                       const Style& style = {}, int highlight = -1) {
