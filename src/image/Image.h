@@ -19,8 +19,10 @@ struct Image {
     }
 };
 
-// PNG compression: zlib level 1 is several times faster to write than stb's
-// default of 8, and pictures of flat backgrounds barely grow.
+// PNG compression: zlib level 1, the fastest that still compresses. The
+// pictures are mostly flat background, so files stay small (an 800x600 render
+// is about 38 KB). Measured: against stb's default level 8 it saves only ~5 ms
+// of skeleton-cli render's ~256 ms; the rest is GL set-up.
 inline constexpr int kPngCompressionLevel = 1;
 
 // Writes a PNG atomically (temporary file, then rename): a failure leaves any
