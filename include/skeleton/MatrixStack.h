@@ -6,11 +6,19 @@
 //
 // Copies are O(1). The assignment passes a MatrixStack *by value* down the
 // recursion; with a stack that copied its storage that would be O(depth) per
-// call and O(n^2) on a chain. Here all copies of a stack share one arena of
-// immutable nodes (matrix + link to the node below), each copy holds only the
-// index of its own top, and nodes are reference counted so the arena shrinks
-// again as copies pop or die. Every copy still behaves as an independent value:
-// pushing on one never changes what another sees.
+// call and O(n^2) on a chain. Here all copies of a stack share one arena: a
+// row of matrices where slot k is the product of the first k pushes, and a
+// count of the live stacks at each depth. A copy only counts itself in, and a
+// push writes slot depth + 1 in place when no other live stack is deeper than
+// the pusher (nobody else can still need that slot). That is always the case in
+// a recursive traversal, which therefore costs one matrix product per call.
+// Otherwise (a copy pushing while another copy is deeper) the pusher first
+// moves to an arena of its own, copying its `depth` matrices. So every copy
+// behaves as an independent value: pushing on one never changes what another
+// sees.
+//
+// The operations a traversal does once per joint (copy, push, top, destroy)
+// are defined inline below; bench/bench_transforms.cpp measures them.
 //
 // Not thread-safe: copies that share an arena must stay on one thread.
 #pragma once
@@ -18,6 +26,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <utility>
+#include <vector>
 
 class MatrixStack {
   public:
@@ -43,16 +53,81 @@ class MatrixStack {
     // Number of matrices pushed and not popped.
     std::size_t size() const;
 
-    // Number of nodes alive in the arena this stack shares with its copies
-    // (for tests: proves that popping and destroying copies frees memory).
+    // Number of matrices the arena keeps for this stack and its copies: the
+    // depth of the deepest of them (for tests: it never exceeds what live
+    // stacks can still reach).
     std::size_t arenaNodeCount() const;
 
   private:
-    struct Arena;
-    static constexpr std::uint32_t kNone = UINT32_MAX;
+    struct Arena {
+        std::vector<glm::mat4> slots{glm::mat4(1.0f)};  // slots[0]: identity.
+        std::vector<std::uint32_t> live{0};             // Live stacks per depth.
+        std::uint32_t deepest = 0;                      // Greatest depth with live[depth] > 0.
+    };
 
-    void release(std::uint32_t node);
+    static const glm::mat4 kIdentity;
+
+    void makeArena();  // A fresh arena holding this empty stack.
+    void detach();     // Moves to a private copy of the arena.
+    void settle();     // Lowers `deepest`; frees an unused arena.
 
     Arena* m_arena = nullptr;
-    std::uint32_t m_top = kNone;
+    std::uint32_t m_depth = 0;
 };
+
+inline MatrixStack::MatrixStack(const MatrixStack& other)
+    : m_arena(other.m_arena), m_depth(other.m_depth) {
+    if (m_arena) {
+        ++m_arena->live[m_depth];
+    }
+}
+
+inline MatrixStack::MatrixStack(MatrixStack&& other) noexcept
+    : m_arena(std::exchange(other.m_arena, nullptr)), m_depth(std::exchange(other.m_depth, 0)) {}
+
+inline MatrixStack& MatrixStack::operator=(MatrixStack other) noexcept {
+    std::swap(m_arena, other.m_arena);
+    std::swap(m_depth, other.m_depth);
+    return *this;
+}
+
+inline MatrixStack::~MatrixStack() {
+    clear();
+}
+
+inline void MatrixStack::clear() {
+    if (m_arena) {
+        --m_arena->live[m_depth];
+        settle();
+        m_arena = nullptr;
+        m_depth = 0;
+    }
+}
+
+inline void MatrixStack::push(const glm::mat4& m) {
+    if (!m_arena) {
+        makeArena();
+    } else if (m_arena->deepest > m_depth) {
+        detach();
+    }
+    Arena& a = *m_arena;
+    const std::uint32_t next = m_depth + 1;
+    if (a.slots.size() == next) {
+        a.slots.push_back(a.slots[m_depth] * m);  // Copied before it may move.
+        a.live.push_back(0);
+    } else {
+        a.slots[next] = a.slots[m_depth] * m;
+    }
+    --a.live[m_depth];
+    ++a.live[next];
+    a.deepest = next;
+    m_depth = next;
+}
+
+inline const glm::mat4& MatrixStack::top() const {
+    return m_arena ? m_arena->slots[m_depth] : kIdentity;
+}
+
+inline std::size_t MatrixStack::size() const {
+    return m_depth;
+}

@@ -1,108 +1,50 @@
 #include "skeleton/MatrixStack.h"
 
-#include <utility>
-#include <vector>
+const glm::mat4 MatrixStack::kIdentity{1.0f};
 
-namespace {
-const glm::mat4 kIdentity{1.0f};
+void MatrixStack::makeArena() {
+    m_arena = new Arena;
+    m_arena->live[0] = 1;
+    m_depth = 0;
 }
 
-// One pushed matrix. `product` is the whole top at the time of the push, so
-// top() is a lookup. `refs` counts the stacks whose top this is plus the nodes
-// directly above it; a node with refs == 0 is dead.
-struct MatrixStack::Arena {
-    struct Node {
-        glm::mat4 product;
-        std::uint32_t below;
-        std::uint32_t refs;
-        std::uint32_t depth;
-    };
-    std::vector<Node> nodes;
-    std::size_t users = 1;  // MatrixStack objects sharing this arena.
-    std::size_t alive = 0;  // Nodes with refs > 0.
-};
+// Another live stack is deeper than this one, so slot m_depth + 1 is still
+// theirs: take a private arena with this stack's own matrices.
+void MatrixStack::detach() {
+    Arena* mine = new Arena;
+    mine->slots.assign(m_arena->slots.begin(), m_arena->slots.begin() + m_depth + 1);
+    mine->live.assign(m_depth + 1, 0);
+    mine->live[m_depth] = 1;
+    mine->deepest = m_depth;
+    --m_arena->live[m_depth];
+    settle();
+    m_arena = mine;
+}
 
-MatrixStack::MatrixStack(const MatrixStack& other) : m_arena(other.m_arena), m_top(other.m_top) {
-    if (m_arena) {
-        ++m_arena->users;
-        if (m_top != kNone) {
-            ++m_arena->nodes[m_top].refs;
-        }
+// After a stack left depth `deepest` (popped, moved or died): walk `deepest`
+// down to the deepest stack still alive. Each step undoes an earlier push, so
+// this is amortised O(1). The last stack to leave frees the arena.
+void MatrixStack::settle() {
+    Arena& a = *m_arena;
+    while (a.deepest > 0 && a.live[a.deepest] == 0) {
+        --a.deepest;
     }
-}
-
-MatrixStack::MatrixStack(MatrixStack&& other) noexcept
-    : m_arena(std::exchange(other.m_arena, nullptr)), m_top(std::exchange(other.m_top, kNone)) {}
-
-MatrixStack& MatrixStack::operator=(MatrixStack other) noexcept {
-    std::swap(m_arena, other.m_arena);
-    std::swap(m_top, other.m_top);
-    return *this;
-}
-
-MatrixStack::~MatrixStack() {
-    clear();
-    if (m_arena && --m_arena->users == 0) {
+    if (a.deepest == 0 && a.live[0] == 0) {
         delete m_arena;
     }
 }
 
-void MatrixStack::clear() {
-    release(m_top);
-    m_top = kNone;
-}
-
-void MatrixStack::push(const glm::mat4& m) {
-    if (!m_arena) {
-        m_arena = new Arena;
-    }
-    // Compute before push_back: it may move the node top() refers to.
-    const glm::mat4 product = top() * m;
-    const std::uint32_t depth = static_cast<std::uint32_t>(size() + 1);
-    // This stack's reference to the old top becomes the new node's link.
-    m_arena->nodes.push_back({product, m_top, 1, depth});
-    ++m_arena->alive;
-    m_top = static_cast<std::uint32_t>(m_arena->nodes.size() - 1);
-}
-
 bool MatrixStack::pop() {
-    if (m_top == kNone) {
+    if (m_depth == 0) {
         return false;
     }
-    const std::uint32_t old = m_top;
-    m_top = m_arena->nodes[old].below;
-    if (m_top != kNone) {
-        ++m_arena->nodes[m_top].refs;
-    }
-    release(old);
+    --m_arena->live[m_depth];
+    ++m_arena->live[m_depth - 1];
+    --m_depth;
+    settle();
     return true;
 }
 
-const glm::mat4& MatrixStack::top() const {
-    return m_top == kNone ? kIdentity : m_arena->nodes[m_top].product;
-}
-
-std::size_t MatrixStack::size() const {
-    return m_top == kNone ? 0 : m_arena->nodes[m_top].depth;
-}
-
 std::size_t MatrixStack::arenaNodeCount() const {
-    return m_arena ? m_arena->alive : 0;
-}
-
-// Drops one reference to `node`; a node that dies drops its link below. Dead
-// nodes at the end of the arena are trimmed, so stack-like use keeps the arena
-// as small as the deepest live stack.
-void MatrixStack::release(std::uint32_t node) {
-    if (!m_arena) {
-        return;
-    }
-    auto& nodes = m_arena->nodes;
-    while (node != kNone && --nodes[node].refs == 0) {
-        --m_arena->alive;
-        node = nodes[node].below;
-    }
-    while (!nodes.empty() && nodes.back().refs == 0) {
-        nodes.pop_back();
-    }
+    return m_arena ? m_arena->deepest : 0;
 }

@@ -170,3 +170,27 @@ TEST(MatrixStack, MatchesAVectorStackOnRandomOperations) {
         }
     }
 }
+
+// The two ways a copy can still need the slot another stack is about to
+// write: a deeper copy of the same stack, and a copy left behind by a pop.
+TEST(MatrixStack, PushingBesideADeeperCopyLeavesTheCopyAlone) {
+    MatrixStack a;
+    a.push(translate(1, 0, 0));
+    MatrixStack deeper = a;
+    deeper.push(translate(0, 1, 0));
+    a.push(translate(0, 0, 1));  // Would overwrite deeper's top if shared.
+    EXPECT_EQ(deeper.top(), translate(1, 1, 0));
+    EXPECT_EQ(a.top(), translate(1, 0, 1));
+
+    MatrixStack b;
+    b.push(translate(2, 0, 0));
+    b.push(translate(0, 2, 0));
+    MatrixStack kept = b;
+    b.pop();
+    b.pop();
+    b.push(translate(0, 0, 2));  // Slot 1 is still kept's.
+    EXPECT_EQ(kept.top(), translate(2, 2, 0));
+    EXPECT_TRUE(kept.pop());
+    EXPECT_EQ(kept.top(), translate(2, 0, 0));
+    EXPECT_EQ(b.top(), translate(0, 0, 2));
+}
