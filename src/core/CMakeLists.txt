@@ -11,6 +11,7 @@ add_custom_command(
 
 add_library(skeleton_core STATIC
     Diagnostic.cpp
+    HugePages.cpp
     MatrixStack.cpp
     Pose.cpp
     SkelFile.cpp

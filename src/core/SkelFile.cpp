@@ -9,6 +9,7 @@
 #include <memory>
 #include <system_error>
 
+#include "HugePages.h"
 #include "skeleton/TextScan.h"
 
 namespace skel {
@@ -41,9 +42,9 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
     // At most one joint per line: reserve once instead of regrowing.
     const std::size_t lineCount =
         std::min<std::size_t>(std::count(text.begin(), text.end(), '\n') + 1, kMaxJoints);
-    out.offsets.reserve(lineCount);
-    out.parents.reserve(lineCount);
-    out.lines.reserve(lineCount);
+    detail::reserveLarge(out.offsets, lineCount);
+    detail::reserveLarge(out.parents, lineCount);
+    detail::reserveLarge(out.lines, lineCount);
 
     // Pass 1: every line on its own.
     while (scan.next(diag)) {
@@ -126,7 +127,9 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
     // Children in compressed rows (file order within each parent), then a
     // breadth-first walk from the root: it finds depths, and any joint it does
     // not reach hangs off a cycle.
-    std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+    std::vector<int> first;
+    detail::reserveLarge(first, static_cast<std::size_t>(n) + 1);
+    first.assign(static_cast<std::size_t>(n) + 1, 0);
     for (int i = 0; i < n; ++i) {
         if (out.parents[i] >= 0) {
             ++first[out.parents[i] + 1];
@@ -135,18 +138,23 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
     for (int i = 0; i < n; ++i) {
         first[i + 1] += first[i];
     }
-    std::vector<int> children(static_cast<std::size_t>(n > 0 ? n - 1 : 0));
+    std::vector<int> children;
+    detail::reserveLarge(children, static_cast<std::size_t>(n - 1));
+    children.resize(static_cast<std::size_t>(n - 1));
     {
-        std::vector<int> fill(first.begin(), first.end() - 1);
+        std::vector<int> fill;
+        detail::reserveLarge(fill, static_cast<std::size_t>(n));
+        fill.assign(first.begin(), first.end() - 1);
         for (int i = 0; i < n; ++i) {
             if (out.parents[i] >= 0) {
                 children[fill[out.parents[i]]++] = i;
             }
         }
     }
+    detail::reserveLarge(out.depths, static_cast<std::size_t>(n));
     out.depths.assign(n, -1);
     std::vector<int> queue;
-    queue.reserve(n);
+    detail::reserveLarge(queue, static_cast<std::size_t>(n));
     queue.push_back(out.root);
     out.depths[out.root] = 0;
     for (std::size_t q = 0; q < queue.size(); ++q) {
@@ -203,6 +211,7 @@ bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& ou
         return fail(&diag, path, 0, std::string("cannot open file: ") + std::strerror(errno));
     }
     std::string data;
+    detail::reserveLarge(data, ec ? 0 : static_cast<std::size_t>(size));
     data.resize(ec ? 0 : static_cast<std::size_t>(size));
     std::size_t got = std::fread(data.data(), 1, data.size(), f.get());
     data.resize(got);

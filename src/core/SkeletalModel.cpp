@@ -4,6 +4,8 @@
 #include <glm/geometric.hpp>
 #include <utility>
 
+#include "HugePages.h"
+
 namespace skel {
 
 glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
@@ -91,7 +93,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     // allocation failure here) leaves *this untouched.
     SkeletalModel next;
     const std::size_t n = data.size();
-    next.m_joints.reserve(n);
+    skel::detail::reserveLarge(next.m_joints, n);
     for (std::size_t i = 0; i < n; ++i) {
         Joint* joint = new Joint;
         next.m_joints.push_back(joint);
@@ -104,6 +106,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
         }
     }
     next.m_rootJoint = next.m_joints[data.root];
+    skel::detail::reserveLarge(next.m_angles, n);
     next.m_angles.assign(n, glm::vec3(0.0f));
     next.m_data = std::move(data);
     next.m_source = std::string(name);
@@ -114,6 +117,8 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
 
 void SkeletalModel::computeTransforms() {
     // Every entry is written by the traversal: only the sizes need setting.
+    skel::detail::reserveLarge(jointMatList, m_joints.size());
+    skel::detail::reserveLarge(boneMatList, boneCount());
     jointMatList.resize(m_joints.size());
     boneMatList.resize(boneCount());
     if (!m_rootJoint) {
