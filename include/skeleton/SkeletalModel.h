@@ -112,6 +112,7 @@ class SkeletalModel {
 
   private:
     void destroyJoints();
+    void computeBoneTransform(const Joint* child, MatrixStack& matrixStack);
     void setRotation(int joint, const glm::vec3& degrees);
     void swap(SkeletalModel& other) noexcept;
 

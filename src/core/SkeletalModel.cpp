@@ -8,26 +8,49 @@
 
 namespace skel {
 
+// The recipe of section 3.2 with its cross products and normalisations
+// multiplied out for a child at offset o = (a, b, c), s = |(a, b)|, d = |o|:
+//   z = o / d
+//   y = (z x r).normalized()  = (b, -a, 0) / s             for r = (0,0,1)
+//   x = (y x z).normalized()  = (-a c, -b c, s^2) / (s d)  (already unit)
+// so the two square roots and divisions do not wait on one another. Written
+// with glm::cross and glm::normalize the bone traversal cost three times as
+// much (bench/bench_transforms.cpp). All of it is scalar: packed divisions
+// over a glm::vec3 leave a fourth lane that may hold a denormal, and that
+// costs a microcode assist per bone.
 glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
-    const float d = glm::length(offset);
-    if (!(d > 0.0f)) {
+    const float a = offset.x;
+    const float b = offset.y;
+    const float c = offset.z;
+    const float s2 = a * a + b * b;
+    const float d2 = s2 + c * c;
+    if (!(d2 > 0.0f)) {
         return glm::mat4(0.0f, 0.0f, 0.0f, 0.0f,  //
                          0.0f, 0.0f, 0.0f, 0.0f,  //
                          0.0f, 0.0f, 0.0f, 0.0f,  //
                          0.0f, 0.0f, 0.0f, 1.0f);
     }
-    const glm::vec3 z = offset / d;
-    glm::vec3 r(0.0f, 0.0f, 1.0f);
-    glm::vec3 zr = glm::cross(z, r);
-    if (glm::length(zr) < 1e-4f) {
-        r = glm::vec3(0.0f, 1.0f, 0.0f);
-        zr = glm::cross(z, r);
+    const float invD = 1.0f / std::sqrt(d2);
+    glm::vec3 x;
+    glm::vec3 y;
+    if (s2 >= 1e-8f * d2) {
+        const float invS = 1.0f / std::sqrt(s2);
+        const float invSD = invS * invD;
+        y = glm::vec3(b * invS, -a * invS, 0.0f);
+        x = glm::vec3(-a * c * invSD, -b * c * invSD, s2 * invSD);
+    } else {
+        // |z x (0,0,1)| < 1e-4: z is (anti)parallel to r, so r = (0,1,0):
+        //   y = (-c, 0, a) / t,  x = (-a b, t^2, -b c) / (t d),  t = |(a, c)|.
+        const float t2 = a * a + c * c;
+        const float invT = 1.0f / std::sqrt(t2);
+        const float invTD = invT * invD;
+        y = glm::vec3(-c * invT, 0.0f, a * invT);
+        x = glm::vec3(-a * b * invTD, t2 * invTD, -b * c * invTD);
     }
-    const glm::vec3 y = glm::normalize(zr);
-    const glm::vec3 x = glm::normalize(glm::cross(y, z));
-    // rotate * scale(r, r, d) * translate(0, 0, 0.5), multiplied out.
+    // rotate * scale(r, r, d) * translate(0, 0, 0.5) = [x r, y r, z d, z d / 2],
+    // and z d is the offset itself.
     return glm::mat4(glm::vec4(x * kBoneRadius, 0.0f), glm::vec4(y * kBoneRadius, 0.0f),
-                     glm::vec4(z * d, 0.0f), glm::vec4(z * (0.5f * d), 1.0f));
+                     glm::vec4(offset, 0.0f), glm::vec4(offset * 0.5f, 1.0f));
 }
 
 }  // namespace skel
@@ -140,14 +163,24 @@ void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack
 void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
     matrixStack.push(joint->transform);
     for (Joint* child : joint->children) {
-        // The bone's own matrix is not part of the hierarchy: push it, record
-        // the bone, pop it again before descending.
-        matrixStack.push(skel::boneLocalMatrix(glm::vec3(child->transform[3])));
-        const int bone = child->index - (child->index > m_data.root ? 1 : 0);
-        boneMatList[bone] = matrixStack.top();
-        matrixStack.pop();
+        computeBoneTransform(child, matrixStack);
         computeBoneTransforms(child, matrixStack);
     }
+}
+
+// The bone from the joint on top of the stack to `child`. Its matrix is not
+// part of the hierarchy: push it, record the bone, pop it again before the
+// caller descends. Kept out of line so that its temporaries (two matrices) are
+// not part of every recursive frame: on a 10,000-deep chain that halves the
+// stack the recursion walks through.
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+void SkeletalModel::computeBoneTransform(const Joint* child, MatrixStack& matrixStack) {
+    matrixStack.push(skel::boneLocalMatrix(glm::vec3(child->transform[3])));
+    const int bone = child->index - (child->index > m_data.root ? 1 : 0);
+    boneMatList[bone] = matrixStack.top();
+    matrixStack.pop();
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {

@@ -2,7 +2,9 @@
 // and that nothing changes when an input is rejected.
 #include "skeleton/SkeletalModel.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <random>
 
 #include "TestUtil.h"
 #include "skeleton/DefaultSkeleton.h"
@@ -125,18 +127,52 @@ TEST(SkeletalModel, BonesAreOrderedByChildIndexWhateverTheRoot) {
     }
 }
 
-TEST(BoneMatrix, FollowsTheAssignmentRecipe) {
-    // Generic direction: z = offset direction, y = (z x r)/|.|, x = (y x z)/|.|, r = (0,0,1).
-    const glm::vec3 offset(0.3f, -0.4f, 0.2f);
-    const glm::mat4 b = skel::boneLocalMatrix(offset);
+namespace {
+
+// The section 3.2 recipe, written the plain way with glm::cross/normalize.
+glm::mat4 recipeBone(const glm::vec3& offset) {
     const glm::vec3 z = glm::normalize(offset);
-    const glm::vec3 y = glm::normalize(glm::cross(z, glm::vec3(0, 0, 1)));
+    glm::vec3 r(0, 0, 1);
+    if (glm::length(glm::cross(z, r)) < 1e-4f) {
+        r = glm::vec3(0, 1, 0);
+    }
+    const glm::vec3 y = glm::normalize(glm::cross(z, r));
     const glm::vec3 x = glm::normalize(glm::cross(y, z));
-    const glm::mat4 recipe =
-        glm::mat4(glm::vec4(x, 0), glm::vec4(y, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1)) *
-        glm::scale(glm::mat4(1.0f), glm::vec3(0.01f, 0.01f, glm::length(offset))) *
-        glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
-    EXPECT_TRUE(near(b, recipe, 1e-6f));
+    return glm::mat4(glm::vec4(x, 0), glm::vec4(y, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1)) *
+           glm::scale(glm::mat4(1.0f), glm::vec3(0.01f, 0.01f, glm::length(offset))) *
+           glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
+}
+
+}  // namespace
+
+TEST(BoneMatrix, FollowsTheAssignmentRecipe) {
+    // boneLocalMatrix multiplies the recipe out; it must agree with the
+    // literal recipe for every direction and length, and near +-z (where r
+    // switches to (0,1,0)) too.
+    EXPECT_TRUE(near(skel::boneLocalMatrix(glm::vec3(0.3f, -0.4f, 0.2f)),
+                     recipeBone(glm::vec3(0.3f, -0.4f, 0.2f)), 1e-6f));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::uniform_real_distribution<float> scale(-4.0f, 1.0f);
+    for (int i = 0; i < 20000; ++i) {
+        glm::vec3 dir(u(rng), u(rng), u(rng));
+        if (i % 4 == 0) {  // Close to the z axis, on both sides of the switch.
+            dir = glm::vec3(dir.x * 2e-4f, dir.y * 2e-4f, dir.z < 0 ? -1.0f : 1.0f);
+        }
+        if (glm::length(dir) == 0.0f) {
+            continue;
+        }
+        const glm::vec3 offset = dir * std::pow(10.0f, scale(rng));
+        const glm::mat4 want = recipeBone(offset);
+        const glm::mat4 got = skel::boneLocalMatrix(offset);
+        const float len = glm::length(offset);
+        for (int c = 0; c < 4; ++c) {
+            // Columns scale with the bone radius (0, 1) or the length (2, 3).
+            const float tol = (c < 2 ? 0.01f : len) * 2e-6f;
+            ASSERT_TRUE(near(glm::vec3(got[c]), glm::vec3(want[c]), tol))
+                << "offset " << offset.x << " " << offset.y << " " << offset.z << " column " << c;
+        }
+    }
 }
 
 TEST(BoneMatrix, ParallelToRIsFinite) {
