@@ -1,6 +1,7 @@
 // Joint: one node of the skeleton tree, as the assignment defines it.
 #pragma once
 
+#include <cstddef>
 #include <glm/mat4x4.hpp>
 #include <vector>
 
@@ -15,4 +16,10 @@ struct Joint {
 
     // Zero-based order of this joint's line among the joint lines of the file.
     int index = -1;
+
+    // `new Joint` and `delete joint` as the assignment writes them; the
+    // storage comes from slabs of joints instead of one heap block each (see
+    // src/core/JointAllocator.h for why and what it saves).
+    static void* operator new(std::size_t size);
+    static void operator delete(void* joint, std::size_t size) noexcept;
 };

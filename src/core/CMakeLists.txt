@@ -12,6 +12,7 @@ add_custom_command(
 add_library(skeleton_core STATIC
     Diagnostic.cpp
     HugePages.cpp
+    JointAllocator.cpp
     MatrixStack.cpp
     Pose.cpp
     SkelFile.cpp
@@ -21,5 +22,6 @@ add_library(skeleton_core STATIC
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skeleton_core PUBLIC glm::glm)
+find_package(Threads REQUIRED)  # The joint allocator's mutex.
+target_link_libraries(skeleton_core PUBLIC glm::glm Threads::Threads)
 skeleton_warnings(skeleton_core)

@@ -8,10 +8,10 @@
 
 namespace skel::detail {
 
-void adviseHugePages(void* data, std::size_t bytes) {
+void adviseHugePages(void* data, std::size_t bytes, bool aligned) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-    if (!data || bytes < 2 * kHuge) {
+    if (!data || bytes < (aligned ? kHuge : 2 * kHuge)) {
         return;
     }
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
@@ -24,6 +24,7 @@ void adviseHugePages(void* data, std::size_t bytes) {
 #else
     (void)data;
     (void)bytes;
+    (void)aligned;
 #endif
 }
 

@@ -18,8 +18,9 @@
 namespace skel::detail {
 
 // Advises the kernel to use huge pages for the whole 2 MiB pages inside
-// [data, data + bytes). Does nothing for ranges smaller than 4 MiB.
-void adviseHugePages(void* data, std::size_t bytes);
+// [data, data + bytes). Does nothing for ranges smaller than 4 MiB unless
+// `aligned` says the range is exactly whole huge pages (a joint slab).
+void adviseHugePages(void* data, std::size_t bytes, bool aligned = false);
 
 // v.reserve(n), with fresh storage advised for huge pages before anything
 // is written to it. Keeps v's elements; no-op when v already holds n.

@@ -1,6 +1,7 @@
 #include "skeleton/SkeletalModel.h"
 
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <utility>
 
@@ -122,6 +123,23 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
         next.m_joints.push_back(joint);
         joint->index = static_cast<int>(i);
         joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
+    }
+    {
+        // Each children list gets its exact size up front: one allocation per
+        // parent instead of a chain of regrowths.
+        std::vector<std::uint32_t> childCount;
+        skel::detail::reserveLarge(childCount, n);
+        childCount.assign(n, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (data.parents[i] >= 0) {
+                ++childCount[data.parents[i]];
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (childCount[i] > 0) {
+                next.m_joints[i]->children.reserve(childCount[i]);
+            }
+        }
     }
     for (std::size_t i = 0; i < n; ++i) {
         if (data.parents[i] >= 0) {

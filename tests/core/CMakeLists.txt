@@ -4,3 +4,6 @@ skeleton_test(test_pose PoseTest.cpp LIBS skeleton::core)
 skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale ScaleTest.cpp LIBS skeleton::core)
+skeleton_test(test_joint_allocator JointAllocatorTest.cpp LIBS skeleton::core)
+# The allocator's header is private to the core library.
+target_include_directories(test_joint_allocator PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

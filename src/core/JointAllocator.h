@@ -1,0 +1,40 @@
+// Storage for `new Joint` / `delete joint`.
+//
+// The assignment makes every joint with `new Joint`, and a 10^6-joint model is
+// a million small allocations. From the general heap each costs a malloc, a
+// free, 16 bytes of header, and fresh memory backed by 4 KiB pages, which on
+// the machines this project is measured on cost ~3.5 ms per MB to touch for
+// the first time (about 0.4 s for the joints of such a model). Joint's own
+// operator new and delete take their slots from 2 MiB slabs of joints instead,
+// backed by transparent huge pages where the kernel allows it: the same `new
+// Joint` and `delete joint`, without those costs.
+//
+// A slab is freed as soon as its last joint is deleted, so loading a large
+// model and then a small one gives the memory back. Thread-safe: joints may be
+// made and deleted on any thread.
+//
+// Under AddressSanitizer the slabs are bypassed (plain ::operator new), so the
+// sanitizers still see every joint: overflows, use after free, leaks.
+#pragma once
+
+#include <cstddef>
+
+namespace skel::detail {
+
+void* allocateJoint();
+void deallocateJoint(void* joint) noexcept;
+
+// For tests: slabs currently held and joints currently live in them.
+struct JointAllocatorStats {
+    std::size_t slabs = 0;
+    std::size_t liveJoints = 0;
+};
+JointAllocatorStats jointAllocatorStats();
+
+// Joints one slab holds.
+std::size_t jointsPerSlab();
+
+// False when the slabs are bypassed (sanitizer builds).
+bool jointSlabsEnabled();
+
+}  // namespace skel::detail

@@ -1,0 +1,147 @@
+// Joint's operator new/delete (src/core/JointAllocator.h): every joint gets
+// its own storage, slabs are given back when their last joint goes, and it
+// holds up under threads. In sanitizer builds the slabs are bypassed; the
+// tests then check that, and that joints still work.
+#include "JointAllocator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "skeleton/Joint.h"
+
+using skel::detail::jointAllocatorStats;
+using skel::detail::jointSlabsEnabled;
+using skel::detail::jointsPerSlab;
+
+namespace {
+
+// Every joint's storage is its own: each one keeps what was written to it.
+void fillAndCheck(const std::vector<Joint*>& joints) {
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        joints[i]->index = static_cast<int>(i);
+        joints[i]->transform[3][0] = static_cast<float>(i);
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        ASSERT_EQ(joints[i]->index, static_cast<int>(i));
+        ASSERT_EQ(joints[i]->transform[3][0], static_cast<float>(i));
+        ASSERT_EQ(reinterpret_cast<std::uintptr_t>(joints[i]) % alignof(Joint), 0u);
+    }
+}
+
+}  // namespace
+
+TEST(JointAllocator, NewJointIsAFreshDefaultJoint) {
+    Joint* j = new Joint;
+    EXPECT_EQ(j->transform, glm::mat4(1.0f));
+    EXPECT_TRUE(j->children.empty());
+    EXPECT_EQ(j->index, -1);
+    j->children.push_back(j);
+    delete j;
+    delete static_cast<Joint*>(nullptr);  // Allowed, does nothing.
+}
+
+TEST(JointAllocator, SlabsComeAndGoWithTheirJoints) {
+    const auto before = jointAllocatorStats();
+    const std::size_t n = jointsPerSlab() * 2 + 7;  // Three slabs' worth.
+    std::vector<Joint*> joints;
+    for (std::size_t i = 0; i < n; ++i) {
+        joints.push_back(new Joint);
+    }
+    fillAndCheck(joints);
+    std::vector<Joint*> sorted = joints;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+
+    const auto during = jointAllocatorStats();
+    if (jointSlabsEnabled()) {
+        EXPECT_EQ(during.liveJoints, before.liveJoints + n);
+        EXPECT_GE(during.slabs, before.slabs + 3);
+        EXPECT_LE(during.slabs, before.slabs + 4);
+    } else {
+        EXPECT_EQ(during.slabs, 0u);
+        EXPECT_EQ(during.liveJoints, 0u);
+    }
+    for (Joint* j : joints) {
+        delete j;
+    }
+    const auto after = jointAllocatorStats();
+    EXPECT_EQ(after.liveJoints, before.liveJoints);
+    EXPECT_LE(after.slabs, before.slabs);  // Emptied slabs are given back.
+}
+
+TEST(JointAllocator, FreedSlotsAreReusedInAnyOrder) {
+    std::mt19937 rng(3);
+    std::vector<Joint*> joints;
+    const auto before = jointAllocatorStats();
+    for (int round = 0; round < 20; ++round) {
+        const std::size_t grow = rng() % 5000;
+        for (std::size_t i = 0; i < grow; ++i) {
+            joints.push_back(new Joint);
+        }
+        std::shuffle(joints.begin(), joints.end(), rng);
+        const std::size_t drop = joints.empty() ? 0 : rng() % joints.size();
+        for (std::size_t i = 0; i < drop; ++i) {
+            delete joints.back();
+            joints.pop_back();
+        }
+        fillAndCheck(joints);
+        if (jointSlabsEnabled()) {
+            // The allocator counts exactly the joints alive.
+            const std::size_t live = jointAllocatorStats().liveJoints - before.liveJoints;
+            EXPECT_EQ(live, joints.size());
+        }
+    }
+    for (Joint* j : joints) {
+        delete j;
+    }
+    EXPECT_EQ(jointAllocatorStats().liveJoints, before.liveJoints);
+}
+
+TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
+    const auto before = jointAllocatorStats();
+    constexpr int kThreads = 4;
+    std::vector<std::vector<Joint*>> handOver(kThreads);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t) {
+        threads.emplace_back([t, &handOver] {
+            std::mt19937 rng(static_cast<unsigned>(t));
+            std::vector<Joint*> mine;
+            for (int step = 0; step < 40000; ++step) {
+                if (mine.empty() || rng() % 3 != 0) {
+                    mine.push_back(new Joint);
+                    mine.back()->index = t;
+                } else {
+                    const std::size_t k = rng() % mine.size();
+                    EXPECT_EQ(mine[k]->index, t);
+                    delete mine[k];
+                    mine[k] = mine.back();
+                    mine.pop_back();
+                }
+            }
+            handOver[t] = std::move(mine);  // Deleted by another thread below.
+        });
+    }
+    for (std::thread& th : threads) {
+        th.join();
+    }
+    threads.clear();
+    for (int t = 0; t < kThreads; ++t) {
+        threads.emplace_back([t, &handOver] {
+            for (Joint* j : handOver[(t + 1) % kThreads]) {
+                EXPECT_EQ(j->index, (t + 1) % kThreads);
+                delete j;
+            }
+        });
+    }
+    for (std::thread& th : threads) {
+        th.join();
+    }
+    const auto after = jointAllocatorStats();
+    EXPECT_EQ(after.liveJoints, before.liveJoints);
+    EXPECT_LE(after.slabs, before.slabs);
+}
