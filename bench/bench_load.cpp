@@ -16,6 +16,7 @@
 #include <string>
 
 #include "BenchModels.h"
+#include "Stats.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -134,19 +135,22 @@ BENCHMARK(Project)
     ->Arg(100000)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 BENCHMARK(Baseline)
     ->Arg(1000)
     ->Arg(100000)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 BENCHMARK(Floor)
     ->Arg(1000)
     ->Arg(100000)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 
 int main(int argc, char** argv) {
     // --memory: load and compute a 10^6-joint model once and print the peak
@@ -162,6 +166,12 @@ int main(int argc, char** argv) {
         const double bytes = static_cast<double>(after.ru_maxrss - before.ru_maxrss) * 1024.0;
         std::cout << "{\"peak_rss_bytes_per_joint\": "
                   << bytes / static_cast<double>(model.jointCount()) << "}\n";
+        return 0;
+    }
+    // --write PATH: write the 10^6-joint benchmark file to PATH (for timing
+    // whole runs of skeleton-cli on it).
+    if (argc > 2 && std::string(argv[1]) == "--write") {
+        std::ofstream(argv[2]) << skelbench::humanCrowd(figuresFor(1000000));
         return 0;
     }
     benchmark::Initialize(&argc, argv);

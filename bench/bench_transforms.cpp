@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "BenchModels.h"
+#include "Stats.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -156,6 +157,7 @@ void shapes(benchmark::internal::Benchmark* b) {
     b->Args({kStar, 100000})->Args({kChain, 10000});
     b->ArgNames({"shape", "joints"});
     b->Unit(benchmark::kMicrosecond)->UseRealTime();
+    skelbench::reportMinimum(b);
 }
 
 }  // namespace

@@ -11,14 +11,19 @@ cmake --build --preset bench -j"$(nproc)" >/dev/null
 out=build/bench/results
 mkdir -p "$out"
 b=build/bench/bench
-"$b/bench_transforms" --benchmark_min_time=0.3 --benchmark_format=json >"$out/transforms.json"
-"$b/bench_load" --benchmark_format=json >"$out/load.json"
+# Five runs of each; the table takes the minimum (bench/Stats.h says why).
+reps=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+"$b/bench_transforms" --benchmark_min_time=0.3 "${reps[@]}" --benchmark_format=json >"$out/transforms.json"
+"$b/bench_load" "${reps[@]}" --benchmark_format=json >"$out/load.json"
 "$b/bench_load" --memory >"$out/memory.json"
 "$b/bench_render" --benchmark_format=json >"$out/render.json"
 cli=build/bench/src/cli/skeleton-cli
-/usr/bin/python3 - "$cli" >"$out/process.json" <<'PY'
+big=$(mktemp --suffix=.skel)
+trap 'rm -f "$big"' EXIT
+"$b/bench_load" --write "$big"
+/usr/bin/python3 - "$cli" "$big" >"$out/process.json" <<'PY'
 import json, subprocess, sys, time
-cli = sys.argv[1]
+cli, big = sys.argv[1], sys.argv[2]
 def best(args, runs=15):
     times = []
     for _ in range(runs):
@@ -27,6 +32,7 @@ def best(args, runs=15):
         times.append(time.perf_counter() - t)
     return min(times) * 1000
 print(json.dumps({"render_ms": best(["render", "-o", "/tmp/skeleton-bench.png"]),
-                  "empty_ms": best(["check"])}))
+                  "empty_ms": best(["check"]),
+                  "check_1m_ms": best(["check", big], runs=5)}))
 PY
 /usr/bin/python3 bench/table.py "$out"

@@ -12,7 +12,15 @@ def load(name):
 
 
 def by_name(data):
-    return {b["name"]: b for b in data["benchmarks"]}
+    """Each benchmark's figures: the minimum over repetitions where the run
+    has them (see bench/Stats.h), else the single run."""
+    runs = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name") == "min":
+            runs[b["run_name"]] = b
+        elif b.get("run_type", "iteration") == "iteration":
+            runs.setdefault(b["name"], b)
+    return runs
 
 
 rows = []
@@ -77,6 +85,8 @@ row("render 10^5 joints (ms/frame)", p5["real_time"], "ms", target="< 2000 ms", 
 proc = load("process.json")
 row("skeleton-cli render, 13 joints, whole process", proc["render_ms"], "ms")
 row("skeleton-cli check (an empty run of the same binary)", proc["empty_ms"], "ms")
+row("skeleton-cli check, 10^6-joint file, whole process", proc["check_1m_ms"], "ms",
+    target="<= 500 ms (core: well under 1 s)", met=proc["check_1m_ms"] <= 500)
 mem = load("memory.json")["peak_rss_bytes_per_joint"]
 row("memory, loaded + computed 10^6 joints", mem, "B/joint", target="<= 300", met=mem <= 300)
 

@@ -124,6 +124,20 @@ inline void MatrixStack::push(const glm::mat4& m) {
     m_depth = next;
 }
 
+inline bool MatrixStack::pop() {
+    if (m_depth == 0) {
+        return false;
+    }
+    Arena& a = *m_arena;
+    --a.live[m_depth];
+    ++a.live[m_depth - 1];
+    --m_depth;
+    if (a.live[a.deepest] == 0) {
+        settle();
+    }
+    return true;
+}
+
 inline const glm::mat4& MatrixStack::top() const {
     return m_arena ? m_arena->slots[m_depth] : kIdentity;
 }

@@ -61,14 +61,17 @@ class SkeletalModel {
     // An empty model yields empty lists.
     void computeTransforms();
 
-    // The assignment's recursive steps, called by computeTransforms() with the
-    // root and a cleared stack. Each pushes `joint`'s transform on its own copy
-    // of the stack (copies are O(1), see MatrixStack.h) and recurses into the
-    // children. They write into lists already sized by computeTransforms():
+    // The assignment's recursive steps. Each pushes `joint`'s transform on
+    // its own copy of the stack (copies are O(1), see MatrixStack.h) and
+    // recurses into the children, writing into lists that must already have
+    // their sizes (computeTransforms() sets them):
     //   jointMatList[i]  world matrix of joint i (file order, whatever order the
     //                    traversal visits); world = parent's world * local.
     //   boneMatList[k]   the bone from joint parent(c) to joint c, where c is
     //                    the k-th non-root joint in file order (boneChild(k)).
+    // computeTransforms() does both in one walk of the same recursion (one
+    // push per joint instead of two); called from the root with an empty
+    // stack, each gives exactly the entries that walk gives.
     void computeJointTransforms(Joint* joint, MatrixStack matrixStack);
     void computeBoneTransforms(Joint* joint, MatrixStack matrixStack);
 
@@ -113,6 +116,7 @@ class SkeletalModel {
   private:
     void destroyJoints();
     void computeBoneTransform(const Joint* child, MatrixStack& matrixStack);
+    void computeJointAndBoneTransforms(Joint* joint, MatrixStack matrixStack);
     void setRotation(int joint, const glm::vec3& degrees);
     void swap(SkeletalModel& other) noexcept;
 

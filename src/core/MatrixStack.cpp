@@ -34,17 +34,6 @@ void MatrixStack::settle() {
     }
 }
 
-bool MatrixStack::pop() {
-    if (m_depth == 0) {
-        return false;
-    }
-    --m_arena->live[m_depth];
-    ++m_arena->live[m_depth - 1];
-    --m_depth;
-    settle();
-    return true;
-}
-
 std::size_t MatrixStack::arenaNodeCount() const {
     return m_arena ? m_arena->deepest : 0;
 }

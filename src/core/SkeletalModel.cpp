@@ -166,8 +166,7 @@ void SkeletalModel::computeTransforms() {
         return;
     }
     m_matrixStack.clear();
-    computeJointTransforms(m_rootJoint, m_matrixStack);
-    computeBoneTransforms(m_rootJoint, m_matrixStack);
+    computeJointAndBoneTransforms(m_rootJoint, m_matrixStack);
 }
 
 void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
@@ -175,6 +174,17 @@ void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack
     jointMatList[joint->index] = matrixStack.top();
     for (Joint* child : joint->children) {
         computeJointTransforms(child, matrixStack);
+    }
+}
+
+// computeJointTransforms and computeBoneTransforms in one recursion: the
+// joint's world matrix is on top of the stack for both.
+void SkeletalModel::computeJointAndBoneTransforms(Joint* joint, MatrixStack matrixStack) {
+    matrixStack.push(joint->transform);
+    jointMatList[joint->index] = matrixStack.top();
+    for (Joint* child : joint->children) {
+        computeBoneTransform(child, matrixStack);
+        computeJointAndBoneTransforms(child, matrixStack);
     }
 }
 

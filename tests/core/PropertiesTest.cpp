@@ -185,3 +185,34 @@ TEST(Properties, PosesRoundTripThroughPoseFiles) {
         ASSERT_EQ(fresh.jointMatList, posed);
     }
 }
+
+// computeTransforms() walks the tree once for joints and bones together; the
+// assignment's two recursions, each called on its own from the root with an
+// empty stack, must give exactly the same entries.
+TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
+    std::mt19937 rng(515);
+    std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
+    for (int trial = 0; trial < 1000; ++trial) {
+        const int n = 1 + static_cast<int>(rng() % 40);
+        const RandomTree t = makeTree(rng, n);
+        SkeletalModel m;
+        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
+        for (int i = 0; i < n; ++i) {
+            ASSERT_TRUE(m.setJointTransform(i, angle(rng), angle(rng), angle(rng)));
+        }
+        const std::vector<glm::mat4> joints = m.jointMatList;
+        const std::vector<glm::mat4> bones = m.boneMatList;
+        Joint* root = const_cast<Joint*>(m.rootJoint());
+
+        std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
+        std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));
+        m.computeJointTransforms(root, MatrixStack());
+        ASSERT_EQ(m.jointMatList, joints) << "trial " << trial;
+        ASSERT_EQ(m.boneMatList, std::vector<glm::mat4>(bones.size(), glm::mat4(0.0f)));
+
+        std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
+        m.computeBoneTransforms(root, MatrixStack());
+        ASSERT_EQ(m.boneMatList, bones) << "trial " << trial;
+        ASSERT_EQ(m.jointMatList, std::vector<glm::mat4>(joints.size(), glm::mat4(0.0f)));
+    }
+}
