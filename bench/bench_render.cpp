@@ -9,6 +9,8 @@
 // golden comparison against the baseline's high-detail image.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
@@ -173,6 +175,12 @@ void Project(benchmark::State& state) {
         const skeltest::Comparison c = skeltest::compareImages(reference, image);
         state.counters["matches_reference"] = c.matches() ? 1 : 0;
         state.counters["differing_pixels"] = double(c.differing);
+        // SKELETON_BENCH_IMAGES=DIR keeps both 13-joint images for a look.
+        if (const char* dir = std::getenv("SKELETON_BENCH_IMAGES")) {
+            skel::Diagnostic d;
+            writePng(std::string(dir) + "/project-13.png", image, d);
+            writePng(std::string(dir) + "/reference-13.png", reference, d);
+        }
     }
 }
 

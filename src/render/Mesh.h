@@ -29,13 +29,19 @@ MeshData makeSphere(int slices, int stacks);
 // The assignment's unit cylinder: radius 1, height 1, centred at the origin,
 // axis z (from z = -0.5 to z = 0.5), closed by two caps (slices >= 3).
 // Vertices: 4 * slices + 6; triangles: 4 * slices.
+// The side's triangles come first in the index list, so its first
+// cylinderSideIndexCount(slices) indices draw the open tube alone.
 MeshData makeCylinder(int slices);
+
+inline std::size_t cylinderSideIndexCount(int slices) {
+    return 6 * static_cast<std::size_t>(slices);
+}
 
 // Detail that follows on-screen size: a circle of radius r pixels drawn as an
 // n-gon strays r * (1 - cos(pi / n)) from the true outline. Meshes are made
 // at these slice counts, and each frame uses the coarsest one that keeps that
 // error within kMaxOutlineErrorPx (under 4x MSAA, invisible).
-inline constexpr std::array<int, 8> kSliceLevels{6, 8, 12, 16, 24, 36, 56, 80};
+inline constexpr std::array<int, 10> kSliceLevels{3, 4, 6, 8, 12, 16, 24, 36, 56, 80};
 inline constexpr float kMaxOutlineErrorPx = 0.35f;
 
 // Index into kSliceLevels for a circle of this radius in pixels.

@@ -13,6 +13,9 @@
 namespace skel {
 std::string_view shader_skeleton_vert();
 std::string_view shader_skeleton_frag();
+std::string_view shader_sphere_vert();
+std::string_view shader_sphere_frag();
+std::string_view shader_lighting_glsl();
 std::string_view shader_lines_vert();
 std::string_view shader_lines_frag();
 }  // namespace skel
@@ -23,22 +26,27 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m_spheres.vao);
     glDeleteVertexArrays(1, &m_cylinders.vao);
     glDeleteVertexArrays(1, &m_lineVao);
-    const GLuint buffers[] = {m_vbo, m_ibo, m_spheres.instances, m_cylinders.instances, m_lineVbo};
-    glDeleteBuffers(5, buffers);
+    const GLuint buffers[] = {m_vbo,     m_ibo,    m_spheres.instances, m_cylinders.instances,
+                              m_lineVbo, m_quadVbo};
+    glDeleteBuffers(6, buffers);
 }
 
 bool Renderer::init(std::string* error) {
-    if (!m_program.build(shader_skeleton_vert(), shader_skeleton_frag(), error) ||
+    // Both skeleton fragment shaders start with the shared lighting code.
+    const std::string lighting(shader_lighting_glsl());
+    if (!m_program.build(shader_skeleton_vert(), lighting + std::string(shader_skeleton_frag()),
+                         error) ||
+        !m_sphereProgram.build(shader_sphere_vert(), lighting + std::string(shader_sphere_frag()),
+                               error) ||
         !m_lineProgram.build(shader_lines_vert(), shader_lines_frag(), error)) {
         return false;
     }
-    const GLuint p = m_program.id();
-    m_uModelView = glGetUniformLocation(p, "u_modelView");
-    m_uProjection = glGetUniformLocation(p, "u_projection");
-    m_uMeshScale = glGetUniformLocation(p, "u_meshScale");
-    m_uColor = glGetUniformLocation(p, "u_color");
-    m_uHighlightColor = glGetUniformLocation(p, "u_highlightColor");
-    m_uHighlight = glGetUniformLocation(p, "u_highlight");
+    for (ShaderProgram* program : {&m_program, &m_sphereProgram}) {
+        const GLuint p = program->id();
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "u_highlight"), -1);
+    }
+    glUseProgram(0);
 
     // Every level of both meshes in one vertex and one index buffer.
     std::vector<Vertex> vertices;
@@ -54,8 +62,9 @@ bool Renderer::init(std::string* error) {
         return mesh;
     };
     for (const int slices : kSliceLevels) {
-        m_spheres.levels.push_back(append(makeSphere(slices, sphereStacks(slices))));
         m_cylinders.levels.push_back(append(makeCylinder(slices)));
+        m_cylinders.levels.back().sideIndexCount =
+            static_cast<GLsizei>(cylinderSideIndexCount(slices));
     }
     glGenBuffers(1, &m_vbo);
     glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
@@ -66,8 +75,18 @@ bool Renderer::init(std::string* error) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  GL_STATIC_DRAW);
-    setUp(m_spheres, m_vbo, m_ibo);
     setUp(m_cylinders, m_vbo, m_ibo);
+
+    // The joints' quad: four corners drawn as a triangle strip per instance.
+    const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f};
+    glGenVertexArrays(1, &m_spheres.vao);
+    glBindVertexArray(m_spheres.vao);
+    glGenBuffers(1, &m_quadVbo);
+    glBindBuffer(GL_ARRAY_BUFFER, m_quadVbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    setUpInstances(m_spheres);
 
     glGenVertexArrays(1, &m_lineVao);
     glBindVertexArray(m_lineVao);
@@ -84,8 +103,8 @@ bool Renderer::init(std::string* error) {
     return true;
 }
 
-// One VAO per mesh kind: the shared mesh buffers at locations 0-1, and that
-// kind's instance matrices at 2-5, advancing once per instance.
+// The bones' VAO: the shared mesh buffers at locations 0-1, and the bone
+// matrices at 2-5.
 void Renderer::setUp(Batch& batch, GLuint vbo, GLuint ibo) {
     glGenVertexArrays(1, &batch.vao);
     glBindVertexArray(batch.vao);
@@ -97,6 +116,11 @@ void Renderer::setUp(Batch& batch, GLuint vbo, GLuint ibo) {
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void*>(offsetof(Vertex, normal)));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    setUpInstances(batch);
+}
+
+// The batch's instance matrices at locations 2-5, advancing once per instance.
+void Renderer::setUpInstances(Batch& batch) {
     glGenBuffers(1, &batch.instances);
     glBindBuffer(GL_ARRAY_BUFFER, batch.instances);
     for (GLuint c = 0; c < 4; ++c) {
@@ -107,19 +131,54 @@ void Renderer::setUp(Batch& batch, GLuint vbo, GLuint ibo) {
     }
 }
 
-void Renderer::drawBatch(Batch& batch, const Mesh& mesh, const glm::mat4* matrices,
-                         std::size_t count) {
+// Orphan and refill: the driver need not wait for last frame's draw.
+void Renderer::upload(Batch& batch, const glm::mat4* matrices, std::size_t count) {
     glBindVertexArray(batch.vao);
     glBindBuffer(GL_ARRAY_BUFFER, batch.instances);
-    // Orphan and refill: the driver need not wait for last frame's draw.
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(glm::mat4)), matrices,
                  GL_STREAM_DRAW);
+}
+
+void Renderer::drawBatch(Batch& batch, const Mesh& mesh, GLsizei indexCount,
+                         const glm::mat4* matrices, std::size_t count) {
+    upload(batch, matrices, count);
     glDrawElementsInstancedBaseVertex(
-        GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT,
+        GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
         reinterpret_cast<void*>(mesh.firstIndex * sizeof(std::uint32_t)),
         static_cast<GLsizei>(count), mesh.baseVertex);
     ++m_stats.drawCalls;
-    m_stats.vertices += count * static_cast<std::size_t>(mesh.indexCount);
+    m_stats.vertices += count * static_cast<std::size_t>(indexCount);
+}
+
+void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                           const glm::mat4& projection) {
+    glUseProgram(m_sphereProgram.id());
+    setCommonUniforms(m_sphereProgram, style, modelView, projection);
+    glUniform1f(m_sphereProgram.uniform("u_meshScale"), style.jointRadius);
+    glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
+                2.0f / (projection[1][1] * static_cast<float>(frame.height)));
+    glUniform1i(m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
+    upload(m_spheres, frame.joints, frame.jointCount);
+    // Each quad faces the eye. The fragment's alpha is the pixel's share
+    // inside the outline: it picks that share of the samples, and is not
+    // stored (the image stays opaque; llvmpipe ignores GL_SAMPLE_ALPHA_TO_ONE).
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.jointCount));
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glEnable(GL_CULL_FACE);
+    ++m_stats.drawCalls;
+    m_stats.vertices += 4 * frame.jointCount;
+}
+
+void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& style,
+                                 const glm::mat4& modelView, const glm::mat4& projection) {
+    glUniformMatrix4fv(program.uniform("u_modelView"), 1, GL_FALSE, glm::value_ptr(modelView));
+    glUniformMatrix4fv(program.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniform3fv(program.uniform("u_color"), 1, glm::value_ptr(style.skeleton));
+    glUniform3fv(program.uniform("u_highlightColor"), 1, glm::value_ptr(style.highlight));
 }
 
 void Renderer::draw(const Frame& frame, const Style& style) {
@@ -140,28 +199,25 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     const float aspect = static_cast<float>(frame.width) / static_cast<float>(frame.height);
     const glm::mat4 modelView = Camera::view() * modelMatrix(frame.view, frame.pivot);
     const glm::mat4 projection = Camera::projection(aspect);
-    // Detail from the on-screen radius at the pivot's depth: one level per
-    // draw call, so the call count stays two.
+    // Bone detail from the on-screen radius at the pivot's depth: one level
+    // per draw call, so the call count stays two.
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
-    m_stats.sphereLevel = detailLevel(style.jointRadius * pixelsPerUnit);
     m_stats.cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
-    glUseProgram(m_program.id());
-    glUniformMatrix4fv(m_uModelView, 1, GL_FALSE, glm::value_ptr(modelView));
-    glUniformMatrix4fv(m_uProjection, 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform3fv(m_uColor, 1, glm::value_ptr(style.skeleton));
-    glUniform3fv(m_uHighlightColor, 1, glm::value_ptr(style.highlight));
-
     if (style.showJoints && frame.jointCount > 0) {
-        glUniform1f(m_uMeshScale, style.jointRadius);
-        glUniform1i(m_uHighlight, frame.highlightJoint);
-        drawBatch(m_spheres, m_spheres.levels[static_cast<std::size_t>(m_stats.sphereLevel)],
-                  frame.joints, frame.jointCount);
+        drawSpheres(frame, style, modelView, projection);
     }
     if (style.showBones && frame.boneCount > 0) {
-        glUniform1f(m_uMeshScale, 1.0f);
-        glUniform1i(m_uHighlight, -1);
-        drawBatch(m_cylinders, m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)],
+        glUseProgram(m_program.id());
+        setCommonUniforms(m_program, style, modelView, projection);
+        glUniform1f(m_program.uniform("u_meshScale"), 1.0f);
+        // A bone's end caps sit at its two joints' centres, inside their
+        // spheres whenever joints are drawn at least as thick as bones: then
+        // the open tube is enough, and half the triangles.
+        const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
+        const bool capsHidden =
+            style.showJoints && frame.jointCount > 0 && style.jointRadius >= kBoneRadius;
+        drawBatch(m_cylinders, mesh, capsHidden ? mesh.sideIndexCount : mesh.indexCount,
                   frame.bones, frame.boneCount);
     }
     if (frame.lineCount > 0) {

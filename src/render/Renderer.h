@@ -1,11 +1,12 @@
 // Renderer: turns jointMatList, boneMatList and a view into draw calls.
 //
-// The only place in the program that calls glDraw*. Joints are the unit sphere
-// scaled to Style::jointRadius at each joint matrix; bones are the unit
-// cylinder drawn with each bone matrix as it is. All joints go in one
-// instanced draw call and all bones in another, whatever their number. The
-// mesh detail follows the on-screen size of a joint: more segments when zoomed
-// in, fewer when a joint is a few pixels wide.
+// The only place in the program that calls glDraw*. Joints are spheres of
+// Style::jointRadius at each joint matrix, ray-cast on one screen-facing quad
+// each (shaders/sphere.vert): exactly round at any zoom, four vertices a joint
+// however many there are. Bones are the unit cylinder drawn with each bone
+// matrix as it is, with a mesh whose detail follows the on-screen size of a
+// bone: more segments when zoomed in, fewer when it is a few pixels wide. All
+// joints go in one instanced draw call and all bones in another.
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
@@ -69,8 +70,7 @@ class Renderer {
     struct Stats {
         int drawCalls = 0;
         std::size_t vertices = 0;
-        int sphereLevel = -1;  // Index into kSliceLevels.
-        int cylinderLevel = -1;
+        int cylinderLevel = -1;  // Index into kSliceLevels.
     };
     const Stats& lastStats() const { return m_stats; }
 
@@ -79,24 +79,31 @@ class Renderer {
         GLint baseVertex = 0;
         std::size_t firstIndex = 0;
         GLsizei indexCount = 0;
+        GLsizei sideIndexCount = 0;  // The open tube (see makeCylinder).
         GLsizei vertexCount = 0;
     };
     struct Batch {
         GLuint vao = 0;
         GLuint instances = 0;
-        std::vector<Mesh> levels;
+        std::vector<Mesh> levels;  // Bones only: one mesh per detail level.
     };
     void setUp(Batch& batch, GLuint vbo, GLuint ibo);
-    void drawBatch(Batch& batch, const Mesh& mesh, const glm::mat4* matrices, std::size_t count);
+    void setUpInstances(Batch& batch);
+    void upload(Batch& batch, const glm::mat4* matrices, std::size_t count);
+    void drawBatch(Batch& batch, const Mesh& mesh, GLsizei indexCount, const glm::mat4* matrices,
+                   std::size_t count);
+    void drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                     const glm::mat4& projection);
+    static void setCommonUniforms(const ShaderProgram& program, const Style& style,
+                                  const glm::mat4& modelView, const glm::mat4& projection);
 
     void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
 
-    ShaderProgram m_program;
+    ShaderProgram m_program;        // Bones.
+    ShaderProgram m_sphereProgram;  // Joints.
     ShaderProgram m_lineProgram;
     GLuint m_lineVao = 0, m_lineVbo = 0;
-    GLint m_uModelView = -1, m_uProjection = -1, m_uMeshScale = -1;
-    GLint m_uColor = -1, m_uHighlightColor = -1, m_uHighlight = -1;
-    GLuint m_vbo = 0, m_ibo = 0;
+    GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;
     Batch m_spheres, m_cylinders;
     Stats m_stats;
 };

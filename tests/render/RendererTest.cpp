@@ -7,6 +7,7 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
+#include "render/Mesh.h"
 #include "render/Shader.h"
 #include "skeleton/DefaultSkeleton.h"
 
@@ -117,13 +118,25 @@ TEST_F(RendererTest, TwoDrawCallsWhateverTheJointCount) {
 TEST_F(RendererTest, DetailFollowsOnScreenSize) {
     const SkeletalModel m = load(std::string(skel::defaultSkeletonText()));
     draw(m, ViewState{}, 800, 600);
-    const int normal = renderer->lastStats().sphereLevel;
+    const int normal = renderer->lastStats().cylinderLevel;
     draw(m, ViewState{}, 80, 60);
-    const int small = renderer->lastStats().sphereLevel;
+    const int small = renderer->lastStats().cylinderLevel;
     draw(m, render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600);
-    const int zoomed = renderer->lastStats().sphereLevel;
+    const int zoomed = renderer->lastStats().cylinderLevel;
     EXPECT_LT(small, normal);
     EXPECT_GT(zoomed, normal);
+    // Joints are ray-cast on one quad each: four vertices, at any size. Bones
+    // are the open tube, as their caps lie inside the joints' spheres...
+    const std::size_t tube =
+        skel::render::cylinderSideIndexCount(skel::render::kSliceLevels[zoomed]);
+    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + m.boneCount() * tube);
+    // ...but closed when the joints are hidden.
+    Style noJoints;
+    noJoints.showJoints = false;
+    draw(m, render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600, noJoints);
+    const std::size_t closed =
+        skel::render::makeCylinder(skel::render::kSliceLevels[zoomed]).indices.size();
+    EXPECT_EQ(renderer->lastStats().vertices, m.boneCount() * closed);
 }
 
 TEST_F(RendererTest, ShaderErrorsComeWithTheLog) {

@@ -1,32 +1,10 @@
-#version 330 core
-// Blinn-Phong with a headlight: a directional light fixed to the camera,
-// slightly above and left of the eye, so shapes read as 3-D from any angle.
+// Bones: the cylinder mesh, shaded per fragment (lighting.glsl goes first).
 in vec3 v_normal;
 in vec3 v_viewPos;
 flat in int v_instance;
 
-uniform vec3 u_color;
-uniform vec3 u_highlightColor;
-uniform int u_highlight;  // instance drawn in u_highlightColor; -1 for none
-
 out vec4 o_color;
 
-const vec3 kLight = normalize(vec3(-0.3, 0.4, 1.0));  // view space
-const float kAmbient = 0.3;
-const float kDiffuse = 0.7;
-const float kSpecular = 0.25;
-const float kShininess = 40.0;
-
 void main() {
-    vec3 n = normalize(v_normal);
-    vec3 v = normalize(-v_viewPos);
-    if (dot(n, v) < 0.0) {
-        n = -n;
-    }
-    vec3 h = normalize(kLight + v);
-    float diffuse = max(dot(n, kLight), 0.0);
-    float specular = pow(max(dot(n, h), 0.0), kShininess);
-    vec3 base = v_instance == u_highlight ? u_highlightColor : u_color;
-    vec3 c = base * (kAmbient + kDiffuse * diffuse) + vec3(kSpecular * specular);
-    o_color = vec4(min(c, vec3(1.0)), 1.0);
+    o_color = vec4(shade(v_normal, v_viewPos, v_instance), 1.0);
 }
