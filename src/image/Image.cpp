@@ -18,6 +18,7 @@ bool writePng(const std::string& path, const Image& image, Diagnostic& diag) {
         return fail(&diag, path, 0, "cannot write an empty or malformed image");
     }
     stbi_write_png_compression_level = kPngCompressionLevel;
+    stbi_write_force_png_filter = kPngRowFilter;
     std::string png;
     const auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
