@@ -40,6 +40,9 @@ void setCounters(benchmark::State& state, const std::string& path, std::int64_t 
     const auto bytes = static_cast<double>(in.tellg());
     state.counters["MB/s"] = benchmark::Counter(
         bytes * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+    // The file size: the table divides it by the fastest run's time, since
+    // the minimum of a rate over repetitions would be the slowest run.
+    state.counters["MB"] = bytes / 1e6;
     state.counters["ns/joint"] = benchmark::Counter(
         static_cast<double>(joints) * static_cast<double>(state.iterations()) * 1e-9,
         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

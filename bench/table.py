@@ -60,7 +60,9 @@ row("transforms, 10^6 / 10^5 total time", big / mid, "ratio", target="<= 11", me
 l = by_name(load("load.json"))
 for n in (1000, 100000, 1000000):
     p, b, f = (l[f"{k}/{n}/real_time"] for k in ("Project", "Baseline", "Floor"))
-    mbs = p["MB/s"]
+    def mbs_of(r):
+        return r["MB"] / (r["real_time"] / 1000.0)  # real_time in ms
+    mbs = mbs_of(p)
     if n == 1000000:
         row(f"load 10^6 joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"],
             ">= 4x baseline, <= 2x floor",
@@ -68,7 +70,7 @@ for n in (1000, 100000, 1000000):
     else:
         row(f"load 10^{len(str(n)) - 1} joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"])
     rows.append((f"  load 10^{len(str(n)) - 1}: MB/s project / baseline / floor",
-                 f"{mbs:.0f}", f"{b['MB/s']:.0f}", f"{f['MB/s']:.0f}", "", "", "", ""))
+                 f"{mbs:.0f}", f"{mbs_of(b):.0f}", f"{mbs_of(f):.0f}", "", "", "", ""))
 
 r = by_name(load("render.json"))
 p13 = r["Project/13/min_time:1.000/real_time"]
