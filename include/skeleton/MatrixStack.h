@@ -56,7 +56,7 @@ class MatrixStack {
     // Number of matrices the arena keeps for this stack and its copies: the
     // depth of the deepest of them (for tests: it never exceeds what live
     // stacks can still reach).
-    std::size_t arenaNodeCount() const;
+    std::size_t arenaSlotsInUse() const;
 
   private:
     struct Arena {

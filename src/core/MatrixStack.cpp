@@ -34,6 +34,6 @@ void MatrixStack::settle() {
     }
 }
 
-std::size_t MatrixStack::arenaNodeCount() const {
+std::size_t MatrixStack::arenaSlotsInUse() const {
     return m_arena ? m_arena->deepest : 0;
 }

@@ -69,7 +69,7 @@ TEST(MatrixStack, ClearEmptiesTheStack) {
     s.clear();
     EXPECT_EQ(s.size(), 0u);
     EXPECT_EQ(s.top(), glm::mat4(1.0f));
-    EXPECT_EQ(s.arenaNodeCount(), 0u);
+    EXPECT_EQ(s.arenaSlotsInUse(), 0u);
 }
 
 TEST(MatrixStack, CopiesAreIndependentValues) {
@@ -119,7 +119,7 @@ TEST(MatrixStack, ByValueRecursionKeepsTheArenaAsSmallAsTheDepth) {
     std::size_t peak = 0;
     std::function<void(MatrixStack, int)> walk = [&](MatrixStack s, int depth) {
         s.push(translate(0, 1, 0));
-        peak = std::max(peak, s.arenaNodeCount());
+        peak = std::max(peak, s.arenaSlotsInUse());
         if (depth > 0) {
             walk(s, depth - 1);
             walk(s, depth - 1);
