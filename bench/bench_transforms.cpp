@@ -45,8 +45,9 @@ void perJoint(benchmark::State& state, std::size_t joints) {
 void ProjectJoints(benchmark::State& state) {
     SkeletalModel& m =
         const_cast<SkeletalModel&>(model(Shape(state.range(0)), int(state.range(1))));
+    const MatrixStack stack;  // Kept, like computeTransforms keeps its stack.
     for (auto _ : state) {
-        m.computeJointTransforms(const_cast<Joint*>(m.rootJoint()), MatrixStack());
+        m.computeJointTransforms(const_cast<Joint*>(m.rootJoint()), stack);
         benchmark::DoNotOptimize(m.jointMatList.data());
     }
     perJoint(state, m.jointCount());

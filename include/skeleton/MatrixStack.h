@@ -37,7 +37,9 @@ class MatrixStack {
     MatrixStack& operator=(MatrixStack other) noexcept;
     ~MatrixStack();
 
-    // Removes every matrix: top() is the identity again.
+    // Removes every matrix: top() is the identity again. A stack that shares
+    // its arena with no other copy keeps the arena's storage for its next
+    // pushes (computeTransforms clears and reuses one stack every call).
     void clear();
 
     // New top = old top * m.
@@ -67,9 +69,11 @@ class MatrixStack {
 
     static const glm::mat4 kIdentity;
 
-    void makeArena();  // A fresh arena holding this empty stack.
-    void detach();     // Moves to a private copy of the arena.
-    void settle();     // Lowers `deepest`; frees an unused arena.
+    void makeArena();     // A fresh arena holding this empty stack.
+    void detach();        // Moves to a private copy of the arena.
+    bool lowerDeepest();  // Lowers `deepest`; true when no stack is left.
+    void settle();        // lowerDeepest(), and frees an unused arena.
+    void leave();         // This stack stops using its arena.
 
     Arena* m_arena = nullptr;
     std::uint32_t m_depth = 0;
@@ -92,10 +96,10 @@ inline MatrixStack& MatrixStack::operator=(MatrixStack other) noexcept {
 }
 
 inline MatrixStack::~MatrixStack() {
-    clear();
+    leave();
 }
 
-inline void MatrixStack::clear() {
+inline void MatrixStack::leave() {
     if (m_arena) {
         --m_arena->live[m_depth];
         settle();

@@ -23,14 +23,32 @@ void MatrixStack::detach() {
 
 // After a stack left depth `deepest` (popped, moved or died): walk `deepest`
 // down to the deepest stack still alive. Each step undoes an earlier push, so
-// this is amortised O(1). The last stack to leave frees the arena.
-void MatrixStack::settle() {
+// this is amortised O(1).
+bool MatrixStack::lowerDeepest() {
     Arena& a = *m_arena;
     while (a.deepest > 0 && a.live[a.deepest] == 0) {
         --a.deepest;
     }
-    if (a.deepest == 0 && a.live[0] == 0) {
+    return a.deepest == 0 && a.live[0] == 0;
+}
+
+// The last stack to leave frees the arena.
+void MatrixStack::settle() {
+    if (lowerDeepest()) {
         delete m_arena;
+    }
+}
+
+void MatrixStack::clear() {
+    if (!m_arena) {
+        return;
+    }
+    --m_arena->live[m_depth];
+    m_depth = 0;
+    if (lowerDeepest()) {
+        m_arena->live[0] = 1;  // The only user: stay, with the storage.
+    } else {
+        m_arena = nullptr;  // Shared: leave it to the other copies.
     }
 }
 

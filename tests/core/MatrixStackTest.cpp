@@ -194,3 +194,30 @@ TEST(MatrixStack, PushingBesideADeeperCopyLeavesTheCopyAlone) {
     EXPECT_EQ(kept.top(), translate(2, 0, 0));
     EXPECT_EQ(b.top(), translate(0, 0, 2));
 }
+
+// clear() on the only stack of an arena keeps the arena for reuse; on a
+// shared one it leaves the arena to the other copies. Either way it is empty
+// afterwards and the copies are untouched.
+TEST(MatrixStack, ClearAloneOrShared) {
+    MatrixStack alone;
+    for (int i = 0; i < 100; ++i) {
+        alone.push(translate(1, 0, 0));
+    }
+    alone.clear();
+    EXPECT_EQ(alone.size(), 0u);
+    EXPECT_EQ(alone.top(), glm::mat4(1.0f));
+    EXPECT_EQ(alone.arenaSlotsInUse(), 0u);
+    alone.push(translate(0, 2, 0));
+    EXPECT_EQ(alone.top(), translate(0, 2, 0));
+
+    MatrixStack shared = alone;
+    shared.push(translate(0, 0, 3));
+    alone.clear();
+    EXPECT_EQ(alone.top(), glm::mat4(1.0f));
+    EXPECT_EQ(shared.top(), translate(0, 2, 3));
+    alone.push(translate(5, 0, 0));  // A fresh arena: shared is not disturbed.
+    EXPECT_EQ(shared.top(), translate(0, 2, 3));
+    EXPECT_TRUE(shared.pop());
+    EXPECT_EQ(shared.top(), translate(0, 2, 0));
+    EXPECT_EQ(alone.top(), translate(5, 0, 0));
+}
