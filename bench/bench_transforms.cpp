@@ -45,7 +45,8 @@ void perJoint(benchmark::State& state, std::size_t joints) {
 void ProjectJoints(benchmark::State& state) {
     SkeletalModel& m =
         const_cast<SkeletalModel&>(model(Shape(state.range(0)), int(state.range(1))));
-    const MatrixStack stack;  // Kept, like computeTransforms keeps its stack.
+    MatrixStack stack;  // Kept and reserved, as computeTransforms keeps its stack.
+    stack.reserve(static_cast<std::size_t>(m.maxDepth()) + 1);
     for (auto _ : state) {
         m.computeJointTransforms(const_cast<Joint*>(m.rootJoint()), stack);
         benchmark::DoNotOptimize(m.jointMatList.data());

@@ -42,6 +42,12 @@ class MatrixStack {
     // pushes (computeTransforms clears and reuses one stack every call).
     void clear();
 
+    // Makes room for `depth` matrices in the arena this stack (and its copies)
+    // push onto, so that pushes up to that depth never reallocate. Keep one
+    // reserved stack and pass copies of it down a traversal to reuse the room
+    // every time (computeTransforms does).
+    void reserve(std::size_t depth);
+
     // New top = old top * m.
     void push(const glm::mat4& m);
 

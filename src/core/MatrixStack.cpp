@@ -24,6 +24,14 @@ void MatrixStack::detach() {
 // After a stack left depth `deepest` (popped, moved or died): walk `deepest`
 // down to the deepest stack still alive. Each step undoes an earlier push, so
 // this is amortised O(1).
+void MatrixStack::reserve(std::size_t depth) {
+    if (!m_arena) {
+        makeArena();
+    }
+    m_arena->slots.reserve(depth + 1);
+    m_arena->live.reserve(depth + 1);
+}
+
 bool MatrixStack::lowerDeepest() {
     Arena& a = *m_arena;
     while (a.deepest > 0 && a.live[a.deepest] == 0) {

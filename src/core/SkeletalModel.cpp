@@ -165,7 +165,10 @@ void SkeletalModel::computeTransforms() {
     if (!m_rootJoint) {
         return;
     }
+    // One stack kept between calls, with room for the deepest joint: the
+    // recursion's copies push into it without ever reallocating.
     m_matrixStack.clear();
+    m_matrixStack.reserve(static_cast<std::size_t>(maxDepth()) + 1);
     computeJointAndBoneTransforms(m_rootJoint, m_matrixStack);
 }
 

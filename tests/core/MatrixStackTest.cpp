@@ -221,3 +221,25 @@ TEST(MatrixStack, ClearAloneOrShared) {
     EXPECT_EQ(shared.top(), translate(0, 2, 0));
     EXPECT_EQ(alone.top(), translate(5, 0, 0));
 }
+
+// reserve() makes the arena that copies share, so a traversal's pushes land
+// in room set aside once; the stack itself stays empty.
+TEST(MatrixStack, ReserveKeepsTheStackEmptyAndSharesTheRoom) {
+    MatrixStack kept;
+    kept.reserve(64);
+    EXPECT_EQ(kept.size(), 0u);
+    EXPECT_EQ(kept.top(), glm::mat4(1.0f));
+    std::function<void(MatrixStack, int)> walk = [&](MatrixStack s, int depth) {
+        s.push(translate(0, 1, 0));
+        EXPECT_EQ(s.top(), translate(0, static_cast<float>(65 - depth), 0));
+        if (depth > 1) {
+            walk(s, depth - 1);
+        }
+    };
+    walk(kept, 64);
+    walk(kept, 64);  // Again, in the same arena.
+    EXPECT_EQ(kept.size(), 0u);
+    EXPECT_EQ(kept.arenaSlotsInUse(), 0u);
+    kept.push(translate(1, 0, 0));
+    EXPECT_EQ(kept.top(), translate(1, 0, 0));
+}
