@@ -48,6 +48,8 @@ for label, shape, n in [("human 10^3", 0, 1000), ("human 10^5", 0, 100000),
         row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj, "<= 1.5x floor", pj <= 1.5 * fj)
         row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb,
             "<= 3x floor, >= 8x baseline", pb <= 3 * fb and bb >= 8 * pb)
+        rows[-1] = rows[-1][:7] + ((("met" if pb <= 3 * fb else "NOT met") + " (floor), " +
+                                    ("met" if bb >= 8 * pb else "NOT met") + " (baseline)"),)
     else:
         row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj)
         row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb)
@@ -85,7 +87,11 @@ p5 = r["Project/100010/min_time:1.000/real_time"]
 row("render 10^5 joints (ms/frame)", p5["real_time"], "ms", target="< 2000 ms", met=p5["real_time"] < 2000)
 
 proc = load("process.json")
-row("skeleton-cli render, 13 joints, whole process", proc["render_ms"], "ms")
+# The whole-process time before the benchmarks issue's work: 257 ms, measured
+# on this machine kind at 4c8c6c7 (2026-12-15) with the same script.
+BEFORE_RENDER_MS = 257.0
+row("skeleton-cli render, 13 joints, whole process", proc["render_ms"], "ms",
+    target=f"<= 60% of {BEFORE_RENDER_MS:.0f} ms", met=proc["render_ms"] <= 0.6 * BEFORE_RENDER_MS)
 row("skeleton-cli check (an empty run of the same binary)", proc["empty_ms"], "ms")
 row("skeleton-cli check, 10^6-joint file, whole process", proc["check_1m_ms"], "ms",
     target="<= 500 ms (core: well under 1 s)", met=proc["check_1m_ms"] <= 500)
