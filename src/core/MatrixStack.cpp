@@ -21,9 +21,6 @@ void MatrixStack::detach() {
     m_arena = mine;
 }
 
-// After a stack left depth `deepest` (popped, moved or died): walk `deepest`
-// down to the deepest stack still alive. Each step undoes an earlier push, so
-// this is amortised O(1).
 void MatrixStack::reserve(std::size_t depth) {
     if (!m_arena) {
         makeArena();
@@ -32,6 +29,9 @@ void MatrixStack::reserve(std::size_t depth) {
     m_arena->live.reserve(depth + 1);
 }
 
+// After a stack left depth `deepest` (popped, moved or died): walk `deepest`
+// down to the deepest stack still alive. Each step undoes an earlier push, so
+// this is amortised O(1).
 bool MatrixStack::lowerDeepest() {
     Arena& a = *m_arena;
     while (a.deepest > 0 && a.live[a.deepest] == 0) {
