@@ -38,18 +38,14 @@ inline std::size_t cylinderSideIndexCount(int slices) {
 }
 
 // Detail that follows on-screen size: a circle of radius r pixels drawn as an
-// n-gon strays r * (1 - cos(pi / n)) from the true outline. Meshes are made
-// at these slice counts, and each frame uses the coarsest one that keeps that
-// error within kMaxOutlineErrorPx (under 4x MSAA, invisible).
+// n-gon strays r * (1 - cos(pi / n)) from the true outline. The renderer
+// makes the bone cylinder at these slice counts, and each frame uses the
+// coarsest one that keeps that error within kMaxOutlineErrorPx (under 4x
+// MSAA, invisible).
 inline constexpr std::array<int, 10> kSliceLevels{3, 4, 6, 8, 12, 16, 24, 36, 56, 80};
 inline constexpr float kMaxOutlineErrorPx = 0.35f;
 
 // Index into kSliceLevels for a circle of this radius in pixels.
 int detailLevel(float radiusPixels);
-
-// Stacks that go with a sphere's slices: about half, for square-ish facets.
-inline int sphereStacks(int slices) {
-    return slices / 2 + 1;
-}
 
 }  // namespace skel::render

@@ -11,8 +11,8 @@
 #include "skeleton/SkeletalModel.h"
 
 namespace skel {
-std::string_view shader_skeleton_vert();
-std::string_view shader_skeleton_frag();
+std::string_view shader_bone_vert();
+std::string_view shader_bone_frag();
 std::string_view shader_sphere_vert();
 std::string_view shader_sphere_frag();
 std::string_view shader_lighting_glsl();
@@ -34,14 +34,14 @@ Renderer::~Renderer() {
 bool Renderer::init(std::string* error) {
     // Both skeleton fragment shaders start with the shared lighting code.
     const std::string lighting(shader_lighting_glsl());
-    if (!m_program.build(shader_skeleton_vert(), lighting + std::string(shader_skeleton_frag()),
-                         error) ||
+    if (!m_boneProgram.build(shader_bone_vert(), lighting + std::string(shader_bone_frag()),
+                             error) ||
         !m_sphereProgram.build(shader_sphere_vert(), lighting + std::string(shader_sphere_frag()),
                                error) ||
         !m_lineProgram.build(shader_lines_vert(), shader_lines_frag(), error)) {
         return false;
     }
-    for (ShaderProgram* program : {&m_program, &m_sphereProgram}) {
+    for (ShaderProgram* program : {&m_boneProgram, &m_sphereProgram}) {
         const GLuint p = program->id();
         glUseProgram(p);
         glUniform1i(glGetUniformLocation(p, "u_highlight"), -1);
@@ -154,7 +154,7 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
                            const glm::mat4& projection) {
     glUseProgram(m_sphereProgram.id());
     setCommonUniforms(m_sphereProgram, style, modelView, projection);
-    glUniform1f(m_sphereProgram.uniform("u_meshScale"), style.jointRadius);
+    glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius);
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
     glUniform1i(m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
@@ -208,9 +208,8 @@ void Renderer::draw(const Frame& frame, const Style& style) {
         drawSpheres(frame, style, modelView, projection);
     }
     if (style.showBones && frame.boneCount > 0) {
-        glUseProgram(m_program.id());
-        setCommonUniforms(m_program, style, modelView, projection);
-        glUniform1f(m_program.uniform("u_meshScale"), 1.0f);
+        glUseProgram(m_boneProgram.id());
+        setCommonUniforms(m_boneProgram, style, modelView, projection);
         // A bone's end caps sit at its two joints' centres, inside their
         // spheres whenever joints are drawn at least as thick as bones: then
         // the open tube is enough, and half the triangles.

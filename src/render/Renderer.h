@@ -99,8 +99,8 @@ class Renderer {
 
     void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
 
-    ShaderProgram m_program;        // Bones.
-    ShaderProgram m_sphereProgram;  // Joints.
+    ShaderProgram m_boneProgram;
+    ShaderProgram m_sphereProgram;
     ShaderProgram m_lineProgram;
     GLuint m_lineVao = 0, m_lineVbo = 0;
     GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;

@@ -1,6 +1,6 @@
 #version 330 core
 // The shading every skeleton fragment shader shares; the renderer puts this
-// file in front of skeleton.frag and sphere.frag.
+// file in front of bone.frag and sphere.frag.
 //
 // Blinn-Phong with a headlight: a directional light fixed to the camera,
 // slightly above and left of the eye, so shapes read as 3-D from any angle.

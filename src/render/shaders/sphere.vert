@@ -8,7 +8,7 @@ layout(location = 2) in mat4 a_instance;  // the joint's world matrix (jointMatL
 
 uniform mat4 u_modelView;   // camera view * the mouse's model matrix
 uniform mat4 u_projection;
-uniform float u_meshScale;  // the sphere radius in model units
+uniform float u_radius;     // the sphere radius in model units
 uniform float u_pixelSize;  // a pixel's height, in view units at distance 1
 
 out vec3 v_viewPos;       // this point of the quad, view space
@@ -20,7 +20,7 @@ void main() {
     mat4 mv = u_modelView * a_instance;
     vec3 c = mv[3].xyz;
     // Joint matrices are rigid and the view only zooms uniformly.
-    float r = u_meshScale * length(mv[0].xyz);
+    float r = u_radius * length(mv[0].xyz);
     float d = length(c);
     vec3 w = c / max(d, 1e-30);  // from the eye towards the centre
     vec3 up = abs(w.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);

@@ -1,20 +1,19 @@
 #version 330 core
-// One instanced mesh (the joint sphere or the bone cylinder); a_instance is the
-// joint's or bone's world matrix from jointMatList / boneMatList.
+// Bones: the unit cylinder mesh, instanced; a_instance is the bone's matrix
+// from boneMatList. (Joints are ray-cast: sphere.vert.)
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 a_instance;  // locations 2..5
 
-uniform mat4 u_modelView;   // camera view * the mouse's model matrix
+uniform mat4 u_modelView;  // camera view * the mouse's model matrix
 uniform mat4 u_projection;
-uniform float u_meshScale;  // the sphere radius (1 for bones)
 
 out vec3 v_normal;
 out vec3 v_viewPos;
 flat out int v_instance;
 
 void main() {
-    vec4 p = u_modelView * (a_instance * vec4(a_position * u_meshScale, 1.0));
+    vec4 p = u_modelView * (a_instance * vec4(a_position, 1.0));
     // The instance matrices are a rotation times a diagonal scale, so the
     // inverse transpose is the matrix times scale^-2: no inverse per vertex.
     mat3 b = mat3(a_instance);
