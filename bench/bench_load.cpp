@@ -131,29 +131,18 @@ void cleanUp() {
     }
 }
 
+// The three file sizes, in milliseconds of real time, with the minimum.
+void sizes(benchmark::internal::Benchmark* b) {
+    b->Arg(1000)->Arg(100000)->Arg(1000000);
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+    skelbench::reportMinimum(b);
+}
+
 }  // namespace
 
-BENCHMARK(Project)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Apply(skelbench::reportMinimum);
-BENCHMARK(Baseline)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Apply(skelbench::reportMinimum);
-BENCHMARK(Floor)
-    ->Arg(1000)
-    ->Arg(100000)
-    ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Apply(skelbench::reportMinimum);
+BENCHMARK(Project)->Apply(sizes);
+BENCHMARK(Baseline)->Apply(sizes);
+BENCHMARK(Floor)->Apply(sizes);
 
 int main(int argc, char** argv) {
     // --memory: load and compute a 10^6-joint model once and print the peak
