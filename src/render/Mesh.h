@@ -29,13 +29,7 @@ MeshData makeSphere(int slices, int stacks);
 // The assignment's unit cylinder: radius 1, height 1, centred at the origin,
 // axis z (from z = -0.5 to z = 0.5), closed by two caps (slices >= 3).
 // Vertices: 4 * slices + 6; triangles: 4 * slices.
-// The side's triangles come first in the index list, so its first
-// cylinderSideIndexCount(slices) indices draw the open tube alone.
 MeshData makeCylinder(int slices);
-
-inline std::size_t cylinderSideIndexCount(int slices) {
-    return 6 * static_cast<std::size_t>(slices);
-}
 
 // Detail that follows on-screen size: a circle of radius r pixels drawn as an
 // n-gon strays r * (1 - cos(pi / n)) from the true outline. The renderer

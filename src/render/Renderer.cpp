@@ -13,6 +13,8 @@
 namespace skel {
 std::string_view shader_bone_vert();
 std::string_view shader_bone_frag();
+std::string_view shader_tube_vert();
+std::string_view shader_tube_frag();
 std::string_view shader_sphere_vert();
 std::string_view shader_sphere_frag();
 std::string_view shader_lighting_glsl();
@@ -25,23 +27,27 @@ namespace skel::render {
 Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m_spheres.vao);
     glDeleteVertexArrays(1, &m_cylinders.vao);
+    glDeleteVertexArrays(1, &m_tubes.vao);
     glDeleteVertexArrays(1, &m_lineVao);
-    const GLuint buffers[] = {m_vbo,     m_ibo,    m_spheres.instances, m_cylinders.instances,
-                              m_lineVbo, m_quadVbo};
-    glDeleteBuffers(6, buffers);
+    const GLuint buffers[] = {
+        m_vbo,     m_ibo,    m_spheres.instances, m_cylinders.instances, m_tubes.instances,
+        m_lineVbo, m_quadVbo};
+    glDeleteBuffers(7, buffers);
 }
 
 bool Renderer::init(std::string* error) {
-    // Both skeleton fragment shaders start with the shared lighting code.
+    // The skeleton fragment shaders start with the shared lighting code.
     const std::string lighting(shader_lighting_glsl());
     if (!m_boneProgram.build(shader_bone_vert(), lighting + std::string(shader_bone_frag()),
+                             error) ||
+        !m_tubeProgram.build(shader_tube_vert(), lighting + std::string(shader_tube_frag()),
                              error) ||
         !m_sphereProgram.build(shader_sphere_vert(), lighting + std::string(shader_sphere_frag()),
                                error) ||
         !m_lineProgram.build(shader_lines_vert(), shader_lines_frag(), error)) {
         return false;
     }
-    for (ShaderProgram* program : {&m_boneProgram, &m_sphereProgram}) {
+    for (ShaderProgram* program : {&m_boneProgram, &m_tubeProgram, &m_sphereProgram}) {
         const GLuint p = program->id();
         glUseProgram(p);
         glUniform1i(glGetUniformLocation(p, "u_highlight"), -1);
@@ -63,8 +69,6 @@ bool Renderer::init(std::string* error) {
     };
     for (const int slices : kSliceLevels) {
         m_cylinders.levels.push_back(append(makeCylinder(slices)));
-        m_cylinders.levels.back().sideIndexCount =
-            static_cast<GLsizei>(cylinderSideIndexCount(slices));
     }
     glGenBuffers(1, &m_vbo);
     glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
@@ -77,16 +81,20 @@ bool Renderer::init(std::string* error) {
                  GL_STATIC_DRAW);
     setUp(m_cylinders, m_vbo, m_ibo);
 
-    // The joints' quad: four corners drawn as a triangle strip per instance.
+    // The quad of a ray-cast joint or tube: four corners drawn as a triangle
+    // strip per instance.
     const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f};
-    glGenVertexArrays(1, &m_spheres.vao);
-    glBindVertexArray(m_spheres.vao);
     glGenBuffers(1, &m_quadVbo);
     glBindBuffer(GL_ARRAY_BUFFER, m_quadVbo);
     glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    setUpInstances(m_spheres);
+    for (Batch* batch : {&m_spheres, &m_tubes}) {
+        glGenVertexArrays(1, &batch->vao);
+        glBindVertexArray(batch->vao);
+        glBindBuffer(GL_ARRAY_BUFFER, m_quadVbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+        setUpInstances(*batch);
+    }
 
     glGenVertexArrays(1, &m_lineVao);
     glBindVertexArray(m_lineVao);
@@ -173,6 +181,19 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
     m_stats.vertices += 4 * frame.jointCount;
 }
 
+void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                         const glm::mat4& projection) {
+    glUseProgram(m_tubeProgram.id());
+    setCommonUniforms(m_tubeProgram, style, modelView, projection);
+    upload(m_tubes, frame.bones, frame.boneCount);
+    // Each quad faces the eye whichever way round its corners go.
+    glDisable(GL_CULL_FACE);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.boneCount));
+    glEnable(GL_CULL_FACE);
+    ++m_stats.drawCalls;
+    m_stats.vertices += 4 * frame.boneCount;
+}
+
 void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& style,
                                  const glm::mat4& modelView, const glm::mat4& projection) {
     glUniformMatrix4fv(program.uniform("u_modelView"), 1, GL_FALSE, glm::value_ptr(modelView));
@@ -208,16 +229,20 @@ void Renderer::draw(const Frame& frame, const Style& style) {
         drawSpheres(frame, style, modelView, projection);
     }
     if (style.showBones && frame.boneCount > 0) {
-        glUseProgram(m_boneProgram.id());
-        setCommonUniforms(m_boneProgram, style, modelView, projection);
         // A bone's end caps sit at its two joints' centres, inside their
         // spheres whenever joints are drawn at least as thick as bones: then
-        // the open tube is enough, and half the triangles.
-        const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
+        // the open tube is enough, and it is ray-cast. Otherwise the closed
+        // cylinder mesh.
         const bool capsHidden =
             style.showJoints && frame.jointCount > 0 && style.jointRadius >= kBoneRadius;
-        drawBatch(m_cylinders, mesh, capsHidden ? mesh.sideIndexCount : mesh.indexCount,
-                  frame.bones, frame.boneCount);
+        if (capsHidden) {
+            drawTubes(frame, style, modelView, projection);
+        } else {
+            glUseProgram(m_boneProgram.id());
+            setCommonUniforms(m_boneProgram, style, modelView, projection);
+            const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
+            drawBatch(m_cylinders, mesh, mesh.indexCount, frame.bones, frame.boneCount);
+        }
     }
     if (frame.lineCount > 0) {
         drawLines(frame, modelView, projection);

@@ -3,8 +3,11 @@
 // The only place in the program that calls glDraw*. Joints are spheres of
 // Style::jointRadius at each joint matrix, ray-cast on one screen-facing quad
 // each (shaders/sphere.vert): exactly round at any zoom, four vertices a joint
-// however many there are. Bones are the unit cylinder drawn with each bone
-// matrix as it is, with a mesh whose detail follows the on-screen size of a
+// however many there are. Bones are the assignment's unit cylinder drawn with
+// each bone matrix as it is. When joints are drawn, a bone's ends are inside
+// their spheres and only its side shows: that open tube is ray-cast on one
+// quad whose edges are its outline (shaders/tube.vert). With joints hidden,
+// the closed cylinder is a mesh whose detail follows the on-screen size of a
 // bone: more segments when zoomed in, fewer when it is a few pixels wide. All
 // joints go in one instanced draw call and all bones in another.
 //
@@ -79,7 +82,6 @@ class Renderer {
         GLint baseVertex = 0;
         std::size_t firstIndex = 0;
         GLsizei indexCount = 0;
-        GLsizei sideIndexCount = 0;  // The open tube (see makeCylinder).
         GLsizei vertexCount = 0;
     };
     struct Batch {
@@ -94,17 +96,20 @@ class Renderer {
                    std::size_t count);
     void drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
                      const glm::mat4& projection);
+    void drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                   const glm::mat4& projection);
     static void setCommonUniforms(const ShaderProgram& program, const Style& style,
                                   const glm::mat4& modelView, const glm::mat4& projection);
 
     void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
 
     ShaderProgram m_boneProgram;
+    ShaderProgram m_tubeProgram;
     ShaderProgram m_sphereProgram;
     ShaderProgram m_lineProgram;
     GLuint m_lineVao = 0, m_lineVbo = 0;
     GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;
-    Batch m_spheres, m_cylinders;
+    Batch m_spheres, m_cylinders, m_tubes;
     Stats m_stats;
 };
 

@@ -107,16 +107,3 @@ TEST(Detail, CoarsestLevelWithinTheOutlineError) {
         }
     }
 }
-
-TEST(Cylinder, TheSideComesFirstInTheIndexList) {
-    for (const int slices : {3, 8, 28}) {
-        const MeshData m = skel::render::makeCylinder(slices);
-        const std::size_t side = skel::render::cylinderSideIndexCount(slices);
-        ASSERT_LT(side, m.indices.size());
-        for (std::size_t i = 0; i < m.indices.size(); ++i) {
-            // Side vertices have radial normals, cap vertices axial ones.
-            const bool radial = m.vertices[m.indices[i]].normal.z == 0.0f;
-            EXPECT_EQ(radial, i < side) << "index " << i << " of " << slices << " slices";
-        }
-    }
-}

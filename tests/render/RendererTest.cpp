@@ -2,7 +2,9 @@
 // detail, colours where joints project, shader errors and bad sizes.
 #include "render/Renderer.h"
 
+#include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
+#include <random>
 
 #include "SharedRenderer.h"
 #include "TestUtil.h"
@@ -125,12 +127,11 @@ TEST_F(RendererTest, DetailFollowsOnScreenSize) {
     const int zoomed = renderer->lastStats().cylinderLevel;
     EXPECT_LT(small, normal);
     EXPECT_GT(zoomed, normal);
-    // Joints are ray-cast on one quad each: four vertices, at any size. Bones
-    // are the open tube, as their caps lie inside the joints' spheres...
-    const std::size_t tube =
-        skel::render::cylinderSideIndexCount(skel::render::kSliceLevels[zoomed]);
-    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + m.boneCount() * tube);
-    // ...but closed when the joints are hidden.
+    // Joints are ray-cast on one quad each: four vertices, at any size. So
+    // are bones, as open tubes, when their ends lie inside the joints'
+    // spheres...
+    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + 4 * m.boneCount());
+    // ...but they are the closed cylinder mesh when the joints are hidden.
     Style noJoints;
     noJoints.showJoints = false;
     draw(m, render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600, noJoints);
@@ -158,5 +159,101 @@ TEST_F(RendererTest, BadSizesAreErrors) {
         std::string error;
         EXPECT_FALSE(renderer->render(m, {}, w, h, Style{}, image, &error));
         EXPECT_NE(error.find("image size"), std::string::npos) << error;
+    }
+}
+
+namespace {
+
+glm::vec2 toPixel(const ViewState& v, const glm::vec3& world, int w, int h) {
+    const glm::vec4 c = render::Camera::projection(float(w) / float(h)) * render::Camera::view() *
+                        render::modelMatrix(v, glm::vec3(0)) * glm::vec4(world, 1.0f);
+    return {(c.x / c.w * 0.5f + 0.5f) * float(w), (0.5f - c.y / c.w * 0.5f) * float(h)};
+}
+
+bool differs(const Image& a, const Image& b, int x, int y) {
+    const glm::ivec3 d = glm::abs(rgb(a, x, y) - rgb(b, x, y));
+    return std::max({d.x, d.y, d.z}) > 40;
+}
+
+}  // namespace
+
+// Where joints are drawn, bones are ray-cast tubes; with joints hidden, they
+// are the closed cylinder mesh. Away from the two ends (where the mesh shows
+// its caps and the tube ends inside a sphere) both must be the same picture,
+// outline and shading, whichever way the bone points.
+TEST_F(RendererTest, RayCastTubesLookLikeTheCylinderMesh) {
+    constexpr int w = 400, h = 300;
+    const ViewState view = render::viewFromEuler(glm::vec3(0), 3.0f);
+    const float endMargin =
+        3.0f * kBoneRadius * render::pixelsPerUnitAtPivot(view, glm::vec3(0), h) + 3.0f;
+    Style tubes;
+    tubes.jointRadius = kBoneRadius;  // The least that hides the ends.
+    Style mesh;
+    mesh.showJoints = false;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int n = 0; n < 24; ++n) {
+        glm::vec3 dir(u(rng), u(rng), u(rng));
+        if (glm::length(dir) < 0.2f) {
+            continue;
+        }
+        const glm::vec3 end = 0.25f * glm::normalize(dir);
+        const SkeletalModel m = load("0 0 0 -1\n" + std::to_string(end.x) + " " +
+                                     std::to_string(end.y) + " " + std::to_string(end.z) + " 0\n");
+        const Image a = draw(m, view, w, h, tubes);
+        const Image b = draw(m, view, w, h, mesh);
+        const glm::vec2 p0 = toPixel(view, glm::vec3(0), w, h);
+        const glm::vec2 p1 = toPixel(view, end, w, h);
+        // The mesh's outline may stray kMaxOutlineErrorPx inside the true
+        // one, and MSAA turns that into a colour step in edge pixels; so the
+        // colours are compared inside the bone, and the outline by which
+        // pixels have any ink.
+        int inside = 0, shadedDifferently = 0, inkedDifferently = 0;
+        for (int y = 1; y + 1 < h; ++y) {
+            for (int x = 1; x + 1 < w; ++x) {
+                const glm::vec2 p(float(x) + 0.5f, float(y) + 0.5f);
+                if (glm::distance(p, p0) < endMargin || glm::distance(p, p1) < endMargin) {
+                    continue;
+                }
+                inkedDifferently += isBackground(a, x, y) != isBackground(b, x, y);
+                bool interior = true;
+                for (const auto& [dx, dy] : {std::pair{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                    interior = interior && !isBackground(a, x + dx, y + dy) &&
+                               !isBackground(b, x + dx, y + dy);
+                }
+                if (interior) {
+                    ++inside;
+                    shadedDifferently += differs(a, b, x, y);
+                }
+            }
+        }
+        const std::string what = "bone to (" + std::to_string(end.x) + ", " +
+                                 std::to_string(end.y) + ", " + std::to_string(end.z) + ")";
+        ASSERT_GT(inside, 50) << what;
+        EXPECT_EQ(shadedDifferently, 0) << what << ": " << inside << " pixels inside";
+        EXPECT_LE(inkedDifferently, inside / 20) << what << ": " << inside << " pixels inside";
+    }
+}
+
+// The tube's depth is its surface's, not its quad's: a sphere whose front is
+// between the two (the quad lies near the axis, the surface a radius in front
+// of it) is hidden by the bone, and one whose front is nearer than the
+// surface hides the bone.
+TEST_F(RendererTest, RayCastTubesHaveTheirSurfacesDepth) {
+    constexpr int w = 801, h = 601;
+    const ViewState view = render::viewFromEuler(glm::vec3(0), 3.0f);
+    for (const float z : {-0.015f, 0.005f}) {
+        // A bone along x through (0.15, 0, 0), and joint 3 at (0.15, 0, z),
+        // reached from below so that its own bone ends inside it.
+        const SkeletalModel m =
+            load("0 0 0 -1\n0.3 0 0 0\n0.15 -0.3 " + std::to_string(z) + " 0\n0 0.3 0 2\n");
+        const Image image = draw(m, view, w, h, Style{}, 3);
+        const glm::vec2 p = toPixel(view, glm::vec3(0.15f, 0.0f, 0.0f), w, h);
+        const glm::ivec3 c = rgb(image, int(p.x), int(p.y));
+        if (z < 0.0f) {
+            EXPECT_GT(c.g, c.r + 40) << "the bone (green) in front of the sphere at z = " << z;
+        } else {
+            EXPECT_GT(c.r, c.b + 60) << "the sphere (orange) in front of the bone at z = " << z;
+        }
     }
 }
