@@ -2,6 +2,7 @@
 // .skel and .pose files, and the window's terminal prompt.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -21,6 +22,16 @@ class LineScanner {
     // Advances to the next line with at least one field. Returns false at the
     // end of the text or on an error (then error() is true and diag is filled).
     bool next(Diagnostic& diag);
+
+    // The text from the start of the next line on, and a step over one line
+    // of `bytes` (through its newline) that the caller has read on its own:
+    // a fast path for lines of a known shape, which leaves every other line
+    // to next().
+    std::string_view rest() const { return m_text.substr(std::min(m_pos, m_text.size())); }
+    void skipLine(std::size_t bytes) {
+        m_pos += bytes;
+        ++m_line;
+    }
 
     bool error() const { return m_error; }
     int lineNumber() const { return m_line; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <system_error>
 
 #include "HugePages.h"
+#include "SkelParse.h"
 #include "skeleton/TextScan.h"
 
 namespace skel {
@@ -33,10 +35,64 @@ std::string describeCycle(const std::vector<int>& parents, int start) {
     return s + (j == start ? " -> " + std::to_string(start) : " -> ...");
 }
 
+bool isBlank(char c) {
+    return c == ' ' || c == '\t';
+}
+
+// The line nearly every .skel line is: "tx ty tz parent" in plain decimal,
+// separated by spaces or tabs, ended by a newline (or CRLF, or the end of the
+// text), each number within its limits. Reads such a line in one pass and
+// returns its length through the newline; returns 0 for any other line
+// (blank, a comment, a '+' sign, a bad or out-of-range number, too many
+// fields, over kMaxLineBytes...), which LineScanner then reads and, if it
+// is wrong, describes. The values are exactly what that path would give: the
+// same std::from_chars over the same characters, as a number cannot run on
+// into the blank after it.
+std::size_t readPlainJointLine(std::string_view rest, glm::vec3& offset, int& parent) {
+    const char* const begin = rest.data();
+    const char* const end = begin + rest.size();
+    const char* p = begin;
+    for (int k = 0; k < 3; ++k) {
+        while (p < end && isBlank(*p)) {
+            ++p;
+        }
+        const auto [next, ec] = std::from_chars(p, end, offset[k], std::chars_format::general);
+        if (ec != std::errc() || next == end || !isBlank(*next) || !std::isfinite(offset[k]) ||
+            std::abs(offset[k]) > kMaxCoordinate) {
+            return 0;
+        }
+        p = next;
+    }
+    while (p < end && isBlank(*p)) {
+        ++p;
+    }
+    const auto [next, ec] = std::from_chars(p, end, parent);
+    if (ec != std::errc()) {
+        return 0;
+    }
+    p = next;
+    while (p < end && (isBlank(*p) || *p == '\r')) {
+        ++p;
+    }
+    if (p < end && *p != '\n') {
+        return 0;
+    }
+    if (static_cast<std::size_t>(p - begin) > kMaxLineBytes) {
+        return 0;
+    }
+    return static_cast<std::size_t>(p - begin) + (p < end ? 1 : 0);
+}
+
 }  // namespace
 
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag) {
+    return detail::parseSkel(text, fileName, out, diag, detail::LineReading::kPlainLinesFast);
+}
+
+bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelData& out,
+                       Diagnostic& diag, LineReading reading) {
     const std::string file(fileName);
+    const bool plainLinesFast = reading == LineReading::kPlainLinesFast;
     out = SkelData{};
     text::LineScanner scan(text, fileName, kMaxLineBytes);
     // At most one joint per line: reserve once instead of regrowing.
@@ -46,41 +102,12 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
     detail::reserveLarge(out.parents, lineCount);
     detail::reserveLarge(out.lines, lineCount);
 
-    // Pass 1: every line on its own.
-    while (scan.next(diag)) {
-        const int line = scan.lineNumber();
+    // The checks that need the joint's index, whichever way its line was read.
+    const auto addJoint = [&](int line, const glm::vec3& offset, int parent) {
         const int index = static_cast<int>(out.parents.size());
-        if (scan.fieldCount() != 4) {
-            return fail(
-                &diag, file, line,
-                "expected 4 fields 'tx ty tz parent', found " + std::to_string(scan.fieldCount()));
-        }
         if (out.parents.size() == kMaxJoints) {
             return fail(&diag, file, line,
                         "too many joints: the limit is " + std::to_string(kMaxJoints));
-        }
-        glm::vec3 offset;
-        static const char* const kNames[] = {"tx", "ty", "tz"};
-        for (int k = 0; k < 3; ++k) {
-            const NumberError e = text::parseFloat(scan.field(k), offset[k]);
-            if (e != NumberError::kNone) {
-                return fail(&diag, file, line,
-                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + text::quoteField(scan.field(k)) + " " + text::describe(e));
-            }
-            if (std::abs(offset[k]) > kMaxCoordinate) {
-                return fail(&diag, file, line,
-                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + text::quoteField(scan.field(k)) +
-                                " is outside the allowed range of -1e6..1e6");
-            }
-        }
-        int parent = 0;
-        const NumberError e = text::parseInt(scan.field(3), parent);
-        if (e != NumberError::kNone) {
-            return fail(
-                &diag, file, line,
-                "field 4 (parent) " + text::quoteField(scan.field(3)) + " " + text::describe(e));
         }
         if (parent < -1) {
             return fail(&diag, file, line,
@@ -102,6 +129,60 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
         out.offsets.push_back(offset);
         out.parents.push_back(parent);
         out.lines.push_back(line);
+        return true;
+    };
+
+    // Pass 1: every line on its own; plain lines fast, the others (and every
+    // error message) through the scanner.
+    for (;;) {
+        glm::vec3 offset;
+        int parent = 0;
+        if (const std::size_t bytes =
+                plainLinesFast ? readPlainJointLine(scan.rest(), offset, parent) : 0) {
+            scan.skipLine(bytes);
+            if (!addJoint(scan.lineNumber(), offset, parent)) {
+                return false;
+            }
+            continue;
+        }
+        if (!scan.next(diag)) {
+            break;
+        }
+        const int line = scan.lineNumber();
+        if (scan.fieldCount() != 4) {
+            return fail(
+                &diag, file, line,
+                "expected 4 fields 'tx ty tz parent', found " + std::to_string(scan.fieldCount()));
+        }
+        // Before the fields: a file past the limit is told of the limit.
+        if (out.parents.size() == kMaxJoints) {
+            return fail(&diag, file, line,
+                        "too many joints: the limit is " + std::to_string(kMaxJoints));
+        }
+        static const char* const kNames[] = {"tx", "ty", "tz"};
+        for (int k = 0; k < 3; ++k) {
+            const NumberError e = text::parseFloat(scan.field(k), offset[k]);
+            if (e != NumberError::kNone) {
+                return fail(&diag, file, line,
+                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
+                                ") " + text::quoteField(scan.field(k)) + " " + text::describe(e));
+            }
+            if (std::abs(offset[k]) > kMaxCoordinate) {
+                return fail(&diag, file, line,
+                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
+                                ") " + text::quoteField(scan.field(k)) +
+                                " is outside the allowed range of -1e6..1e6");
+            }
+        }
+        const NumberError e = text::parseInt(scan.field(3), parent);
+        if (e != NumberError::kNone) {
+            return fail(
+                &diag, file, line,
+                "field 4 (parent) " + text::quoteField(scan.field(3)) + " " + text::describe(e));
+        }
+        if (!addJoint(line, offset, parent)) {
+            return false;
+        }
     }
     if (scan.error()) {
         return false;

@@ -1,5 +1,7 @@
 skeleton_test(test_matrix_stack MatrixStackTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file SkelFileTest.cpp LIBS skeleton::core)
+# SkelParse.h (both ways of reading a line) is private to the core library.
+target_include_directories(test_skel_file PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 skeleton_test(test_pose PoseTest.cpp LIBS skeleton::core)
 skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
