@@ -7,5 +7,7 @@ skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale ScaleTest.cpp LIBS skeleton::core)
 skeleton_test(test_joint_allocator JointAllocatorTest.cpp LIBS skeleton::core)
-# The allocator's header is private to the core library.
+skeleton_test(test_huge_pages HugePagesTest.cpp LIBS skeleton::core)
+# The allocator's and the huge-page helpers' headers are private to the core.
 target_include_directories(test_joint_allocator PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+target_include_directories(test_huge_pages PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
