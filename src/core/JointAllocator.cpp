@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <new>
+#include <utility>
 
 #include "HugePages.h"
 #include "skeleton/Joint.h"
@@ -59,7 +60,8 @@ Slab* slabOf(void* slot) {
 struct Pool {
     std::mutex mutex;
     Slab* open = nullptr;
-    std::size_t slabs = 0;
+    Slab* spare = nullptr;  // One emptied slab kept for the next joints.
+    std::size_t slabs = 0;  // Including the spare.
     std::size_t live = 0;
 
     void link(Slab* s) {
@@ -96,6 +98,10 @@ void* allocateJoint() {
     Pool& p = pool();
     std::lock_guard<std::mutex> lock(p.mutex);
     Slab* s = p.open;
+    if (!s && p.spare) {
+        s = std::exchange(p.spare, nullptr);
+        p.link(s);
+    }
     if (!s) {
         void* block = std::aligned_alloc(kSlabBytes, kSlabBytes);
         if (!block) {
@@ -140,6 +146,15 @@ void deallocateJoint(void* joint) noexcept {
         if (s->listed) {
             p.unlink(s);
         }
+        if (!p.spare) {
+            // Kept, as good as new: a program that makes and deletes a few
+            // joints over and over would otherwise map, fault and unmap a
+            // 2 MiB page each time.
+            s->freeSlots = nullptr;
+            s->unused = kSlotsPerSlab;
+            p.spare = s;
+            return;
+        }
         s->~Slab();
         std::free(s);
         --p.slabs;
@@ -156,7 +171,7 @@ void deallocateJoint(void* joint) noexcept {
 JointAllocatorStats jointAllocatorStats() {
     Pool& p = pool();
     std::lock_guard<std::mutex> lock(p.mutex);
-    return {p.slabs, p.live};
+    return {p.slabs, p.live, p.spare ? std::size_t{1} : std::size_t{0}};
 }
 
 std::size_t jointsPerSlab() {

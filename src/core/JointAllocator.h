@@ -10,8 +10,10 @@
 // Joint` and `delete joint`, without those costs.
 //
 // A slab is freed as soon as its last joint is deleted, so loading a large
-// model and then a small one gives the memory back. Thread-safe: joints may be
-// made and deleted on any thread.
+// model and then a small one gives the memory back; only one emptied slab is
+// kept as a spare, so that making and deleting a few joints over and over
+// (loading small models in a loop) does not map and fault a fresh 2 MiB page
+// each time. Thread-safe: joints may be made and deleted on any thread.
 //
 // Under AddressSanitizer the slabs are bypassed (plain ::operator new), so the
 // sanitizers still see every joint: overflows, use after free, leaks.
@@ -24,10 +26,12 @@ namespace skel::detail {
 void* allocateJoint();
 void deallocateJoint(void* joint) noexcept;
 
-// For tests: slabs currently held and joints currently live in them.
+// For tests: slabs currently held (the spare included), joints currently
+// live in them, and whether an empty spare slab is held (0 or 1).
 struct JointAllocatorStats {
     std::size_t slabs = 0;
     std::size_t liveJoints = 0;
+    std::size_t spareSlabs = 0;
 };
 JointAllocatorStats jointAllocatorStats();
 

@@ -60,8 +60,12 @@ TEST(JointAllocator, SlabsComeAndGoWithTheirJoints) {
     const auto during = jointAllocatorStats();
     if (jointSlabsEnabled()) {
         EXPECT_EQ(during.liveJoints, before.liveJoints + n);
-        EXPECT_GE(during.slabs, before.slabs + 3);
-        EXPECT_LE(during.slabs, before.slabs + 4);
+        // Three slabs more than the joints already alive need (a spare
+        // held before is one of them), a fourth if theirs was nearly full.
+        const std::size_t held = before.slabs - before.spareSlabs;
+        EXPECT_GE(during.slabs, held + 3);
+        EXPECT_LE(during.slabs, held + 4);
+        EXPECT_EQ(during.spareSlabs, 0u);
     } else {
         EXPECT_EQ(during.slabs, 0u);
         EXPECT_EQ(during.liveJoints, 0u);
@@ -71,7 +75,28 @@ TEST(JointAllocator, SlabsComeAndGoWithTheirJoints) {
     }
     const auto after = jointAllocatorStats();
     EXPECT_EQ(after.liveJoints, before.liveJoints);
-    EXPECT_LE(after.slabs, before.slabs);  // Emptied slabs are given back.
+    // Emptied slabs are given back, all but one spare.
+    EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
+    EXPECT_LE(after.spareSlabs, 1u);
+    if (jointSlabsEnabled()) {
+        EXPECT_EQ(after.spareSlabs, 1u);
+    }
+}
+
+TEST(JointAllocator, ALoneJointMadeAndDeletedOverAndOverKeepsOneSlab) {
+    const auto before = jointAllocatorStats();
+    Joint* first = new Joint;
+    delete first;
+    for (int i = 0; i < 1000; ++i) {
+        Joint* j = new Joint;
+        j->index = i;
+        if (jointSlabsEnabled()) {
+            ASSERT_EQ(j, first) << "the spare slab's first slot, every time";
+            ASSERT_LE(jointAllocatorStats().slabs, std::max<std::size_t>(before.slabs, 1));
+        }
+        delete j;
+    }
+    EXPECT_EQ(jointAllocatorStats().liveJoints, before.liveJoints);
 }
 
 TEST(JointAllocator, FreedSlotsAreReusedInAnyOrder) {
@@ -143,5 +168,6 @@ TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
     }
     const auto after = jointAllocatorStats();
     EXPECT_EQ(after.liveJoints, before.liveJoints);
-    EXPECT_LE(after.slabs, before.slabs);
+    EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
+    EXPECT_LE(after.spareSlabs, 1u);
 }
