@@ -12,7 +12,11 @@ out=build/bench/results
 mkdir -p "$out"
 b=build/bench/bench
 # Five runs of each; the table takes the minimum (bench/Stats.h says why).
-reps=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+# The runs of all benchmarks are interleaved in random order, so that a slow
+# spell of the machine, which can last minutes, is shared out instead of
+# falling on every run of one figure.
+reps=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+      --benchmark_enable_random_interleaving=true)
 "$b/bench_transforms" --benchmark_min_time=0.3 "${reps[@]}" --benchmark_format=json >"$out/transforms.json"
 "$b/bench_load" "${reps[@]}" --benchmark_format=json >"$out/load.json"
 "$b/bench_load" --memory >"$out/memory.json"
