@@ -1,4 +1,5 @@
-// Bones: the cylinder mesh, shaded per fragment (lighting.glsl goes first).
+// Bones with joints hidden: the closed cylinder mesh, shaded per fragment
+// (lighting.glsl goes first).
 in vec3 v_normal;
 in vec3 v_viewPos;
 flat in int v_instance;

@@ -1,6 +1,8 @@
 #version 330 core
-// Bones: the unit cylinder mesh, instanced; a_instance is the bone's matrix
-// from boneMatList. (Joints are ray-cast: sphere.vert.)
+// Bones when joints are hidden, so that their end caps show: the closed unit
+// cylinder mesh, instanced; a_instance is the bone's matrix from boneMatList.
+// (With joints drawn, bones are ray-cast tubes, tube.vert, and joints are
+// ray-cast spheres, sphere.vert.)
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 a_instance;  // locations 2..5
