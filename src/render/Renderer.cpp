@@ -166,10 +166,12 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
     glUniform1i(m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
+    setSamplePositions(m_sphereProgram);
     upload(m_spheres, frame.joints, frame.jointCount);
-    // Each quad faces the eye. The fragment's alpha is the pixel's share
-    // inside the outline: it picks that share of the samples, and is not
-    // stored (the image stays opaque; llvmpipe ignores GL_SAMPLE_ALPHA_TO_ONE).
+    // Each quad faces the eye. The fragment's alpha is the share of the
+    // pixel's samples inside the outline: alpha-to-coverage covers that many
+    // samples, as a mesh's edge would, and the alpha itself is not stored
+    // (the image stays opaque; llvmpipe ignores GL_SAMPLE_ALPHA_TO_ONE).
     glDisable(GL_CULL_FACE);
     glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
@@ -192,6 +194,25 @@ void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4
     glEnable(GL_CULL_FACE);
     ++m_stats.drawCalls;
     m_stats.vertices += 4 * frame.boneCount;
+}
+
+// The offsets from the pixel centre of the bound framebuffer's samples, for
+// sphere.frag's coverage. Four are passed whatever the target has: with fewer
+// they repeat (two samples count twice each), with none all four are the
+// centre (an aliased edge, as without multisampling).
+void Renderer::setSamplePositions(const ShaderProgram& program) {
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    glm::vec4 x(0.0f);
+    glm::vec4 y(0.0f);
+    for (int i = 0; i < 4 && samples > 0; ++i) {
+        float position[2] = {0.5f, 0.5f};
+        glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i % samples), position);
+        x[i] = position[0] - 0.5f;
+        y[i] = position[1] - 0.5f;
+    }
+    glUniform4fv(program.uniform("u_sampleX"), 1, glm::value_ptr(x));
+    glUniform4fv(program.uniform("u_sampleY"), 1, glm::value_ptr(y));
 }
 
 void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& style,

@@ -98,6 +98,7 @@ class Renderer {
                      const glm::mat4& projection);
     void drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
                    const glm::mat4& projection);
+    static void setSamplePositions(const ShaderProgram& program);
     static void setCommonUniforms(const ShaderProgram& program, const Style& style,
                                   const glm::mat4& modelView, const glm::mat4& projection);
 
