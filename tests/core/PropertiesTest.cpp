@@ -83,6 +83,15 @@ bool isDescendant(const RandomTree& t, int j, int ancestor) {
     return false;
 }
 
+// Loads the tree into m and turns every joint by random angles.
+void loadAndPose(const RandomTree& t, std::mt19937& rng,
+                 std::uniform_real_distribution<float>& angle, SkeletalModel& m) {
+    ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
+    for (int i = 0; i < static_cast<int>(t.parents.size()); ++i) {
+        ASSERT_TRUE(m.setJointTransform(i, angle(rng), angle(rng), angle(rng)));
+    }
+}
+
 }  // namespace
 
 TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
@@ -133,10 +142,7 @@ TEST(Properties, RotatingAJointMovesExactlyItsDescendants) {
         const int n = 2 + static_cast<int>(rng() % 30);
         const RandomTree t = makeTree(rng, n);
         SkeletalModel m;
-        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
-        for (int i = 0; i < n; ++i) {
-            ASSERT_TRUE(m.setJointTransform(i, angle(rng), angle(rng), angle(rng)));
-        }
+        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
         const auto before = m.jointMatList;
         const auto bonesBefore = m.boneMatList;
         const int i = static_cast<int>(rng() % n);
@@ -170,10 +176,7 @@ TEST(Properties, PosesRoundTripThroughPoseFiles) {
         const int n = 1 + static_cast<int>(rng() % 20);
         const RandomTree t = makeTree(rng, n);
         SkeletalModel m;
-        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
-        for (int i = 0; i < n; ++i) {
-            ASSERT_TRUE(m.setJointTransform(i, angle(rng), angle(rng), angle(rng)));
-        }
+        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
         skel::Pose back;
         skel::Diagnostic d;
         ASSERT_TRUE(skel::parsePose(skel::formatPose(m.pose()), "r.pose", n, back, d)) << d.str();
@@ -196,10 +199,7 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
         const int n = 1 + static_cast<int>(rng() % 40);
         const RandomTree t = makeTree(rng, n);
         SkeletalModel m;
-        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
-        for (int i = 0; i < n; ++i) {
-            ASSERT_TRUE(m.setJointTransform(i, angle(rng), angle(rng), angle(rng)));
-        }
+        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
         const std::vector<glm::mat4> joints = m.jointMatList;
         const std::vector<glm::mat4> bones = m.boneMatList;
         Joint* root = const_cast<Joint*>(m.rootJoint());
