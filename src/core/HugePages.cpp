@@ -1,9 +1,16 @@
 #include "HugePages.h"
 
 #include <cstdint>
+#include <cstdlib>
+
+#include "skeleton/HugePageHeap.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#include <unistd.h>
+#endif
 #if !defined(MADV_COLLAPSE)
 #define MADV_COLLAPSE 25  // Linux 6.1; glibc 2.36's headers predate it.
 #endif
@@ -69,3 +76,41 @@ void reserveLarge(std::string& s, std::size_t n) {
 }
 
 }  // namespace skel::detail
+
+namespace skel {
+
+bool useHugePageHeap(std::size_t reserveBytes) {
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+    using detail::kHugePageBytes;
+    constexpr int kLargestMmapThreshold = 32 << 20;  // glibc's limit on LP64.
+    constexpr int kDefaultTopPad = 128 << 10;        // mallopt(3).
+    if (reserveBytes < kHugePageBytes || reserveBytes > (std::size_t{1} << 30)) {
+        return false;
+    }
+    // A sanitizer's malloc accepts mallopt and ignores it (returns 0).
+    if (::mallopt(M_MMAP_THRESHOLD, kLargestMmapThreshold) != 1) {
+        return false;
+    }
+    const int reserve = static_cast<int>(reserveBytes);
+    ::mallopt(M_TRIM_THRESHOLD, reserve + kLargestMmapThreshold);  // Keep what was freed.
+    ::mallopt(M_TOP_PAD, reserve);
+    // One block smaller than the threshold makes malloc extend the heap by
+    // it plus the pad; once freed, all of it is the heap's free top.
+    const auto before = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+    void* block = std::malloc(kHugePageBytes);
+    const auto after = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+    std::free(block);
+    ::mallopt(M_TOP_PAD, kDefaultTopPad);
+    if (!block || after < before + reserveBytes) {
+        return false;  // The heap could not grow in place (malloc fell back to mmap).
+    }
+    const std::uintptr_t first = (before + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+    const std::uintptr_t last = after & ~(kHugePageBytes - 1);
+    return ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) == 0;
+#else
+    (void)reserveBytes;
+    return false;
+#endif
+}
+
+}  // namespace skel

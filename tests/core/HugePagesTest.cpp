@@ -4,9 +4,14 @@
 // bench/bench_load.cpp measures.)
 #include "HugePages.h"
 
+#include "skeleton/HugePageHeap.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <numeric>
 #include <random>
 #include <string>
@@ -56,4 +61,46 @@ TEST(HugePages, ReserveLargeKeepsTheElementsAndRoundsTheCapacity) {
     EXPECT_EQ(s, "the text so far");
     EXPECT_GE(s.capacity(), n);
     EXPECT_EQ(s.capacity() + 1, hugePageCapacity(n + 1));  // With the terminator.
+}
+
+namespace {
+
+// The VmFlags of the mapping that holds `address`, from /proc/self/smaps.
+std::string vmFlagsAt(const void* address) {
+    const auto a = reinterpret_cast<std::uintptr_t>(address);
+    std::ifstream smaps("/proc/self/smaps");
+    std::string line;
+    bool inside = false;
+    while (std::getline(smaps, line)) {
+        unsigned long begin = 0, end = 0;
+        // A mapping's first line is "begin-end perms ..."; no field line
+        // starts with hex digits and a dash.
+        if (std::sscanf(line.c_str(), "%lx-%lx", &begin, &end) == 2) {
+            inside = begin <= a && a < end;
+        } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+            return line;
+        }
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(HugePageHeap, LargeBlocksThenComeFromAnAdvisedHeap) {
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizer's malloc ignores mallopt; the call must say so.
+    EXPECT_FALSE(skel::useHugePageHeap());
+#else
+    ASSERT_TRUE(skel::useHugePageHeap(std::size_t{64} << 20));
+    // 8 MiB is far over glibc's usual 128 KiB mmap threshold, so without the
+    // policy it would be a mapping of its own, without the advice.
+    void* block = std::malloc(std::size_t{8} << 20);
+    ASSERT_NE(block, nullptr);
+    const std::string flags = vmFlagsAt(static_cast<char*>(block) + (std::size_t{4} << 20));
+    std::free(block);
+    EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;  // VM_HUGEPAGE.
+    // Out-of-range reserves are refused.
+    EXPECT_FALSE(skel::useHugePageHeap(0));
+    EXPECT_FALSE(skel::useHugePageHeap(std::size_t{1} << 40));
+#endif
 }
