@@ -16,7 +16,7 @@ set_target_properties(skeleton_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Shader sources, embedded as strings.
 set(shader_cpp)
-foreach(shader bone.vert bone.frag tube.vert tube.frag sphere.vert sphere.frag lighting.glsl lines.vert lines.frag)
+foreach(shader bone.vert bone.frag tube.vert tube.frag sphere.vert sphere.frag lighting.glsl lines.vert lines.frag resolve.vert resolve.frag)
     string(MAKE_C_IDENTIFIER ${shader} id)
     set(out ${CMAKE_CURRENT_BINARY_DIR}/shader_${id}.cpp)
     add_custom_command(

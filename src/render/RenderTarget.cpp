@@ -1,21 +1,28 @@
 #include "render/RenderTarget.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "render/GlCheck.h"
+
+namespace skel {
+std::string_view shader_resolve_vert();
+std::string_view shader_resolve_frag();
+}  // namespace skel
 
 namespace skel::render {
 
 RenderTarget::~RenderTarget() {
     release();
+    glDeleteVertexArrays(1, &m_resolveVao);
 }
 
 void RenderTarget::release() {
     glDeleteFramebuffers(1, &m_msaaFbo);
     glDeleteFramebuffers(1, &m_resolveFbo);
-    glDeleteRenderbuffers(1, &m_msaaColor);
-    glDeleteRenderbuffers(1, &m_msaaDepth);
+    glDeleteTextures(1, &m_msaaColor);
+    glDeleteTextures(1, &m_msaaDepth);
     glDeleteRenderbuffers(1, &m_resolveColor);
     m_msaaFbo = m_resolveFbo = m_msaaColor = m_msaaDepth = m_resolveColor = 0;
     m_width = m_height = 0;
@@ -26,21 +33,40 @@ bool RenderTarget::resize(int width, int height, std::string* error) {
         return true;
     }
     release();
-    GLint maxSamples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    m_samples = std::clamp(static_cast<int>(maxSamples), 0, kWantedSamples);
+    if (!m_resolveProgram.id()) {
+        if (!m_resolveProgram.build(shader_resolve_vert(), shader_resolve_frag(), error)) {
+            return false;
+        }
+        glGenVertexArrays(1, &m_resolveVao);  // Core profile draws need one, even empty.
+    }
+    // Both attachments are multisample textures: then they are sure to get
+    // the same sample count, which a texture and a renderbuffer are not.
+    GLint maxColorSamples = 0, maxDepthSamples = 0;
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxColorSamples);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &maxDepthSamples);
+    // A multisample texture has at least one sample; one is plain sampling.
+    m_samples = std::clamp(std::min(maxColorSamples, maxDepthSamples), 1, kWantedSamples);
+    glUseProgram(m_resolveProgram.id());
+    glUniform1i(m_resolveProgram.uniform("u_color"), 0);
+    glUniform1i(m_resolveProgram.uniform("u_samples"), m_samples);
+    glUseProgram(0);
 
-    glGenRenderbuffers(1, &m_msaaColor);
-    glBindRenderbuffer(GL_RENDERBUFFER, m_msaaColor);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, m_samples, GL_RGBA8, width, height);
-    glGenRenderbuffers(1, &m_msaaDepth);
-    glBindRenderbuffer(GL_RENDERBUFFER, m_msaaDepth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, m_samples, GL_DEPTH_COMPONENT24, width,
-                                     height);
+    // The colour's samples are read by the resolve.
+    glGenTextures(1, &m_msaaColor);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m_msaaColor);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, m_samples, GL_RGBA8, width, height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glGenTextures(1, &m_msaaDepth);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m_msaaDepth);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, m_samples, GL_DEPTH_COMPONENT24, width,
+                            height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glGenFramebuffers(1, &m_msaaFbo);
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_msaaColor);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_msaaDepth);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           m_msaaColor, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE,
+                           m_msaaDepth, 0);
     const GLenum msaaStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
     glGenRenderbuffers(1, &m_resolveColor);
@@ -56,8 +82,11 @@ bool RenderTarget::resize(int width, int height, std::string* error) {
 
     if (msaaStatus != GL_FRAMEBUFFER_COMPLETE || resolveStatus != GL_FRAMEBUFFER_COMPLETE) {
         if (error) {
+            char status[16];
+            std::snprintf(status, sizeof status, "0x%04X",
+                          msaaStatus != GL_FRAMEBUFFER_COMPLETE ? msaaStatus : resolveStatus);
             *error = "cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
-                     " framebuffer (status 0x" + std::to_string(msaaStatus) + ")";
+                     " framebuffer (status " + status + ")";
         }
         release();
         return false;
@@ -72,12 +101,27 @@ void RenderTarget::bind() const {
     glViewport(0, 0, m_width, m_height);
 }
 
+// A full-viewport triangle through resolve.frag rather than
+// glBlitFramebuffer: the same mean of the samples, but llvmpipe builds its
+// blit's shaders afresh in every process (about 50 ms of a 13-joint
+// skeleton-cli render), while this program's come from Mesa's shader cache.
 void RenderTarget::resolveTo(GLuint target) const {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaaFbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, m_width, m_height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glUseProgram(m_resolveProgram.id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m_msaaColor);
+    glBindVertexArray(m_resolveVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glUseProgram(0);
     checkGl("RenderTarget::resolveTo");
 }
 

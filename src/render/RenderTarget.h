@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/Gl.h"
+#include "render/Shader.h"
 
 namespace skel::render {
 
@@ -21,13 +22,16 @@ class RenderTarget {
     ~RenderTarget();
 
     // (Re)allocates for a width x height frame; a no-op when the size is the
-    // same. Uses 4x MSAA, or the most the context offers.
+    // same. Uses 4x MSAA, or the most the context offers (at least one
+    // sample: the colour is a multisample texture either way).
     bool resize(int width, int height, std::string* error);
 
     // Binds the multisampled framebuffer and sets the viewport to all of it.
     void bind() const;
 
-    // Resolves the frame into framebuffer `target` (0: the window's back buffer).
+    // Resolves the frame into framebuffer `target` (0: the window's back
+    // buffer), which is left bound, with a viewport of the frame's size and
+    // depth test, face culling and blending off.
     void resolveTo(GLuint target) const;
 
     // Resolves and reads the frame back: RGBA8, rows top to bottom.
@@ -43,6 +47,8 @@ class RenderTarget {
     int m_width = 0, m_height = 0, m_samples = 0;
     GLuint m_msaaFbo = 0, m_msaaColor = 0, m_msaaDepth = 0;
     GLuint m_resolveFbo = 0, m_resolveColor = 0;
+    ShaderProgram m_resolveProgram;  // Built on the first resize, kept across sizes.
+    GLuint m_resolveVao = 0;
 };
 
 }  // namespace skel::render
