@@ -28,17 +28,32 @@ void RenderTarget::release() {
     m_width = m_height = 0;
 }
 
+// The resolve program for m_samples samples, built once (the count is
+// fixed by the context, so it never changes in practice).
+bool RenderTarget::buildResolve(std::string* error) {
+    if (m_resolveProgram.id() && m_resolveSamples == m_samples) {
+        return true;
+    }
+    std::string fragment(shader_resolve_frag());
+    fragment.insert(fragment.find('\n') + 1, "#define SAMPLES " + std::to_string(m_samples) + "\n");
+    if (!m_resolveProgram.build(shader_resolve_vert(), fragment, error)) {
+        return false;
+    }
+    m_resolveSamples = m_samples;
+    glUseProgram(m_resolveProgram.id());
+    glUniform1i(m_resolveProgram.uniform("u_color"), 0);
+    glUseProgram(0);
+    if (!m_resolveVao) {
+        glGenVertexArrays(1, &m_resolveVao);  // Core profile draws need one, even empty.
+    }
+    return true;
+}
+
 bool RenderTarget::resize(int width, int height, std::string* error) {
     if (width == m_width && height == m_height && m_msaaFbo) {
         return true;
     }
     release();
-    if (!m_resolveProgram.id()) {
-        if (!m_resolveProgram.build(shader_resolve_vert(), shader_resolve_frag(), error)) {
-            return false;
-        }
-        glGenVertexArrays(1, &m_resolveVao);  // Core profile draws need one, even empty.
-    }
     // Both attachments are multisample textures: then they are sure to get
     // the same sample count, which a texture and a renderbuffer are not.
     GLint maxColorSamples = 0, maxDepthSamples = 0;
@@ -46,10 +61,9 @@ bool RenderTarget::resize(int width, int height, std::string* error) {
     glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &maxDepthSamples);
     // A multisample texture has at least one sample; one is plain sampling.
     m_samples = std::clamp(std::min(maxColorSamples, maxDepthSamples), 1, kWantedSamples);
-    glUseProgram(m_resolveProgram.id());
-    glUniform1i(m_resolveProgram.uniform("u_color"), 0);
-    glUniform1i(m_resolveProgram.uniform("u_samples"), m_samples);
-    glUseProgram(0);
+    if (!buildResolve(error)) {
+        return false;
+    }
 
     // The colour's samples are read by the resolve.
     glGenTextures(1, &m_msaaColor);

@@ -43,11 +43,13 @@ class RenderTarget {
 
   private:
     void release();
+    bool buildResolve(std::string* error);
 
     int m_width = 0, m_height = 0, m_samples = 0;
     GLuint m_msaaFbo = 0, m_msaaColor = 0, m_msaaDepth = 0;
     GLuint m_resolveFbo = 0, m_resolveColor = 0;
     ShaderProgram m_resolveProgram;  // Built on the first resize, kept across sizes.
+    int m_resolveSamples = 0;        // The sample count it was built for.
     GLuint m_resolveVao = 0;
 };
 

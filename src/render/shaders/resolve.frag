@@ -2,15 +2,16 @@
 // The multisample resolve: each pixel is the mean of its samples, the box
 // filter glBlitFramebuffer applies. (Done in a shader because llvmpipe's blit
 // compiles its own shaders afresh in every process, ~50 ms; this program's
-// compiled code comes from Mesa's shader cache.)
+// compiled code comes from Mesa's shader cache.) RenderTarget defines
+// SAMPLES, the frame's sample count, after the #version line: a constant
+// loop unrolls, which llvmpipe runs in half the time of one over a uniform.
 uniform sampler2DMS u_color;
-uniform int u_samples;
 out vec4 o_color;
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 sum = vec4(0.0);
-    for (int i = 0; i < u_samples; ++i) {
+    for (int i = 0; i < SAMPLES; ++i) {
         sum += texelFetch(u_color, pixel, i);
     }
-    o_color = sum / float(u_samples);
+    o_color = sum / float(SAMPLES);
 }
