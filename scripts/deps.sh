@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
     build-essential cmake pkg-config
     libglm-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-    libglfw3-dev libosmesa6-dev libstb-dev libimgui-dev python3-glad
+    libglfw3-dev libosmesa6-dev libstb-dev zlib1g-dev libimgui-dev python3-glad
     xvfb xdotool imagemagick clang-format clang libclang-rt-14-dev
 )
 

@@ -1,13 +1,49 @@
 #include "image/Image.h"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
 #include "skeleton/Pose.h"
 #include "skeleton/SkelFile.h"
 
-// Debian's libstb builds the implementations into libstb.so.
+namespace {
+
+// stb_image_write's hook for the deflate step (STBIW_ZLIB_COMPRESS): zlib's,
+// at stb's compression level. Returns a malloc'd buffer (stb frees it), or
+// null when zlib fails.
+unsigned char* deflateWithZlib(unsigned char* data, int length, int* outLength, int level) {
+    z_stream stream{};
+    if (deflateInit(&stream, level) != Z_OK) {
+        return nullptr;
+    }
+    const uLong bound = deflateBound(&stream, static_cast<uLong>(length));
+    auto* out = static_cast<unsigned char*>(std::malloc(bound));
+    stream.next_in = data;
+    stream.avail_in = static_cast<uInt>(length);
+    stream.next_out = out;
+    stream.avail_out = static_cast<uInt>(bound);
+    const bool ok = out && deflate(&stream, Z_FINISH) == Z_STREAM_END;
+    *outLength = static_cast<int>(stream.total_out);
+    deflateEnd(&stream);
+    if (!ok) {
+        std::free(out);
+        return nullptr;
+    }
+    return out;
+}
+
+}  // namespace
+
+// stb_image (reading) comes built in Debian's libstb.so. The writer is
+// compiled here from Debian's header, so that it can use zlib's deflate; its
+// functions are static to this file, apart from libstb.so's copies.
 #include <stb_image.h>
+#define STBIW_ZLIB_COMPRESS deflateWithZlib
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
 
 namespace skel {
@@ -19,13 +55,28 @@ bool writePng(const std::string& path, const Image& image, Diagnostic& diag) {
     }
     stbi_write_png_compression_level = kPngCompressionLevel;
     stbi_write_force_png_filter = kPngRowFilter;
+    // Opaque (every render is): three channels, a quarter less to compress.
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    bool opaque = true;
+    for (std::size_t i = 0; i < pixels && opaque; ++i) {
+        opaque = image.rgba[i * 4 + 3] == 255;
+    }
+    std::vector<std::uint8_t> rgb;
+    if (opaque) {
+        rgb.resize(pixels * 3);
+        for (std::size_t i = 0; i < pixels; ++i) {
+            std::copy_n(image.rgba.data() + i * 4, 3, rgb.data() + i * 3);
+        }
+    }
+    const int channels = opaque ? 3 : 4;
+    const std::uint8_t* data = opaque ? rgb.data() : image.rgba.data();
     std::string png;
-    const auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+    const auto append = [](void* context, void* bytes, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(bytes),
                                                    static_cast<std::size_t>(size));
     };
-    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
-                                image.width * 4)) {
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, channels, data,
+                                image.width * channels)) {
         return fail(&diag, path, 0, "PNG encoding failed");
     }
     return writeFileAtomically(path, png, diag);

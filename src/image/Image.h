@@ -20,14 +20,20 @@ struct Image {
 };
 
 // PNG encoding, chosen by measurement on an 800x600 render (mostly flat
-// background, anti-aliased edges):
-// - zlib level 1, the fastest that still compresses; stb's default 8 costs
-//   ~15 ms more for under 1% smaller files.
-// - PNG row filter 0 (none) for every row. By default stb tries all five
-//   filters on each row and keeps the best, which doubles the encoding time
-//   (~46 -> ~24 ms) to save ~7% of the file (41 vs 38 KB).
+// background, anti-aliased edges), in ms and KB:
+//                                  RGBA          RGB (opaque)
+//   stb's own deflate, any level   18  / 42      -
+//   zlib level 1, no row filter     4.5 / 35      2.3 / 28
+//   zlib level 1, filter "up"       9.8 / 31      2.6 / 26
+//   zlib level 6, filter "up"      12.6 / 22      5.0 / 19
+//   zlib level 1, best filter/row  20   / 31     10.6 / 26
+// So stb's PNG writer is given zlib's deflate (stb's ignores the level: its
+// files came out the same at every one), opaque images are written as RGB,
+// and every row uses the "up" filter at zlib level 1: nearly the fastest,
+// and smaller than stb's own at any setting. Level 6 would save a quarter of
+// the bytes for twice the time.
 inline constexpr int kPngCompressionLevel = 1;
-inline constexpr int kPngRowFilter = 0;
+inline constexpr int kPngRowFilter = 2;  // "Up": the difference from the row above.
 
 // Writes a PNG atomically (temporary file, then rename): a failure leaves any
 // old file as it was and names the path and the reason.

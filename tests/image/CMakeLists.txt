@@ -1,0 +1,1 @@
+skeleton_test(test_image ImageTest.cpp LIBS skeleton_image)
