@@ -91,6 +91,11 @@ TEST(HugePageHeap, LargeBlocksThenComeFromAnAdvisedHeap) {
     // The sanitizer's malloc ignores mallopt; the call must say so.
     EXPECT_FALSE(skel::useHugePageHeap());
 #else
+    if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled")) {
+        // A kernel built without transparent huge pages refuses the advice.
+        EXPECT_FALSE(skel::useHugePageHeap());
+        return;
+    }
     ASSERT_TRUE(skel::useHugePageHeap(std::size_t{64} << 20));
     // 8 MiB is far over glibc's usual 128 KiB mmap threshold, so without the
     // policy it would be a mapping of its own, without the advice.
