@@ -55,6 +55,21 @@ TEST(CliCheck, DefaultsToTheBuiltInFigure) {
     EXPECT_EQ(r.out, "<built-in human.skel>: 13 joints, 12 bones, depth 5, root joint 0\n");
 }
 
+// OSMesa (and the libLLVM it brings, ~60 ms of loading) is opened only to
+// draw. The dynamic loader says what it opens under LD_DEBUG=files.
+TEST(Cli, OnlyRenderLoadsOsmesa) {
+    const std::string png = skeltest::tmpPath("osmesa.png");
+    const CliRun check = cli("check", "LD_DEBUG=files");
+    const CliRun dump = cli("dump", "LD_DEBUG=files");
+    const CliRun render = cli("render -o " + png, "LD_DEBUG=files");
+    ASSERT_EQ(check.status, 0) << check.err;
+    ASSERT_EQ(dump.status, 0) << dump.err;
+    ASSERT_EQ(render.status, 0) << render.err;
+    EXPECT_EQ(check.err.find("libOSMesa"), std::string::npos) << check.err;
+    EXPECT_EQ(dump.err.find("libOSMesa"), std::string::npos) << dump.err;
+    EXPECT_NE(render.err.find("libOSMesa"), std::string::npos) << "the loader's log is read";
+}
+
 TEST(CliCheck, BadFileIsExitOneWithFileAndLine) {
     const std::string path = skeltest::writeTmp("cli-bad.skel", "0 0 0 -1\n0 0 abc 0\n");
     const CliRun r = cli("check " + path);
