@@ -66,7 +66,8 @@ TEST(HugePages, ReserveLargeKeepsTheElementsAndRoundsTheCapacity) {
 namespace {
 
 // The VmFlags of the mapping that holds `address`, from /proc/self/smaps.
-std::string vmFlagsAt(const void* address) {
+// (Unused under ASan, where there is no policy to look at.)
+[[maybe_unused]] std::string vmFlagsAt(const void* address) {
     const auto a = reinterpret_cast<std::uintptr_t>(address);
     std::ifstream smaps("/proc/self/smaps");
     std::string line;
