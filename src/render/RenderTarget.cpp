@@ -117,7 +117,7 @@ void RenderTarget::bind() const {
 
 // A full-viewport triangle through resolve.frag rather than
 // glBlitFramebuffer: the same mean of the samples, but llvmpipe builds its
-// blit's shaders afresh in every process (about 50 ms of a 13-joint
+// blit's shaders afresh in every process (about 55 ms of a 13-joint
 // skeleton-cli render), while this program's come from Mesa's shader cache.
 void RenderTarget::resolveTo(GLuint target) const {
     glBindFramebuffer(GL_FRAMEBUFFER, target);
