@@ -5,6 +5,11 @@
 //       copied at every call, each bone's rotation rebuilt with acos/rotate
 //   (c) floor: read 64 bytes and write 64 (joints) or 128 (with bones) bytes
 //       per joint: the traffic the job cannot avoid
+//   (d) reference, not the design: a flat loop over arrays in parents-first
+//       order, world[i] = world[parent[i]] * local[i], with each bone's local
+//       matrix computed before the timed loop - the most favourable design
+//       that gives up the recursion, to show how near the floor any design
+//       gets on this machine
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -154,6 +159,70 @@ void FloorJointsAndBones(benchmark::State& state) {
     floorLoop(state, 2);
 }
 
+// --- (d) the flat reference -----------------------------------------------------
+
+// The model as arrays, in parents-first order (by depth: a parent is one level
+// above its children), with the bone local matrices made in advance: bone
+// matrices depend on the offsets only, and no pose changes those.
+struct FlatModel {
+    std::vector<int> parent;  // Position in these arrays of each joint's parent; -1 for the root.
+    std::vector<glm::mat4> local, boneLocal, world, bone;
+
+    explicit FlatModel(const SkeletalModel& m) {
+        const std::size_t n = m.jointCount();
+        std::vector<int> order, at(n);
+        for (int d = 0; d <= m.maxDepth(); ++d) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (m.depth(static_cast<int>(i)) == d) {
+                    at[i] = static_cast<int>(order.size());
+                    order.push_back(static_cast<int>(i));
+                }
+            }
+        }
+        for (const int j : order) {
+            parent.push_back(m.parent(j) < 0 ? -1 : at[static_cast<std::size_t>(m.parent(j))]);
+            local.push_back(m.joints()[static_cast<std::size_t>(j)]->transform);
+            boneLocal.push_back(skel::boneLocalMatrix(m.offset(j)));
+        }
+        world.resize(n);
+        bone.resize(n);
+    }
+
+    // Joint 0 is the root: parents first.
+    void joints() {
+        world[0] = local[0];
+        for (std::size_t i = 1; i < local.size(); ++i) {
+            world[i] = world[static_cast<std::size_t>(parent[i])] * local[i];
+        }
+    }
+    void jointsAndBones() {
+        world[0] = local[0];
+        for (std::size_t i = 1; i < local.size(); ++i) {
+            const glm::mat4 w = world[static_cast<std::size_t>(parent[i])];
+            world[i] = w * local[i];
+            bone[i - 1] = w * boneLocal[i];
+        }
+    }
+};
+
+void FlatJoints(benchmark::State& state) {
+    FlatModel f(model(Shape(state.range(0)), int(state.range(1))));
+    for (auto _ : state) {
+        f.joints();
+        benchmark::DoNotOptimize(f.world.data());
+    }
+    perJoint(state, f.local.size());
+}
+
+void FlatJointsAndBones(benchmark::State& state) {
+    FlatModel f(model(Shape(state.range(0)), int(state.range(1))));
+    for (auto _ : state) {
+        f.jointsAndBones();
+        benchmark::DoNotOptimize(f.bone.data());
+    }
+    perJoint(state, f.local.size());
+}
+
 void shapes(benchmark::internal::Benchmark* b) {
     b->Args({kHuman, 1000})->Args({kHuman, 100000})->Args({kHuman, 1000000});
     b->Args({kStar, 100000})->Args({kChain, 10000});
@@ -170,4 +239,6 @@ BENCHMARK(BaselineJoints)->Apply(shapes);
 BENCHMARK(BaselineJointsAndBones)->Apply(shapes);
 BENCHMARK(FloorJoints)->Apply(shapes);
 BENCHMARK(FloorJointsAndBones)->Apply(shapes);
+BENCHMARK(FlatJoints)->Apply(shapes);
+BENCHMARK(FlatJointsAndBones)->Apply(shapes);
 BENCHMARK_MAIN();
