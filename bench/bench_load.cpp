@@ -4,6 +4,9 @@
 //   (b) textbook: ifstream >> tx >> ty >> tz >> parent, new Joint,
 //       m_joints[parent]->children.push_back - no validation, no transforms
 //   (c) floor: read the file into memory and std::from_chars over it
+//   (d) reference, not the design: the floor plus the least the assignment
+//       asks of a loader - one `new Joint` per line, m_joints, and each
+//       parent's children.push_back - with no checks and no matrices
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -98,29 +101,77 @@ void Baseline(benchmark::State& state) {
     setCounters(state, path, joints);
 }
 
+std::string readWhole(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    std::fseek(f, 0, SEEK_END);
+    std::string text(static_cast<std::size_t>(std::ftell(f)), '\0');
+    std::fseek(f, 0, SEEK_SET);
+    text.resize(std::fread(text.data(), 1, text.size(), f));
+    std::fclose(f);
+    return text;
+}
+
+const char* skipSpace(const char* p, const char* end) {
+    while (p < end && (*p == ' ' || *p == '\n')) {
+        ++p;
+    }
+    return p;
+}
+
 void Floor(benchmark::State& state) {
     const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
     const std::string path = fileFor(static_cast<int>(joints));
     for (auto _ : state) {
-        std::FILE* f = std::fopen(path.c_str(), "rb");
-        std::fseek(f, 0, SEEK_END);
-        std::string text(static_cast<std::size_t>(std::ftell(f)), '\0');
-        std::fseek(f, 0, SEEK_SET);
-        const std::size_t got = std::fread(text.data(), 1, text.size(), f);
-        std::fclose(f);
+        const std::string text = readWhole(path);
         const char* p = text.data();
-        const char* end = p + got;
+        const char* end = p + text.size();
         float sum = 0;
-        while (p < end) {
-            while (p < end && (*p == ' ' || *p == '\n')) {
-                ++p;
-            }
+        while ((p = skipSpace(p, end)) < end) {
             float v = 0;
             const auto r = std::from_chars(p, end, v);
             sum += v;
             p = r.ptr == p ? p + 1 : r.ptr;
         }
         benchmark::DoNotOptimize(sum);
+    }
+    setCounters(state, path, joints);
+}
+
+// The floor's parsing, building the assignment's tree from the generated
+// file (which it trusts: parents come first and every field is well formed).
+void TreeOnly(benchmark::State& state) {
+    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
+    const std::string path = fileFor(static_cast<int>(joints));
+    for (auto _ : state) {
+        const std::string text = readWhole(path);
+        const char* p = text.data();
+        const char* end = p + text.size();
+        TextbookModel model;
+        while ((p = skipSpace(p, end)) < end) {
+            glm::vec3 t;
+            bool ok = true;
+            for (int k = 0; k < 3; ++k) {
+                const auto r = std::from_chars(skipSpace(p, end), end, t[k]);
+                ok = ok && r.ec == std::errc();
+                p = r.ptr;
+            }
+            int parent = 0;
+            const auto r = std::from_chars(skipSpace(p, end), end, parent);
+            p = r.ptr;
+            if (!ok || r.ec != std::errc()) {
+                state.SkipWithError("the generated file did not parse");
+                break;
+            }
+            Joint* joint = new Joint;
+            joint->transform[3] = glm::vec4(t, 1.0f);
+            model.m_joints.push_back(joint);
+            if (parent == -1) {
+                model.m_rootJoint = joint;
+            } else {
+                model.m_joints[static_cast<std::size_t>(parent)]->children.push_back(joint);
+            }
+        }
+        benchmark::DoNotOptimize(model.m_rootJoint);
     }
     setCounters(state, path, joints);
 }
@@ -143,6 +194,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(Project)->Apply(sizes);
 BENCHMARK(Baseline)->Apply(sizes);
 BENCHMARK(Floor)->Apply(sizes);
+BENCHMARK(TreeOnly)->Apply(sizes);
 
 int main(int argc, char** argv) {
     // --memory: load and compute a 10^6-joint model once and print the peak
