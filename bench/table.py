@@ -50,6 +50,11 @@ for label, shape, n in [("human 10^3", 0, 1000), ("human 10^5", 0, 100000),
             "<= 3x floor, >= 8x baseline", pb <= 3 * fb and bb >= 8 * pb)
         rows[-1] = rows[-1][:7] + ((("met" if pb <= 3 * fb else "NOT met") + " (floor), " +
                                     ("met" if bb >= 8 * pb else "NOT met") + " (baseline)"),)
+        # How near the floor a design without the recursion gets (bench (d)).
+        row(f"  reference: flat parents-first loop, joints, {label}", tr("FlatJoints", shape, n),
+            "ns/joint", bj, fj)
+        row(f"  reference: flat loop, joints+bones, bone matrices made in advance, {label}",
+            tr("FlatJointsAndBones", shape, n), "ns/joint", bb, fb)
     else:
         row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj)
         row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb)
@@ -73,6 +78,10 @@ for n in (1000, 100000, 1000000):
         row(f"load 10^{len(str(n)) - 1} joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"])
     rows.append((f"  load 10^{len(str(n)) - 1}: MB/s project / baseline / floor",
                  f"{mbs:.0f}", f"{mbs_of(b):.0f}", f"{mbs_of(f):.0f}", "", "", "", ""))
+    if n == 1000000:
+        # The floor plus building the assignment's tree, nothing else (bench (d)).
+        row("  reference: from_chars + new Joint + children.push_back only, 10^6",
+            l[f"TreeOnly/{n}/real_time"]["real_time"], "ms", b["real_time"], f["real_time"])
 
 r = by_name(load("render.json"))
 p13 = r["Project/13/min_time:1.000/real_time"]
