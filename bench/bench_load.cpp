@@ -138,7 +138,8 @@ void Floor(benchmark::State& state) {
 }
 
 // The floor's parsing, building the assignment's tree from the generated
-// file (which it trusts: parents come first and every field is well formed).
+// file. It trusts the file to name each parent before its children; a field
+// that does not parse stops the benchmark with an error.
 void TreeOnly(benchmark::State& state) {
     const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
     const std::string path = fileFor(static_cast<int>(joints));
