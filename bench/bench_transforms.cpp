@@ -12,10 +12,12 @@
 //       gets on this machine
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <vector>
 
 #include "BenchModels.h"
@@ -170,14 +172,12 @@ struct FlatModel {
 
     explicit FlatModel(const SkeletalModel& m) {
         const std::size_t n = m.jointCount();
-        std::vector<int> order, at(n);
-        for (int d = 0; d <= m.maxDepth(); ++d) {
-            for (std::size_t i = 0; i < n; ++i) {
-                if (m.depth(static_cast<int>(i)) == d) {
-                    at[i] = static_cast<int>(order.size());
-                    order.push_back(static_cast<int>(i));
-                }
-            }
+        std::vector<int> order(n), at(n);
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int a, int b) { return m.depth(a) < m.depth(b); });
+        for (std::size_t k = 0; k < n; ++k) {
+            at[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
         }
         for (const int j : order) {
             parent.push_back(m.parent(j) < 0 ? -1 : at[static_cast<std::size_t>(m.parent(j))]);
