@@ -50,14 +50,19 @@ nlohmann::ordered_json matrixJson(const glm::mat4& m) {
     return a;
 }
 
+// "1 joint", "2 joints", "0 bones".
+std::string counted(std::size_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 int runCheck(const std::string& skelPath) {
     SkeletalModel model;
     if (!loadInputs(skelPath, "", model)) {
         return kExitInput;
     }
-    std::cout << model.sourceName() << ": " << model.jointCount() << " joints, "
-              << model.boneCount() << " bones, depth " << model.maxDepth() << ", root joint "
-              << model.rootIndex() << '\n';
+    std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
+              << counted(model.boneCount(), "bone") << ", depth " << model.maxDepth()
+              << ", root joint " << model.rootIndex() << '\n';
     return 0;
 }
 

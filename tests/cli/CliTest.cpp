@@ -55,6 +55,17 @@ TEST(CliCheck, DefaultsToTheBuiltInFigure) {
     EXPECT_EQ(r.out, "<built-in human.skel>: 13 joints, 12 bones, depth 5, root joint 0\n");
 }
 
+TEST(CliCheck, CountsInTheSingular) {
+    const std::string one = skeltest::writeTmp("one.skel", "0 0 0 -1\n");
+    const std::string two = skeltest::writeTmp("two.skel", "0 0 0 -1\n0 1 0 0\n");
+    const CliRun r1 = cli("check " + one);
+    const CliRun r2 = cli("check " + two);
+    EXPECT_EQ(r1.status, 0) << r1.err;
+    EXPECT_EQ(r2.status, 0) << r2.err;
+    EXPECT_EQ(r1.out, one + ": 1 joint, 0 bones, depth 0, root joint 0\n");
+    EXPECT_EQ(r2.out, two + ": 2 joints, 1 bone, depth 1, root joint 0\n");
+}
+
 // OSMesa (and the libLLVM it brings, ~60 ms of loading) is opened only to
 // draw. The dynamic loader says what it opens under LD_DEBUG=files.
 TEST(Cli, OnlyRenderLoadsOsmesa) {
