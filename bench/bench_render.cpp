@@ -208,4 +208,6 @@ BENCHMARK(Baseline)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();
+// A baseline frame of 10^5 joints takes minutes (10x the 10^4 one): one.
+BENCHMARK(Baseline)->Arg(100010)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();

@@ -93,7 +93,9 @@ b4 = r["Baseline/10011/iterations:3/real_time"]
 row("render 10^4 joints (ms/frame)", p4["real_time"], "ms", b4["real_time"], None, ">= 20x baseline",
     b4["real_time"] >= 20 * p4["real_time"])
 p5 = r["Project/100010/min_time:1.000/real_time"]
-row("render 10^5 joints (ms/frame)", p5["real_time"], "ms", target="< 2000 ms", met=p5["real_time"] < 2000)
+b5 = r["Baseline/100010/iterations:1/real_time"]
+row("render 10^5 joints (ms/frame)", p5["real_time"], "ms", b5["real_time"], None, "< 2000 ms",
+    p5["real_time"] < 2000)
 
 proc = load("process.json")
 # The whole-process time before the benchmarks issue's work: 257 ms, measured
