@@ -107,6 +107,9 @@ class SkeletalModel {
     // The name the skeleton was loaded under (a path, or the given name).
     const std::string& sourceName() const { return m_source; }
 
+    // For reading. Change joints only through setJointTransform and
+    // applyPose: the model keeps their angles, and its bones' axes (made from
+    // the offsets at load), in step with them.
     const std::vector<Joint*>& joints() const { return m_joints; }
     const Joint* rootJoint() const { return m_rootJoint; }
 
@@ -125,5 +128,12 @@ class SkeletalModel {
     MatrixStack m_matrixStack;
     skel::SkelData m_data;
     std::vector<glm::vec3> m_angles;  // Degrees, per joint.
+    // Per joint, columns 0 and 1 (the radius-scaled x and y axes) of the
+    // boneLocalMatrix of the bone that ends at it; unused for the root.
+    struct BoneAxes {
+        glm::vec3 x;
+        glm::vec3 y;
+    };
+    std::vector<BoneAxes> m_boneAxes;
     std::string m_source;
 };

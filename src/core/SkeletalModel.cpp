@@ -26,10 +26,10 @@ glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
     const float s2 = a * a + b * b;
     const float d2 = s2 + c * c;
     if (!(d2 > 0.0f)) {
-        return glm::mat4(0.0f, 0.0f, 0.0f, 0.0f,  //
-                         0.0f, 0.0f, 0.0f, 0.0f,  //
-                         0.0f, 0.0f, 0.0f, 0.0f,  //
-                         0.0f, 0.0f, 0.0f, 1.0f);
+        // The zero scale; the last two columns are the general case's, of a
+        // zero offset.
+        return glm::mat4(glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(offset, 0.0f),
+                         glm::vec4(offset * 0.5f, 1.0f));
     }
     const float invD = 1.0f / std::sqrt(d2);
     glm::vec3 x;
@@ -79,6 +79,7 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
     std::swap(m_matrixStack, other.m_matrixStack);
     std::swap(m_data, other.m_data);
     std::swap(m_angles, other.m_angles);
+    std::swap(m_boneAxes, other.m_boneAxes);
     std::swap(m_source, other.m_source);
     jointMatList.swap(other.jointMatList);
     boneMatList.swap(other.boneMatList);
@@ -147,6 +148,14 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
         }
     }
     next.m_rootJoint = next.m_joints[data.root];
+    // Offsets never change after a load, so neither do the bones' local
+    // matrices: their two rotated axes are kept, the rest is the offset.
+    skel::detail::reserveLarge(next.m_boneAxes, n);
+    next.m_boneAxes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::mat4 bone = skel::boneLocalMatrix(data.offsets[i]);
+        next.m_boneAxes[i] = {glm::vec3(bone[0]), glm::vec3(bone[1])};
+    }
     skel::detail::reserveLarge(next.m_angles, n);
     next.m_angles.assign(n, glm::vec3(0.0f));
     next.m_data = std::move(data);
@@ -203,16 +212,22 @@ void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack)
 // times the bone's own matrix. That is what pushing the bone matrix, reading
 // top() and popping it again gives (the bone is not part of the hierarchy, so
 // nothing below is pushed with it), without writing a matrix into the stack
-// only to take it out: joints + bones cost ~20 -> ~15.5 ns per joint. Kept out
-// of line so that its temporaries (two matrices) are not part of every
-// recursive frame: on a 10,000-deep chain that halves the stack the recursion
-// walks through.
+// only to take it out: joints + bones cost ~20 -> ~15.5 ns per joint. The
+// bone's matrix is boneLocalMatrix(offset), column for column: its two axes
+// were made at load (their square roots and divisions took ~3 of the 15.5
+// ns), the other two columns are the offset. Kept out of line so that its
+// temporaries (two matrices) are not part of every recursive frame: on a
+// 10,000-deep chain that halves the stack the recursion walks through.
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
 void SkeletalModel::computeBoneTransform(const Joint* child, MatrixStack& matrixStack) {
     const int bone = child->index - (child->index > m_data.root ? 1 : 0);
-    boneMatList[bone] = matrixStack.top() * skel::boneLocalMatrix(glm::vec3(child->transform[3]));
+    const BoneAxes& axes = m_boneAxes[static_cast<std::size_t>(child->index)];
+    const glm::vec3 offset(child->transform[3]);
+    const glm::mat4 local(glm::vec4(axes.x, 0.0f), glm::vec4(axes.y, 0.0f), glm::vec4(offset, 0.0f),
+                          glm::vec4(offset * 0.5f, 1.0f));
+    boneMatList[bone] = matrixStack.top() * local;
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {

@@ -131,6 +131,10 @@ TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
                                        glm::vec3(m.jointMatList[c][3]), tol));
             ASSERT_NEAR(glm::length(glm::vec3(b * glm::vec4(1, 0, 0, 0))), 0.01f, 1e-6f);
             ASSERT_NEAR(glm::length(glm::vec3(b * glm::vec4(0, 1, 0, 0))), 0.01f, 1e-6f);
+            // Exactly the parent's world matrix times the bone's local one,
+            // though the model keeps part of that local matrix from the load.
+            ASSERT_EQ(b, m.jointMatList[t.parents[c]] * skel::boneLocalMatrix(m.offset(c)))
+                << "bone to " << c << " of trial " << trial;
         }
     }
 }
@@ -214,5 +218,26 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
         m.computeBoneTransforms(root, MatrixStack());
         ASSERT_EQ(m.boneMatList, bones) << "trial " << trial;
         ASSERT_EQ(m.jointMatList, std::vector<glm::mat4>(joints.size(), glm::mat4(0.0f)));
+    }
+}
+
+// The bones' axes are made at load and kept with the model: loading another
+// skeleton into the same model, and moving the model, keeps each bone the
+// parent's world matrix times boneLocalMatrix of the child's offset.
+TEST(Properties, BonesFollowEveryLoadAndMove) {
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
+    SkeletalModel m;
+    for (int trial = 0; trial < 200; ++trial) {
+        const RandomTree t = makeTree(rng, 1 + static_cast<int>(rng() % 40));
+        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
+        SkeletalModel moved = std::move(m);
+        for (std::size_t k = 0; k < moved.boneCount(); ++k) {
+            const int c = moved.boneChild(k);
+            ASSERT_EQ(moved.boneMatList[k],
+                      moved.jointMatList[moved.parent(c)] * skel::boneLocalMatrix(moved.offset(c)))
+                << "bone to " << c << " of trial " << trial;
+        }
+        m = std::move(moved);
     }
 }
