@@ -1,6 +1,6 @@
 // The statistic the benchmark table uses. bench/run.sh runs each benchmark
 // several times (--benchmark_repetitions); on a shared machine noise only ever
-// adds time, and runs here differ by up to 1.7x from one to the next, so the
+// adds time, and runs here differ by up to 2x from one to the next, so the
 // table takes each figure's minimum, for the project, baseline and floor alike.
 // The runs are interleaved in random order across benchmarks, since a slow
 // spell of the machine can outlast every run of one benchmark.

@@ -11,13 +11,15 @@ cmake --build --preset bench -j"$(nproc)" >/dev/null
 out=build/bench/results
 mkdir -p "$out"
 b=build/bench/bench
-# Five runs of each; the table takes the minimum (bench/Stats.h says why).
+# Ten runs of each; the table takes the minimum (bench/Stats.h says why).
 # The runs of all benchmarks are interleaved in random order, so that a slow
 # spell of the machine, which can last minutes, is shared out instead of
-# falling on every run of one figure.
-reps=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+# falling on every run of one figure. (With five, three of four full runs on
+# 2026-12-15 still had a figure whose every run fell in one.) About 17
+# minutes in all, three of them the baseline's one frame of 10^5 joints.
+reps=(--benchmark_repetitions=10 --benchmark_report_aggregates_only=true
       --benchmark_enable_random_interleaving=true)
-"$b/bench_transforms" --benchmark_min_time=0.3 "${reps[@]}" --benchmark_format=json >"$out/transforms.json"
+"$b/bench_transforms" --benchmark_min_time=0.15 "${reps[@]}" --benchmark_format=json >"$out/transforms.json"
 "$b/bench_load" "${reps[@]}" --benchmark_format=json >"$out/load.json"
 "$b/bench_load" --memory >"$out/memory.json"
 "$b/bench_render" --benchmark_format=json >"$out/render.json"
