@@ -205,22 +205,20 @@ struct FlatModel {
     }
 };
 
-void FlatJoints(benchmark::State& state) {
+void flatLoop(benchmark::State& state, void (FlatModel::*pass)()) {
     FlatModel f(model(Shape(state.range(0)), int(state.range(1))));
     for (auto _ : state) {
-        f.joints();
+        (f.*pass)();
         benchmark::DoNotOptimize(f.world.data());
-    }
-    perJoint(state, f.local.size());
-}
-
-void FlatJointsAndBones(benchmark::State& state) {
-    FlatModel f(model(Shape(state.range(0)), int(state.range(1))));
-    for (auto _ : state) {
-        f.jointsAndBones();
         benchmark::DoNotOptimize(f.bone.data());
     }
     perJoint(state, f.local.size());
+}
+void FlatJoints(benchmark::State& state) {
+    flatLoop(state, &FlatModel::joints);
+}
+void FlatJointsAndBones(benchmark::State& state) {
+    flatLoop(state, &FlatModel::jointsAndBones);
 }
 
 void shapes(benchmark::internal::Benchmark* b) {
