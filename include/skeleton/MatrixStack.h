@@ -29,6 +29,8 @@
 #include <utility>
 #include <vector>
 
+#include "skeleton/Mat4Product.h"
+
 class MatrixStack {
   public:
     MatrixStack() = default;
@@ -79,7 +81,9 @@ class MatrixStack {
     void detach();        // Moves to a private copy of the arena.
     bool lowerDeepest();  // Lowers `deepest`; true when no stack is left.
     void settle();        // lowerDeepest(), and frees an unused arena.
-    void leave();         // This stack stops using its arena.
+    void freeArena();
+    void grow();   // One more slot (and live count) at the end of the arena.
+    void leave();  // This stack stops using its arena.
 
     Arena* m_arena = nullptr;
     std::uint32_t m_depth = 0;
@@ -123,11 +127,9 @@ inline void MatrixStack::push(const glm::mat4& m) {
     Arena& a = *m_arena;
     const std::uint32_t next = m_depth + 1;
     if (a.slots.size() == next) {
-        a.slots.push_back(a.slots[m_depth] * m);  // Copied before it may move.
-        a.live.push_back(0);
-    } else {
-        a.slots[next] = a.slots[m_depth] * m;
+        grow();
     }
+    skel::mat4Product(a.slots[m_depth], m, a.slots[next]);
     --a.live[m_depth];
     ++a.live[next];
     a.deepest = next;
@@ -146,6 +148,24 @@ inline bool MatrixStack::pop() {
         settle();
     }
     return true;
+}
+
+// After a stack left depth `deepest` (popped, moved or died): walk `deepest`
+// down to the deepest stack still alive. Each step undoes an earlier push, so
+// this is amortised O(1).
+inline bool MatrixStack::lowerDeepest() {
+    Arena& a = *m_arena;
+    while (a.deepest > 0 && a.live[a.deepest] == 0) {
+        --a.deepest;
+    }
+    return a.deepest == 0 && a.live[0] == 0;
+}
+
+// The last stack to leave frees the arena.
+inline void MatrixStack::settle() {
+    if (lowerDeepest()) {
+        freeArena();
+    }
 }
 
 inline const glm::mat4& MatrixStack::top() const {

@@ -19,6 +19,7 @@
 
 #include "skeleton/Diagnostic.h"
 #include "skeleton/Joint.h"
+#include "skeleton/Mat4Product.h"
 #include "skeleton/MatrixStack.h"
 #include "skeleton/Pose.h"
 #include "skeleton/SkelFile.h"
@@ -130,10 +131,6 @@ class SkeletalModel {
     std::vector<glm::vec3> m_angles;  // Degrees, per joint.
     // Per joint, columns 0 and 1 (the radius-scaled x and y axes) of the
     // boneLocalMatrix of the bone that ends at it; unused for the root.
-    struct BoneAxes {
-        glm::vec3 x;
-        glm::vec3 y;
-    };
-    std::vector<BoneAxes> m_boneAxes;
+    std::vector<skel::BoneAxes> m_boneAxes;
     std::string m_source;
 };

@@ -29,22 +29,14 @@ void MatrixStack::reserve(std::size_t depth) {
     m_arena->live.reserve(depth + 1);
 }
 
-// After a stack left depth `deepest` (popped, moved or died): walk `deepest`
-// down to the deepest stack still alive. Each step undoes an earlier push, so
-// this is amortised O(1).
-bool MatrixStack::lowerDeepest() {
-    Arena& a = *m_arena;
-    while (a.deepest > 0 && a.live[a.deepest] == 0) {
-        --a.deepest;
-    }
-    return a.deepest == 0 && a.live[0] == 0;
+// Out of line, so that the recursion's frames do not each hold room for it.
+void MatrixStack::grow() {
+    m_arena->slots.emplace_back();
+    m_arena->live.push_back(0);
 }
 
-// The last stack to leave frees the arena.
-void MatrixStack::settle() {
-    if (lowerDeepest()) {
-        delete m_arena;
-    }
+void MatrixStack::freeArena() {
+    delete m_arena;
 }
 
 void MatrixStack::clear() {

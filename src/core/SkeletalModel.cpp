@@ -212,22 +212,14 @@ void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack)
 // times the bone's own matrix. That is what pushing the bone matrix, reading
 // top() and popping it again gives (the bone is not part of the hierarchy, so
 // nothing below is pushed with it), without writing a matrix into the stack
-// only to take it out: joints + bones cost ~20 -> ~15.5 ns per joint. The
-// bone's matrix is boneLocalMatrix(offset), column for column: its two axes
-// were made at load (their square roots and divisions took ~3 of the 15.5
-// ns), the other two columns are the offset. Kept out of line so that its
-// temporaries (two matrices) are not part of every recursive frame: on a
-// 10,000-deep chain that halves the stack the recursion walks through.
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
+// only to take it out. The bone's matrix is boneLocalMatrix(offset): its two
+// axes were made at load (their square roots and divisions took ~3 of 15.5 ns
+// a joint), the other two columns are the offset, and skel::boneProduct makes
+// them in registers.
 void SkeletalModel::computeBoneTransform(const Joint* child, MatrixStack& matrixStack) {
     const int bone = child->index - (child->index > m_data.root ? 1 : 0);
-    const BoneAxes& axes = m_boneAxes[static_cast<std::size_t>(child->index)];
-    const glm::vec3 offset(child->transform[3]);
-    const glm::mat4 local(glm::vec4(axes.x, 0.0f), glm::vec4(axes.y, 0.0f), glm::vec4(offset, 0.0f),
-                          glm::vec4(offset * 0.5f, 1.0f));
-    boneMatList[bone] = matrixStack.top() * local;
+    skel::boneProduct(matrixStack.top(), m_boneAxes[static_cast<std::size_t>(child->index)],
+                      child->transform[3], boneMatList[bone]);
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {

@@ -1,4 +1,5 @@
 skeleton_test(test_matrix_stack MatrixStackTest.cpp LIBS skeleton::core)
+skeleton_test(test_mat4_product Mat4ProductTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file SkelFileTest.cpp LIBS skeleton::core)
 # SkelParse.h (both ways of reading a line) is private to the core library.
 target_include_directories(test_skel_file PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

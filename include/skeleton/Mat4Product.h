@@ -1,0 +1,73 @@
+// Mat4Product: the two matrix products that every joint and bone of
+// computeTransforms costs, on 256-bit vectors where the CPU has them.
+//
+//   mat4Product(a, b, out):                 out = a * b
+//   boneProduct(a, axes, offset, out):      out = a * boneLocalMatrix(offset),
+//       with the bone matrix's first two columns given as `axes` (made once
+//       by boneLocalMatrix at load); its other two are (offset, 0) and
+//       (offset / 2, 1), built in registers.
+//
+// glm's operator* is 128-bit SSE code; built for AVX2 or AVX-512 instead, g++ 12
+// made it slower, not faster (README, Performance). So the wide kernel is
+// written by hand, compiled for AVX with a target attribute, and picked once
+// at run time: the first call asks the CPU and replaces the pointers. A 512-bit
+// kernel (the whole matrix in one register) measured slower inside the
+// recursion: the 16-byte loads that follow its 64-byte stores wait for them.
+//
+// Every kernel gives exactly glm's result, bit for bit: column j of a * b is
+// ((a0 b[j].x + a1 b[j].y) + a2 b[j].z) + a3 b[j].w, in that order, each a
+// separate multiply and add (no fused multiply-add, which rounds once where
+// glm rounds twice). The tests hold every kernel this CPU runs to that.
+#pragma once
+
+#include <atomic>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace skel {
+
+// Columns 0 and 1 of a bone's local matrix, without their zero w: the two
+// axes across the bone, scaled to its radius. 24 bytes, x then y.
+struct BoneAxes {
+    glm::vec3 x;
+    glm::vec3 y;
+};
+
+using Mat4ProductFn = void (*)(const glm::mat4& a, const glm::mat4& b, glm::mat4& out);
+// `offset.w` is not read.
+using BoneProductFn = void (*)(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
+                               glm::mat4& out);
+
+struct Mat4Kernel {
+    const char* name;
+    Mat4ProductFn product;
+    BoneProductFn bone;
+    bool supported;  // This CPU can run it.
+};
+
+// The kernels this build has, widest first, glm's own product last (for tests
+// and benchmarks).
+const Mat4Kernel* mat4Kernels(int* count);
+
+namespace detail {
+void resolveMat4Product(const glm::mat4& a, const glm::mat4& b, glm::mat4& out);
+void resolveBoneProduct(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
+                        glm::mat4& out);
+// Replaced by the first call. Every kernel gives the same result, so a thread
+// that still sees a resolver only resolves again.
+inline std::atomic<Mat4ProductFn> mat4ProductFn{resolveMat4Product};
+inline std::atomic<BoneProductFn> boneProductFn{resolveBoneProduct};
+}  // namespace detail
+
+// out = a * b. `out` may be `a` or `b`.
+inline void mat4Product(const glm::mat4& a, const glm::mat4& b, glm::mat4& out) {
+    detail::mat4ProductFn.load(std::memory_order_relaxed)(a, b, out);
+}
+
+// out = a * [axes.x, 0 | axes.y, 0 | offset, 0 | offset / 2, 1]. `out` may be `a`.
+inline void boneProduct(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
+                        glm::mat4& out) {
+    detail::boneProductFn.load(std::memory_order_relaxed)(a, axes, offset, out);
+}
+
+}  // namespace skel
