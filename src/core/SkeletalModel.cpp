@@ -181,30 +181,77 @@ void SkeletalModel::computeTransforms() {
     computeJointAndBoneTransforms(m_rootJoint, m_matrixStack);
 }
 
+// The assignment's recursion, with two kinds of call made by hand:
+// - A child with no children of its own needs no stack of its own: its
+//   matrix is the top times its transform, the product that pushing it would
+//   make. About 40% of a human figure's joints are such leaves.
+// - A joint's last child carries on down in this call, on its stack, which
+//   nothing needs after that child, where a call would take a copy: the tail
+//   call a compiler would make if the stack had no destructor to run. So a
+//   chain is a loop, as fast per joint as a tree, and a call happens only for
+//   a child with children that has a sibling after it.
+// Every matrix is the same, bit for bit, as the plain recursion's.
 void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
-    matrixStack.push(joint->transform);
-    jointMatList[joint->index] = matrixStack.top();
-    for (Joint* child : joint->children) {
-        computeJointTransforms(child, matrixStack);
+    while (joint) {
+        matrixStack.push(joint->transform);
+        jointMatList[joint->index] = matrixStack.top();
+        Joint* last = nullptr;  // Goes on in this call.
+        const std::size_t n = joint->children.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            Joint* child = joint->children[k];
+            if (child->children.empty()) {
+                skel::mat4Product(matrixStack.top(), child->transform, jointMatList[child->index]);
+            } else if (k + 1 == n) {
+                last = child;
+            } else {
+                computeJointTransforms(child, matrixStack);
+            }
+        }
+        joint = last;
     }
 }
 
 // computeJointTransforms and computeBoneTransforms in one recursion: the
 // joint's world matrix is on top of the stack for both.
 void SkeletalModel::computeJointAndBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    matrixStack.push(joint->transform);
-    jointMatList[joint->index] = matrixStack.top();
-    for (Joint* child : joint->children) {
-        computeBoneTransform(child, matrixStack);
-        computeJointAndBoneTransforms(child, matrixStack);
+    while (joint) {
+        matrixStack.push(joint->transform);
+        jointMatList[joint->index] = matrixStack.top();
+        Joint* last = nullptr;
+        const std::size_t n = joint->children.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            Joint* child = joint->children[k];
+            computeBoneTransform(child, matrixStack);
+            if (child->children.empty()) {
+                skel::mat4Product(matrixStack.top(), child->transform, jointMatList[child->index]);
+            } else if (k + 1 == n) {
+                last = child;
+            } else {
+                computeJointAndBoneTransforms(child, matrixStack);
+            }
+        }
+        joint = last;
     }
 }
 
 void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    matrixStack.push(joint->transform);
-    for (Joint* child : joint->children) {
-        computeBoneTransform(child, matrixStack);
-        computeBoneTransforms(child, matrixStack);
+    while (joint) {
+        matrixStack.push(joint->transform);
+        Joint* last = nullptr;
+        const std::size_t n = joint->children.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            Joint* child = joint->children[k];
+            computeBoneTransform(child, matrixStack);
+            if (child->children.empty()) {
+                continue;
+            }
+            if (k + 1 == n) {
+                last = child;
+            } else {
+                computeBoneTransforms(child, matrixStack);
+            }
+        }
+        joint = last;
     }
 }
 

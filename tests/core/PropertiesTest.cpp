@@ -120,6 +120,13 @@ TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
             const glm::mat4 expected(referenceWorld(t, angles, i));
             ASSERT_TRUE(skeltest::near(m.jointMatList[i], expected, tol))
                 << "joint " << i << " of trial " << trial;
+            // Exactly the parent's world matrix times the joint's transform,
+            // however the traversal reached the joint (a call of its own, a
+            // leaf's product, or the loop that goes on down a last child).
+            const glm::mat4& local = m.joints()[static_cast<std::size_t>(i)]->transform;
+            ASSERT_EQ(m.jointMatList[i],
+                      (t.parents[i] < 0 ? glm::mat4(1.0f) : m.jointMatList[t.parents[i]]) * local)
+                << "joint " << i << " of trial " << trial;
         }
         for (std::size_t k = 0; k < m.boneCount(); ++k) {
             const int c = m.boneChild(k);
