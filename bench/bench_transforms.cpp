@@ -9,7 +9,8 @@
 //       order, world[i] = world[parent[i]] * local[i], with each bone's local
 //       matrix computed before the timed loop - the most favourable design
 //       that gives up the recursion, to show how near the floor any design
-//       gets on this machine
+//       gets on this machine. It uses the project's own products
+//       (skel::mat4Product), so that only the design differs.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 
 #include "BenchModels.h"
 #include "Stats.h"
+#include "skeleton/Mat4Product.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -192,15 +194,15 @@ struct FlatModel {
     void joints() {
         world[0] = local[0];
         for (std::size_t i = 1; i < local.size(); ++i) {
-            world[i] = world[static_cast<std::size_t>(parent[i])] * local[i];
+            skel::mat4Product(world[static_cast<std::size_t>(parent[i])], local[i], world[i]);
         }
     }
     void jointsAndBones() {
         world[0] = local[0];
         for (std::size_t i = 1; i < local.size(); ++i) {
-            const glm::mat4 w = world[static_cast<std::size_t>(parent[i])];
-            world[i] = w * local[i];
-            bone[i - 1] = w * boneLocal[i];
+            const glm::mat4& w = world[static_cast<std::size_t>(parent[i])];
+            skel::mat4Product(w, boneLocal[i], bone[i - 1]);
+            skel::mat4Product(w, local[i], world[i]);
         }
     }
 };
