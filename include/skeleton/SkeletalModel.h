@@ -64,8 +64,9 @@ class SkeletalModel {
 
     // The assignment's recursive steps. Each pushes `joint`'s transform on
     // its own copy of the stack (copies are O(1), see MatrixStack.h) and
-    // recurses into the children, writing into lists that must already have
-    // their sizes (computeTransforms() sets them):
+    // recurses into the children (a leaf child, and the last child, without
+    // a call of their own: SkeletalModel.cpp says how), writing into lists
+    // that must already have their sizes (computeTransforms() sets them):
     //   jointMatList[i]  world matrix of joint i (file order, whatever order the
     //                    traversal visits); world = parent's world * local.
     //   boneMatList[k]   the bone from joint parent(c) to joint c, where c is
@@ -120,7 +121,10 @@ class SkeletalModel {
   private:
     void destroyJoints();
     void computeBoneTransform(const Joint* child, MatrixStack& matrixStack);
-    void computeJointAndBoneTransforms(Joint* joint, MatrixStack matrixStack);
+    // The recursion behind computeJointTransforms (kJoints), computeBone-
+    // Transforms (kBones) and computeTransforms (both).
+    template <bool kJoints, bool kBones>
+    void walk(Joint* joint, MatrixStack matrixStack);
     void setRotation(int joint, const glm::vec3& degrees);
     void swap(SkeletalModel& other) noexcept;
 

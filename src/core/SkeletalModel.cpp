@@ -178,10 +178,12 @@ void SkeletalModel::computeTransforms() {
     // recursion's copies push into it without ever reallocating.
     m_matrixStack.clear();
     m_matrixStack.reserve(static_cast<std::size_t>(maxDepth()) + 1);
-    computeJointAndBoneTransforms(m_rootJoint, m_matrixStack);
+    // Joints and bones in one walk: a joint's world matrix is on top of the
+    // stack for both.
+    walk<true, true>(m_rootJoint, m_matrixStack);
 }
 
-// The assignment's recursion, with two kinds of call made by hand:
+// The recursion, with two kinds of call made by hand:
 // - A child with no children of its own needs no stack of its own: its
 //   matrix is the top times its transform, the product that pushing it would
 //   make. About 40% of a human figure's joints are such leaves.
@@ -191,68 +193,43 @@ void SkeletalModel::computeTransforms() {
 //   chain is a loop, as fast per joint as a tree, and a call happens only for
 //   a child with children that has a sibling after it.
 // Every matrix is the same, bit for bit, as the plain recursion's.
-void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
+template <bool kJoints, bool kBones>
+void SkeletalModel::walk(Joint* joint, MatrixStack matrixStack) {
     while (joint) {
         matrixStack.push(joint->transform);
-        jointMatList[joint->index] = matrixStack.top();
+        if constexpr (kJoints) {
+            jointMatList[joint->index] = matrixStack.top();
+        }
         Joint* last = nullptr;  // Goes on in this call.
         const std::size_t n = joint->children.size();
         for (std::size_t k = 0; k < n; ++k) {
             Joint* child = joint->children[k];
+            if constexpr (kBones) {
+                computeBoneTransform(child, matrixStack);
+            }
             if (child->children.empty()) {
-                skel::mat4Product(matrixStack.top(), child->transform, jointMatList[child->index]);
+                if constexpr (kJoints) {
+                    skel::mat4Product(matrixStack.top(), child->transform,
+                                      jointMatList[child->index]);
+                }
             } else if (k + 1 == n) {
                 last = child;
             } else {
-                computeJointTransforms(child, matrixStack);
+                walk<kJoints, kBones>(child, matrixStack);
             }
         }
         joint = last;
     }
 }
 
-// computeJointTransforms and computeBoneTransforms in one recursion: the
-// joint's world matrix is on top of the stack for both.
-void SkeletalModel::computeJointAndBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    while (joint) {
-        matrixStack.push(joint->transform);
-        jointMatList[joint->index] = matrixStack.top();
-        Joint* last = nullptr;
-        const std::size_t n = joint->children.size();
-        for (std::size_t k = 0; k < n; ++k) {
-            Joint* child = joint->children[k];
-            computeBoneTransform(child, matrixStack);
-            if (child->children.empty()) {
-                skel::mat4Product(matrixStack.top(), child->transform, jointMatList[child->index]);
-            } else if (k + 1 == n) {
-                last = child;
-            } else {
-                computeJointAndBoneTransforms(child, matrixStack);
-            }
-        }
-        joint = last;
-    }
+// The assignment's two recursions are the one walk, which writes the joints'
+// matrices, the bones' or (computeTransforms) both.
+void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
+    walk<true, false>(joint, std::move(matrixStack));
 }
 
 void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    while (joint) {
-        matrixStack.push(joint->transform);
-        Joint* last = nullptr;
-        const std::size_t n = joint->children.size();
-        for (std::size_t k = 0; k < n; ++k) {
-            Joint* child = joint->children[k];
-            computeBoneTransform(child, matrixStack);
-            if (child->children.empty()) {
-                continue;
-            }
-            if (k + 1 == n) {
-                last = child;
-            } else {
-                computeBoneTransforms(child, matrixStack);
-            }
-        }
-        joint = last;
-    }
+    walk<false, true>(joint, std::move(matrixStack));
 }
 
 // The bone from the joint on top of the stack to `child`: the stack's top
