@@ -2,7 +2,9 @@
 //
 // push(m) makes the new top the old top times m, so matrices pushed while
 // walking down a joint tree compose parent-first; top() of an empty stack is
-// the identity. This is the stack of the assignment's section 2.2.
+// the identity. This is the stack of the assignment's section 2.2. The
+// product is skel::mat4Product (Mat4Product.h): glm's, bit for bit, on AVX
+// where the CPU has it.
 //
 // Copies are O(1). The assignment passes a MatrixStack *by value* down the
 // recursion; with a stack that copied its storage that would be O(depth) per
@@ -17,8 +19,8 @@
 // behaves as an independent value: pushing on one never changes what another
 // sees.
 //
-// The operations a traversal does once per joint (copy, push, top, destroy)
-// are defined inline below; bench/bench_transforms.cpp measures them.
+// The operations a traversal does for each joint and call (push, top, copy,
+// destroy) are defined inline below; bench/bench_transforms.cpp measures them.
 //
 // Not thread-safe: copies that share an arena must stay on one thread.
 #pragma once
