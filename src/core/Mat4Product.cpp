@@ -67,6 +67,9 @@ __attribute__((target("avx"))) void boneAvx(const glm::mat4& a, const BoneAxes& 
 
 const Mat4Kernel* kernels(int* count) {
 #if SKEL_X86
+    // The first product may come from a static initialiser, before libgcc's
+    // own constructor has read the CPU's features: read them here first.
+    __builtin_cpu_init();
     static const Mat4Kernel list[] = {
         {"avx", productAvx, boneAvx, __builtin_cpu_supports("avx") != 0},
         {"glm", productGlm, boneGlm, true},
