@@ -83,6 +83,36 @@ std::size_t readPlainJointLine(std::string_view rest, glm::vec3& offset, int& pa
     return static_cast<std::size_t>(p - begin) + (p < end ? 1 : 0);
 }
 
+// Pass 2's way for a file that names every parent before its children (as
+// nearly every file does; the root is then joint 0): each depth follows from
+// its parent's, in file order, and there can be no cycle. Returns false, with
+// out.depths unspecified, for any other file, or for one with a joint deeper
+// than kMaxDepth, which the breadth-first walk then finds and names.
+bool depthsInFileOrder(SkelData& out) {
+    const std::size_t n = out.parents.size();
+    if (out.root != 0) {
+        return false;
+    }
+    detail::reserveLarge(out.depths, n);
+    out.depths.resize(n);
+    out.depths[0] = 0;
+    int maxDepth = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+        const int parent = out.parents[i];
+        if (parent >= static_cast<int>(i)) {
+            return false;
+        }
+        const int depth = out.depths[static_cast<std::size_t>(parent)] + 1;
+        if (depth > kMaxDepth) {
+            return false;
+        }
+        out.depths[i] = depth;
+        maxDepth = std::max(maxDepth, depth);
+    }
+    out.maxDepth = maxDepth;
+    return true;
+}
+
 }  // namespace
 
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag) {
@@ -95,12 +125,14 @@ bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelDat
     const bool plainLinesFast = reading == LineReading::kPlainLinesFast;
     out = SkelData{};
     text::LineScanner scan(text, fileName, kMaxLineBytes);
-    // At most one joint per line: reserve once instead of regrowing.
-    const std::size_t lineCount =
-        std::min<std::size_t>(std::count(text.begin(), text.end(), '\n') + 1, kMaxJoints);
-    detail::reserveLarge(out.offsets, lineCount);
-    detail::reserveLarge(out.parents, lineCount);
-    detail::reserveLarge(out.lines, lineCount);
+    // Room for the most joints the text can hold, reserved once: the
+    // shortest joint line, "0 0 0 0\n", has 8 bytes. That costs address
+    // space only, as nothing past the joints read is touched; counting the
+    // lines first took 8 ms of a 10^6-joint file's load.
+    const std::size_t capacity = std::min<std::size_t>(text.size() / 8 + 1, kMaxJoints);
+    detail::reserveLarge(out.offsets, capacity);
+    detail::reserveLarge(out.parents, capacity);
+    detail::reserveLarge(out.lines, capacity);
 
     // The checks that need the joint's index, whichever way its line was read.
     const auto addJoint = [&](int line, const glm::vec3& offset, int parent) {
@@ -205,6 +237,10 @@ bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelDat
         }
     }
 
+    if (depthsInFileOrder(out)) {
+        return true;
+    }
+
     // Children in compressed rows (file order within each parent), then a
     // breadth-first walk from the root: it finds depths, and any joint it does
     // not reach hangs off a cycle.
@@ -234,6 +270,7 @@ bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelDat
     }
     detail::reserveLarge(out.depths, static_cast<std::size_t>(n));
     out.depths.assign(n, -1);
+    out.maxDepth = 0;
     std::vector<int> queue;
     detail::reserveLarge(queue, static_cast<std::size_t>(n));
     queue.push_back(out.root);

@@ -2,8 +2,10 @@
 // the line and the words of the message.
 #include "skeleton/SkelFile.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <numeric>
 #include <random>
 
 #include "SkelParse.h"
@@ -156,6 +158,49 @@ TEST(SkelFile, RejectsChainsDeeperThanTheLimit) {
         text += "0 0.001 0 " + std::to_string(i - 1) + "\n";
     }
     expectError(text, skel::kMaxDepth + 2, "deeper than the limit of 16384");
+}
+
+// Parents before children (the one-pass way) or in any order (the
+// breadth-first walk): each depth is the number of parent links to the root.
+TEST(SkelFile, DepthsCountTheLinksToTheRootInAnyFileOrder) {
+    std::mt19937 rng(11);
+    int inOrder = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const int n = 1 + static_cast<int>(rng() % 60);
+        std::vector<int> parents(n, -1);  // Parent before child: joint k's is below k.
+        for (int k = 1; k < n; ++k) {
+            parents[k] = rng() % 2 ? k - 1 : static_cast<int>(rng() % k);
+        }
+        std::vector<int> file(n);  // Creation order -> file index.
+        std::iota(file.begin(), file.end(), 0);
+        if (trial % 2) {
+            std::shuffle(file.begin(), file.end(), rng);
+        }
+        std::vector<int> fileParents(n);
+        for (int k = 0; k < n; ++k) {
+            fileParents[file[k]] = parents[k] < 0 ? -1 : file[parents[k]];
+        }
+        std::string text;
+        for (int i = 0; i < n; ++i) {
+            text += "0 1 0 " + std::to_string(fileParents[i]) + "\n";
+        }
+        const SkelData d = parseOk(text);
+        ASSERT_EQ(d.size(), static_cast<std::size_t>(n));
+        int maxDepth = 0;
+        bool parentsFirst = true;
+        for (int i = 0; i < n; ++i) {
+            int links = 0;
+            for (int j = fileParents[i]; j >= 0; j = fileParents[j]) {
+                ++links;
+            }
+            EXPECT_EQ(d.depths[i], links) << text;
+            maxDepth = std::max(maxDepth, links);
+            parentsFirst = parentsFirst && fileParents[i] < i;
+        }
+        EXPECT_EQ(d.maxDepth, maxDepth) << text;
+        inOrder += parentsFirst;
+    }
+    EXPECT_GT(inOrder, 150) << "too few files with every parent first";
 }
 
 TEST(SkelFile, DiagnosticFormat) {
