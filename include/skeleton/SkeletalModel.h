@@ -103,7 +103,9 @@ class SkeletalModel {
     int rootIndex() const { return m_data.root; }
     int sourceLine(int joint) const { return m_data.lines[joint]; }
     glm::vec3 offset(int joint) const { return m_data.offsets[joint]; }
-    glm::vec3 jointAngles(int joint) const { return m_angles[joint]; }
+    glm::vec3 jointAngles(int joint) const {
+        return m_angles.empty() ? glm::vec3(0.0f) : m_angles[joint];
+    }
     // Joint index of the child end of bone k.
     int boneChild(std::size_t bone) const;
     // The name the skeleton was loaded under (a path, or the given name).
@@ -132,7 +134,9 @@ class SkeletalModel {
     Joint* m_rootJoint = nullptr;
     MatrixStack m_matrixStack;
     skel::SkelData m_data;
-    std::vector<glm::vec3> m_angles;  // Degrees, per joint.
+    // Degrees, per joint; empty (all zero) until a joint is first turned, so
+    // that a load does not write them.
+    std::vector<glm::vec3> m_angles;
     // Per joint, columns 0 and 1 (the radius-scaled x and y axes) of the
     // boneLocalMatrix of the bone that ends at it; unused for the root.
     std::vector<skel::BoneAxes> m_boneAxes;

@@ -156,8 +156,6 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
         const glm::mat4 bone = skel::boneLocalMatrix(data.offsets[i]);
         next.m_boneAxes[i] = {glm::vec3(bone[0]), glm::vec3(bone[1])};
     }
-    skel::detail::reserveLarge(next.m_angles, n);
-    next.m_angles.assign(n, glm::vec3(0.0f));
     next.m_data = std::move(data);
     next.m_source = std::string(name);
     next.computeTransforms();
@@ -271,6 +269,10 @@ bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY
 // Replaces the rotation part of the joint's local transform; the translation
 // column (the .skel offset) is never touched.
 void SkeletalModel::setRotation(int joint, const glm::vec3& degrees) {
+    if (m_angles.empty()) {  // The first turn: every other joint's angles are zero.
+        skel::detail::reserveLarge(m_angles, m_joints.size());
+        m_angles.assign(m_joints.size(), glm::vec3(0.0f));
+    }
     const glm::mat3 r = skel::eulerXYZDegrees(degrees);
     glm::mat4& t = m_joints[joint]->transform;
     t[0] = glm::vec4(r[0], 0.0f);
@@ -280,6 +282,9 @@ void SkeletalModel::setRotation(int joint, const glm::vec3& degrees) {
 }
 
 skel::Pose SkeletalModel::pose() const {
+    if (m_angles.empty()) {
+        return skel::Pose{std::vector<glm::vec3>(m_joints.size(), glm::vec3(0.0f))};
+    }
     return skel::Pose{m_angles};
 }
 

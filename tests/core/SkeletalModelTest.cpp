@@ -219,6 +219,20 @@ TEST(Posing, ZeroRestoresTheRestPose) {
     EXPECT_TRUE(snapshot(m) == rest);
 }
 
+// A load leaves every angle zero; the first turn sets one joint's only.
+TEST(Posing, AnglesStartAtZeroAndTurnOneJointAtATime) {
+    SkeletalModel m = load(kChain);
+    EXPECT_EQ(m.pose().angles, std::vector<glm::vec3>(3, glm::vec3(0)));
+    for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(m.jointAngles(j), glm::vec3(0));
+    }
+    ASSERT_TRUE(m.setJointTransform(1, 5, 6, 7));
+    EXPECT_EQ(m.pose().angles,
+              (std::vector<glm::vec3>{glm::vec3(0), glm::vec3(5, 6, 7), glm::vec3(0)}));
+    EXPECT_EQ(m.jointAngles(2), glm::vec3(0));
+    EXPECT_EQ(m.jointAngles(1), glm::vec3(5, 6, 7));
+}
+
 TEST(Posing, KeepsTheTranslation) {
     SkeletalModel m = load(kChain);
     ASSERT_TRUE(m.setJointTransform(2, 33, 44, 55));
