@@ -10,6 +10,7 @@ add_custom_command(
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
 add_library(skeleton_core STATIC
+    BoneAxes.cpp
     Diagnostic.cpp
     HugePages.cpp
     JointAllocator.cpp
@@ -28,4 +29,5 @@ target_link_libraries(skeleton_core PUBLIC glm::glm Threads::Threads)
 skeleton_warnings(skeleton_core)
 # The hand-written products must round like glm's, a multiply and an add each:
 # without this, g++ fuses them into FMAs wherever the target has them.
-set_source_files_properties(Mat4Product.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(Mat4Product.cpp BoneAxes.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)

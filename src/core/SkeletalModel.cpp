@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <utility>
 
+#include "BoneAxes.h"
 #include "HugePages.h"
 
 namespace skel {
@@ -152,10 +153,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     // matrices: their two rotated axes are kept, the rest is the offset.
     skel::detail::reserveLarge(next.m_boneAxes, n);
     next.m_boneAxes.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const glm::mat4 bone = skel::boneLocalMatrix(data.offsets[i]);
-        next.m_boneAxes[i] = {glm::vec3(bone[0]), glm::vec3(bone[1])};
-    }
+    skel::detail::makeBoneAxes(data.offsets.data(), n, next.m_boneAxes.data());
     next.m_data = std::move(data);
     next.m_source = std::string(name);
     next.computeTransforms();

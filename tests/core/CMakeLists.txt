@@ -1,5 +1,6 @@
 skeleton_test(test_matrix_stack MatrixStackTest.cpp LIBS skeleton::core)
 skeleton_test(test_mat4_product Mat4ProductTest.cpp LIBS skeleton::core)
+skeleton_test(test_bone_axes BoneAxesTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file SkelFileTest.cpp LIBS skeleton::core)
 # SkelParse.h (both ways of reading a line) is private to the core library.
 target_include_directories(test_skel_file PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
@@ -9,6 +10,8 @@ skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale ScaleTest.cpp LIBS skeleton::core)
 skeleton_test(test_joint_allocator JointAllocatorTest.cpp LIBS skeleton::core)
 skeleton_test(test_huge_pages HugePagesTest.cpp LIBS skeleton::core)
-# The allocator's and the huge-page helpers' headers are private to the core.
+# The allocator's, the huge-page helpers' and the bone axes' headers are
+# private to the core.
 target_include_directories(test_joint_allocator PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_include_directories(test_huge_pages PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+target_include_directories(test_bone_axes PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
