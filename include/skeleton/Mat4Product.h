@@ -4,7 +4,8 @@
 //   mat4Product(a, b, out):                 out = a * b
 //   boneProduct(a, axes, offset, out):      out = a * boneLocalMatrix(offset),
 //       with the bone matrix's first two columns given as `axes` (made once
-//       by boneLocalMatrix at load); its other two are (offset, 0) and
+//       at load, eight bones at a time, exactly as boneLocalMatrix makes
+//       them: src/core/BoneAxes.h); its other two are (offset, 0) and
 //       (offset / 2, 1), built in registers.
 //
 // glm's operator* is 128-bit SSE code; built for AVX2 or AVX-512 instead, g++ 12
