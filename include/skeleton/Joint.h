@@ -3,7 +3,8 @@
 
 #include <cstddef>
 #include <glm/mat4x4.hpp>
-#include <vector>
+
+#include "skeleton/JointList.h"
 
 struct Joint {
     // Local transform relative to the parent joint: the translation read from
@@ -11,8 +12,9 @@ struct Joint {
     glm::mat4 transform{1.0f};
 
     // The joints whose parent this is, in file order. Not owned: the
-    // SkeletalModel that made the joint owns every joint.
-    std::vector<Joint*> children;
+    // SkeletalModel that made the joint owns every joint. A vector of Joint*
+    // whose storage comes from slabs of small lists (skeleton/JointList.h).
+    JointList children;
 
     // Zero-based order of this joint's line among the joint lines of the file.
     int index = -1;

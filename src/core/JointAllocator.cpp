@@ -30,10 +30,10 @@ struct FreeSlot {
     FreeSlot* next;
 };
 
-// A slab is one aligned 2 MiB block: this header, then the joint slots. A
+// A slab is one aligned 2 MiB block: this header, then slots of one size. A
 // slot's slab is found by rounding its address down to kSlabBytes.
 struct Slab {
-    Slab* prev = nullptr;  // In the list of slabs with a free slot.
+    Slab* prev = nullptr;  // In its pool's list of slabs with a free slot.
     Slab* next = nullptr;
     FreeSlot* freeSlots = nullptr;  // Slots freed since.
     std::size_t unused = 0;         // Slots never handed out, at the end.
@@ -41,50 +41,149 @@ struct Slab {
     bool listed = false;
 };
 
-constexpr std::size_t kSlot = (sizeof(Joint) + alignof(std::max_align_t) - 1) /
-                              alignof(std::max_align_t) * alignof(std::max_align_t);
-constexpr std::size_t kFirstSlot = (sizeof(Slab) + kSlot - 1) / kSlot * kSlot;
-constexpr std::size_t kSlotsPerSlab = (kSlabBytes - kFirstSlot) / kSlot;
-static_assert(kSlot >= sizeof(FreeSlot));
-
-char* slotAt(Slab* slab, std::size_t i) {
-    return reinterpret_cast<char*>(slab) + kFirstSlot + i * kSlot;
+constexpr std::size_t roundUp(std::size_t n, std::size_t to) {
+    return (n + to - 1) / to * to;
 }
 
-Slab* slabOf(void* slot) {
-    return reinterpret_cast<Slab*>(reinterpret_cast<std::uintptr_t>(slot) & ~(kSlabBytes - 1));
-}
+// The slabs of one slot size. Slabs with at least one free slot are listed,
+// most recently used first; full slabs are on no list, and a slab is found
+// again from any of its slots.
+class Pool {
+  public:
+    explicit constexpr Pool(std::size_t slotBytes)
+        : m_slot(slotBytes),
+          m_first(roundUp(sizeof(Slab), slotBytes)),
+          m_slotsPerSlab((kSlabBytes - roundUp(sizeof(Slab), slotBytes)) / slotBytes) {}
 
-// Slabs with at least one free slot, most recently used first. Full slabs are
-// on no list; a slab is found again from any of its slots.
-struct Pool {
-    std::mutex mutex;
-    Slab* open = nullptr;
-    Slab* spare = nullptr;  // One emptied slab kept for the next joints.
-    std::size_t slabs = 0;  // Including the spare.
-    std::size_t live = 0;
+    std::size_t slotsPerSlab() const { return m_slotsPerSlab; }
 
+    void* allocate() {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        Slab* s = m_open;
+        if (!s && m_spare) {
+            s = std::exchange(m_spare, nullptr);
+            link(s);
+        }
+        if (!s) {
+            void* block = std::aligned_alloc(kSlabBytes, kSlabBytes);
+            if (!block) {
+                throw std::bad_alloc();
+            }
+            adviseHugePages(block, kSlabBytes, true);
+            s = new (block) Slab;
+            s->unused = m_slotsPerSlab;
+            link(s);
+            ++m_slabs;
+        }
+        void* slot;
+        if (s->freeSlots) {
+            slot = s->freeSlots;
+            s->freeSlots = s->freeSlots->next;
+        } else {
+            slot = reinterpret_cast<char*>(s) + m_first + (m_slotsPerSlab - s->unused) * m_slot;
+            --s->unused;
+        }
+        ++s->live;
+        ++m_live;
+        if (!s->freeSlots && s->unused == 0) {
+            unlink(s);
+        }
+        return slot;
+    }
+
+    void deallocate(void* slot) noexcept {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        Slab* s =
+            reinterpret_cast<Slab*>(reinterpret_cast<std::uintptr_t>(slot) & ~(kSlabBytes - 1));
+        --s->live;
+        --m_live;
+        if (s->live == 0) {
+            if (s->listed) {
+                unlink(s);
+            }
+            if (!m_spare) {
+                // Kept, as good as new: a program that makes and deletes a
+                // few joints over and over would otherwise map, fault and
+                // unmap a 2 MiB page each time.
+                s->freeSlots = nullptr;
+                s->unused = m_slotsPerSlab;
+                m_spare = s;
+                return;
+            }
+            s->~Slab();
+            std::free(s);
+            --m_slabs;
+            return;
+        }
+        auto* free = static_cast<FreeSlot*>(slot);
+        free->next = s->freeSlots;
+        s->freeSlots = free;
+        if (!s->listed) {
+            link(s);
+        }
+    }
+
+    SlabStats stats() {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        return {m_slabs, m_live, m_spare ? std::size_t{1} : std::size_t{0}};
+    }
+
+  private:
     void link(Slab* s) {
         s->prev = nullptr;
-        s->next = open;
-        if (open) {
-            open->prev = s;
+        s->next = m_open;
+        if (m_open) {
+            m_open->prev = s;
         }
-        open = s;
+        m_open = s;
         s->listed = true;
     }
     void unlink(Slab* s) {
-        (s->prev ? s->prev->next : open) = s->next;
+        (s->prev ? s->prev->next : m_open) = s->next;
         if (s->next) {
             s->next->prev = s->prev;
         }
         s->listed = false;
     }
+
+    const std::size_t m_slot;
+    const std::size_t m_first;  // Offset of the first slot.
+    const std::size_t m_slotsPerSlab;
+    std::mutex m_mutex;
+    Slab* m_open = nullptr;
+    Slab* m_spare = nullptr;  // One emptied slab kept for the next slots.
+    std::size_t m_slabs = 0;  // Including the spare.
+    std::size_t m_live = 0;
 };
 
-Pool& pool() {
-    static Pool* p = new Pool;  // Never destroyed: joints may outlive statics.
+constexpr std::size_t kJointSlot = roundUp(sizeof(Joint), alignof(std::max_align_t));
+static_assert(kJointSlot >= sizeof(FreeSlot));
+
+// Never destroyed: joints and their lists may outlive statics.
+Pool& jointPool() {
+    static Pool* p = new Pool(kJointSlot);
     return *p;
+}
+
+// Children lists of 1, 2, 4, ... kListClasses pointers' worth of bytes.
+constexpr std::size_t kListClasses = 6;
+constexpr std::size_t kSmallestList = sizeof(Joint*);
+static_assert(kSmallestList >= sizeof(FreeSlot));
+
+Pool& listPool(std::size_t sizeClass) {
+    static Pool* pools[kListClasses] = {new Pool(kSmallestList << 0), new Pool(kSmallestList << 1),
+                                        new Pool(kSmallestList << 2), new Pool(kSmallestList << 3),
+                                        new Pool(kSmallestList << 4), new Pool(kSmallestList << 5)};
+    return *pools[sizeClass];
+}
+
+// The class of a list of `bytes`, or kListClasses when it is too big for one.
+std::size_t listClass(std::size_t bytes) {
+    std::size_t c = 0;
+    while (c < kListClasses && (kSmallestList << c) < bytes) {
+        ++c;
+    }
+    return c;
 }
 
 constexpr bool kSlabs = SKELETON_JOINT_SLABS != 0;
@@ -95,38 +194,7 @@ void* allocateJoint() {
     if constexpr (!kSlabs) {
         return ::operator new(sizeof(Joint));
     }
-    Pool& p = pool();
-    std::lock_guard<std::mutex> lock(p.mutex);
-    Slab* s = p.open;
-    if (!s && p.spare) {
-        s = std::exchange(p.spare, nullptr);
-        p.link(s);
-    }
-    if (!s) {
-        void* block = std::aligned_alloc(kSlabBytes, kSlabBytes);
-        if (!block) {
-            throw std::bad_alloc();
-        }
-        adviseHugePages(block, kSlabBytes, true);
-        s = new (block) Slab;
-        s->unused = kSlotsPerSlab;
-        p.link(s);
-        ++p.slabs;
-    }
-    void* slot;
-    if (s->freeSlots) {
-        slot = s->freeSlots;
-        s->freeSlots = s->freeSlots->next;
-    } else {
-        slot = slotAt(s, kSlotsPerSlab - s->unused);
-        --s->unused;
-    }
-    ++s->live;
-    ++p.live;
-    if (!s->freeSlots && s->unused == 0) {
-        p.unlink(s);
-    }
-    return slot;
+    return jointPool().allocate();
 }
 
 void deallocateJoint(void* joint) noexcept {
@@ -134,52 +202,52 @@ void deallocateJoint(void* joint) noexcept {
         ::operator delete(joint);
         return;
     }
-    if (!joint) {
-        return;
-    }
-    Pool& p = pool();
-    std::lock_guard<std::mutex> lock(p.mutex);
-    Slab* s = slabOf(joint);
-    --s->live;
-    --p.live;
-    if (s->live == 0) {
-        if (s->listed) {
-            p.unlink(s);
-        }
-        if (!p.spare) {
-            // Kept, as good as new: a program that makes and deletes a few
-            // joints over and over would otherwise map, fault and unmap a
-            // 2 MiB page each time.
-            s->freeSlots = nullptr;
-            s->unused = kSlotsPerSlab;
-            p.spare = s;
-            return;
-        }
-        s->~Slab();
-        std::free(s);
-        --p.slabs;
-        return;
-    }
-    auto* slot = static_cast<FreeSlot*>(joint);
-    slot->next = s->freeSlots;
-    s->freeSlots = slot;
-    if (!s->listed) {
-        p.link(s);
+    if (joint) {
+        jointPool().deallocate(joint);
     }
 }
 
-JointAllocatorStats jointAllocatorStats() {
-    Pool& p = pool();
-    std::lock_guard<std::mutex> lock(p.mutex);
-    return {p.slabs, p.live, p.spare ? std::size_t{1} : std::size_t{0}};
+SlabStats jointAllocatorStats() {
+    return jointPool().stats();
 }
 
 std::size_t jointsPerSlab() {
-    return kSlotsPerSlab;
+    return jointPool().slotsPerSlab();
 }
 
 bool jointSlabsEnabled() {
     return kSlabs;
+}
+
+void* allocateJointList(std::size_t bytes) {
+    const std::size_t c = listClass(bytes);
+    if (!kSlabs || c == kListClasses) {
+        return ::operator new(bytes);
+    }
+    return listPool(c).allocate();
+}
+
+void deallocateJointList(void* list, std::size_t bytes) noexcept {
+    const std::size_t c = listClass(bytes);
+    if (!kSlabs || c == kListClasses) {
+        ::operator delete(list);
+        return;
+    }
+    listPool(c).deallocate(list);
+}
+
+SlabStats jointListStats(std::size_t pointers) {
+    const std::size_t c = listClass(pointers * sizeof(Joint*));
+    return kSlabs && c < kListClasses ? listPool(c).stats() : SlabStats{};
+}
+
+std::size_t jointListsPerSlab(std::size_t pointers) {
+    const std::size_t c = listClass(pointers * sizeof(Joint*));
+    return kSlabs && c < kListClasses ? listPool(c).slotsPerSlab() : 0;
+}
+
+std::size_t largestSlabList() {
+    return kSlabs ? (kSmallestList << (kListClasses - 1)) / sizeof(Joint*) : 0;
 }
 
 }  // namespace skel::detail

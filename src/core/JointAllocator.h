@@ -1,4 +1,5 @@
-// Storage for `new Joint` / `delete joint`.
+// Storage for `new Joint` / `delete joint`, and for the joints' children
+// lists (skeleton/JointList.h).
 //
 // The assignment makes every joint with `new Joint`, and a 10^6-joint model is
 // a million small allocations. From the general heap each costs a malloc, a
@@ -15,30 +16,46 @@
 // (loading small models in a loop) does not map and fault a fresh 2 MiB page
 // each time. Thread-safe: joints may be made and deleted on any thread.
 //
+// A children list is a vector of Joint*, nearly always of one to a few
+// pointers: about 700,000 of them in a 10^6-joint model of human figures. From
+// the general heap each is a malloc of a 32-byte chunk for 8 bytes, and a free
+// at teardown; the benchmark's load spent about 20 ms making them and most of
+// 16 ms deleting the model on them. Lists of up to largestSlabList() pointers
+// take a slot from slabs of their size class (8, 16, ... 256 bytes), made and
+// given back the same way as the joints' slabs; longer lists use the heap.
+//
 // Under AddressSanitizer the slabs are bypassed (plain ::operator new), so the
-// sanitizers still see every joint: overflows, use after free, leaks.
+// sanitizers still see every joint and list: overflows, use after free, leaks.
 #pragma once
 
 #include <cstddef>
+
+#include "skeleton/JointList.h"
 
 namespace skel::detail {
 
 void* allocateJoint();
 void deallocateJoint(void* joint) noexcept;
 
-// For tests: slabs currently held (the spare included), joints currently
+// For tests: slabs currently held (the spare included), slots currently
 // live in them, and whether an empty spare slab is held (0 or 1).
-struct JointAllocatorStats {
+struct SlabStats {
     std::size_t slabs = 0;
-    std::size_t liveJoints = 0;
+    std::size_t live = 0;
     std::size_t spareSlabs = 0;
 };
-JointAllocatorStats jointAllocatorStats();
+SlabStats jointAllocatorStats();
 
 // Joints one slab holds.
 std::size_t jointsPerSlab();
 
 // False when the slabs are bypassed (sanitizer builds).
 bool jointSlabsEnabled();
+
+// The same for the children lists whose capacity is `pointers`, and the
+// longest list that is kept in slabs (0 when they are bypassed).
+SlabStats jointListStats(std::size_t pointers);
+std::size_t jointListsPerSlab(std::size_t pointers);
+std::size_t largestSlabList();
 
 }  // namespace skel::detail

@@ -1,6 +1,7 @@
-// Joint's operator new/delete (src/core/JointAllocator.h): every joint gets
-// its own storage, slabs are given back when their last joint goes, and it
-// holds up under threads. In sanitizer builds the slabs are bypassed; the
+// Joint's operator new/delete and its children lists' allocator
+// (src/core/JointAllocator.h): every joint and list gets its own storage,
+// slabs are given back when their last slot goes, and it holds up under
+// threads. In sanitizer builds the slabs are bypassed; the
 // tests then check that, and that joints still work.
 #include "JointAllocator.h"
 
@@ -15,8 +16,11 @@
 #include "skeleton/Joint.h"
 
 using skel::detail::jointAllocatorStats;
+using skel::detail::jointListsPerSlab;
+using skel::detail::jointListStats;
 using skel::detail::jointSlabsEnabled;
 using skel::detail::jointsPerSlab;
+using skel::detail::largestSlabList;
 
 namespace {
 
@@ -59,7 +63,7 @@ TEST(JointAllocator, SlabsComeAndGoWithTheirJoints) {
 
     const auto during = jointAllocatorStats();
     if (jointSlabsEnabled()) {
-        EXPECT_EQ(during.liveJoints, before.liveJoints + n);
+        EXPECT_EQ(during.live, before.live + n);
         // Three slabs more than the joints already alive need (a spare
         // held before is one of them), a fourth if theirs was nearly full.
         const std::size_t held = before.slabs - before.spareSlabs;
@@ -68,13 +72,13 @@ TEST(JointAllocator, SlabsComeAndGoWithTheirJoints) {
         EXPECT_EQ(during.spareSlabs, 0u);
     } else {
         EXPECT_EQ(during.slabs, 0u);
-        EXPECT_EQ(during.liveJoints, 0u);
+        EXPECT_EQ(during.live, 0u);
     }
     for (Joint* j : joints) {
         delete j;
     }
     const auto after = jointAllocatorStats();
-    EXPECT_EQ(after.liveJoints, before.liveJoints);
+    EXPECT_EQ(after.live, before.live);
     // Emptied slabs are given back, all but one spare.
     EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
     EXPECT_LE(after.spareSlabs, 1u);
@@ -96,7 +100,7 @@ TEST(JointAllocator, ALoneJointMadeAndDeletedOverAndOverKeepsOneSlab) {
         }
         delete j;
     }
-    EXPECT_EQ(jointAllocatorStats().liveJoints, before.liveJoints);
+    EXPECT_EQ(jointAllocatorStats().live, before.live);
 }
 
 TEST(JointAllocator, FreedSlotsAreReusedInAnyOrder) {
@@ -117,14 +121,14 @@ TEST(JointAllocator, FreedSlotsAreReusedInAnyOrder) {
         fillAndCheck(joints);
         if (jointSlabsEnabled()) {
             // The allocator counts exactly the joints alive.
-            const std::size_t live = jointAllocatorStats().liveJoints - before.liveJoints;
+            const std::size_t live = jointAllocatorStats().live - before.live;
             EXPECT_EQ(live, joints.size());
         }
     }
     for (Joint* j : joints) {
         delete j;
     }
-    EXPECT_EQ(jointAllocatorStats().liveJoints, before.liveJoints);
+    EXPECT_EQ(jointAllocatorStats().live, before.live);
 }
 
 TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
@@ -140,9 +144,17 @@ TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
                 if (mine.empty() || rng() % 3 != 0) {
                     mine.push_back(new Joint);
                     mine.back()->index = t;
+                    // Lists of every slab class, and a few from the heap.
+                    const std::size_t kids = rng() % 40;
+                    for (std::size_t c = 0; c < kids; ++c) {
+                        mine.back()->children.push_back(mine.back());
+                    }
                 } else {
                     const std::size_t k = rng() % mine.size();
                     EXPECT_EQ(mine[k]->index, t);
+                    for (const Joint* c : mine[k]->children) {
+                        EXPECT_EQ(c, mine[k]);
+                    }
                     delete mine[k];
                     mine[k] = mine.back();
                     mine.pop_back();
@@ -159,6 +171,9 @@ TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
         threads.emplace_back([t, &handOver] {
             for (Joint* j : handOver[(t + 1) % kThreads]) {
                 EXPECT_EQ(j->index, (t + 1) % kThreads);
+                for (const Joint* c : j->children) {
+                    EXPECT_EQ(c, j);
+                }
                 delete j;
             }
         });
@@ -167,7 +182,92 @@ TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
         th.join();
     }
     const auto after = jointAllocatorStats();
-    EXPECT_EQ(after.liveJoints, before.liveJoints);
+    EXPECT_EQ(after.live, before.live);
     EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
     EXPECT_LE(after.spareSlabs, 1u);
+}
+
+// The size class a list of `n` pointers' capacity falls in: its slab stats.
+namespace {
+std::size_t listsLive(std::size_t capacity) {
+    return jointListStats(capacity).live;
+}
+}  // namespace
+
+TEST(JointListAllocator, ListsOfEveryLengthKeepTheirContents) {
+    std::vector<Joint*> joints;
+    for (int i = 0; i < 1000; ++i) {
+        joints.push_back(new Joint);
+    }
+    {
+        JointList list;
+        for (std::size_t i = 0; i < joints.size(); ++i) {
+            list.push_back(joints[i]);
+            // Growing moved everything across size classes, into the heap
+            // at last: it all survived each move.
+            ASSERT_EQ(list.size(), i + 1);
+            for (std::size_t k = 0; k <= i; k += 1 + k / 8) {
+                ASSERT_EQ(list[k], joints[k]);
+            }
+            ASSERT_EQ(list.back(), joints[i]);
+        }
+        // A JointList is a vector of Joint*: it converts by its iterators.
+        EXPECT_EQ(std::vector<Joint*>(list.begin(), list.end()), joints);
+        EXPECT_EQ(JointList(joints.begin(), joints.end()), list);
+    }
+    for (Joint* j : joints) {
+        delete j;
+    }
+}
+
+TEST(JointListAllocator, ShortListsComeFromSlabsAndLongOnesFromTheHeap) {
+    if (!jointSlabsEnabled()) {
+        EXPECT_EQ(largestSlabList(), 0u);
+        EXPECT_EQ(jointListsPerSlab(1), 0u);
+        EXPECT_EQ(jointListStats(1).live, 0u);
+        return;
+    }
+    ASSERT_GE(largestSlabList(), 4u);
+    for (std::size_t capacity = 1; capacity <= largestSlabList() + 3; ++capacity) {
+        const std::size_t before = listsLive(capacity);
+        JointList list;
+        list.reserve(capacity);
+        ASSERT_EQ(list.capacity(), capacity);
+        if (capacity <= largestSlabList()) {
+            EXPECT_EQ(listsLive(capacity), before + 1) << capacity;
+            // A slot is at most twice the list: half a slab, at least, is
+            // the lists' own bytes.
+            EXPECT_GE(jointListsPerSlab(capacity) * capacity * sizeof(Joint*),
+                      std::size_t{1} << 20);
+        } else {
+            EXPECT_EQ(jointListsPerSlab(capacity), 0u);
+        }
+        list.clear();
+        list.shrink_to_fit();
+        EXPECT_EQ(listsLive(capacity), before);
+    }
+}
+
+TEST(JointListAllocator, SlabsComeAndGoWithTheirLists) {
+    if (!jointSlabsEnabled()) {
+        // Sanitizer builds: every list is the heap's, and no slab is held.
+        std::vector<JointList> lists(100, JointList{nullptr});
+        EXPECT_EQ(jointListStats(1).slabs, 0u);
+        EXPECT_EQ(jointListStats(1).live, 0u);
+        return;
+    }
+    const auto before = jointListStats(1);
+    const std::size_t n = jointListsPerSlab(1) * 2 + 5;
+    std::vector<JointList> lists(n);
+    for (JointList& l : lists) {
+        l.push_back(nullptr);
+    }
+    const auto during = jointListStats(1);
+    EXPECT_EQ(during.live, before.live + n);
+    EXPECT_GE(during.slabs, before.slabs - before.spareSlabs + 3);
+    lists.clear();
+    const auto after = jointListStats(1);
+    EXPECT_EQ(after.live, before.live);
+    EXPECT_EQ(after.spareSlabs, 1u);
+    EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
 }

@@ -58,7 +58,7 @@ TEST(SkeletalModel, BuildsTheJointTree) {
     ASSERT_EQ(kids.size(), 2u);
     EXPECT_EQ(kids[0], m.joints()[0]);  // file order
     EXPECT_EQ(kids[1], m.joints()[2]);
-    EXPECT_EQ(m.joints()[0]->children, std::vector<Joint*>{m.joints()[3]});
+    EXPECT_EQ(m.joints()[0]->children, JointList{m.joints()[3]});
     for (int i = 0; i < 4; ++i) {
         EXPECT_EQ(m.joints()[i]->index, i);
     }
