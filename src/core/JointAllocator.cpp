@@ -9,6 +9,13 @@
 #include "HugePages.h"
 #include "skeleton/Joint.h"
 
+#if defined(__has_include)
+#if __has_include(<sys/single_threaded.h>)
+#include <sys/single_threaded.h>
+#define SKELETON_KNOWS_SINGLE_THREADED 1
+#endif
+#endif
+
 #if defined(__SANITIZE_ADDRESS__)
 #define SKELETON_JOINT_SLABS 0
 #elif defined(__has_feature)
@@ -41,6 +48,39 @@ struct Slab {
     bool listed = false;
 };
 
+// The pools' lock, taken only when the process has more than one thread: a
+// load of a 10^6-joint model makes and deletes 1.7 million joints and lists,
+// and an uncontended lock and unlock each time cost about 4 ms of it. glibc
+// clears __libc_single_threaded before a second thread starts, and only the
+// one thread there is can start it, so no pool operation is under way then
+// (libstdc++'s shared_ptr counts the same way).
+class PoolLock {
+  public:
+    explicit PoolLock(std::mutex& m) : m_mutex(m), m_locked(!singleThreaded()) {
+        if (m_locked) {
+            m_mutex.lock();
+        }
+    }
+    ~PoolLock() {
+        if (m_locked) {
+            m_mutex.unlock();
+        }
+    }
+    PoolLock(const PoolLock&) = delete;
+    PoolLock& operator=(const PoolLock&) = delete;
+
+  private:
+    static bool singleThreaded() {
+#ifdef SKELETON_KNOWS_SINGLE_THREADED
+        return __libc_single_threaded != 0;
+#else
+        return false;
+#endif
+    }
+    std::mutex& m_mutex;
+    const bool m_locked;
+};
+
 constexpr std::size_t roundUp(std::size_t n, std::size_t to) {
     return (n + to - 1) / to * to;
 }
@@ -58,7 +98,7 @@ class Pool {
     std::size_t slotsPerSlab() const { return m_slotsPerSlab; }
 
     void* allocate() {
-        std::lock_guard<std::mutex> lock(m_mutex);
+        PoolLock lock(m_mutex);
         Slab* s = m_open;
         if (!s && m_spare) {
             s = std::exchange(m_spare, nullptr);
@@ -92,7 +132,7 @@ class Pool {
     }
 
     void deallocate(void* slot) noexcept {
-        std::lock_guard<std::mutex> lock(m_mutex);
+        PoolLock lock(m_mutex);
         Slab* s =
             reinterpret_cast<Slab*>(reinterpret_cast<std::uintptr_t>(slot) & ~(kSlabBytes - 1));
         --s->live;
@@ -124,7 +164,7 @@ class Pool {
     }
 
     SlabStats stats() {
-        std::lock_guard<std::mutex> lock(m_mutex);
+        PoolLock lock(m_mutex);
         return {m_slabs, m_live, m_spare ? std::size_t{1} : std::size_t{0}};
     }
 
