@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <new>
 #include <utility>
@@ -217,13 +218,15 @@ Pool& listPool(std::size_t sizeClass) {
     return *pools[sizeClass];
 }
 
-// The class of a list of `bytes`, or kListClasses when it is too big for one.
+// The class of a list of `bytes`, or kListClasses when it is too big for one:
+// the c with kSmallestList << c the smallest power of two that holds it.
 std::size_t listClass(std::size_t bytes) {
-    std::size_t c = 0;
-    while (c < kListClasses && (kSmallestList << c) < bytes) {
-        ++c;
+    if (bytes <= kSmallestList) {
+        return 0;
     }
-    return c;
+    const std::size_t c = static_cast<std::size_t>(std::numeric_limits<unsigned long long>::digits -
+                                                   __builtin_clzll((bytes - 1) / kSmallestList));
+    return c < kListClasses ? c : kListClasses;
 }
 
 constexpr bool kSlabs = SKELETON_JOINT_SLABS != 0;

@@ -119,33 +119,42 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     // allocation failure here) leaves *this untouched.
     SkeletalModel next;
     const std::size_t n = data.size();
-    skel::detail::reserveLarge(next.m_joints, n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Joint* joint = new Joint;
-        next.m_joints.push_back(joint);
-        joint->index = static_cast<int>(i);
-        joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
-    }
     {
         // Each children list gets its exact size up front: one allocation per
         // parent instead of a chain of regrowths.
         std::vector<std::uint32_t> childCount;
         skel::detail::reserveLarge(childCount, n);
         childCount.assign(n, 0);
+        bool parentsFirst = true;
         for (std::size_t i = 0; i < n; ++i) {
-            if (data.parents[i] >= 0) {
-                ++childCount[data.parents[i]];
+            const int p = data.parents[i];
+            if (p >= 0) {
+                ++childCount[p];
+                parentsFirst = parentsFirst && static_cast<std::size_t>(p) < i;
             }
         }
+        skel::detail::reserveLarge(next.m_joints, n);
         for (std::size_t i = 0; i < n; ++i) {
+            Joint* joint = new Joint;
+            next.m_joints.push_back(joint);
+            joint->index = static_cast<int>(i);
+            joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
             if (childCount[i] > 0) {
-                next.m_joints[i]->children.reserve(childCount[i]);
+                joint->children.reserve(childCount[i]);
+            }
+            // A file that names every parent first (nearly all do) links each
+            // joint while both it and its parent are fresh in the cache; the
+            // children still land in file order.
+            if (parentsFirst && data.parents[i] >= 0) {
+                next.m_joints[data.parents[i]]->children.push_back(joint);
             }
         }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (data.parents[i] >= 0) {
-            next.m_joints[data.parents[i]]->children.push_back(next.m_joints[i]);
+        if (!parentsFirst) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (data.parents[i] >= 0) {
+                    next.m_joints[data.parents[i]]->children.push_back(next.m_joints[i]);
+                }
+            }
         }
     }
     next.m_rootJoint = next.m_joints[data.root];

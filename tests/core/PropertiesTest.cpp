@@ -17,8 +17,9 @@ struct RandomTree {
 };
 
 // A tree of n joints whose shape ranges from a chain to a star, written to
-// .skel text with the joints in a random file order.
-RandomTree makeTree(std::mt19937& rng, int n) {
+// .skel text with the joints in a random file order, or with every parent
+// before its children.
+RandomTree makeTree(std::mt19937& rng, int n, bool shuffled = true) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double chainBias = u(rng) * 0.5 + 0.5;
     std::vector<int> built(n, -1);  // parent in creation order
@@ -28,7 +29,9 @@ RandomTree makeTree(std::mt19937& rng, int n) {
     }
     std::vector<int> perm(n);  // creation order -> file index
     std::iota(perm.begin(), perm.end(), 0);
-    std::shuffle(perm.begin(), perm.end(), rng);
+    if (shuffled) {
+        std::shuffle(perm.begin(), perm.end(), rng);
+    }
     RandomTree t;
     t.parents.assign(n, -1);
     t.offsets.resize(n);
@@ -93,6 +96,33 @@ void loadAndPose(const RandomTree& t, std::mt19937& rng,
 }
 
 }  // namespace
+
+// The loader links a file with its parents first in one pass, and any other
+// file in another; both give each joint exactly the joints that name it as
+// their parent, in file order.
+TEST(Properties, ChildrenAreTheJointsNamingTheParentInFileOrder) {
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 200; ++trial) {
+        const bool shuffled = trial % 2 == 0;
+        const RandomTree t = makeTree(rng, 1 + static_cast<int>(rng() % 60), shuffled);
+        SkeletalModel m;
+        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
+        const int n = static_cast<int>(t.parents.size());
+        for (int p = 0; p < n; ++p) {
+            std::vector<Joint*> expected;
+            for (int c = 0; c < n; ++c) {
+                if (t.parents[c] == p) {
+                    expected.push_back(m.joints()[c]);
+                }
+            }
+            const JointList& kids = m.joints()[p]->children;
+            ASSERT_EQ(std::vector<Joint*>(kids.begin(), kids.end()), expected)
+                << "joint " << p << ", trial " << trial << (shuffled ? " (shuffled)" : "");
+            ASSERT_EQ(kids.capacity(), kids.size()) << "one exact allocation per list";
+        }
+        ASSERT_EQ(m.rootJoint(), m.joints()[static_cast<std::size_t>(m.rootIndex())]);
+    }
+}
 
 TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
     std::mt19937 rng(20240215);
