@@ -156,9 +156,9 @@ class Pool {
             --m_slabs;
             return;
         }
-        auto* free = static_cast<FreeSlot*>(slot);
-        free->next = s->freeSlots;
-        s->freeSlots = free;
+        auto* freed = static_cast<FreeSlot*>(slot);
+        freed->next = s->freeSlots;
+        s->freeSlots = freed;
         if (!s->listed) {
             link(s);
         }

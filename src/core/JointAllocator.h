@@ -23,6 +23,8 @@
 // 16 ms deleting the model on them. Lists of up to largestSlabList() pointers
 // take a slot from slabs of their size class (8, 16, ... 256 bytes), made and
 // given back the same way as the joints' slabs; longer lists use the heap.
+// Each of the seven pools keeps its own spare, so once every joint and list
+// is gone at most seven emptied slabs (14 MiB) stay mapped.
 //
 // Under AddressSanitizer the slabs are bypassed (plain ::operator new), so the
 // sanitizers still see every joint and list: overflows, use after free, leaks.
