@@ -91,7 +91,7 @@ constexpr std::size_t roundUp(std::size_t n, std::size_t to) {
 // again from any of its slots.
 class Pool {
   public:
-    explicit constexpr Pool(std::size_t slotBytes)
+    explicit Pool(std::size_t slotBytes)
         : m_slot(slotBytes),
           m_first(roundUp(sizeof(Slab), slotBytes)),
           m_slotsPerSlab((kSlabBytes - roundUp(sizeof(Slab), slotBytes)) / slotBytes) {}

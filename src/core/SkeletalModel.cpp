@@ -120,8 +120,9 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     SkeletalModel next;
     const std::size_t n = data.size();
     {
-        // Each children list gets its exact size up front: one allocation per
-        // parent instead of a chain of regrowths.
+        // The joints, in file order, and their children lists: each list gets
+        // its exact size up front, one allocation per parent instead of a
+        // chain of regrowths.
         std::vector<std::uint32_t> childCount;
         skel::detail::reserveLarge(childCount, n);
         childCount.assign(n, 0);

@@ -1,8 +1,8 @@
 // Joint's operator new/delete and its children lists' allocator
 // (src/core/JointAllocator.h): every joint and list gets its own storage,
 // slabs are given back when their last slot goes, and it holds up under
-// threads. In sanitizer builds the slabs are bypassed; the
-// tests then check that, and that joints still work.
+// threads. In sanitizer builds the slabs are bypassed; the tests then check
+// that, and that joints and lists still work.
 #include "JointAllocator.h"
 
 #include <gtest/gtest.h>
@@ -187,7 +187,8 @@ TEST(JointAllocator, ThreadsMakeAndDeleteJointsTogether) {
     EXPECT_LE(after.spareSlabs, 1u);
 }
 
-// The size class a list of `n` pointers' capacity falls in: its slab stats.
+// Lists alive in the slabs of the size class that a list of `capacity`
+// pointers takes its slot from.
 namespace {
 std::size_t listsLive(std::size_t capacity) {
     return jointListStats(capacity).live;
