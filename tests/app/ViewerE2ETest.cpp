@@ -15,6 +15,19 @@
 using namespace std::chrono_literals;
 using skeltest::Viewer;
 
+#if defined(__SANITIZE_ADDRESS__)
+// In the sanitizer build this harness process is not leak-checked at exit;
+// the viewer it drives still is, in its own process, and TearDown requires
+// that check to pass. Twice in CI LeakSanitizer's tracer crashed with signal
+// 11 in this process's end-of-run check, after every test in it had passed;
+// over 300 runs here did not reproduce it. What the harness runs
+// in-process (the headless renderer, image compares) is leak-checked by its
+// own test binaries. README, "Reliability", says the same.
+extern "C" int __lsan_is_turned_off() {
+    return 1;
+}
+#endif
+
 namespace {
 
 const std::string kReady = "press h in the window for help\n";
