@@ -7,6 +7,8 @@
 //       at load, eight bones at a time, exactly as boneLocalMatrix makes
 //       them: src/core/BoneAxes.h); its other two are (offset, 0) and
 //       (offset / 2, 1), built in registers.
+//   leafProduct(a, b, axes, joint, bone):   both, for a joint with no
+//       children (b is its transform, b[3] its offset), in one call.
 //
 // glm's operator* is 128-bit SSE code; built for AVX2 or AVX-512 instead, g++ 12
 // made it slower, not faster (README, Performance). So the wide kernel is
@@ -38,11 +40,14 @@ using Mat4ProductFn = void (*)(const glm::mat4& a, const glm::mat4& b, glm::mat4
 // `offset.w` is not read.
 using BoneProductFn = void (*)(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
                                glm::mat4& out);
+using LeafProductFn = void (*)(const glm::mat4& a, const glm::mat4& b, const BoneAxes& axes,
+                               glm::mat4& joint, glm::mat4& bone);
 
 struct Mat4Kernel {
     const char* name;
     Mat4ProductFn product;
     BoneProductFn bone;
+    LeafProductFn leaf;
     bool supported;  // This CPU can run it.
 };
 
@@ -54,10 +59,13 @@ namespace detail {
 void resolveMat4Product(const glm::mat4& a, const glm::mat4& b, glm::mat4& out);
 void resolveBoneProduct(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
                         glm::mat4& out);
+void resolveLeafProduct(const glm::mat4& a, const glm::mat4& b, const BoneAxes& axes,
+                        glm::mat4& joint, glm::mat4& bone);
 // Replaced by the first call. Every kernel gives the same result, so a thread
 // that still sees a resolver only resolves again.
 inline std::atomic<Mat4ProductFn> mat4ProductFn{resolveMat4Product};
 inline std::atomic<BoneProductFn> boneProductFn{resolveBoneProduct};
+inline std::atomic<LeafProductFn> leafProductFn{resolveLeafProduct};
 }  // namespace detail
 
 // out = a * b. `out` may be `a` or `b`.
@@ -69,6 +77,15 @@ inline void mat4Product(const glm::mat4& a, const glm::mat4& b, glm::mat4& out) 
 inline void boneProduct(const glm::mat4& a, const BoneAxes& axes, const glm::vec4& offset,
                         glm::mat4& out) {
     detail::boneProductFn.load(std::memory_order_relaxed)(a, axes, offset, out);
+}
+
+// Both at once, for a child with no children of its own: joint = a * b and
+// bone = a * boneLocalMatrix(b[3]), the same bits as mat4Product and
+// boneProduct give, in one call that loads a's columns once. The outputs may
+// be a or b.
+inline void leafProduct(const glm::mat4& a, const glm::mat4& b, const BoneAxes& axes,
+                        glm::mat4& joint, glm::mat4& bone) {
+    detail::leafProductFn.load(std::memory_order_relaxed)(a, b, axes, joint, bone);
 }
 
 }  // namespace skel

@@ -123,6 +123,10 @@ class SkeletalModel {
   private:
     void destroyJoints();
     void computeBoneTransform(const Joint* child, MatrixStack& matrixStack);
+    // The bone that ends at `child` (not the root): boneChild's inverse.
+    std::size_t boneOf(const Joint* child) const {
+        return static_cast<std::size_t>(child->index - (child->index > m_data.root ? 1 : 0));
+    }
     // The recursion behind computeJointTransforms (kJoints), computeBone-
     // Transforms (kBones) and computeTransforms (both).
     template <bool kJoints, bool kBones>

@@ -192,7 +192,8 @@ void SkeletalModel::computeTransforms() {
 // The recursion, with two kinds of call made by hand:
 // - A child with no children of its own needs no stack of its own: its
 //   matrix is the top times its transform, the product that pushing it would
-//   make. About 40% of a human figure's joints are such leaves.
+//   make. About 40% of a human figure's joints are such leaves. With the
+//   bones, one call (skel::leafProduct) makes a leaf's joint and its bone.
 // - A joint's last child carries on down in this call, on its stack, which
 //   nothing needs after that child, where a call would take a copy: the tail
 //   call a compiler would make if the stack had no destructor to run. So a
@@ -210,15 +211,24 @@ void SkeletalModel::walk(Joint* joint, MatrixStack matrixStack) {
         const std::size_t n = joint->children.size();
         for (std::size_t k = 0; k < n; ++k) {
             Joint* child = joint->children[k];
+            if (child->children.empty()) {
+                if constexpr (kJoints && kBones) {
+                    // The leaf's joint and bone in one product call.
+                    skel::leafProduct(matrixStack.top(), child->transform,
+                                      m_boneAxes[static_cast<std::size_t>(child->index)],
+                                      jointMatList[child->index], boneMatList[boneOf(child)]);
+                } else if constexpr (kJoints) {
+                    skel::mat4Product(matrixStack.top(), child->transform,
+                                      jointMatList[child->index]);
+                } else {
+                    computeBoneTransform(child, matrixStack);
+                }
+                continue;
+            }
             if constexpr (kBones) {
                 computeBoneTransform(child, matrixStack);
             }
-            if (child->children.empty()) {
-                if constexpr (kJoints) {
-                    skel::mat4Product(matrixStack.top(), child->transform,
-                                      jointMatList[child->index]);
-                }
-            } else if (k + 1 == n) {
+            if (k + 1 == n) {
                 last = child;
             } else {
                 walk<kJoints, kBones>(child, matrixStack);
@@ -247,9 +257,8 @@ void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack)
 // a joint), the other two columns are the offset, and skel::boneProduct makes
 // them in registers.
 void SkeletalModel::computeBoneTransform(const Joint* child, MatrixStack& matrixStack) {
-    const int bone = child->index - (child->index > m_data.root ? 1 : 0);
     skel::boneProduct(matrixStack.top(), m_boneAxes[static_cast<std::size_t>(child->index)],
-                      child->transform[3], boneMatList[bone]);
+                      child->transform[3], boneMatList[boneOf(child)]);
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {

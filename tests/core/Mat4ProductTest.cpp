@@ -125,6 +125,34 @@ TEST(Mat4Product, EveryBoneKernelIsTheParentTimesBoneLocalMatrix) {
     }
 }
 
+// A leaf's two products in one call: the same bits as the two alone.
+TEST(Mat4Product, EveryLeafKernelIsTheJointAndTheBoneProduct) {
+    std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+    for (const skel::Mat4Kernel& k : runnableKernels()) {
+        std::mt19937 rng(13);
+        for (int trial = 0; trial < 20000; ++trial) {
+            glm::vec3 o(u(rng), u(rng), u(rng));
+            if (trial % 4 == 0) {
+                o = glm::vec3(-0.0f, 0.0f, trial % 8 ? o.z : -0.0f);  // Zeros, and along z.
+            }
+            const glm::mat4 local = skel::boneLocalMatrix(o);
+            const skel::BoneAxes axes{glm::vec3(local[0]), glm::vec3(local[1])};
+            const glm::mat4 a = anyMatrix(rng);
+            glm::mat4 b = anyMatrix(rng);
+            b[3] = glm::vec4(o, 1.0f);  // A joint's transform: its offset, then 1.
+            glm::mat4 joint(7.0f), bone(7.0f);
+            k.leaf(a, b, axes, joint, bone);
+            ASSERT_TRUE(sameBits(joint, a * b)) << k.name << ", trial " << trial;
+            ASSERT_TRUE(sameBits(bone, a * local)) << k.name << ", trial " << trial;
+            // The results may overwrite the operands.
+            glm::mat4 a2 = a, b2 = b;
+            k.leaf(a2, b2, axes, a2, b2);
+            ASSERT_TRUE(sameBits(a2, a * b)) << k.name << ", trial " << trial;
+            ASSERT_TRUE(sameBits(b2, a * local)) << k.name << ", trial " << trial;
+        }
+    }
+}
+
 // The functions the model calls pick one of the runnable kernels, so they
 // give the same results too.
 TEST(Mat4Product, TheDispatchedFunctionsAgree) {
@@ -139,5 +167,11 @@ TEST(Mat4Product, TheDispatchedFunctionsAgree) {
         const glm::mat4 local = skel::boneLocalMatrix(o);
         skel::boneProduct(a, {glm::vec3(local[0]), glm::vec3(local[1])}, glm::vec4(o, 1.0f), out);
         ASSERT_TRUE(sameBits(out, a * local));
+        glm::mat4 leafB = b;
+        leafB[3].w = 1.0f;
+        glm::mat4 joint, bone;
+        skel::leafProduct(a, leafB, {glm::vec3(local[0]), glm::vec3(local[1])}, joint, bone);
+        ASSERT_TRUE(sameBits(joint, a * leafB));
+        ASSERT_TRUE(sameBits(bone, a * local));
     }
 }
