@@ -69,10 +69,10 @@ __attribute__((target("avx"))) void productAvx(const glm::mat4& a, const glm::ma
     productAvx(&a[0][0], _mm256_loadu_ps(pb), _mm256_loadu_ps(pb + 8), &out[0][0]);
 }
 
-// The bone's matrix is made in registers from its 24 bytes of axes and the
-// offset, never stored: a matrix written in pieces and read back whole makes
+// The bone's local matrix, as two registers (columns 0 and 1, columns 2 and
+// 3), made from its 24 bytes of axes and the offset `o4` (x, y, z; w unread).
+// It is never stored: a matrix written in pieces and read back whole makes
 // the read wait for the pieces.
-// Its columns 0 and 1, and 2 and 3, as two registers.
 __attribute__((target("avx"))) inline void boneColumns(const BoneAxes& axes, __m128 o4, __m256& b01,
                                                        __m256& b23) {
     const __m128 zero = _mm_setzero_ps();
