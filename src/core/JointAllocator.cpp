@@ -49,15 +49,25 @@ struct Slab {
     bool listed = false;
 };
 
-// The pools' lock, taken only when the process has more than one thread: a
-// load of a 10^6-joint model makes and deletes 1.7 million joints and lists,
-// and an uncontended lock and unlock each time cost about 4 ms of it. glibc
-// clears __libc_single_threaded before a second thread starts, and only the
-// one thread there is can start it, so no pool operation is under way then
-// (libstdc++'s shared_ptr counts the same way).
+// Set while this thread holds every pool's lock (JointAllocationScope).
+thread_local int t_scopeDepth = 0;
+
+// The pools' lock, taken only when the process has more than one thread and
+// this one does not hold the pools already (JointAllocationScope): a load of
+// a 10^6-joint model makes 1.7 million joints and lists and its deletion
+// frees them, and an uncontended lock and unlock each time cost about 4 ms
+// of a single-threaded load. Once the process has had a second thread (the
+// viewer's stdin reader, say) they cost about 20 ms of the load and 20 of
+// the deletion, which is why the two hold each pool's lock once for all of
+// it instead (load 143-176 → 139-145 ms, deletion 30-32 → 8-12 ms, in a
+// process that had started a thread). glibc clears __libc_single_threaded
+// before a second thread starts, and only the one thread there is can start
+// it, so no pool operation is under way then (libstdc++'s shared_ptr counts
+// the same way).
 class PoolLock {
   public:
-    explicit PoolLock(std::mutex& m) : m_mutex(m), m_locked(!singleThreaded()) {
+    explicit PoolLock(std::mutex& m)
+        : m_mutex(m), m_locked(!singleThreaded() && t_scopeDepth == 0) {
         if (m_locked) {
             m_mutex.lock();
         }
@@ -164,6 +174,8 @@ class Pool {
         }
     }
 
+    std::mutex& mutex() { return m_mutex; }
+
     SlabStats stats() {
         PoolLock lock(m_mutex);
         return {m_slabs, m_live, m_spare ? std::size_t{1} : std::size_t{0}};
@@ -231,7 +243,30 @@ std::size_t listClass(std::size_t bytes) {
 
 constexpr bool kSlabs = SKELETON_JOINT_SLABS != 0;
 
+// Every pool's lock, in one order: the joints', then the lists' by class.
+template <class F>
+void forEachPoolMutex(F f) {
+    f(jointPool().mutex());
+    for (std::size_t c = 0; c < kListClasses; ++c) {
+        f(listPool(c).mutex());
+    }
+}
+
 }  // namespace
+
+// The locks are taken even while the process has one thread: one that
+// starts during the scope must find them held.
+JointAllocationScope::JointAllocationScope() {
+    if (kSlabs && t_scopeDepth++ == 0) {
+        forEachPoolMutex([](std::mutex& m) { m.lock(); });
+    }
+}
+
+JointAllocationScope::~JointAllocationScope() {
+    if (kSlabs && --t_scopeDepth == 0) {
+        forEachPoolMutex([](std::mutex& m) { m.unlock(); });
+    }
+}
 
 void* allocateJoint() {
     if constexpr (!kSlabs) {

@@ -39,6 +39,19 @@ namespace skel::detail {
 void* allocateJoint();
 void deallocateJoint(void* joint) noexcept;
 
+// Holds every pool's lock while it lives, so that the joints and lists this
+// thread makes and deletes meanwhile take no lock each: a load builds, and a
+// model deletes, up to millions of them at once. Another thread that makes
+// or deletes one meanwhile waits for the scope to end, so the scope must not
+// wait on such a thread. Scopes nest.
+class JointAllocationScope {
+  public:
+    JointAllocationScope();
+    ~JointAllocationScope();
+    JointAllocationScope(const JointAllocationScope&) = delete;
+    JointAllocationScope& operator=(const JointAllocationScope&) = delete;
+};
+
 // For tests: slabs currently held (the spare included), slots currently
 // live in them, and whether an empty spare slab is held (0 or 1).
 struct SlabStats {

@@ -7,6 +7,7 @@
 
 #include "BoneAxes.h"
 #include "HugePages.h"
+#include "JointAllocator.h"
 
 namespace skel {
 
@@ -87,6 +88,7 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
 }
 
 void SkeletalModel::destroyJoints() {
+    const skel::detail::JointAllocationScope pools;  // One lock, not one a joint.
     for (Joint* j : m_joints) {
         delete j;
     }
@@ -120,6 +122,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     SkeletalModel next;
     const std::size_t n = data.size();
     {
+        const skel::detail::JointAllocationScope pools;  // One lock, not one a joint.
         // The joints, in file order, and their children lists: each list gets
         // its exact size up front, one allocation per parent instead of a
         // chain of regrowths.

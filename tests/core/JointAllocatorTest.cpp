@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <random>
 #include <thread>
@@ -271,4 +273,38 @@ TEST(JointListAllocator, SlabsComeAndGoWithTheirLists) {
     EXPECT_EQ(after.live, before.live);
     EXPECT_EQ(after.spareSlabs, 1u);
     EXPECT_LE(after.slabs - after.spareSlabs, before.slabs - before.spareSlabs);
+}
+
+TEST(JointAllocationScope, AnotherThreadsJointWaitsForTheScopeToEnd) {
+    std::atomic<bool> made{false};
+    std::thread other;
+    {
+        const skel::detail::JointAllocationScope pools;
+        const skel::detail::JointAllocationScope nested;  // Scopes nest.
+        // This thread makes and deletes joints and lists as it likes.
+        std::vector<Joint*> joints;
+        for (int i = 0; i < 1000; ++i) {
+            joints.push_back(new Joint);
+            joints.back()->children.push_back(joints.front());
+        }
+        fillAndCheck(joints);
+        for (Joint* j : joints) {
+            delete j;
+        }
+        other = std::thread([&made] {
+            delete new Joint;
+            made = true;
+        });
+        // Long enough for the other thread to have made its joint, had
+        // nothing held it back.
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        if (jointSlabsEnabled()) {
+            EXPECT_FALSE(made) << "a joint was made while the pools were held";
+        }
+    }
+    other.join();
+    EXPECT_TRUE(made);
+    // The locks are free again, on this thread and the others.
+    std::thread([] { delete new Joint; }).join();
+    delete new Joint;
 }
