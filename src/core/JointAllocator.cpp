@@ -53,17 +53,16 @@ struct Slab {
 thread_local int t_scopeDepth = 0;
 
 // The pools' lock, taken only when the process has more than one thread and
-// this one does not hold the pools already (JointAllocationScope): a load of
-// a 10^6-joint model makes 1.7 million joints and lists and its deletion
-// frees them, and an uncontended lock and unlock each time cost about 4 ms
-// of a single-threaded load. Once the process has had a second thread (the
-// viewer's stdin reader, say) they cost about 20 ms of the load and 20 of
-// the deletion, which is why the two hold each pool's lock once for all of
-// it instead (load 143-176 → 139-145 ms, deletion 30-32 → 8-12 ms, in a
-// process that had started a thread). glibc clears __libc_single_threaded
-// before a second thread starts, and only the one thread there is can start
-// it, so no pool operation is under way then (libstdc++'s shared_ptr counts
-// the same way).
+// this thread does not hold every pool already (JointAllocationScope). A load
+// of a 10^6-joint model makes 1.7 million joints and lists, and its deletion
+// frees them; an uncontended lock and unlock for each cost about 20 ms of
+// the load and 20 of the deletion. So a process with one thread takes none,
+// and a load's build and a model's deletion take each pool's lock once for
+// all of it (in a process that had started a thread: load 143-176 -> 139-145
+// ms, deletion 30-32 -> 8-12 ms). glibc clears __libc_single_threaded before
+// a second thread starts, and only the one thread there is can start it, so
+// no pool operation is under way then (libstdc++'s shared_ptr counts the
+// same way).
 class PoolLock {
   public:
     explicit PoolLock(std::mutex& m)
