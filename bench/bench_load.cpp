@@ -1,6 +1,9 @@
 // Load: the project's loadSkeleton against the textbook loader and a parsing
 // floor, on files of 10^3, 10^5 and 10^6 joints written to a temporary file.
-//   (a) SkeletalModel::loadSkeleton (parse, validate, build, compute)
+//   (a) SkeletalModel::loadSkeleton (parse, validate, build the tree and the
+//       bones' axes; no matrices, as the assignment's loadSkeleton), and,
+//       for the time to a model that can be drawn, loadSkeleton followed by
+//       computeTransforms
 //   (b) textbook: ifstream >> tx >> ty >> tz >> parent, new Joint,
 //       m_joints[parent]->children.push_back - no validation, no transforms
 //   (c) floor: read the file into memory and std::from_chars over it
@@ -59,6 +62,23 @@ void Project(benchmark::State& state) {
         if (!model.loadSkeleton(path.c_str())) {
             state.SkipWithError("load failed");
         }
+        benchmark::DoNotOptimize(model.rootJoint());
+    }
+    setCounters(state, path, joints);
+}
+
+// Until 2026-12-16 loadSkeleton computed every matrix too: this is that work,
+// the load and the first computeTransforms, which a viewer does before its
+// first frame.
+void ProjectThenCompute(benchmark::State& state) {
+    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
+    const std::string path = fileFor(static_cast<int>(joints));
+    for (auto _ : state) {
+        SkeletalModel model;
+        if (!model.loadSkeleton(path.c_str())) {
+            state.SkipWithError("load failed");
+        }
+        model.computeTransforms();
         benchmark::DoNotOptimize(model.jointMatList.data());
     }
     setCounters(state, path, joints);
@@ -193,6 +213,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(Project)->Apply(sizes);
+BENCHMARK(ProjectThenCompute)->Apply(sizes);
 BENCHMARK(Baseline)->Apply(sizes);
 BENCHMARK(Floor)->Apply(sizes);
 BENCHMARK(TreeOnly)->Apply(sizes);
@@ -206,6 +227,7 @@ int main(int argc, char** argv) {
         ::getrusage(RUSAGE_SELF, &before);
         SkeletalModel model;
         model.loadSkeletonFromText(text, "memory.skel");
+        model.computeTransforms();
         rusage after{};
         ::getrusage(RUSAGE_SELF, &after);
         const double bytes = static_cast<double>(after.ru_maxrss - before.ru_maxrss) * 1024.0;

@@ -53,6 +53,7 @@ const SkeletalModel& model(int joints) {
         } else {
             slot->loadSkeletonFromText(skelbench::humanCrowd((joints - 1) / 13), "crowd.skel");
         }
+        slot->computeTransforms();
     }
     return *slot;
 }

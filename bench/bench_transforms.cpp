@@ -39,6 +39,7 @@ const SkeletalModel& model(Shape shape, int joints) {
                                  : shape == kStar ? skelbench::star(joints)
                                                   : skelbench::chain(joints);
         slot->loadSkeletonFromText(text, "bench.skel");
+        slot->computeTransforms();  // Sizes the lists computeJointTransforms writes.
     }
     return *slot;
 }

@@ -79,6 +79,10 @@ for n in (1000, 100000, 1000000):
     rows.append((f"  load 10^{len(str(n)) - 1}: MB/s project / baseline / floor",
                  f"{mbs:.0f}", f"{mbs_of(b):.0f}", f"{mbs_of(f):.0f}", "", "", "", ""))
     if n == 1000000:
+        # What a load did until 2026-12-16: the load and the first
+        # computeTransforms, the time to a model that can be drawn.
+        row("  load + computeTransforms, 10^6 (the time to a model that can be drawn)",
+            l[f"ProjectThenCompute/{n}/real_time"]["real_time"], "ms", b["real_time"], f["real_time"])
         # The floor plus building the assignment's tree, nothing else (bench (d)).
         row("  reference: from_chars + new Joint + children.push_back only, 10^6",
             l[f"TreeOnly/{n}/real_time"]["real_time"], "ms", b["real_time"], f["real_time"])

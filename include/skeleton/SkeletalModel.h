@@ -50,16 +50,20 @@ class SkeletalModel {
     SkeletalModel& operator=(SkeletalModel&& other) noexcept;
 
     // Loads a .skel file, replacing the current skeleton and resetting the pose
-    // to rest, then computes transforms. On failure returns false, fills *diag
-    // and leaves the model exactly as it was.
+    // to rest. On failure returns false, fills *diag and leaves the model
+    // exactly as it was. A load does not compute transforms: it leaves
+    // jointMatList and boneMatList empty until computeTransforms() (or a pose
+    // change, which computes them) fills them. So does the assignment, where
+    // loadSkeleton builds the tree and draw() computes the matrices; reading
+    // the file and checking it (skeleton-cli check) needs no matrices.
     bool loadSkeleton(const char* filename, skel::Diagnostic* diag = nullptr);
 
     // The same for .skel text already in memory; `name` is used in messages.
     bool loadSkeletonFromText(std::string_view text, std::string_view name,
                               skel::Diagnostic* diag = nullptr);
 
-    // Fills jointMatList and boneMatList from the current tree and pose.
-    // An empty model yields empty lists.
+    // Fills jointMatList and boneMatList from the current tree and pose:
+    // jointCount() and boneCount() entries. An empty model yields empty lists.
     void computeTransforms();
 
     // The assignment's recursive steps. Each pushes `joint`'s transform on

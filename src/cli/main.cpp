@@ -21,18 +21,28 @@ namespace {
 constexpr int kExitInput = 1;
 constexpr int kExitUsage = 2;
 
-// Loads FILE (or the built-in figure when FILE is empty) and an optional pose.
+// What a command needs of the model: check reads the tree alone, dump and
+// render its matrices too.
+enum class Needs { Tree, Matrices };
+
+// Loads FILE (or the built-in figure when FILE is empty) and an optional pose,
+// which computes the matrices; without one they are computed here if needed.
 // Prints the error and returns false when either fails.
-bool loadInputs(const std::string& skelPath, const std::string& posePath, SkeletalModel& model) {
+bool loadInputs(const std::string& skelPath, const std::string& posePath, Needs needs,
+                SkeletalModel& model) {
     skel::Diagnostic diag;
-    const bool ok = skelPath.empty() ? model.loadSkeletonFromText(skel::defaultSkeletonText(),
-                                                                  skel::kDefaultSkeletonName, &diag)
-                                     : model.loadSkeleton(skelPath.c_str(), &diag);
-    if (ok && (posePath.empty() || model.loadPose(posePath.c_str(), &diag))) {
-        return true;
+    bool ok = skelPath.empty() ? model.loadSkeletonFromText(skel::defaultSkeletonText(),
+                                                            skel::kDefaultSkeletonName, &diag)
+                               : model.loadSkeleton(skelPath.c_str(), &diag);
+    if (ok && !posePath.empty()) {
+        ok = model.loadPose(posePath.c_str(), &diag);
+    } else if (ok && needs == Needs::Matrices) {
+        model.computeTransforms();
     }
-    std::cerr << diag.str() << '\n';
-    return false;
+    if (!ok) {
+        std::cerr << diag.str() << '\n';
+    }
+    return ok;
 }
 
 // A float as a JSON number whose text is the float's shortest round-trip form.
@@ -57,7 +67,7 @@ std::string counted(std::size_t n, const char* noun) {
 
 int runCheck(const std::string& skelPath) {
     SkeletalModel model;
-    if (!loadInputs(skelPath, "", model)) {
+    if (!loadInputs(skelPath, "", Needs::Tree, model)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
@@ -68,7 +78,7 @@ int runCheck(const std::string& skelPath) {
 
 int runDump(const std::string& skelPath, const std::string& posePath) {
     SkeletalModel model;
-    if (!loadInputs(skelPath, posePath, model)) {
+    if (!loadInputs(skelPath, posePath, Needs::Matrices, model)) {
         return kExitInput;
     }
     nlohmann::ordered_json joints = nlohmann::ordered_json::array();
@@ -133,7 +143,7 @@ int runRender(const std::string& skelPath, const std::string& posePath, const Re
         return kExitInput;
     }
     SkeletalModel model;
-    if (!loadInputs(skelPath, posePath, model)) {
+    if (!loadInputs(skelPath, posePath, Needs::Matrices, model)) {
         return kExitInput;
     }
     skel::render::ViewState view =

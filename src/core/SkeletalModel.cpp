@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "BoneAxes.h"
+#include "FileBytes.h"
 #include "HugePages.h"
 #include "JointAllocator.h"
 
@@ -102,11 +103,11 @@ bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
     if (!filename) {
         return skel::fail(&d, "(null)", 0, "no file name given");
     }
-    std::string text;
-    if (!skel::readTextFile(filename, skel::kMaxFileBytes, text, d)) {
+    skel::detail::FileBytes text;
+    if (!skel::detail::readFileBytes(filename, skel::kMaxFileBytes, text, d)) {
         return false;
     }
-    return loadSkeletonFromText(text, filename, &d);
+    return loadSkeletonFromText(text.view(), filename, &d);
 }
 
 bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view name,
@@ -169,8 +170,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     skel::detail::makeBoneAxes(data.offsets.data(), n, next.m_boneAxes.data());
     next.m_data = std::move(data);
     next.m_source = std::string(name);
-    next.computeTransforms();
-    swap(next);
+    swap(next);  // The lists come over empty: computeTransforms() fills them.
     return true;
 }
 

@@ -58,6 +58,13 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
         }
         return false;
     }
+    if (model.jointMatList.size() != model.jointCount() ||
+        model.boneMatList.size() != model.boneCount()) {
+        if (error) {
+            *error = "the model's matrices are not computed: call computeTransforms() after a load";
+        }
+        return false;
+    }
     if (!m_impl->target->resize(width, height, error)) {
         return false;
     }

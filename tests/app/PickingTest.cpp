@@ -32,6 +32,7 @@ glm::mat4 at(float x, float y, float z) {
 TEST(Picking, RayThroughAProjectedCentreHitsThatJoint) {
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+    m.computeTransforms();
     const auto view = skel::render::viewFromEuler({15, -40, 5}, 1.3f);
     const PickInput in = input(m.jointMatList, view);
     for (std::size_t i = 0; i < m.jointCount(); ++i) {

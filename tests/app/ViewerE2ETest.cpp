@@ -358,6 +358,7 @@ TEST_F(ViewerE2E, ResizedWindowIsNotStretched) {
     // The same picture the headless renderer makes at that size.
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeleton(kHuman.c_str()));
+    m.computeTransforms();
     skel::headless::OffscreenRenderer r;
     std::string error;
     ASSERT_TRUE(r.init(&error)) << error;
@@ -380,6 +381,7 @@ namespace {
 glm::ivec2 shoulderOnScreen() {
     SkeletalModel m;
     EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+    m.computeTransforms();
     skel::app::PickInput in;
     in.joints = m.jointMatList.data();
     in.jointCount = m.jointCount();

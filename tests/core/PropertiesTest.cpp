@@ -134,6 +134,9 @@ TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
         skel::Diagnostic d;
         ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel", &d)) << d.str() << "\n" << t.text;
         ASSERT_EQ(m.jointCount(), static_cast<std::size_t>(n));
+        ASSERT_TRUE(m.jointMatList.empty() && m.boneMatList.empty());
+        m.computeTransforms();
+        ASSERT_EQ(m.jointMatList.size(), static_cast<std::size_t>(n));
         ASSERT_EQ(m.boneMatList.size(), static_cast<std::size_t>(n - 1));
 
         std::vector<glm::dvec3> angles(n, glm::dvec3(0));

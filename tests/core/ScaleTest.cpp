@@ -37,6 +37,7 @@ TEST(Scale, AMillionJoints) {
     SkeletalModel m;
     skel::Diagnostic d;
     ASSERT_TRUE(m.loadSkeletonFromText(manyFigures(figures), "big.skel", &d)) << d.str();
+    m.computeTransforms();
     const std::size_t n = 1 + static_cast<std::size_t>(figures) * 13;
     ASSERT_EQ(m.jointCount(), n);
     ASSERT_EQ(m.jointMatList.size(), n);
@@ -52,6 +53,7 @@ TEST(Scale, TenThousandDeepChain) {
     SkeletalModel m;
     skel::Diagnostic d;
     ASSERT_TRUE(m.loadSkeletonFromText(chain(10'000), "chain.skel", &d)) << d.str();
+    m.computeTransforms();
     EXPECT_EQ(m.maxDepth(), 9'999);
     EXPECT_NEAR(m.jointMatList.back()[3].y, 9.999f, 1e-3f);
     // Bend every joint a little: the tip curls, and every matrix stays finite.

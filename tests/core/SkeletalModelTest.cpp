@@ -22,6 +22,7 @@ SkeletalModel load(const std::string& text) {
     SkeletalModel m;
     Diagnostic d;
     EXPECT_TRUE(m.loadSkeletonFromText(text, "t.skel", &d)) << d.str();
+    m.computeTransforms();
     return m;
 }
 
@@ -284,6 +285,28 @@ TEST(Loading, SuccessfulLoadReplacesAndResetsThePose) {
     EXPECT_EQ(m.pose().angles, std::vector<glm::vec3>(2, glm::vec3(0)));
 }
 
+// As in the assignment, a load builds the tree and leaves the matrices to
+// computeTransforms(): the lists are empty until it runs, whatever was in them
+// before, and then hold the new model's rest pose.
+TEST(Loading, ALoadLeavesTheMatricesToComputeTransforms) {
+    SkeletalModel m = load(kChain);
+    ASSERT_TRUE(m.setJointTransform(1, 5, 6, 7));
+    ASSERT_EQ(m.jointMatList.size(), 3u);
+    ASSERT_TRUE(m.loadSkeletonFromText("0 0 0 -1\n1 0 0 0\n", "two.skel"));
+    EXPECT_TRUE(m.jointMatList.empty());
+    EXPECT_TRUE(m.boneMatList.empty());
+    m.computeTransforms();
+    ASSERT_EQ(m.jointMatList.size(), 2u);
+    ASSERT_EQ(m.boneMatList.size(), 1u);
+    EXPECT_EQ(m.jointMatList[1], glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)));
+    EXPECT_EQ(m.boneMatList[0], skel::boneLocalMatrix(glm::vec3(1, 0, 0)));
+    // A pose change computes them too.
+    ASSERT_TRUE(m.loadSkeletonFromText("0 0 0 -1\n1 0 0 0\n", "two.skel"));
+    ASSERT_TRUE(m.setJointTransform(0, 0, 0, 90));
+    ASSERT_EQ(m.jointMatList.size(), 2u);
+    EXPECT_NEAR(m.jointMatList[1][3].y, 1.0f, 1e-6f);
+}
+
 TEST(Loading, DataModelsAndTheDefaultLoad) {
     for (const char* name : {"human.skel", "quadruped.skel", "hand.skel", "snake.skel"}) {
         SkeletalModel m;
@@ -294,6 +317,7 @@ TEST(Loading, DataModelsAndTheDefaultLoad) {
     SkeletalModel human;
     ASSERT_TRUE(
         human.loadSkeletonFromText(skel::defaultSkeletonText(), skel::kDefaultSkeletonName));
+    human.computeTransforms();
     // The Figure 2 hierarchy.
     const std::vector<int> figure2 = {-1, 0, 1, 2, 3, 4, 2, 6, 7, 0, 9, 0, 11};
     ASSERT_EQ(human.jointCount(), figure2.size());

@@ -138,6 +138,9 @@ void checkSkelInput(const std::uint8_t* data, std::size_t size) {
     }
     const std::size_t n = countJointLines(text);
     FUZZ_CHECK(model.jointCount() == n, "%zu joints for %zu joint lines", model.jointCount(), n);
+    FUZZ_CHECK(model.jointMatList.empty() && model.boneMatList.empty(),
+               "a load left matrices in the lists");
+    model.computeTransforms();
     FUZZ_CHECK(model.jointMatList.size() == n, "jointMatList has %zu", model.jointMatList.size());
     FUZZ_CHECK(model.boneMatList.size() == n - 1, "boneMatList has %zu", model.boneMatList.size());
     FUZZ_CHECK(finite(model.jointMatList) && finite(model.boneMatList),

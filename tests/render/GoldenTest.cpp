@@ -60,6 +60,7 @@ SkeletalModel loadCase(const GoldenCase& c) {
     SkeletalModel m;
     Diagnostic d;
     EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath(c.skel).c_str(), &d)) << d.str();
+    m.computeTransforms();
     if (*c.pose) {
         EXPECT_TRUE(m.loadPose(skeltest::dataPath(c.pose).c_str(), &d)) << d.str();
     }

@@ -39,6 +39,7 @@ SkeletalModel load(const std::string& text) {
     SkeletalModel m;
     skel::Diagnostic d;
     EXPECT_TRUE(m.loadSkeletonFromText(text, "t.skel", &d)) << d.str();
+    m.computeTransforms();
     return m;
 }
 
@@ -160,6 +161,19 @@ TEST_F(RendererTest, BadSizesAreErrors) {
         EXPECT_FALSE(renderer->render(m, {}, w, h, Style{}, image, &error));
         EXPECT_NE(error.find("image size"), std::string::npos) << error;
     }
+}
+
+// A model straight from a load has no matrices yet: drawing it is an error
+// that says what to do, not an empty picture or a read past the lists.
+TEST_F(RendererTest, AModelWithoutItsMatricesIsAnError) {
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeletonFromText("0 0 0 -1\n0 0.5 0 0\n", "t.skel"));
+    Image image;
+    std::string error;
+    EXPECT_FALSE(renderer->render(m, {}, 64, 48, Style{}, image, &error));
+    EXPECT_NE(error.find("computeTransforms()"), std::string::npos) << error;
+    m.computeTransforms();
+    EXPECT_TRUE(renderer->render(m, {}, 64, 48, Style{}, image, &error)) << error;
 }
 
 namespace {
