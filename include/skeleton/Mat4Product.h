@@ -31,7 +31,12 @@ namespace skel {
 
 // Columns 0 and 1 of a bone's local matrix, without their zero w: the two
 // axes across the bone, scaled to its radius. 24 bytes, x then y.
+// BoneAxes() leaves both unset, as glm's vectors are: a load sizes the list
+// and then writes every entry, and a 10^6-joint model's 24 MB need not be
+// zeroed first.
 struct BoneAxes {
+    BoneAxes() {}  // NOLINT: deliberately leaves x and y unset.
+    BoneAxes(const glm::vec3& x_, const glm::vec3& y_) : x(x_), y(y_) {}
     glm::vec3 x;
     glm::vec3 y;
 };

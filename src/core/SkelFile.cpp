@@ -1,15 +1,10 @@
 #include "skeleton/SkelFile.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <memory>
-#include <system_error>
 
+#include "FileBytes.h"
 #include "HugePages.h"
 #include "SkelParse.h"
 #include "skeleton/TextScan.h"
@@ -306,47 +301,11 @@ bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelDat
 
 bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
                   Diagnostic& diag) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st)) {
-        return fail(&diag, path, 0, "cannot open file: no such file");
+    detail::FileBytes bytes;
+    if (!detail::readFileBytes(path, maxBytes, bytes, diag)) {
+        return false;
     }
-    if (fs::is_directory(st)) {
-        return fail(&diag, path, 0, "cannot read: it is a directory, not a file");
-    }
-    if (!fs::is_regular_file(st)) {
-        return fail(&diag, path, 0, "cannot read: not a regular file");
-    }
-    const auto size = fs::file_size(path, ec);
-    if (!ec && size > maxBytes) {
-        return fail(&diag, path, 0,
-                    "file is " + std::to_string(size) + " bytes, over the limit of " +
-                        std::to_string(maxBytes));
-    }
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) {
-        return fail(&diag, path, 0, std::string("cannot open file: ") + std::strerror(errno));
-    }
-    std::string data;
-    detail::reserveLarge(data, ec ? 0 : static_cast<std::size_t>(size));
-    data.resize(ec ? 0 : static_cast<std::size_t>(size));
-    std::size_t got = std::fread(data.data(), 1, data.size(), f.get());
-    data.resize(got);
-    // The file may have grown since it was measured: read on, within the limit.
-    char buf[1 << 16];
-    std::size_t more;
-    while ((more = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
-        if (data.size() + more > maxBytes) {
-            return fail(&diag, path, 0,
-                        "file is over the limit of " + std::to_string(maxBytes) + " bytes");
-        }
-        data.append(buf, more);
-    }
-    if (std::ferror(f.get())) {
-        return fail(&diag, path, 0, std::string("cannot read file: ") + std::strerror(errno));
-    }
-    out = std::move(data);
+    out.assign(bytes.view());
     return true;
 }
 
