@@ -12,6 +12,7 @@ add_custom_command(
 add_library(skeleton_core STATIC
     BoneAxes.cpp
     Diagnostic.cpp
+    FastDecimal.cpp
     FileBytes.cpp
     HugePages.cpp
     JointAllocator.cpp

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "FastDecimal.h"
 #include "FileBytes.h"
 #include "HugePages.h"
 #include "SkelParse.h"
@@ -42,7 +43,8 @@ bool isBlank(char c) {
 // fields, over kMaxLineBytes...), which LineScanner then reads and, if it
 // is wrong, describes. The values are exactly what that path would give: the
 // same std::from_chars over the same characters, as a number cannot run on
-// into the blank after it.
+// into the blank after it, or for a short decimal readShortDecimal, which
+// gives what from_chars does.
 std::size_t readPlainJointLine(std::string_view rest, glm::vec3& offset, int& parent) {
     const char* const begin = rest.data();
     const char* const end = begin + rest.size();
@@ -51,8 +53,17 @@ std::size_t readPlainJointLine(std::string_view rest, glm::vec3& offset, int& pa
         while (p < end && isBlank(*p)) {
             ++p;
         }
-        const auto [next, ec] = std::from_chars(p, end, offset[k], std::chars_format::general);
-        if (ec != std::errc() || next == end || !isBlank(*next) || !std::isfinite(offset[k]) ||
+        // A short decimal directly, anything else through from_chars: the
+        // same value either way (FastDecimal.h).
+        const char* next = detail::readShortDecimal(p, end, offset[k]);
+        if (!next) {
+            const auto r = std::from_chars(p, end, offset[k], std::chars_format::general);
+            if (r.ec != std::errc()) {
+                return 0;
+            }
+            next = r.ptr;
+        }
+        if (next == end || !isBlank(*next) || !std::isfinite(offset[k]) ||
             std::abs(offset[k]) > kMaxCoordinate) {
             return 0;
         }

@@ -4,6 +4,8 @@ skeleton_test(test_bone_axes BoneAxesTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file SkelFileTest.cpp LIBS skeleton::core)
 # SkelParse.h (both ways of reading a line) is private to the core library.
 target_include_directories(test_skel_file PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+skeleton_test(test_fast_decimal FastDecimalTest.cpp LIBS skeleton::core)
+target_include_directories(test_fast_decimal PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 skeleton_test(test_pose PoseTest.cpp LIBS skeleton::core)
 skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
