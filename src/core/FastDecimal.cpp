@@ -1,13 +1,15 @@
 #include "FastDecimal.h"
 
+#include <cstddef>
 #include <cstdint>
 
 namespace skel::detail {
 
 namespace {
 
-constexpr int kMaxDigits = 7;  // 10^7 - 1 < 2^24: every such m is a float.
-constexpr int kMaxPower = 10;  // 10^10 = 2^10 * 5^10, and 5^10 < 2^24.
+constexpr int kMaxDigits = 19;                 // 10^19 - 1 < 2^64: m cannot overflow.
+constexpr std::uint64_t kMaxExact = 1u << 24;  // Every m up to this is a float.
+constexpr int kMaxPower = 10;                  // 10^10 = 2^10 * 5^10, and 5^10 < 2^24.
 
 constexpr float kPowersOfTen[kMaxPower + 1] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f,
                                                1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
@@ -30,32 +32,24 @@ const char* readShortDecimal(const char* p, const char* end, float& value) {
     if (negative) {
         ++p;
     }
-    std::uint32_t m = 0;
-    int significant = 0;  // Digits from the first non-zero one.
-    int power = 0;        // Of ten, to apply to m.
-    int digits = 0;       // Of the mantissa, zeros included.
-    for (; p < end && isDigit(*p); ++p, ++digits) {
-        if (m != 0 || *p != '0') {
-            if (++significant > kMaxDigits) {
-                return nullptr;
-            }
-            m = m * 10 + static_cast<std::uint32_t>(*p - '0');
-        }
+    // Every digit goes into m, zeros included. Past kMaxDigits of them m may
+    // wrap, and the number is declined; only an m of at most 2^24 is taken.
+    std::uint64_t m = 0;
+    const char* const digitsStart = p;
+    for (; p < end && isDigit(*p); ++p) {
+        m = m * 10 + static_cast<std::uint64_t>(*p - '0');
     }
+    std::ptrdiff_t digits = p - digitsStart;
+    int power = 0;  // Of ten, to apply to m.
     if (p < end && *p == '.') {
-        for (++p; p < end && isDigit(*p); ++p, ++digits) {
-            if (m != 0 || *p != '0') {
-                if (++significant > kMaxDigits) {
-                    return nullptr;
-                }
-                m = m * 10 + static_cast<std::uint32_t>(*p - '0');
-            }
-            if (--power < -kMaxPower - 3) {  // Leading zeros past any exponent's help.
-                return nullptr;
-            }
+        const char* const fractionStart = ++p;
+        for (; p < end && isDigit(*p); ++p) {
+            m = m * 10 + static_cast<std::uint64_t>(*p - '0');
         }
+        power = -static_cast<int>(p - fractionStart);
+        digits += p - fractionStart;
     }
-    if (digits == 0) {
+    if (digits == 0 || digits > kMaxDigits) {
         return nullptr;
     }
     if (p < end && (*p == 'e' || *p == 'E')) {
@@ -83,7 +77,7 @@ const char* readShortDecimal(const char* p, const char* end, float& value) {
     float v;
     if (m == 0) {
         v = 0.0f;
-    } else if (power < -kMaxPower || power > kMaxPower) {
+    } else if (m > kMaxExact || power < -kMaxPower || power > kMaxPower) {
         return nullptr;
     } else if (power < 0) {
         v = static_cast<float>(m) / kPowersOfTen[-power];
