@@ -54,7 +54,11 @@ void setCounters(benchmark::State& state, const std::string& path, std::int64_t 
         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void Project(benchmark::State& state) {
+// The project's load of the file; with `compute`, and its first
+// computeTransforms, as a viewer does before its first frame. Until
+// 2026-12-16 loadSkeleton computed every matrix itself, so the second is
+// what the first measured then.
+void projectLoad(benchmark::State& state, bool compute) {
     const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
     const std::string path = fileFor(static_cast<int>(joints));
     for (auto _ : state) {
@@ -62,26 +66,21 @@ void Project(benchmark::State& state) {
         if (!model.loadSkeleton(path.c_str())) {
             state.SkipWithError("load failed");
         }
+        if (compute) {
+            model.computeTransforms();
+        }
+        benchmark::DoNotOptimize(model.jointMatList.data());
         benchmark::DoNotOptimize(model.rootJoint());
     }
     setCounters(state, path, joints);
 }
 
-// Until 2026-12-16 loadSkeleton computed every matrix too: this is that work,
-// the load and the first computeTransforms, which a viewer does before its
-// first frame.
+void Project(benchmark::State& state) {
+    projectLoad(state, false);
+}
+
 void ProjectThenCompute(benchmark::State& state) {
-    const std::int64_t joints = skelbench::crowdJoints(figuresFor(state.range(0)));
-    const std::string path = fileFor(static_cast<int>(joints));
-    for (auto _ : state) {
-        SkeletalModel model;
-        if (!model.loadSkeleton(path.c_str())) {
-            state.SkipWithError("load failed");
-        }
-        model.computeTransforms();
-        benchmark::DoNotOptimize(model.jointMatList.data());
-    }
-    setCounters(state, path, joints);
+    projectLoad(state, true);
 }
 
 // The textbook loader, as a course solution writes it.
