@@ -13,9 +13,13 @@
 // glm's operator* is 128-bit SSE code; built for AVX2 or AVX-512 instead, g++ 12
 // made it slower, not faster (README, Performance). So the wide kernel is
 // written by hand, compiled for AVX with a target attribute, and picked once
-// at run time: the first call asks the CPU and replaces the pointers. A 512-bit
-// kernel (the whole matrix in one register) measured slower inside the
-// recursion: the 16-byte loads that follow its 64-byte stores wait for them.
+// at run time: the first call asks the CPU and replaces the pointers. The
+// transform walk inlines the same kernels instead (src/core/Mat4ProductAvx.h).
+// A 512-bit kernel (the whole matrix in one register) measured slower inside
+// the recursion: called through these pointers, the 16-byte loads that follow
+// its 64-byte stores waited for them; inlined into the walk with the parent
+// kept in registers, it was still slower than the 256-bit one, on trees and
+// most of all on chains.
 //
 // Every kernel gives exactly glm's result, bit for bit: column j of a * b is
 // ((a0 b[j].x + a1 b[j].y) + a2 b[j].z) + a3 b[j].w, in that order, each a
@@ -26,19 +30,21 @@
 #include <atomic>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace skel {
 
-// Columns 0 and 1 of a bone's local matrix, without their zero w: the two
-// axes across the bone, scaled to its radius. 24 bytes, x then y.
+// Columns 0 and 1 of a bone's local matrix, zero w included: the two axes
+// across the bone, scaled to its radius. 32 bytes, x then y, so that the AVX
+// kernels read both in one 256-bit load.
 // BoneAxes() leaves both unset, as glm's vectors are: a load sizes the list
-// and then writes every entry, and a 10^6-joint model's 24 MB need not be
+// and then writes every entry, and a 10^6-joint model's 32 MB need not be
 // zeroed first.
 struct BoneAxes {
     BoneAxes() {}  // NOLINT: deliberately leaves x and y unset.
-    BoneAxes(const glm::vec3& x_, const glm::vec3& y_) : x(x_), y(y_) {}
-    glm::vec3 x;
-    glm::vec3 y;
+    BoneAxes(const glm::vec3& x_, const glm::vec3& y_) : x(x_, 0.0f), y(y_, 0.0f) {}
+    glm::vec4 x;
+    glm::vec4 y;
 };
 
 using Mat4ProductFn = void (*)(const glm::mat4& a, const glm::mat4& b, glm::mat4& out);

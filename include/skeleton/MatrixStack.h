@@ -55,6 +55,13 @@ class MatrixStack {
     // New top = old top * m.
     void push(const glm::mat4& m);
 
+    // push(m), with the product made by `product(top, m, newTop)`, which
+    // must give what skel::mat4Product gives. For a traversal that picked its
+    // product kernel once and wants it inlined (SkeletalModel's walk).
+    // Returns what `product` returns.
+    template <class Product>
+    decltype(auto) pushWith(const glm::mat4& m, Product&& product);
+
     // Removes the top matrix. Popping an empty stack is allowed and does
     // nothing: it returns false and top() stays the identity.
     bool pop();
@@ -120,7 +127,11 @@ inline void MatrixStack::leave() {
     }
 }
 
-inline void MatrixStack::push(const glm::mat4& m) {
+// Always inlined, so that `product` inlines into its caller when that is
+// compiled for another target (the walk's AVX copy): pushWith itself is not.
+template <class Product>
+[[gnu::always_inline]] inline decltype(auto) MatrixStack::pushWith(const glm::mat4& m,
+                                                                   Product&& product) {
     if (!m_arena) {
         makeArena();
     } else if (m_arena->deepest > m_depth) {
@@ -131,11 +142,15 @@ inline void MatrixStack::push(const glm::mat4& m) {
     if (a.slots.size() == next) {
         grow();
     }
-    skel::mat4Product(a.slots[m_depth], m, a.slots[next]);
     --a.live[m_depth];
     ++a.live[next];
     a.deepest = next;
     m_depth = next;
+    return product(a.slots[next - 1], m, a.slots[next]);
+}
+
+inline void MatrixStack::push(const glm::mat4& m) {
+    pushWith(m, skel::mat4Product);
 }
 
 inline bool MatrixStack::pop() {

@@ -26,6 +26,10 @@
 
 namespace skel {
 
+namespace detail {
+struct WalkLists;  // src/core/TransformWalk.h
+}
+
 // Radius of the cylinder drawn for each bone, in model units.
 inline constexpr float kBoneRadius = 0.01f;
 
@@ -126,15 +130,8 @@ class SkeletalModel {
 
   private:
     void destroyJoints();
-    void computeBoneTransform(const Joint* child, MatrixStack& matrixStack);
-    // The bone that ends at `child` (not the root): boneChild's inverse.
-    std::size_t boneOf(const Joint* child) const {
-        return static_cast<std::size_t>(child->index - (child->index > m_data.root ? 1 : 0));
-    }
-    // The recursion behind computeJointTransforms (kJoints), computeBone-
-    // Transforms (kBones) and computeTransforms (both).
-    template <bool kJoints, bool kBones>
-    void walk(Joint* joint, MatrixStack matrixStack);
+    // The lists a walk of the recursion writes (src/core/TransformWalk.h).
+    skel::detail::WalkLists walkLists(bool joints, bool bones);
     void setRotation(int joint, const glm::vec3& degrees);
     void swap(SkeletalModel& other) noexcept;
 

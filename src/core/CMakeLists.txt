@@ -22,6 +22,7 @@ add_library(skeleton_core STATIC
     SkelFile.cpp
     SkeletalModel.cpp
     TextScan.cpp
+    TransformWalk.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -31,5 +32,5 @@ target_link_libraries(skeleton_core PUBLIC glm::glm Threads::Threads)
 skeleton_warnings(skeleton_core)
 # The hand-written products must round like glm's, a multiply and an add each:
 # without this, g++ fuses them into FMAs wherever the target has them.
-set_source_files_properties(Mat4Product.cpp BoneAxes.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(Mat4Product.cpp BoneAxes.cpp TransformWalk.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)

@@ -9,6 +9,7 @@
 #include "FileBytes.h"
 #include "HugePages.h"
 #include "JointAllocator.h"
+#include "TransformWalk.h"
 
 namespace skel {
 
@@ -189,79 +190,21 @@ void SkeletalModel::computeTransforms() {
     m_matrixStack.reserve(static_cast<std::size_t>(maxDepth()) + 1);
     // Joints and bones in one walk: a joint's world matrix is on top of the
     // stack for both.
-    walk<true, true>(m_rootJoint, m_matrixStack);
+    skel::detail::walkTransforms(walkLists(true, true), m_rootJoint, m_matrixStack);
 }
 
-// The recursion, with two kinds of call made by hand:
-// - A child with no children of its own needs no stack of its own: its
-//   matrix is the top times its transform, the product that pushing it would
-//   make. About 40% of a human figure's joints are such leaves. With the
-//   bones, one call (skel::leafProduct) makes a leaf's joint and its bone.
-// - A joint's last child carries on down in this call, on its stack, which
-//   nothing needs after that child, where a call would take a copy: the tail
-//   call a compiler would make if the stack had no destructor to run. So a
-//   chain is a loop, as fast per joint as a tree, and a call happens only for
-//   a child with children that has a sibling after it.
-// Every matrix is the same, bit for bit, as the plain recursion's.
-template <bool kJoints, bool kBones>
-void SkeletalModel::walk(Joint* joint, MatrixStack matrixStack) {
-    while (joint) {
-        matrixStack.push(joint->transform);
-        if constexpr (kJoints) {
-            jointMatList[joint->index] = matrixStack.top();
-        }
-        Joint* last = nullptr;  // Goes on in this call.
-        const std::size_t n = joint->children.size();
-        for (std::size_t k = 0; k < n; ++k) {
-            Joint* child = joint->children[k];
-            if (child->children.empty()) {
-                if constexpr (kJoints && kBones) {
-                    // The leaf's joint and bone in one product call.
-                    skel::leafProduct(matrixStack.top(), child->transform,
-                                      m_boneAxes[static_cast<std::size_t>(child->index)],
-                                      jointMatList[child->index], boneMatList[boneOf(child)]);
-                } else if constexpr (kJoints) {
-                    skel::mat4Product(matrixStack.top(), child->transform,
-                                      jointMatList[child->index]);
-                } else {
-                    computeBoneTransform(child, matrixStack);
-                }
-                continue;
-            }
-            if constexpr (kBones) {
-                computeBoneTransform(child, matrixStack);
-            }
-            if (k + 1 == n) {
-                last = child;
-            } else {
-                walk<kJoints, kBones>(child, matrixStack);
-            }
-        }
-        joint = last;
-    }
+skel::detail::WalkLists SkeletalModel::walkLists(bool joints, bool bones) {
+    return {jointMatList.data(), boneMatList.data(), m_boneAxes.data(), m_data.root, joints, bones};
 }
 
 // The assignment's two recursions are the one walk, which writes the joints'
 // matrices, the bones' or (computeTransforms) both.
 void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
-    walk<true, false>(joint, std::move(matrixStack));
+    skel::detail::walkTransforms(walkLists(true, false), joint, std::move(matrixStack));
 }
 
 void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    walk<false, true>(joint, std::move(matrixStack));
-}
-
-// The bone from the joint on top of the stack to `child`: the stack's top
-// times the bone's own matrix. That is what pushing the bone matrix, reading
-// top() and popping it again gives (the bone is not part of the hierarchy, so
-// nothing below is pushed with it), without writing a matrix into the stack
-// only to take it out. The bone's matrix is boneLocalMatrix(offset): its two
-// axes were made at load (their square roots and divisions took ~3 of 15.5 ns
-// a joint), the other two columns are the offset, and skel::boneProduct makes
-// them in registers.
-void SkeletalModel::computeBoneTransform(const Joint* child, MatrixStack& matrixStack) {
-    skel::boneProduct(matrixStack.top(), m_boneAxes[static_cast<std::size_t>(child->index)],
-                      child->transform[3], boneMatList[boneOf(child)]);
+    skel::detail::walkTransforms(walkLists(false, true), joint, std::move(matrixStack));
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {

@@ -86,7 +86,7 @@ TEST(BoneAxes, EveryKernelGivesBoneLocalMatrixsAxesExactly) {
             for (std::size_t i = 0; i < n; ++i) {
                 ASSERT_TRUE(sameBits(part[i], reference(offsets[3 + i]))) << n << " bones, " << i;
             }
-            EXPECT_EQ(part[n].x, glm::vec3(7.0f)) << n << " bones";
+            EXPECT_EQ(part[n].x, glm::vec4(7.0f, 7.0f, 7.0f, 0.0f)) << n << " bones";
         }
     }
 }

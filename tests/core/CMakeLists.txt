@@ -17,3 +17,5 @@ skeleton_test(test_huge_pages HugePagesTest.cpp LIBS skeleton::core)
 target_include_directories(test_joint_allocator PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_include_directories(test_huge_pages PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_include_directories(test_bone_axes PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+# The walk's switch to its portable path (TransformWalk.h).
+target_include_directories(test_properties PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

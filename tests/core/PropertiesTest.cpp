@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "TestUtil.h"
+#include "TransformWalk.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -259,6 +260,60 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
         ASSERT_EQ(m.boneMatList, bones) << "trial " << trial;
         ASSERT_EQ(m.jointMatList, std::vector<glm::mat4>(joints.size(), glm::mat4(0.0f)));
     }
+}
+
+// The walk is compiled twice (src/core/TransformWalk.cpp): for AVX with the
+// products inlined, and through the products' table, as a CPU without AVX
+// runs it. Both give the same matrices, bit for bit, over trees that have
+// every kind of step the walk makes by hand: leaves, twigs (joints whose
+// children are all leaves), calls, and last children that go on in a loop.
+TEST(Properties, ThePortableWalkGivesTheSameMatrices) {
+    struct Portable {
+        Portable() { skel::detail::usePortableWalk(true); }
+        ~Portable() { skel::detail::usePortableWalk(false); }
+    };
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
+    int leaves = 0, twigs = 0, calls = 0, loops = 0;
+    for (int trial = 0; trial < 500; ++trial) {
+        const int n = 1 + static_cast<int>(rng() % 40);
+        const RandomTree t = makeTree(rng, n);
+        SkeletalModel m;
+        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
+        for (const Joint* j : m.joints()) {
+            for (std::size_t k = 0; k < j->children.size(); ++k) {
+                const Joint* c = j->children[k];
+                const bool twig = !c->children.empty() &&
+                                  std::all_of(c->children.begin(), c->children.end(),
+                                              [](const Joint* g) { return g->children.empty(); });
+                ++(c->children.empty()          ? leaves
+                   : twig                       ? twigs
+                   : k + 1 < j->children.size() ? calls
+                                                : loops);
+            }
+        }
+        const std::vector<glm::mat4> joints = m.jointMatList;
+        const std::vector<glm::mat4> bones = m.boneMatList;
+        Joint* root = const_cast<Joint*>(m.rootJoint());
+
+        const Portable portable;
+        std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
+        std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));
+        m.computeTransforms();
+        ASSERT_EQ(m.jointMatList, joints) << "trial " << trial;
+        ASSERT_EQ(m.boneMatList, bones) << "trial " << trial;
+
+        std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
+        std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));
+        m.computeJointTransforms(root, MatrixStack());
+        m.computeBoneTransforms(root, MatrixStack());
+        ASSERT_EQ(m.jointMatList, joints) << "trial " << trial;
+        ASSERT_EQ(m.boneMatList, bones) << "trial " << trial;
+    }
+    EXPECT_GT(leaves, 2000);
+    EXPECT_GT(twigs, 1000);
+    EXPECT_GT(calls, 800);
+    EXPECT_GT(loops, 2000);
 }
 
 // The bones' axes are made at load and kept with the model: loading another
