@@ -12,3 +12,7 @@ endforeach()
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE skeleton_bench_models skeleton_headless benchmark::benchmark)
 skeleton_warnings(bench_render)
+# The flat reference uses the core's inline AVX kernels, as the walk does
+# (src/core/Mat4ProductAvx.h is private to the core), and rounds as they must.
+target_include_directories(bench_transforms PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+set_source_files_properties(bench_transforms.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -9,8 +9,9 @@
 //       order, world[i] = world[parent[i]] * local[i], with each bone's local
 //       matrix computed before the timed loop - the most favourable design
 //       that gives up the recursion, to show how near the floor any design
-//       gets on this machine. It uses the project's own products
-//       (skel::mat4Product), so that only the design differs.
+//       gets on this machine. It uses the project's own products, inlined
+//       for AVX as the project's walk has them (src/core/Mat4ProductAvx.h),
+//       so that only the design differs.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "BenchModels.h"
+#include "Mat4ProductAvx.h"
 #include "Stats.h"
 #include "skeleton/Mat4Product.h"
 #include "skeleton/SkeletalModel.h"
@@ -191,21 +193,40 @@ struct FlatModel {
         bone.resize(n);
     }
 
-    // Joint 0 is the root: parents first.
-    void joints() {
+    // Joint 0 is the root: parents first. P is the product; the loops inline
+    // into each caller, so that the AVX one inlines its product.
+    template <class P>
+    [[gnu::always_inline]] void joints(P product) {
         world[0] = local[0];
         for (std::size_t i = 1; i < local.size(); ++i) {
-            skel::mat4Product(world[static_cast<std::size_t>(parent[i])], local[i], world[i]);
+            product(world[static_cast<std::size_t>(parent[i])], local[i], world[i]);
         }
     }
-    void jointsAndBones() {
+    template <class P>
+    [[gnu::always_inline]] void jointsAndBones(P product) {
         world[0] = local[0];
         for (std::size_t i = 1; i < local.size(); ++i) {
             const glm::mat4& w = world[static_cast<std::size_t>(parent[i])];
-            skel::mat4Product(w, boneLocal[i], bone[i - 1]);
-            skel::mat4Product(w, local[i], world[i]);
+            product(w, boneLocal[i], bone[i - 1]);
+            product(w, local[i], world[i]);
         }
     }
+    void joints() { joints(skel::mat4Product); }
+    void jointsAndBones() { jointsAndBones(skel::mat4Product); }
+#if SKEL_X86
+    struct Avx {
+        __attribute__((target("avx"))) void operator()(const glm::mat4& a, const glm::mat4& b,
+                                                       glm::mat4& out) const {
+            skel::avx::productAvx(a, b, out);
+        }
+    };
+    __attribute__((target("avx"))) void jointsAvx() {
+        joints(Avx{});
+    }
+    __attribute__((target("avx"))) void jointsAndBonesAvx() {
+        jointsAndBones(Avx{});
+    }
+#endif
 };
 
 void flatLoop(benchmark::State& state, void (FlatModel::*pass)()) {
@@ -217,10 +238,23 @@ void flatLoop(benchmark::State& state, void (FlatModel::*pass)()) {
     }
     perJoint(state, f.local.size());
 }
+// With the products inlined where the project's walk inlines them.
 void FlatJoints(benchmark::State& state) {
+#if SKEL_X86
+    if (skel::avx::active()) {
+        flatLoop(state, &FlatModel::jointsAvx);
+        return;
+    }
+#endif
     flatLoop(state, &FlatModel::joints);
 }
 void FlatJointsAndBones(benchmark::State& state) {
+#if SKEL_X86
+    if (skel::avx::active()) {
+        flatLoop(state, &FlatModel::jointsAndBonesAvx);
+        return;
+    }
+#endif
     flatLoop(state, &FlatModel::jointsAndBones);
 }
 
