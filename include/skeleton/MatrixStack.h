@@ -57,7 +57,7 @@ class MatrixStack {
 
     // push(m), with the product made by `product(top, m, newTop)`, which
     // must give what skel::mat4Product gives. For a traversal that picked its
-    // product kernel once and wants it inlined (SkeletalModel's walk).
+    // product kernel once and wants it inlined (src/core/TransformWalk.cpp).
     // Returns what `product` returns.
     template <class Product>
     decltype(auto) pushWith(const glm::mat4& m, Product&& product);
