@@ -53,20 +53,6 @@ __attribute__((target("avx"))) inline void store(__m256 r01, __m256 r23, glm::ma
     _mm256_storeu_ps(&out[2][0], r23);
 }
 
-// out = a * b, with a's columns already in registers (a parent's, loaded once
-// for all of its children).
-__attribute__((target("avx"))) inline void productAvx(const AvxColumns& a, const glm::mat4& b,
-                                                      glm::mat4& out) {
-    __m256 r01, r23;
-    productAvx(a, _mm256_loadu_ps(&b[0][0]), _mm256_loadu_ps(&b[2][0]), r01, r23);
-    store(r01, r23, out);
-}
-
-__attribute__((target("avx"))) inline void productAvx(const glm::mat4& a, const glm::mat4& b,
-                                                      glm::mat4& out) {
-    productAvx(loadColumns(&a[0][0]), b, out);
-}
-
 // a * b, stored to each of `out1` and `out2` that is not null, and returned
 // as the columns its children's products take: from the registers that hold
 // it, where reading back what was just written would wait for the stores.
@@ -83,6 +69,18 @@ __attribute__((target("avx"))) inline AvxColumns productColumns(const AvxColumns
     }
     return {_mm256_permute2f128_ps(r01, r01, 0x00), _mm256_permute2f128_ps(r01, r01, 0x11),
             _mm256_permute2f128_ps(r23, r23, 0x00), _mm256_permute2f128_ps(r23, r23, 0x11)};
+}
+
+// out = a * b, with a's columns already in registers (a parent's, loaded once
+// for all of its children).
+__attribute__((target("avx"))) inline void productAvx(const AvxColumns& a, const glm::mat4& b,
+                                                      glm::mat4& out) {
+    productColumns(a, b, &out, nullptr);  // The columns, unused, compile away.
+}
+
+__attribute__((target("avx"))) inline void productAvx(const glm::mat4& a, const glm::mat4& b,
+                                                      glm::mat4& out) {
+    productAvx(loadColumns(&a[0][0]), b, out);
 }
 
 // The bone's local matrix, as two registers (columns 0 and 1, columns 2 and
