@@ -36,8 +36,24 @@ struct TableKernels {
             return out;
         }
     };
-    // A twig's matrix (below), written to `joint` when that is not null.
-    static Parent twig(const Parent& a, const glm::mat4& b, glm::mat4* joint) {
+    // A push's product, made from the top as the caller already holds it
+    // (a link's, below), and also written to `joint` when that is not null.
+    struct PushFrom {
+        const Parent top;
+        glm::mat4* joint;
+        Parent operator()(const glm::mat4&, const glm::mat4& b, glm::mat4& out) const {
+            mat4Product(top, b, out);
+            if (joint) {
+                *joint = out;
+            }
+            return out;
+        }
+    };
+    // The top of a stack as the products take it.
+    static Parent columns(const glm::mat4& m) { return m; }
+    // A joint's matrix, written to `joint` when that is not null, for its
+    // children to take from registers (a short subtree's, below).
+    static Parent kept(const Parent& a, const glm::mat4& b, glm::mat4* joint) {
         glm::mat4 m;
         mat4Product(a, b, m);
         if (joint) {
@@ -77,7 +93,18 @@ struct AvxKernels {
             return avx::productColumns(avx::loadColumns(&a[0][0]), b, &out, joint);
         }
     };
-    __attribute__((target("avx"))) static Parent twig(const Parent& a, const glm::mat4& b,
+    struct PushFrom {
+        const Parent top;
+        glm::mat4* joint;
+        __attribute__((target("avx"))) Parent operator()(const glm::mat4&, const glm::mat4& b,
+                                                         glm::mat4& out) const {
+            return avx::productColumns(top, b, &out, joint);
+        }
+    };
+    __attribute__((target("avx"))) static Parent columns(const glm::mat4& m) {
+        return avx::loadColumns(&m[0][0]);
+    }
+    __attribute__((target("avx"))) static Parent kept(const Parent& a, const glm::mat4& b,
                                                       glm::mat4* joint) {
         return avx::productColumns(a, b, joint, nullptr);
     }
@@ -114,15 +141,61 @@ template <bool kJoints, bool kBones, class K>
     }
 }
 
-// A joint whose children are all leaves.
-inline bool isTwig(const Joint* joint) {
-    for (const Joint* child : joint->children) {
-        if (!child->children.empty()) {
-            return false;
+// True when no path down from `joint` has more than kLevels joints below it:
+// its subtree is at most kLevels tall (a leaf's is 0, a twig's 1).
+template <int kLevels>
+[[gnu::always_inline]] inline bool heightAtMost(const Joint* joint) {
+    if (joint->children.empty()) {
+        return true;
+    }
+    if constexpr (kLevels == 0) {
+        return false;
+    } else {
+        for (const Joint* child : joint->children) {
+            if (!heightAtMost<kLevels - 1>(child)) {
+                return false;
+            }
+        }
+        return true;
+    }
+}
+
+// A child whose subtree is at most kLevels tall (heightAtMost), and that
+// subtree, from registers: `parent` is the child's parent's world matrix, and
+// each joint with children hands its own on to them in the same way.
+template <int kLevels, bool kJoints, bool kBones, class K>
+[[gnu::always_inline]] inline void shortSubtree(const WalkLists& out,
+                                                const typename K::Parent& parent,
+                                                const Joint* child) {
+    if (child->children.empty()) {
+        leafOf<kJoints, kBones, K>(out, parent, child);
+        return;
+    }
+    if constexpr (kLevels > 0) {
+        if constexpr (kBones) {
+            K::bone(parent, out.axes[at(child)], child->transform[3],
+                    out.bones[boneOf(out, child)]);
+        }
+        const typename K::Parent m =
+            K::kept(parent, child->transform, kJoints ? &out.joints[at(child)] : nullptr);
+        for (const Joint* grandchild : child->children) {
+            shortSubtree<kLevels - 1, kJoints, kBones, K>(out, m, grandchild);
         }
     }
-    return true;
 }
+
+// A joint whose only child has a subtree taller than kLevels.
+template <int kLevels>
+[[gnu::always_inline]] inline bool isLink(const Joint* joint) {
+    return joint->children.size() == 1 && !heightAtMost<kLevels>(joint->children[0]);
+}
+
+// How tall a subtree the walk makes from registers (below). Twigs alone (1)
+// were what it did before; 2 took 15% and 9% off the human tree's joints and
+// joints + bones at 10^5, and 3 made the chain 40% slower, checking three
+// levels down at every link, for no gain on the tree (bench_transforms, six
+// rounds in rotating order).
+constexpr int kShortLevels = 2;
 
 // Joints come from slabs in the order they were made (JointAllocator.h), file
 // order, and a walk of a file that lists parents before children visits them
@@ -139,19 +212,27 @@ inline void prefetchAhead(const Joint* joint) {
     __builtin_prefetch(reinterpret_cast<const void*>(p + 64));
 }
 
-// The recursion, with three kinds of call made by hand:
-// - A leaf child needs no stack of its own: its matrix is the top times its
-//   transform, the product that pushing it would make. 4 of a human figure's
-//   13 joints are leaves. With the bones, one kernel call (K::leaf)
+// The recursion, with its steps made by hand. Each gives the matrices that
+// pushing every joint would, bit for bit; they differ in where a parent's
+// matrix is read from, and in how many stacks are made.
+// - A short subtree, a child's that is at most kShortLevels tall (a leaf; a
+//   twig, whose children are all leaves; or a joint whose children are twigs
+//   and leaves, such as a figure's thigh), has no call in it, so it needs no
+//   stack: each of its matrices is its parent's, held in registers, times
+//   its transform, the product a push would make. 10 of a human figure's 13
+//   joints are in short subtrees. With the bones, one kernel call (K::leaf)
 //   makes a leaf's joint and its bone.
-// - A twig, a child whose children are all leaves (a finger's last joint but
-//   one, a figure's forearm), needs none either: its matrix stays in
-//   registers for its leaves, and nothing is pushed.
+// - A link, a joint whose only child's subtree is taller (a spine, or any
+//   joint of a chain), pushes that child with the product made from the
+//   registers that hold its own matrix, in a loop with no call in it, where
+//   a value kept across the calls below would live in memory. So each link
+//   waits for one product, not also for its parent's stores to be read back:
+//   that took 23% off the chain of 10^4 joints.
 // - A joint's last child carries on down in this call, on its stack, which
 //   nothing needs after that child, where a call would take a copy: the tail
 //   call a compiler would make if the stack had no destructor to run. So a
 //   chain is a loop, as fast per joint as a tree, and a call happens only for
-//   a child that is neither a leaf nor a twig and has a sibling after it.
+//   a child whose subtree is not short and that has a sibling after it.
 // A bone is the stack's top times the bone's own matrix. That is what pushing
 // the bone matrix, reading top() and popping it again gives (the bone is not
 // part of the hierarchy, so nothing below is pushed with it), without writing
@@ -165,28 +246,41 @@ template <bool kJoints, bool kBones, class K>
 [[gnu::always_inline]] inline void walkBody(const WalkLists& out, Joint* joint,
                                             MatrixStack& matrixStack) {
     while (joint) {
-        const typename K::Parent top = matrixStack.pushWith(
-            joint->transform, typename K::Push{kJoints ? &out.joints[at(joint)] : nullptr});
+        glm::mat4* const jointOut = kJoints ? &out.joints[at(joint)] : nullptr;
+        typename K::Parent top;
+        if (isLink<kShortLevels>(joint)) {
+            // Links (above): the top comes back from the stack once, after
+            // the last of them.
+            typename K::Parent link =
+                matrixStack.pushWith(joint->transform, typename K::Push{jointOut});
+            do {
+                Joint* child = joint->children[0];
+                prefetchAhead(child);
+                if constexpr (kBones) {
+                    K::bone(link, out.axes[at(child)], child->transform[3],
+                            out.bones[boneOf(out, child)]);
+                }
+                link = matrixStack.pushWith(
+                    child->transform,
+                    typename K::PushFrom{link, kJoints ? &out.joints[at(child)] : nullptr});
+                joint = child;
+            } while (isLink<kShortLevels>(joint));
+            top = K::columns(matrixStack.top());
+        } else {
+            top = matrixStack.pushWith(joint->transform, typename K::Push{jointOut});
+        }
         Joint* last = nullptr;  // Goes on in this call.
         const std::size_t n = joint->children.size();
         for (std::size_t k = 0; k < n; ++k) {
             Joint* child = joint->children[k];
             prefetchAhead(child);
-            if (child->children.empty()) {
-                leafOf<kJoints, kBones, K>(out, top, child);
+            if (heightAtMost<kShortLevels>(child)) {
+                shortSubtree<kShortLevels, kJoints, kBones, K>(out, top, child);
                 continue;
             }
             if constexpr (kBones) {
                 K::bone(top, out.axes[at(child)], child->transform[3],
                         out.bones[boneOf(out, child)]);
-            }
-            if (isTwig(child)) {
-                const typename K::Parent twig =
-                    K::twig(top, child->transform, kJoints ? &out.joints[at(child)] : nullptr);
-                for (const Joint* leaf : child->children) {
-                    leafOf<kJoints, kBones, K>(out, twig, leaf);
-                }
-                continue;
             }
             if (k + 1 == n) {
                 last = child;

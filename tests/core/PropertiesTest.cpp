@@ -96,6 +96,15 @@ void loadAndPose(const RandomTree& t, std::mt19937& rng,
     }
 }
 
+// How many joints the longest path down from `joint` has below it.
+int heightOf(const Joint* joint) {
+    int h = 0;
+    for (const Joint* child : joint->children) {
+        h = std::max(h, 1 + heightOf(child));
+    }
+    return h;
+}
+
 }  // namespace
 
 // The loader links a file with its parents first in one pass, and any other
@@ -265,8 +274,10 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
 // The walk is compiled twice (src/core/TransformWalk.cpp): for AVX with the
 // products inlined, and through the products' table, as a CPU without AVX
 // runs it. Both give the same matrices, bit for bit, over trees that have
-// every kind of step the walk makes by hand: leaves, twigs (joints whose
-// children are all leaves), calls, and last children that go on in a loop.
+// every kind of step the walk makes by hand: leaves, and the other short
+// subtrees, one and two joints tall, made from registers; links (an only
+// child with a taller subtree); calls; and last children that go on in a
+// loop.
 TEST(Properties, ThePortableWalkGivesTheSameMatrices) {
     struct Portable {
         Portable() { skel::detail::usePortableWalk(true); }
@@ -274,22 +285,22 @@ TEST(Properties, ThePortableWalkGivesTheSameMatrices) {
     };
     std::mt19937 rng(77);
     std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
-    int leaves = 0, twigs = 0, calls = 0, loops = 0;
+    int leaves = 0, twigs = 0, tallerShort = 0, links = 0, calls = 0, loops = 0;
     for (int trial = 0; trial < 500; ++trial) {
         const int n = 1 + static_cast<int>(rng() % 40);
         const RandomTree t = makeTree(rng, n);
         SkeletalModel m;
         ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
         for (const Joint* j : m.joints()) {
-            for (std::size_t k = 0; k < j->children.size(); ++k) {
-                const Joint* c = j->children[k];
-                const bool twig = !c->children.empty() &&
-                                  std::all_of(c->children.begin(), c->children.end(),
-                                              [](const Joint* g) { return g->children.empty(); });
-                ++(c->children.empty()          ? leaves
-                   : twig                       ? twigs
-                   : k + 1 < j->children.size() ? calls
-                                                : loops);
+            const std::size_t siblings = j->children.size();
+            for (std::size_t k = 0; k < siblings; ++k) {
+                const int h = heightOf(j->children[k]);
+                ++(h == 0             ? leaves
+                   : h == 1           ? twigs
+                   : h == 2           ? tallerShort
+                   : siblings == 1    ? links
+                   : k + 1 < siblings ? calls
+                                      : loops);
             }
         }
         const std::vector<glm::mat4> joints = m.jointMatList;
@@ -312,8 +323,10 @@ TEST(Properties, ThePortableWalkGivesTheSameMatrices) {
     }
     EXPECT_GT(leaves, 2000);
     EXPECT_GT(twigs, 1000);
-    EXPECT_GT(calls, 800);
-    EXPECT_GT(loops, 2000);
+    EXPECT_GT(tallerShort, 600);
+    EXPECT_GT(links, 1000);
+    EXPECT_GT(calls, 500);
+    EXPECT_GT(loops, 300);
 }
 
 // The bones' axes are made at load and kept with the model: loading another
