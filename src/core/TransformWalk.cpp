@@ -25,21 +25,10 @@ std::size_t at(const Joint* joint) {
 // `Parent` is the matrix on top of the stack, as the products take it.
 struct TableKernels {
     using Parent = glm::mat4;
-    // A push's product, also written to `joint` when that is not null.
-    struct Push {
-        glm::mat4* joint;
-        Parent operator()(const glm::mat4& a, const glm::mat4& b, glm::mat4& out) const {
-            mat4Product(a, b, out);
-            if (joint) {
-                *joint = out;
-            }
-            return out;
-        }
-    };
     // A push's product, made from the top as the caller already holds it
     // (a link's, below), and also written to `joint` when that is not null.
     struct PushFrom {
-        const Parent top;
+        const Parent& top;
         glm::mat4* joint;
         Parent operator()(const glm::mat4&, const glm::mat4& b, glm::mat4& out) const {
             mat4Product(top, b, out);
@@ -47,6 +36,13 @@ struct TableKernels {
                 *joint = out;
             }
             return out;
+        }
+    };
+    // A push's product from the top in the stack, the same way.
+    struct Push {
+        glm::mat4* joint;
+        Parent operator()(const glm::mat4& a, const glm::mat4& b, glm::mat4& out) const {
+            return PushFrom{a, joint}(a, b, out);
         }
     };
     // The top of a stack as the products take it.
@@ -86,19 +82,19 @@ struct TableKernels {
 // would wait for them.
 struct AvxKernels {
     using Parent = avx::AvxColumns;
-    struct Push {
-        glm::mat4* joint;
-        __attribute__((target("avx"))) Parent operator()(const glm::mat4& a, const glm::mat4& b,
-                                                         glm::mat4& out) const {
-            return avx::productColumns(avx::loadColumns(&a[0][0]), b, &out, joint);
-        }
-    };
     struct PushFrom {
-        const Parent top;
+        const Parent top;  // By value: a reference would keep it in memory.
         glm::mat4* joint;
         __attribute__((target("avx"))) Parent operator()(const glm::mat4&, const glm::mat4& b,
                                                          glm::mat4& out) const {
             return avx::productColumns(top, b, &out, joint);
+        }
+    };
+    struct Push {
+        glm::mat4* joint;
+        __attribute__((target("avx"))) Parent operator()(const glm::mat4& a, const glm::mat4& b,
+                                                         glm::mat4& out) const {
+            return PushFrom{avx::loadColumns(&a[0][0]), joint}(a, b, out);
         }
     };
     __attribute__((target("avx"))) static Parent columns(const glm::mat4& m) {
