@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 
 #include "skeleton/JointList.h"
@@ -18,6 +19,18 @@ struct Joint {
 
     // Zero-based order of this joint's line among the joint lines of the file.
     int index = -1;
+
+    // How many joints tall the subtree below this joint is: 0 for a leaf, 1
+    // when all its children are leaves, and so on, up to kHeightCap, which
+    // stands for that or taller, and for a joint that no SkeletalModel has
+    // measured. The model sets it at load. The transform walk reads it to
+    // tell which subtrees are short enough to make from registers without
+    // looking down them first (src/core/TransformWalk.cpp). It is only a
+    // hint: a wrong one costs time there, never a wrong matrix.
+    // The walk tells heights up to 5 apart; the cap leaves room above that,
+    // and fits in the four bits the loader keeps it in while it builds.
+    std::uint8_t height = kHeightCap;
+    static constexpr std::uint8_t kHeightCap = 15;
 
     // `new Joint` and `delete joint` as the assignment writes them; the
     // storage comes from slabs of joints instead of one heap block each (see

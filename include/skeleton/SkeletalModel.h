@@ -72,9 +72,10 @@ class SkeletalModel {
 
     // The assignment's recursive steps. Each pushes `joint`'s transform on
     // its own copy of the stack (copies are O(1), see MatrixStack.h) and
-    // recurses into the children (a child whose subtree is at most two
-    // joints tall, an only child, and the last child, without a call of
-    // their own: src/core/TransformWalk.cpp says how), writing into lists
+    // recurses into the children (a child whose subtree is at most five
+    // joints tall, as Joint::height says, an only child, and the last child,
+    // without a call of their own: src/core/TransformWalk.cpp says how),
+    // writing into lists
     // that must already have their sizes (computeTransforms() sets them):
     //   jointMatList[i]  world matrix of joint i (file order, whatever order the
     //                    traversal visits); world = parent's world * local.

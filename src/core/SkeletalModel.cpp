@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <utility>
+#include <vector>
 
 #include "BoneAxes.h"
 #include "FileBytes.h"
@@ -59,6 +60,49 @@ glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
 }
 
 }  // namespace skel
+
+namespace {
+
+// While a tree is built, each joint's entry in one array holds its number
+// of children and, in the top four bits, its Joint::height: kMaxJoints leaves
+// them free. The counts' array is already in the cache, where one of its own
+// for the heights cost page faults.
+constexpr int kHeightShift = 28;
+constexpr std::uint32_t kCountMask = (std::uint32_t{1} << kHeightShift) - 1;
+static_assert(skel::kMaxJoints <= kCountMask && Joint::kHeightCap < 16);
+
+// For a file that lists every parent before its children: every joint's
+// height, into `counts`, by one pass from the last joint back, which hands
+// each joint's height to its parent before the parent is reached.
+void heightsOfParentsFirst(const std::vector<int>& parents, std::vector<std::uint32_t>& counts) {
+    for (std::size_t i = parents.size(); i-- > 0;) {
+        const int p = parents[i];
+        const std::uint32_t h = counts[i] >> kHeightShift;
+        const std::uint32_t up = h < Joint::kHeightCap ? h + 1 : h;
+        if (p >= 0 && (counts[p] >> kHeightShift) < up) {
+            counts[p] = (counts[p] & kCountMask) | (up << kHeightShift);
+        }
+    }
+}
+
+// For any other file: raises the heights of joint i's ancestors, nearest
+// first, to what i's own height makes them, as i is linked to its parent;
+// until one is already as tall, since everything above that one was raised
+// for it already. Every joint starts at 0 and is linked once, in any order,
+// so each ends with its subtree's height, capped. Below the cap that is at
+// most kHeightCap steps a joint, and a step that raises a joint to the cap
+// happens once a joint: O(n * kHeightCap) in all.
+void raiseAncestors(const std::vector<Joint*>& joints, const std::vector<int>& parents,
+                    std::size_t i) {
+    constexpr unsigned cap = Joint::kHeightCap;
+    unsigned h = joints[i]->height < cap ? joints[i]->height + 1u : cap;
+    for (int p = parents[i]; p >= 0 && joints[p]->height < h; p = parents[p]) {
+        joints[p]->height = static_cast<std::uint8_t>(h);
+        h = h < cap ? h + 1 : cap;
+    }
+}
+
+}  // namespace
 
 SkeletalModel::~SkeletalModel() {
     destroyJoints();
@@ -127,7 +171,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
         const skel::detail::JointAllocationScope pools;  // One lock, not one a joint.
         // The joints, in file order, and their children lists: each list gets
         // its exact size up front, one allocation per parent instead of a
-        // chain of regrowths.
+        // chain of regrowths. And each joint its height.
         std::vector<std::uint32_t> childCount;
         skel::detail::reserveLarge(childCount, n);
         childCount.assign(n, 0);
@@ -139,14 +183,18 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
                 parentsFirst = parentsFirst && static_cast<std::size_t>(p) < i;
             }
         }
+        if (parentsFirst) {
+            heightsOfParentsFirst(data.parents, childCount);
+        }
         skel::detail::reserveLarge(next.m_joints, n);
         for (std::size_t i = 0; i < n; ++i) {
             Joint* joint = new Joint;
             next.m_joints.push_back(joint);
             joint->index = static_cast<int>(i);
+            joint->height = static_cast<std::uint8_t>(childCount[i] >> kHeightShift);
             joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
-            if (childCount[i] > 0) {
-                joint->children.reserve(childCount[i]);
+            if (const std::uint32_t count = childCount[i] & kCountMask; count > 0) {
+                joint->children.reserve(count);
             }
             // A file that names every parent first (nearly all do) links each
             // joint while both it and its parent are fresh in the cache; the
@@ -159,6 +207,7 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
             for (std::size_t i = 0; i < n; ++i) {
                 if (data.parents[i] >= 0) {
                     next.m_joints[data.parents[i]]->children.push_back(next.m_joints[i]);
+                    raiseAncestors(next.m_joints, data.parents, i);
                 }
             }
         }

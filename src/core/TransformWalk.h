@@ -30,7 +30,19 @@ struct WalkLists {
     int root;                 // The root's index, which ends no bone.
     bool writeJoints = true;  // Write `joints` (computeJointTransforms).
     bool writeBones = true;   // Write `bones` (computeBoneTransforms).
+    // Set by a walk that found a joint taller than its Joint::height said.
+    mutable bool wrongHeight = false;
 };
+
+// How tall a subtree the walk makes from registers, with no call and no
+// stack: a joint whose Joint::height is at most this. When the walk had to
+// look down a subtree to learn its height, 2 was best, and 3 made the chain
+// 40% slower, checking three levels down at every link. With the height kept
+// in each joint, 5 took 20% off the human tree's joints at 10^5 (each of
+// its figures is 5 tall, so a figure is one short subtree), 6 gave the same,
+// and 8 was slower, its registers spilling (bench_transforms, five rounds in
+// rotating order).
+inline constexpr int kShortLevels = 5;
 
 void walkTransforms(const WalkLists& out, Joint* joint, MatrixStack matrixStack);
 

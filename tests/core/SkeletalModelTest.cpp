@@ -66,6 +66,17 @@ TEST(SkeletalModel, BuildsTheJointTree) {
     EXPECT_EQ(m.parent(3), 0);
     EXPECT_EQ(m.depth(3), 2);
     EXPECT_EQ(m.maxDepth(), 2);
+    // Joint::height: root 1 -> 0 -> 3 is the longest path; 2 and 3 are leaves.
+    const int heights[4] = {1, 2, 0, 0};
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(m.joints()[i]->height, heights[i]) << "joint " << i;
+    }
+    // The same tree with every parent first.
+    const SkeletalModel first = load("0 0 0 -1\n0 0 0 0\n0 0 0 0\n0 0 0 1\n");
+    const int firstHeights[4] = {2, 1, 0, 0};
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(first.joints()[i]->height, firstHeights[i]) << "joint " << i;
+    }
 }
 
 TEST(SkeletalModel, LocalTransformIsTheFileTranslation) {
