@@ -27,6 +27,7 @@ struct Joint {
     // tell which subtrees are short enough to make from registers without
     // looking down them first (src/core/TransformWalk.cpp). It is only a
     // hint: a wrong one costs time there, never a wrong matrix.
+    //
     // The walk tells heights up to 5 apart; the cap leaves room above that,
     // and fits in the four bits the loader keeps it in while it builds.
     std::uint8_t height = kHeightCap;

@@ -75,8 +75,8 @@ class SkeletalModel {
     // recurses into the children (a child whose subtree is at most five
     // joints tall, as Joint::height says, an only child, and the last child,
     // without a call of their own: src/core/TransformWalk.cpp says how),
-    // writing into lists
-    // that must already have their sizes (computeTransforms() sets them):
+    // writing into lists that must already have their sizes
+    // (computeTransforms() sets them):
     //   jointMatList[i]  world matrix of joint i (file order, whatever order the
     //                    traversal visits); world = parent's world * local.
     //   boneMatList[k]   the bone from joint parent(c) to joint c, where c is
