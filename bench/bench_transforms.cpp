@@ -12,6 +12,18 @@
 //       gets on this machine. It uses the project's own products, inlined
 //       for AVX as the project's walk has them (src/core/Mat4ProductAvx.h),
 //       so that only the design differs.
+//   (e) reference, not a design: the least a recursion over the Joint* tree
+//       does. It visits every joint and copies its transform into
+//       jointMatList at its index, with no product, no stack and no bones.
+//       What it costs above the floor is the cost of reaching the joints
+//       through the tree: each child's pointer, its children list and its
+//       index.
+//   (f) reference, not a design: the chain's products alone, each joint's
+//       world matrix its parent's times its transform, with the parent's
+//       in registers, in a loop over an array that does nothing else. Each
+//       product needs the one before, so this is the time one product
+//       takes from its input to its result: what a chain cannot go below
+//       with the walk's products, whatever walks it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -258,6 +270,74 @@ void FlatJointsAndBones(benchmark::State& state) {
     flatLoop(state, &FlatModel::jointsAndBones);
 }
 
+// --- (e) the visit -------------------------------------------------------------
+
+// A leaf is copied in its parent's loop, with no call, as the project's walk
+// makes it: with a call for every leaf, this visit was slower than the walk
+// on the star. It does not prefetch as the walk does: in the cache, at 10^5
+// joints, that made it slower (at 10^6 it made it faster).
+void visitJoints(const Joint* joint, glm::mat4* out) {
+    out[joint->index] = joint->transform;
+    for (const Joint* child : joint->children) {
+        if (child->children.empty()) {
+            out[child->index] = child->transform;
+        } else {
+            visitJoints(child, out);
+        }
+    }
+}
+
+// It writes the model's own jointMatList, as the project does, which the
+// project's benchmarks then write over.
+void VisitJoints(benchmark::State& state) {
+    SkeletalModel& m =
+        const_cast<SkeletalModel&>(model(Shape(state.range(0)), int(state.range(1))));
+    for (auto _ : state) {
+        visitJoints(m.rootJoint(), m.jointMatList.data());
+        benchmark::DoNotOptimize(m.jointMatList.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
+// --- (f) the chain's products ----------------------------------------------------
+
+#if SKEL_X86
+__attribute__((target("avx"))) void productChainAvx(const std::vector<glm::mat4>& local,
+                                                    std::vector<glm::mat4>& world) {
+    skel::avx::AvxColumns p = skel::avx::loadColumns(&local[0][0][0]);
+    world[0] = local[0];
+    for (std::size_t i = 1; i < local.size(); ++i) {
+        p = skel::avx::productColumns(p, local[i], &world[i], nullptr);
+    }
+}
+#endif
+
+void productChain(const std::vector<glm::mat4>& local, std::vector<glm::mat4>& world) {
+#if SKEL_X86
+    if (skel::avx::active()) {
+        productChainAvx(local, world);
+        return;
+    }
+#endif
+    world[0] = local[0];
+    for (std::size_t i = 1; i < local.size(); ++i) {
+        skel::mat4Product(world[i - 1], local[i], world[i]);
+    }
+}
+
+void ProductChain(benchmark::State& state) {
+    const SkeletalModel& m = model(kChain, int(state.range(1)));
+    std::vector<glm::mat4> local, world(m.jointCount());
+    for (const Joint* joint : m.joints()) {  // File order: each joint's parent is the one before.
+        local.push_back(joint->transform);
+    }
+    for (auto _ : state) {
+        productChain(local, world);
+        benchmark::DoNotOptimize(world.data());
+    }
+    perJoint(state, m.jointCount());
+}
+
 void shapes(benchmark::internal::Benchmark* b) {
     b->Args({kHuman, 1000})->Args({kHuman, 100000})->Args({kHuman, 1000000});
     b->Args({kStar, 100000})->Args({kChain, 10000});
@@ -276,4 +356,11 @@ BENCHMARK(FloorJoints)->Apply(shapes);
 BENCHMARK(FloorJointsAndBones)->Apply(shapes);
 BENCHMARK(FlatJoints)->Apply(shapes);
 BENCHMARK(FlatJointsAndBones)->Apply(shapes);
+BENCHMARK(VisitJoints)->Apply(shapes);
+BENCHMARK(ProductChain)
+    ->Args({kChain, 10000})
+    ->ArgNames({"shape", "joints"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 BENCHMARK_MAIN();

@@ -55,14 +55,32 @@ for label, shape, n in [("human 10^3", 0, 1000), ("human 10^5", 0, 100000),
             "ns/joint", bj, fj)
         row(f"  reference: flat loop, joints+bones, bone matrices made in advance, {label}",
             tr("FlatJointsAndBones", shape, n), "ns/joint", bb, fb)
+        # The least a recursion over the Joint* tree does (bench (e)).
+        row(f"  reference: a bare visit of the Joint* tree, each transform copied, {label}",
+            tr("VisitJoints", shape, n), "ns/joint", bj, fj)
     else:
         row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj)
         row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb)
+        if label in ("star 10^5", "chain 10^4"):
+            row(f"  reference: a bare visit of the Joint* tree, each transform copied, {label}",
+                tr("VisitJoints", shape, n), "ns/joint", bj, fj)
+        if label == "chain 10^4":
+            # The least a chain's products take, one after another (bench (f)).
+            row(f"  reference: the chain's products alone, each from the last in registers, {label}",
+                tr("ProductChain", shape, n), "ns/joint", bj, fj)
 chain, tree = tr("ProjectJoints", 2, 10000), tr("ProjectJoints", 0, 100000)
 row("transforms, chain / tree per joint", chain / tree, "ratio", target="<= 1.5", met=chain / tree <= 1.5)
+# What the same ratio would be if the walk did nothing on the chain but its
+# products (bench (f)), and as much as now on the tree.
+row("  reference: the chain's products alone / tree per joint", tr("ProductChain", 2, 10000) / tree,
+    "ratio")
 big = tr("ProjectJointsAndBones", 0, 1000000) * 1e6
 mid = tr("ProjectJointsAndBones", 0, 100000) * 1e5
 row("transforms, 10^6 / 10^5 total time", big / mid, "ratio", target="<= 11", met=big / mid <= 11)
+# The floor's own ratio: how much of it the cache makes, for a loop that
+# does nothing but stream the bytes (10^5 joints fit in the cache, 10^6 not).
+row("  reference: 10^6 / 10^5 total time, the floor (joints + bones)",
+    tr("FloorJointsAndBones", 0, 1000000) * 10 / tr("FloorJointsAndBones", 0, 100000), "ratio")
 
 l = by_name(load("load.json"))
 for n in (1000, 100000, 1000000):
