@@ -87,6 +87,8 @@ for n in (1000, 100000, 1000000):
     p, b, f = (l[f"{k}/{n}/real_time"] for k in ("Project", "Baseline", "Floor"))
     def mbs_of(r):
         return r["MB"] / (r["real_time"] / 1000.0)  # real_time in ms
+    def ns_of(r):
+        return r["real_time"] * 1e6 / n  # ns a joint
     mbs = mbs_of(p)
     if n == 1000000:
         row(f"load 10^6 joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"],
@@ -96,6 +98,8 @@ for n in (1000, 100000, 1000000):
         row(f"load 10^{len(str(n)) - 1} joints (ms)", p["real_time"], "ms", b["real_time"], f["real_time"])
     rows.append((f"  load 10^{len(str(n)) - 1}: MB/s project / baseline / floor",
                  f"{mbs:.0f}", f"{mbs_of(b):.0f}", f"{mbs_of(f):.0f}", "", "", "", ""))
+    rows.append((f"  load 10^{len(str(n)) - 1}: ns/joint project / baseline / floor",
+                 f"{ns_of(p):.1f}", f"{ns_of(b):.1f}", f"{ns_of(f):.1f}", "", "", "", ""))
     if n == 1000000:
         # What a load did until 2026-12-16: the load and the first
         # computeTransforms, the time to a model that can be drawn.
