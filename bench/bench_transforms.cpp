@@ -24,9 +24,17 @@
 //       product needs the one before, so this is the time one product
 //       takes from its input to its result: what a chain cannot go below
 //       with the walk's products, whatever walks it.
+//   (g) reference, not a design: the walk's own memory traffic with bones,
+//       streamed. A loop over arrays that reads what the walk reads per
+//       joint (a Joint's 96 bytes, one 8-byte pointer of a children list,
+//       a bone's 32-byte axes) and writes what it writes (two 64-byte
+//       matrices), in the same order, and does nothing else. Where the walk
+//       waits on memory (10^6 joints) this is as fast as the walk's data
+//       layout lets it go: a faster walk needs fewer bytes.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
@@ -338,6 +346,85 @@ void ProductChain(benchmark::State& state) {
     perJoint(state, m.jointCount());
 }
 
+// --- (g) the walk's traffic ------------------------------------------------------
+
+// The bytes of one joint the walk reads, besides its axes and its share of a
+// children list: each 13-joint figure's lists take 104 bytes of slab slots
+// (src/core/JointAllocator.h: one of 32, one of 16 and seven of 8), 8 a joint.
+constexpr std::size_t kJointBytes = sizeof(Joint);
+constexpr std::size_t kAxesBytes = sizeof(skel::BoneAxes);
+static_assert(kJointBytes % 32 == 0 && kAxesBytes == 32, "the loop below reads 32 bytes at a time");
+
+struct Traffic {
+    std::vector<char> joints, axes;
+    std::vector<Joint*> lists;
+    std::vector<glm::mat4> jointMats, boneMats;
+    explicit Traffic(std::size_t n)
+        : joints(n * kJointBytes, 1),
+          axes(n * kAxesBytes, 1),
+          lists(n),
+          jointMats(n),
+          boneMats(n) {}
+};
+
+// Every byte it reads reaches a store or the result, so that none of the
+// loads can be left out: the joint's first 64 bytes are its matrix, its axes
+// and its next 32 bytes the bone's, and the rest of the joint and the list
+// pointers are folded into the result.
+#if SKEL_X86
+__attribute__((target("avx"))) std::uintptr_t trafficAvx(Traffic& t) {
+    __m256 rest = _mm256_setzero_ps();
+    std::uintptr_t lists = 0;
+    const std::size_t n = t.lists.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const float* joint = reinterpret_cast<const float*>(t.joints.data() + i * kJointBytes);
+        const __m256 m01 = _mm256_loadu_ps(joint);
+        const __m256 m23 = _mm256_loadu_ps(joint + 8);
+        for (std::size_t k = 64; k < kJointBytes; k += 32) {
+            rest = _mm256_or_ps(rest, _mm256_loadu_ps(joint + k / 4));
+        }
+        const __m256 axes =
+            _mm256_loadu_ps(reinterpret_cast<const float*>(t.axes.data() + i * kAxesBytes));
+        lists += reinterpret_cast<std::uintptr_t>(t.lists[i]);
+        _mm256_storeu_ps(&t.jointMats[i][0][0], m01);
+        _mm256_storeu_ps(&t.jointMats[i][2][0], m23);
+        _mm256_storeu_ps(&t.boneMats[i][0][0], axes);
+        _mm256_storeu_ps(&t.boneMats[i][2][0], m23);
+    }
+    return lists + static_cast<std::uintptr_t>(_mm256_movemask_ps(rest));
+}
+#endif
+
+std::uintptr_t traffic(Traffic& t) {
+#if SKEL_X86
+    if (skel::avx::active()) {
+        return trafficAvx(t);
+    }
+#endif
+    std::uintptr_t sum = 0;
+    for (std::size_t i = 0; i < t.lists.size(); ++i) {
+        const char* joint = t.joints.data() + i * kJointBytes;
+        std::memcpy(&t.jointMats[i], joint, 64);
+        std::memcpy(&t.boneMats[i], t.axes.data() + i * kAxesBytes, 32);
+        std::memcpy(&t.boneMats[i][2], joint + 32, 32);
+        for (std::size_t k = 64; k < kJointBytes; ++k) {
+            sum += static_cast<unsigned char>(joint[k]);
+        }
+        sum += reinterpret_cast<std::uintptr_t>(t.lists[i]);
+    }
+    return sum;
+}
+
+void TrafficJointsAndBones(benchmark::State& state) {
+    Traffic t(static_cast<std::size_t>(state.range(1)));
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(traffic(t));
+        benchmark::DoNotOptimize(t.jointMats.data());
+        benchmark::DoNotOptimize(t.boneMats.data());
+    }
+    perJoint(state, t.lists.size());
+}
+
 void shapes(benchmark::internal::Benchmark* b) {
     b->Args({kHuman, 1000})->Args({kHuman, 100000})->Args({kHuman, 1000000});
     b->Args({kStar, 100000})->Args({kChain, 10000});
@@ -357,6 +444,13 @@ BENCHMARK(FloorJointsAndBones)->Apply(shapes);
 BENCHMARK(FlatJoints)->Apply(shapes);
 BENCHMARK(FlatJointsAndBones)->Apply(shapes);
 BENCHMARK(VisitJoints)->Apply(shapes);
+BENCHMARK(TrafficJointsAndBones)
+    ->Args({kHuman, 100000})
+    ->Args({kHuman, 1000000})
+    ->ArgNames({"shape", "joints"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 BENCHMARK(ProductChain)
     ->Args({kChain, 10000})
     ->ArgNames({"shape", "joints"})

@@ -58,9 +58,15 @@ for label, shape, n in [("human 10^3", 0, 1000), ("human 10^5", 0, 100000),
         # The least a recursion over the Joint* tree does (bench (e)).
         row(f"  reference: a bare visit of the Joint* tree, each transform copied, {label}",
             tr("VisitJoints", shape, n), "ns/joint", bj, fj)
+        # The walk's own bytes, streamed (bench (g)).
+        row(f"  reference: the walk's own bytes streamed, joints+bones, {label}",
+            tr("TrafficJointsAndBones", shape, n), "ns/joint", bb, fb)
     else:
         row(f"transforms, joints, {label}", pj, "ns/joint", bj, fj)
         row(f"transforms, joints+bones, {label}", pb, "ns/joint", bb, fb)
+        if label == "human 10^6":
+            row(f"  reference: the walk's own bytes streamed, joints+bones, {label}",
+                tr("TrafficJointsAndBones", shape, n), "ns/joint", bb, fb)
         if label in ("star 10^5", "chain 10^4"):
             row(f"  reference: a bare visit of the Joint* tree, each transform copied, {label}",
                 tr("VisitJoints", shape, n), "ns/joint", bj, fj)
@@ -81,6 +87,14 @@ row("transforms, 10^6 / 10^5 total time", big / mid, "ratio", target="<= 11", me
 # does nothing but stream the bytes (10^5 joints fit in the cache, 10^6 not).
 row("  reference: 10^6 / 10^5 total time, the floor (joints + bones)",
     tr("FloorJointsAndBones", 0, 1000000) * 10 / tr("FloorJointsAndBones", 0, 100000), "ratio")
+# Where the walk at 10^6 stands against a stream of its own bytes (bench
+# (g)), and where the ratio's target would need it: below 1, faster than
+# any loop that moves those bytes.
+streamed = tr("TrafficJointsAndBones", 0, 1000000)
+row("  reference: joints+bones at 10^6 / the walk's own bytes streamed at 10^6",
+    tr("ProjectJointsAndBones", 0, 1000000) / streamed, "ratio")
+row("  reference: the 10^6 figure the target needs (11/10 of 10^5) / the same stream",
+    1.1 * tr("ProjectJointsAndBones", 0, 100000) / streamed, "ratio")
 
 l = by_name(load("load.json"))
 for n in (1000, 100000, 1000000):
