@@ -4,7 +4,8 @@
 #   2. the whole ctest suite in the CI preset (warnings are errors)
 #   3. the whole suite again with AddressSanitizer + UBSan (LeakSanitizer on),
 #      the Xvfb window tests included
-#   4. a build of the benchmarks (bench/run.sh runs them; they assert nothing)
+#   4. a build of the benchmarks, warnings as errors (bench/run.sh runs them;
+#      they assert nothing)
 #   5. each libFuzzer target for a bounded time
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,9 @@ cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
 
 echo "== benchmarks build (run them with bench/run.sh)"
-cmake --preset bench
+# Warnings are errors here as in the ci preset: the bench preset itself
+# leaves them warnings, for builds with other compilers.
+cmake --preset bench -DSKELETON_WERROR=ON
 cmake --build --preset bench -j"$jobs"
 
 echo "== fuzzing"
