@@ -29,8 +29,8 @@
 //       joint (a Joint's 96 bytes, one 8-byte pointer of a children list,
 //       a bone's 32-byte axes) and writes what it writes (two 64-byte
 //       matrices), in the same order, and does nothing else. Where the walk
-//       waits on memory (10^6 joints) this is as fast as the walk's data
-//       layout lets it go: a faster walk needs fewer bytes.
+//       waits on memory (10^6 joints) this is about as fast as any walk over
+//       the project's data layout can go: a faster one needs fewer bytes.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -348,9 +348,10 @@ void ProductChain(benchmark::State& state) {
 
 // --- (g) the walk's traffic ------------------------------------------------------
 
-// The bytes of one joint the walk reads, besides its axes and its share of a
-// children list: each 13-joint figure's lists take 104 bytes of slab slots
-// (src/core/JointAllocator.h: one of 32, one of 16 and seven of 8), 8 a joint.
+// What the walk reads per joint: the whole Joint, its bone's axes, and its
+// share of the children lists, which `lists` stands for with one pointer a
+// joint: each 13-joint figure's lists take 104 bytes of slab slots
+// (src/core/JointAllocator.h: one of 32, one of 16 and seven of 8).
 constexpr std::size_t kJointBytes = sizeof(Joint);
 constexpr std::size_t kAxesBytes = sizeof(skel::BoneAxes);
 static_assert(kJointBytes % 32 == 0 && kAxesBytes == 32, "the loop below reads 32 bytes at a time");

@@ -89,7 +89,7 @@ row("  reference: 10^6 / 10^5 total time, the floor (joints + bones)",
     tr("FloorJointsAndBones", 0, 1000000) * 10 / tr("FloorJointsAndBones", 0, 100000), "ratio")
 # Where the walk at 10^6 stands against a stream of its own bytes (bench
 # (g)), and where the ratio's target would need it: below 1, faster than
-# any loop that moves those bytes.
+# that loop, which does nothing but move those bytes.
 streamed = tr("TrafficJointsAndBones", 0, 1000000)
 row("  reference: joints+bones at 10^6 / the walk's own bytes streamed at 10^6",
     tr("ProjectJointsAndBones", 0, 1000000) / streamed, "ratio")

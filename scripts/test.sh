@@ -27,8 +27,9 @@ cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
 
 echo "== benchmarks build (run them with bench/run.sh)"
-# Warnings are errors here as in the ci preset: the bench preset itself
-# leaves them warnings, for builds with other compilers.
+# Warnings are errors here as in the ci preset. The bench preset itself
+# leaves them warnings, for builds with other compilers; the option stays in
+# build/bench's cache, so bench/run.sh then builds the same way.
 cmake --preset bench -DSKELETON_WERROR=ON
 cmake --build --preset bench -j"$jobs"
 
