@@ -15,7 +15,7 @@ b=build/bench/bench
 # The runs of all benchmarks are interleaved in random order, so that a slow
 # spell of the machine, which can last minutes, is shared out instead of
 # falling on every run of one figure. (With five, three of four full runs on
-# 2026-12-15 still had a figure whose every run fell in one.) About 17
+# 2026-12-15 still had a figure whose every run fell in one.) About 18
 # minutes in all, three of them the baseline's one frame of 10^5 joints.
 reps=(--benchmark_repetitions=10 --benchmark_report_aggregates_only=true
       --benchmark_enable_random_interleaving=true)
