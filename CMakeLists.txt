@@ -7,6 +7,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Every matrix is glm's to the bit (skeleton/Mat4Product.h), in any build: a
+# compiler may not fuse glm's multiplies and adds into FMAs, as GCC does by
+# default, in every standard mode, once the target has them (-march=native,
+# -mfma), and clang within an expression. Without FMA in the target this
+# changes no instruction.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    add_compile_options(-ffp-contract=off)
+endif()
+
 option(SKELETON_WERROR "Treat compiler warnings as errors" OFF)
 option(SKELETON_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SKELETON_BENCH "Build the benchmarks in bench/" OFF)

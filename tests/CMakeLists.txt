@@ -2,9 +2,10 @@ find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 set(SKELETON_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-# skeleton_test(name sources... LIBS libs...): one gtest program per unit.
+# skeleton_test(name sources... LIBS libs... [PREFIX p]): one gtest program per
+# unit; PREFIX goes before its tests' names, for a unit built a second way.
 function(skeleton_test name)
-    cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+    cmake_parse_arguments(T "" "PREFIX" "LIBS" ${ARGN})
     add_executable(${name} ${T_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${SKELETON_TESTS_DIR})
@@ -12,7 +13,8 @@ function(skeleton_test name)
         SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         SKELETON_TEST_TMP="${SKELETON_TESTS_TMP}")
     skeleton_warnings(${name})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}"
+                         PROPERTIES LABELS ${name})
 endfunction()
 
 set(SKELETON_TESTS_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)

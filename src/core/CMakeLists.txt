@@ -30,7 +30,6 @@ target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
 find_package(Threads REQUIRED)  # The joint allocator's mutex.
 target_link_libraries(skeleton_core PUBLIC glm::glm Threads::Threads)
 skeleton_warnings(skeleton_core)
-# The hand-written products must round like glm's, a multiply and an add each:
-# without this, g++ fuses them into FMAs wherever the target has them.
-set_source_files_properties(Mat4Product.cpp BoneAxes.cpp TransformWalk.cpp PROPERTIES COMPILE_OPTIONS
-                            -ffp-contract=off)
+# The hand-written products round like glm's, a multiply and an add each, and
+# so does glm's own code in every target of this project: the top CMakeLists.txt
+# builds everything with -ffp-contract=off.
