@@ -22,8 +22,8 @@ class ViewControls {
     static constexpr float kRadiansPerWindowHeight = 3.14159265f;
     // One scroll step scales by this factor.
     static constexpr float kZoomPerStep = 1.1f;
-    static constexpr float kMinZoom = 0.02f;
-    static constexpr float kMaxZoom = 50.0f;
+    static constexpr float kMinZoom = skel::render::ViewState::kMinZoom;
+    static constexpr float kMaxZoom = skel::render::ViewState::kMaxZoom;
 
     enum class Drag { kNone, kRotate, kPan };
 

@@ -138,8 +138,10 @@ int runRender(const std::string& skelPath, const std::string& posePath, const Re
         std::cerr << "skeleton-cli: error: --pan must be two finite numbers\n";
         return kExitInput;
     }
-    if (!std::isfinite(o.zoom) || o.zoom <= 0.0f) {
-        std::cerr << "skeleton-cli: error: --zoom must be a finite number above 0\n";
+    using skel::render::ViewState;
+    if (!(o.zoom >= ViewState::kMinZoom && o.zoom <= ViewState::kMaxZoom)) {  // NaN fails too.
+        std::cerr << "skeleton-cli: error: --zoom must be from " << ViewState::kMinZoom << " to "
+                  << ViewState::kMaxZoom << ", as in the window\n";
         return kExitInput;
     }
     SkeletalModel model;
@@ -205,7 +207,9 @@ int main(int argc, char** argv) {
     render->add_option("--pan", renderOptions.pan, "Screen-space translation X,Y in model units")
         ->delimiter(',')
         ->expected(2);
-    render->add_option("--zoom", renderOptions.zoom, "Scale about the root (1 = as loaded)")
+    render
+        ->add_option("--zoom", renderOptions.zoom,
+                     "Scale about the root, 0.02 to 50 (1 = as loaded)")
         ->capture_default_str();
 
     try {

@@ -27,6 +27,13 @@ struct Camera {
 // What the mouse changes: a rotation and a uniform scale about the pivot (the
 // skeleton's root joint), then a translation in screen space (view units).
 struct ViewState {
+    // The zooms the window's wheel reaches and skeleton-cli accepts. At 50
+    // the root's sphere already fills an 800x600 view; at about 100 the
+    // bones' tubes, each ray-cast on one quad, draw wrongly, and further in
+    // the camera is inside the joints.
+    static constexpr float kMinZoom = 0.02f;
+    static constexpr float kMaxZoom = 50.0f;
+
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec2 pan{0.0f, 0.0f};
     float zoom = 1.0f;

@@ -183,8 +183,12 @@ TEST(CliRender, BadValuesAreExitOneWithAMessage) {
         {"--size 20000x10", "each 1..16384"},
         {"--size big", "expected WIDTHxHEIGHT"},
         {"--size 800x600x2", "is invalid"},
-        {"--zoom 0", "--zoom must be a finite number above 0"},
-        {"--zoom -2", "--zoom must be"},
+        {"--zoom 0", "--zoom must be from 0.02 to 50, as in the window"},
+        {"--zoom -2", "--zoom must be from"},
+        {"--zoom 0.019", "--zoom must be from"},
+        {"--zoom 50.1", "--zoom must be from"},
+        {"--zoom 1e30", "--zoom must be from"},
+        {"--zoom nan", "--zoom must be from"},
         {"--rotate nan,0,0", "--rotate angles must be finite"},
     };
     for (const auto& [args, words] : cases) {
