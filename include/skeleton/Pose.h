@@ -44,10 +44,6 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
 // reads back to the same float. parsePose(formatPose(p)) == p.
 std::string formatPose(const Pose& pose);
 
-// Writes `contents` to a temporary file beside `path`, then renames it over
-// `path`: a failure leaves any old file as it was.
-bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag);
-
 // The shortest decimal text that reads back to exactly `value`.
 std::string shortestFloat(float value);
 

@@ -51,9 +51,4 @@ struct SkelData {
 // (file = fileName) and leaves `out` unspecified.
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag);
 
-// Reads a whole regular file of at most maxBytes. Rejects directories,
-// missing, unreadable or oversized files with a message naming the path.
-bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                  Diagnostic& diag);
-
 }  // namespace skel

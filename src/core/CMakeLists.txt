@@ -14,6 +14,7 @@ add_library(skeleton_core STATIC
     Diagnostic.cpp
     FastDecimal.cpp
     FileBytes.cpp
+    Files.cpp
     HugePages.cpp
     JointAllocator.cpp
     Mat4Product.cpp

@@ -1,6 +1,5 @@
 #include "skeleton/Pose.h"
 
-#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -9,6 +8,7 @@
 #include <cstring>
 #include <glm/gtc/constants.hpp>
 
+#include "skeleton/Files.h"
 #include "skeleton/TextScan.h"
 
 namespace skel {
@@ -102,28 +102,6 @@ std::string formatPose(const Pose& pose) {
              shortestFloat(a.z) + '\n';
     }
     return s;
-}
-
-bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag) {
-    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) {
-        return fail(&diag, path, 0, std::string("cannot write: ") + std::strerror(errno));
-    }
-    const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
-    const int writeErrno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!wrote || !closed) {
-        std::remove(tmp.c_str());
-        return fail(&diag, path, 0,
-                    std::string("cannot write: ") + std::strerror(wrote ? errno : writeErrno));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        return fail(&diag, path, 0, std::string("cannot replace file: ") + std::strerror(e));
-    }
-    return true;
 }
 
 }  // namespace skel

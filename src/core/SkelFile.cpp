@@ -310,14 +310,4 @@ bool detail::parseSkel(std::string_view text, std::string_view fileName, SkelDat
     return true;
 }
 
-bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                  Diagnostic& diag) {
-    detail::FileBytes bytes;
-    if (!detail::readFileBytes(path, maxBytes, bytes, diag)) {
-        return false;
-    }
-    out.assign(bytes.view());
-    return true;
-}
-
 }  // namespace skel

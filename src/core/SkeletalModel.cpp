@@ -11,6 +11,7 @@
 #include "HugePages.h"
 #include "JointAllocator.h"
 #include "TransformWalk.h"
+#include "skeleton/Files.h"
 
 namespace skel {
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 
+#include "skeleton/Files.h"
 #include "skeleton/Pose.h"
 #include "skeleton/SkelFile.h"
 

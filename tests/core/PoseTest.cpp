@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "TestUtil.h"
+#include "skeleton/Files.h"
 
 using skel::Diagnostic;
 using skel::Pose;

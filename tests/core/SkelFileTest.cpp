@@ -10,6 +10,7 @@
 
 #include "SkelParse.h"
 #include "TestUtil.h"
+#include "skeleton/Files.h"
 
 using skel::Diagnostic;
 using skel::SkelData;
