@@ -21,31 +21,11 @@
 #include <vector>
 
 #include "skeleton/Diagnostic.h"
+#include "skeleton/SkelData.h"
 
 namespace skel {
 
-inline constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;  // 512 MiB
 inline constexpr std::size_t kMaxLineBytes = 4096;
-inline constexpr std::size_t kMaxJoints = 5'000'000;
-// Largest |coordinate| of an offset. With the depth limit it keeps every world
-// position, bone length and matrix finite.
-inline constexpr float kMaxCoordinate = 1e6f;
-// Deepest joint allowed (the root has depth 0). The tree is walked
-// recursively, as the assignment asks, so depth must have a bound.
-inline constexpr int kMaxDepth = 16'384;
-
-// A validated skeleton: exactly one root, every joint reachable from it, depth
-// within kMaxDepth. Index i is the joint of the i-th joint line.
-struct SkelData {
-    std::vector<glm::vec3> offsets;  // Translation relative to the parent.
-    std::vector<int> parents;        // -1 for the root.
-    std::vector<int> lines;          // Source line of each joint (1-based).
-    std::vector<int> depths;         // Edges from the root; the root has 0.
-    int root = -1;
-    int maxDepth = 0;
-
-    std::size_t size() const { return parents.size(); }
-};
 
 // Parses and validates .skel text. On failure returns false, fills diag
 // (file = fileName) and leaves `out` unspecified.

@@ -1,0 +1,66 @@
+// Channels: the six motion channels of a joint (as BVH names them), and the
+// rotation that a joint's rotation channels make.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+
+namespace skel {
+
+enum class Channel : std::uint8_t {
+    kXposition,
+    kYposition,
+    kZposition,
+    kXrotation,
+    kYrotation,
+    kZrotation
+};
+
+inline constexpr int kMaxChannels = 6;
+
+// A joint's channels in the order its file lists them (each at most once).
+struct ChannelList {
+    std::array<Channel, kMaxChannels> list{};
+    std::uint8_t count = 0;
+
+    const Channel* begin() const { return list.data(); }
+    const Channel* end() const { return list.data() + count; }
+    bool operator==(const ChannelList& o) const {
+        return count == o.count && std::equal(begin(), end(), o.begin());
+    }
+    bool operator!=(const ChannelList& o) const { return !(*this == o); }
+    // True when `c` is listed.
+    bool has(Channel c) const;
+    // True when at least one rotation channel is listed.
+    bool hasRotation() const;
+    // The rotation axes in listed order, e.g. "ZXY"; "" without rotations.
+    std::string rotationOrder() const;
+};
+
+// The channels of every .skel joint: R = Rz * Ry * Rx, the assignment's order.
+ChannelList skelChannels();
+
+// 0, 1, 2 for the X, Y, Z channel of either kind.
+inline int channelAxis(Channel c) {
+    return static_cast<int>(c) % 3;
+}
+inline bool isRotation(Channel c) {
+    return static_cast<int>(c) >= 3;
+}
+
+// "Xposition" ... "Zrotation", as BVH writes them.
+const char* channelName(Channel c);
+// The channel a BVH name denotes, in any letter case; false for another word.
+bool channelFromName(std::string_view name, Channel& out);
+
+// The product of the listed rotation channels, left to right, with the angle
+// of each axis taken from `degrees` (x, y, z): Zrotation Xrotation Yrotation
+// gives Rz(z) * Rx(x) * Ry(y). The identity when none is listed.
+glm::mat3 rotationDegrees(const ChannelList& channels, const glm::vec3& degrees);
+
+}  // namespace skel
