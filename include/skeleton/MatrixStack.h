@@ -2,9 +2,8 @@
 //
 // push(m) makes the new top the old top times m, so matrices pushed while
 // walking down a joint tree compose parent-first; top() of an empty stack is
-// the identity. This is the stack of the assignment's section 2.2. The
-// product is skel::mat4Product (Mat4Product.h): glm's, bit for bit, on AVX
-// where the CPU has it.
+// the identity. This is the stack of the assignment's section 2.2; products
+// are glm's.
 //
 // Copies are O(1). The assignment passes a MatrixStack *by value* down the
 // recursion; with a stack that copied its storage that would be O(depth) per
@@ -20,7 +19,7 @@
 // sees.
 //
 // The operations a traversal does for each joint and call (push, top, copy,
-// destroy) are defined inline below; bench/bench_transforms.cpp measures them.
+// destroy) are defined inline below.
 //
 // Not thread-safe: copies that share an arena must stay on one thread.
 #pragma once
@@ -30,8 +29,6 @@
 #include <glm/mat4x4.hpp>
 #include <utility>
 #include <vector>
-
-#include "skeleton/Mat4Product.h"
 
 class MatrixStack {
   public:
@@ -54,13 +51,6 @@ class MatrixStack {
 
     // New top = old top * m.
     void push(const glm::mat4& m);
-
-    // push(m), with the product made by `product(top, m, newTop)`, which
-    // must give what skel::mat4Product gives. For a traversal that picked its
-    // product kernel once and wants it inlined (src/core/TransformWalk.cpp).
-    // Returns what `product` returns.
-    template <class Product>
-    decltype(auto) pushWith(const glm::mat4& m, Product&& product);
 
     // Removes the top matrix. Popping an empty stack is allowed and does
     // nothing: it returns false and top() stays the identity.
@@ -127,11 +117,7 @@ inline void MatrixStack::leave() {
     }
 }
 
-// Always inlined, so that `product` inlines into its caller when that is
-// compiled for another target (the walk's AVX copy): pushWith itself is not.
-template <class Product>
-[[gnu::always_inline]] inline decltype(auto) MatrixStack::pushWith(const glm::mat4& m,
-                                                                   Product&& product) {
+inline void MatrixStack::push(const glm::mat4& m) {
     if (!m_arena) {
         makeArena();
     } else if (m_arena->deepest > m_depth) {
@@ -146,11 +132,7 @@ template <class Product>
     ++a.live[next];
     a.deepest = next;
     m_depth = next;
-    return product(a.slots[next - 1], m, a.slots[next]);
-}
-
-inline void MatrixStack::push(const glm::mat4& m) {
-    pushWith(m, skel::mat4Product);
+    a.slots[next] = a.slots[next - 1] * m;
 }
 
 inline bool MatrixStack::pop() {

@@ -1,9 +1,12 @@
 // Pose: the joint angles of a skeleton, and the .pose text format.
 //
 // Format: one line per joint,   joint angleX angleY angleZ
-//   angles in degrees, applied as R = Rz(angleZ) * Ry(angleY) * Rx(angleX)
-//   (Blender's "XYZ Euler"). `#` comments and blank lines are allowed; when a
-//   joint appears twice the later line wins; joints not listed are at rest.
+//   joint: its index, or its name (a name of several words single-spaced);
+//   angles: its X, Y and Z rotation channel values in degrees, composed in
+//   the joint's own order; for a .skel joint R = Rz(angleZ) * Ry(angleY) *
+//   Rx(angleX) (Blender's "XYZ Euler"). `#` comments and blank lines are
+//   allowed; when a joint appears twice the later line wins; joints not
+//   listed are at rest.
 // Parsing validates the whole file before anything is applied.
 #pragma once
 
@@ -13,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "skeleton/Channels.h"
 #include "skeleton/Diagnostic.h"
 
 namespace skel {
@@ -35,8 +39,22 @@ glm::mat3 eulerXYZDegrees(const glm::vec3& degrees);
 // [-90, 90] and x, z in (-180, 180]. At y = +-90 (gimbal lock) x is 0.
 glm::vec3 eulerXYZFromMatrix(const glm::mat3& r);
 
-// Parses .pose text for a skeleton of jointCount joints. On failure returns
-// false, fills diag and leaves `out` untouched.
+// What a .pose file is read against: each joint's name, the channels that
+// say which angles it takes, and whether it is an End Site.
+struct PoseJoint {
+    std::string_view name;
+    ChannelList channels = skelChannels();
+    bool endSite = false;
+};
+
+// Parses .pose text for a skeleton of these joints (index i = joint i). A
+// name must be unique in the skeleton; an angle for an axis a joint has no
+// channel of must be 0. On failure returns false, fills diag and leaves `out`
+// untouched.
+bool parsePose(std::string_view text, std::string_view fileName,
+               const std::vector<PoseJoint>& joints, Pose& out, Diagnostic& diag);
+
+// The same for a .skel skeleton of jointCount joints, named joint0, joint1...
 bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,
                Diagnostic& diag);
 

@@ -1,13 +1,14 @@
-// SkeletalModel: a joint tree loaded from a .skel file, its pose, and the
-// world matrices of its joints and bones (the assignment's central class).
+// SkeletalModel: a joint tree loaded from a .skel or BVH file, its pose and
+// motion, and the world matrices of its joints and bones (the assignment's
+// central class).
 //
-// Data flow: .skel text -> parseSkel (SkelFile.h) -> a tree of Joint owned by
-// the model -> computeTransforms() -> jointMatList / boneMatList, which the
-// renderer draws as spheres and cylinders.
+// Data flow: file text -> parseSkel / parseBvh -> SkelData (+ Clip) -> a tree
+// of Joint owned by the model -> computeTransforms() -> jointMatList /
+// boneMatList, which the renderer draws as spheres and cylinders.
 //
 // Every operation that takes outside input validates it completely first and
 // changes nothing when it fails: a failed load keeps the previous skeleton, a
-// bad joint index or angle keeps the previous pose.
+// bad joint index, angle or frame keeps the previous pose.
 #pragma once
 
 #include <cstddef>
@@ -17,18 +18,14 @@
 #include <string_view>
 #include <vector>
 
+#include "skeleton/Clip.h"
 #include "skeleton/Diagnostic.h"
 #include "skeleton/Joint.h"
-#include "skeleton/Mat4Product.h"
 #include "skeleton/MatrixStack.h"
 #include "skeleton/Pose.h"
-#include "skeleton/SkelFile.h"
+#include "skeleton/SkelData.h"
 
 namespace skel {
-
-namespace detail {
-struct WalkLists;  // src/core/TransformWalk.h
-}
 
 // Radius of the cylinder drawn for each bone, in model units.
 inline constexpr float kBoneRadius = 0.01f;
@@ -47,62 +44,82 @@ glm::mat4 boneLocalMatrix(const glm::vec3& offset);
 class SkeletalModel {
   public:
     SkeletalModel() = default;
-    ~SkeletalModel();
     SkeletalModel(const SkeletalModel&) = delete;
     SkeletalModel& operator=(const SkeletalModel&) = delete;
     SkeletalModel(SkeletalModel&& other) noexcept;
     SkeletalModel& operator=(SkeletalModel&& other) noexcept;
+    ~SkeletalModel() = default;
 
-    // Loads a .skel file, replacing the current skeleton and resetting the pose
-    // to rest. On failure returns false, fills *diag and leaves the model
-    // exactly as it was. A load does not compute transforms: it leaves
-    // jointMatList and boneMatList empty until computeTransforms() (or a pose
-    // change, which computes them) fills them. So does the assignment, where
-    // loadSkeleton builds the tree and draw() computes the matrices; reading
-    // the file and checking it (skeleton-cli check) needs no matrices.
+    // Loads a skeleton file, replacing the current skeleton: BVH when the text
+    // starts with HIERARCHY (after an optional BOM and blank lines), .skel
+    // otherwise. The pose is the rest pose, or the clip's frame 0, and the
+    // matrices are computed. On failure returns false, fills *diag and leaves
+    // the model exactly as it was.
     bool loadSkeleton(const char* filename, skel::Diagnostic* diag = nullptr);
 
-    // The same for .skel text already in memory; `name` is used in messages.
+    // The same for text already in memory; `name` is used in messages.
     bool loadSkeletonFromText(std::string_view text, std::string_view name,
                               skel::Diagnostic* diag = nullptr);
+
+    // The same for records already parsed, which both loaders end with. A
+    // SkelData without names and channels is a .skel one (joint0, joint1, ...;
+    // skelChannels()). `clip` is empty or has every channel's value in every
+    // frame.
+    bool loadSkeletonData(skel::SkelData data, skel::Clip clip, std::string_view name,
+                          skel::Diagnostic* diag = nullptr);
 
     // Fills jointMatList and boneMatList from the current tree and pose:
     // jointCount() and boneCount() entries. An empty model yields empty lists.
     void computeTransforms();
 
-    // The assignment's recursive steps. Each pushes `joint`'s transform on
-    // its own copy of the stack (copies are O(1), see MatrixStack.h) and
-    // recurses into the children (a child whose subtree is at most five
-    // joints tall, as Joint::height says, an only child, and the last child,
-    // without a call of their own: src/core/TransformWalk.cpp says how),
-    // writing into lists that must already have their sizes
+    // The assignment's recursive steps, from `joint` down, each pushing the
+    // joint's transform on its own copy of the stack (copies are O(1), see
+    // MatrixStack.h), into lists that must already have their sizes
     // (computeTransforms() sets them):
-    //   jointMatList[i]  world matrix of joint i (file order, whatever order the
-    //                    traversal visits); world = parent's world * local.
+    //   jointMatList[i]  world matrix of joint i (file order); world =
+    //                    parent's world * local.
     //   boneMatList[k]   the bone from joint parent(c) to joint c, where c is
-    //                    the k-th non-root joint in file order (boneChild(k)).
-    // computeTransforms() does both in one walk of the same recursion (one
-    // push per joint instead of two); called from the root with an empty
-    // stack, each gives exactly the entries that walk gives.
+    //                    the k-th non-root joint in file order (boneChild(k)):
+    //                    parent's world * boneLocalMatrix(c's translation).
     void computeJointTransforms(Joint* joint, MatrixStack matrixStack);
     void computeBoneTransforms(Joint* joint, MatrixStack matrixStack);
 
-    // SETS joint i's rotation to R = Rz(angleZ) * Ry(angleY) * Rx(angleX)
-    // (degrees) and keeps its translation; it never accumulates. Then
-    // recomputes transforms. A bad index or non-finite angle changes nothing.
+    // SETS joint i's rotation from its X, Y and Z rotation channel values
+    // (degrees) composed in the joint's own order (skel::rotationDegrees): for
+    // a .skel joint R = Rz(angleZ) * Ry(angleY) * Rx(angleX). Keeps the
+    // joint's translation; never accumulates. Then recomputes transforms. A
+    // bad index, a non-finite angle, or a joint without rotation channels (an
+    // End Site) changes nothing.
     bool setJointTransform(int jointIndex, float angleX, float angleY, float angleZ,
                            skel::Diagnostic* diag = nullptr);
 
-    // The current angles of every joint, and applying a whole pose at once
-    // (its size must equal jointCount()).
+    // The rotation channel values of every joint (x, y, z degrees; zero for a
+    // joint without rotations), and setting them all at once (the pose's size
+    // must equal jointCount(); a joint without rotations must get zeros).
     skel::Pose pose() const;
     bool applyPose(const skel::Pose& pose, skel::Diagnostic* diag = nullptr);
 
-    // .pose files: validated whole before any joint changes; saving is atomic.
+    // .pose files, whose lines name a joint by index or by name: validated
+    // whole before any joint changes; saving is atomic.
     bool loadPose(const char* filename, skel::Diagnostic* diag = nullptr);
     bool loadPoseFromText(std::string_view text, std::string_view name,
                           skel::Diagnostic* diag = nullptr);
     bool savePose(const char* filename, skel::Diagnostic* diag = nullptr) const;
+
+    // The motion loaded with the skeleton; empty for a .skel model.
+    const skel::Clip& clip() const { return m_clip; }
+
+    // Samples frame `frame` (0-based) of the clip exactly: every joint's
+    // transform from that frame's channel values, which pose() then holds.
+    // Out of range (any frame of a model without a clip) changes nothing.
+    bool setFrame(int frame, skel::Diagnostic* diag = nullptr);
+
+    // Samples the clip `seconds` after its first frame, clamped to its ends:
+    // between two frames, translations are interpolated linearly and
+    // rotations by quaternion slerp along the shorter arc; on a frame this is
+    // setFrame. pose() then holds the nearest frame's values. Does nothing
+    // without a clip or for a non-finite time.
+    void setTime(double seconds);
 
     std::size_t jointCount() const { return m_joints.size(); }
     std::size_t boneCount() const { return m_joints.empty() ? 0 : m_joints.size() - 1; }
@@ -112,18 +129,20 @@ class SkeletalModel {
     int maxDepth() const { return m_data.maxDepth; }
     int rootIndex() const { return m_data.root; }
     int sourceLine(int joint) const { return m_data.lines[joint]; }
-    glm::vec3 offset(int joint) const { return m_data.offsets[joint]; }
-    glm::vec3 jointAngles(int joint) const {
-        return m_angles.empty() ? glm::vec3(0.0f) : m_angles[joint];
-    }
-    // Joint index of the child end of bone k.
+    glm::vec3 offset(int joint) const { return m_joints[joint]->offset; }
+    const std::string& jointName(int joint) const { return m_joints[joint]->name; }
+    glm::vec3 jointAngles(int joint) const { return m_angles[joint]; }
+    // The joint called `name`: its index, -1 when none is, -2 when several are.
+    int findJoint(std::string_view name) const;
+    // The joint at the child end of bone k, and the bone ending at a
+    // non-root joint (boneOf(boneChild(k)) == k).
     int boneChild(std::size_t bone) const;
+    std::size_t boneOf(int joint) const;
     // The name the skeleton was loaded under (a path, or the given name).
     const std::string& sourceName() const { return m_source; }
 
-    // For reading. Change joints only through setJointTransform and
-    // applyPose: the model keeps their angles, and its bones' axes (made from
-    // the offsets at load), in step with them.
+    // For reading. Change joints only through the calls above: the model
+    // keeps their angles in step with them.
     const std::vector<Joint*>& joints() const { return m_joints; }
     const Joint* rootJoint() const { return m_rootJoint; }
 
@@ -131,21 +150,19 @@ class SkeletalModel {
     std::vector<glm::mat4> boneMatList;
 
   private:
-    void destroyJoints();
-    // The lists a walk of the recursion writes (src/core/TransformWalk.h).
-    skel::detail::WalkLists walkLists(bool joints, bool bones);
-    void setRotation(int joint, const glm::vec3& degrees);
+    bool buildFrom(skel::SkelData& data, skel::Clip& clip, std::string_view name,
+                   skel::Diagnostic& diag);
+    void setRotation(Joint& joint, const glm::vec3& degrees);
     void swap(SkeletalModel& other) noexcept;
 
-    std::vector<Joint*> m_joints;  // Owned; index i = joint i.
+    // The joints, stored parents first in the order the recursion visits
+    // them; m_joints[i] points at joint i of the file.
+    std::vector<Joint> m_storage;
+    std::vector<Joint*> m_joints;
     Joint* m_rootJoint = nullptr;
     MatrixStack m_matrixStack;
-    skel::SkelData m_data;
-    // Degrees, per joint; empty (all zero) until a joint is first turned, so
-    // that a load does not write them.
-    std::vector<glm::vec3> m_angles;
-    // Per joint, columns 0 and 1 (the radius-scaled x and y axes) of the
-    // boneLocalMatrix of the bone that ends at it; unused for the root.
-    std::vector<skel::BoneAxes> m_boneAxes;
+    skel::SkelData m_data;            // Parents, lines and depths; the rest is in the joints.
+    std::vector<glm::vec3> m_angles;  // Rotation channel values (x, y, z) per joint.
+    skel::Clip m_clip;
     std::string m_source;
 };

@@ -23,16 +23,6 @@ class LineScanner {
     // end of the text or on an error (then error() is true and diag is filled).
     bool next(Diagnostic& diag);
 
-    // The text from the start of the next line on, and a step over one line
-    // of `bytes` (through its newline) that the caller has read on its own:
-    // a fast path for lines of a known shape, which leaves every other line
-    // to next().
-    std::string_view rest() const { return m_text.substr(std::min(m_pos, m_text.size())); }
-    void skipLine(std::size_t bytes) {
-        m_pos += bytes;
-        ++m_line;
-    }
-
     bool error() const { return m_error; }
     int lineNumber() const { return m_line; }
     std::size_t fieldCount() const { return m_count; }

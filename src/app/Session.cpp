@@ -32,10 +32,9 @@ bool Session::openSkeleton(const std::string& path) {
     return m_model.loadSkeleton(path.c_str(), &d) ? adoptSkeleton() : failWith(d);
 }
 
-// After a new skeleton is in: its matrices (a load leaves them to be
-// computed), a new history, nothing selected.
+// After a new skeleton is in (with its matrices): a new history, nothing
+// selected.
 bool Session::adoptSkeleton() {
-    m_model.computeTransforms();
     m_history.clear();
     m_selected = -1;
     ++m_version;

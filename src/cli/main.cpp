@@ -13,7 +13,6 @@
 #include "headless/OffscreenRender.h"
 #include "image/Image.h"
 #include "skeleton/DefaultSkeleton.h"
-#include "skeleton/HugePageHeap.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -172,9 +171,6 @@ int runRender(const std::string& skelPath, const std::string& posePath, const Re
 }  // namespace
 
 int main(int argc, char** argv) {
-    // A short run that touches tens of MB of fresh memory (Mesa's buffers, a
-    // large file): fewer, larger page faults (skeleton/HugePageHeap.h).
-    skel::useHugePageHeap();
     CLI::App app{"skeleton-cli: check, dump and render hierarchical skeletons (.skel files)."};
     app.require_subcommand(1);
     app.failure_message(CLI::FailureMessage::help);

@@ -10,28 +10,17 @@ add_custom_command(
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
 add_library(skeleton_core STATIC
-    BoneAxes.cpp
     Channels.cpp
     Diagnostic.cpp
-    FastDecimal.cpp
-    FileBytes.cpp
     Files.cpp
-    HugePages.cpp
-    JointAllocator.cpp
-    Mat4Product.cpp
     MatrixStack.cpp
     Pose.cpp
     SkelFile.cpp
     SkeletalModel.cpp
     TextScan.cpp
-    TransformWalk.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)  # The joint allocator's mutex.
-target_link_libraries(skeleton_core PUBLIC glm::glm Threads::Threads)
+target_link_libraries(skeleton_core PUBLIC glm::glm)
 skeleton_warnings(skeleton_core)
-# The hand-written products round like glm's, a multiply and an add each, and
-# so does glm's own code in every target of this project: the top CMakeLists.txt
-# builds everything with -ffp-contract=off.

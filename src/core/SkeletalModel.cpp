@@ -1,17 +1,12 @@
 #include "skeleton/SkeletalModel.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <utility>
-#include <vector>
 
-#include "BoneAxes.h"
-#include "FileBytes.h"
-#include "HugePages.h"
-#include "JointAllocator.h"
-#include "TransformWalk.h"
 #include "skeleton/Files.h"
+#include "skeleton/SkelFile.h"
 
 namespace skel {
 
@@ -20,11 +15,6 @@ namespace skel {
 //   z = o / d
 //   y = (z x r).normalized()  = (b, -a, 0) / s             for r = (0,0,1)
 //   x = (y x z).normalized()  = (-a c, -b c, s^2) / (s d)  (already unit)
-// so the two square roots and divisions do not wait on one another. Written
-// with glm::cross and glm::normalize the bone traversal cost three times as
-// much (bench/bench_transforms.cpp). All of it is scalar: packed divisions
-// over a glm::vec3 leave a fourth lane that may hold a denormal, and that
-// costs a microcode assist per bone.
 glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
     const float a = offset.x;
     const float b = offset.y;
@@ -64,50 +54,133 @@ glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
 
 namespace {
 
-// While a tree is built, each joint's entry in one array holds its number
-// of children and, in the top four bits, its Joint::height: kMaxJoints leaves
-// them free. The counts' array is already in the cache, where one of its own
-// for the heights cost page faults.
-constexpr int kHeightShift = 28;
-constexpr std::uint32_t kCountMask = (std::uint32_t{1} << kHeightShift) - 1;
-static_assert(skel::kMaxJoints <= kCountMask && Joint::kHeightCap < 16);
+using skel::Channel;
+using skel::ChannelList;
+using skel::Diagnostic;
 
-// For a file that lists every parent before its children: every joint's
-// height, into `counts`, by one pass from the last joint back, which hands
-// each joint's height to its parent before the parent is reached.
-void heightsOfParentsFirst(const std::vector<int>& parents, std::vector<std::uint32_t>& counts) {
-    for (std::size_t i = parents.size(); i-- > 0;) {
-        const int p = parents[i];
-        const std::uint32_t h = counts[i] >> kHeightShift;
-        const std::uint32_t up = h < Joint::kHeightCap ? h + 1 : h;
-        if (p >= 0 && (counts[p] >> kHeightShift) < up) {
-            counts[p] = (counts[p] & kCountMask) | (up << kHeightShift);
-        }
+// Parses a file's text by its format (see loadSkeleton).
+bool parseText(std::string_view text, std::string_view name, skel::SkelData& data, skel::Clip& clip,
+               Diagnostic& diag) {
+    clip = skel::Clip{};
+    return skel::parseSkel(text, name, data, diag);
+}
+
+// A joint's translation and rotation channel values in one frame's row.
+void readChannels(const Joint& joint, const float* row, glm::vec3& translation,
+                  glm::vec3& degrees) {
+    translation = joint.offset;
+    degrees = glm::vec3(0.0f);
+    const float* value = row + joint.firstChannel;
+    for (const Channel c : joint.channels) {
+        (skel::isRotation(c) ? degrees : translation)[skel::channelAxis(c)] = *value++;
     }
 }
 
-// For any other file: raises the heights of joint i's ancestors, nearest
-// first, to what i's own height makes them, as i is linked to its parent;
-// until one is already as tall, since everything above that one was raised
-// for it already. Every joint starts at 0 and is linked once, in any order,
-// so each ends with its subtree's height, capped. Below the cap that is at
-// most kHeightCap steps a joint, and a step that raises a joint to the cap
-// happens once a joint: O(n * kHeightCap) in all.
-void raiseAncestors(const std::vector<Joint*>& joints, const std::vector<int>& parents,
-                    std::size_t i) {
-    constexpr unsigned cap = Joint::kHeightCap;
-    unsigned h = joints[i]->height < cap ? joints[i]->height + 1u : cap;
-    for (int p = parents[i]; p >= 0 && joints[p]->height < h; p = parents[p]) {
-        joints[p]->height = static_cast<std::uint8_t>(h);
-        h = h < cap ? h + 1 : cap;
+std::string jointLabel(const Joint& joint) {
+    return "joint " + std::to_string(joint.index) + " (" + joint.name + ")";
+}
+
+// Rotation channel values `degrees` may be set on `joint`: finite, and zero
+// for an axis the joint has no channel for.
+bool checkAngles(const Joint& joint, const glm::vec3& degrees, const std::string& name,
+                 Diagnostic* diag) {
+    if (!std::isfinite(degrees.x) || !std::isfinite(degrees.y) || !std::isfinite(degrees.z)) {
+        return skel::fail(diag, name, 0, "joint angles must be finite numbers of degrees");
     }
+    static const Channel kRotations[3] = {Channel::kXrotation, Channel::kYrotation,
+                                          Channel::kZrotation};
+    for (int k = 0; k < 3; ++k) {
+        if (degrees[k] != 0.0f && !joint.channels.has(kRotations[k])) {
+            return skel::fail(
+                diag, name, 0,
+                jointLabel(joint) + (joint.endSite
+                                         ? " is an End Site, which cannot turn"
+                                         : std::string(" has no ") +
+                                               skel::channelName(kRotations[k]) + " channel"));
+        }
+    }
+    return true;
+}
+
+// Checks that `data` and `clip` describe one tree and its motion, as the
+// loaders promise: every later step trusts them.
+bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::string& name,
+              Diagnostic& diag) {
+    const std::size_t n = data.size();
+    if (n == 0) {
+        return skel::fail(&diag, name, 0, "the skeleton has no joints");
+    }
+    if (n > skel::kMaxJoints) {
+        return skel::fail(&diag, name, 0,
+                          "too many joints: the limit is " + std::to_string(skel::kMaxJoints));
+    }
+    const bool named = !data.names.empty();
+    if (data.offsets.size() != n || data.lines.size() != n || data.depths.size() != n ||
+        (named &&
+         (data.names.size() != n || data.channels.size() != n || data.endSites.size() != n)) ||
+        (!named && (!data.channels.empty() || !data.endSites.empty()))) {
+        return skel::fail(&diag, name, 0, "the skeleton's records have different lengths");
+    }
+    if (data.root < 0 || static_cast<std::size_t>(data.root) >= n ||
+        data.parents[data.root] != -1 || data.depths[data.root] != 0) {
+        return skel::fail(&diag, name, 0, "the skeleton has no valid root");
+    }
+    // A depth one more than the parent's, everywhere, makes the parents a tree.
+    int maxDepth = 0;
+    std::size_t channels = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int p = data.parents[i];
+        if (static_cast<int>(i) != data.root &&
+            (p < 0 || static_cast<std::size_t>(p) >= n || data.depths[i] != data.depths[p] + 1)) {
+            return skel::fail(&diag, name, data.lines[i],
+                              "joint " + std::to_string(i) + " is not in the root's tree");
+        }
+        maxDepth = std::max(maxDepth, data.depths[i]);
+        const glm::vec3& o = data.offsets[i];
+        if (!(std::abs(o.x) <= skel::kMaxCoordinate && std::abs(o.y) <= skel::kMaxCoordinate &&
+              std::abs(o.z) <= skel::kMaxCoordinate)) {
+            return skel::fail(&diag, name, data.lines[i],
+                              "joint " + std::to_string(i) + "'s offset is not within +-1e6");
+        }
+        if (named) {
+            channels += data.channels[i].count;
+            if (data.endSites[i] && data.channels[i].count > 0) {
+                return skel::fail(&diag, name, data.lines[i],
+                                  "End Site " + std::to_string(i) + " has channels");
+            }
+            if (p >= 0 && data.endSites[static_cast<std::size_t>(p)]) {
+                return skel::fail(&diag, name, data.lines[i],
+                                  "joint " + std::to_string(i) + "'s parent is an End Site");
+            }
+        }
+    }
+    if (maxDepth != data.maxDepth || maxDepth > skel::kMaxDepth) {
+        return skel::fail(&diag, name, 0, "the skeleton's depth is wrong or over the limit");
+    }
+    if (clip.empty()) {
+        return true;
+    }
+    if (!named || static_cast<std::size_t>(clip.channelCount) != channels ||
+        clip.frameCount > skel::kMaxFrames ||
+        clip.values.size() != static_cast<std::size_t>(clip.frameCount) * channels) {
+        return skel::fail(&diag, name, 0,
+                          "the motion has " + std::to_string(clip.values.size()) + " values, but " +
+                              std::to_string(clip.frameCount) + " frames of " +
+                              std::to_string(channels) + " channels need " +
+                              std::to_string(clip.frameCount * channels));
+    }
+    if (!(clip.frameTime > 0.0 && std::isfinite(clip.frameTime))) {
+        return skel::fail(&diag, name, 0, "the motion's frame time must be positive");
+    }
+    for (const float v : clip.values) {
+        if (!std::isfinite(v)) {
+            return skel::fail(&diag, name, 0, "the motion has a value that is not finite");
+        }
+    }
+    return true;
 }
 
 }  // namespace
-
-SkeletalModel::~SkeletalModel() {
-    destroyJoints();
-}
 
 SkeletalModel::SkeletalModel(SkeletalModel&& other) noexcept {
     swap(other);
@@ -123,24 +196,16 @@ SkeletalModel& SkeletalModel::operator=(SkeletalModel&& other) noexcept {
 }
 
 void SkeletalModel::swap(SkeletalModel& other) noexcept {
+    std::swap(m_storage, other.m_storage);  // The joints stay where they are.
     std::swap(m_joints, other.m_joints);
     std::swap(m_rootJoint, other.m_rootJoint);
     std::swap(m_matrixStack, other.m_matrixStack);
     std::swap(m_data, other.m_data);
     std::swap(m_angles, other.m_angles);
-    std::swap(m_boneAxes, other.m_boneAxes);
+    std::swap(m_clip, other.m_clip);
     std::swap(m_source, other.m_source);
     jointMatList.swap(other.jointMatList);
     boneMatList.swap(other.boneMatList);
-}
-
-void SkeletalModel::destroyJoints() {
-    const skel::detail::JointAllocationScope pools;  // One lock, not one a joint.
-    for (Joint* j : m_joints) {
-        delete j;
-    }
-    m_joints.clear();
-    m_rootJoint = nullptr;
 }
 
 bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
@@ -149,117 +214,177 @@ bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
     if (!filename) {
         return skel::fail(&d, "(null)", 0, "no file name given");
     }
-    skel::detail::FileBytes text;
-    if (!skel::detail::readFileBytes(filename, skel::kMaxFileBytes, text, d)) {
-        return false;
+    skel::SkelData data;
+    skel::Clip clip;
+    {
+        std::string text;  // Freed before the tree is built.
+        if (!skel::readTextFile(filename, skel::kMaxFileBytes, text, d) ||
+            !parseText(text, filename, data, clip, d)) {
+            return false;
+        }
     }
-    return loadSkeletonFromText(text.view(), filename, &d);
+    return loadSkeletonData(std::move(data), std::move(clip), filename, &d);
 }
 
 bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view name,
                                          skel::Diagnostic* diag) {
     skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
     skel::SkelData data;
-    if (!skel::parseSkel(text, name, data, diag ? *diag : local)) {
+    skel::Clip clip;
+    return parseText(text, name, data, clip, d) &&
+           loadSkeletonData(std::move(data), std::move(clip), name, &d);
+}
+
+bool SkeletalModel::loadSkeletonData(skel::SkelData data, skel::Clip clip, std::string_view name,
+                                     skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
+    // Build the whole new model aside, then swap it in: a failure leaves
+    // *this untouched.
+    SkeletalModel next;
+    if (!next.buildFrom(data, clip, name, d)) {
         return false;
     }
+    swap(next);
+    return true;
+}
 
-    // Build the whole new model aside, then swap it in: a failure above (or an
-    // allocation failure here) leaves *this untouched.
-    SkeletalModel next;
+bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::string_view name,
+                              skel::Diagnostic& diag) {
+    m_source = std::string(name);
+    if (!validate(data, clip, m_source, diag)) {
+        return false;
+    }
     const std::size_t n = data.size();
+    const bool named = !data.names.empty();
+
+    // Each joint's children in file order, as rows of one array.
+    std::vector<int> first(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (data.parents[i] >= 0) {
+            ++first[data.parents[i] + 1];
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        first[i + 1] += first[i];
+    }
+    std::vector<int> kids(n - 1);
     {
-        const skel::detail::JointAllocationScope pools;  // One lock, not one a joint.
-        // The joints, in file order, and their children lists: each list gets
-        // its exact size up front, one allocation per parent instead of a
-        // chain of regrowths. And each joint its height.
-        std::vector<std::uint32_t> childCount;
-        skel::detail::reserveLarge(childCount, n);
-        childCount.assign(n, 0);
-        bool parentsFirst = true;
+        std::vector<int> fill(first.begin(), first.end() - 1);
         for (std::size_t i = 0; i < n; ++i) {
-            const int p = data.parents[i];
-            if (p >= 0) {
-                ++childCount[p];
-                parentsFirst = parentsFirst && static_cast<std::size_t>(p) < i;
-            }
-        }
-        if (parentsFirst) {
-            heightsOfParentsFirst(data.parents, childCount);
-        }
-        skel::detail::reserveLarge(next.m_joints, n);
-        for (std::size_t i = 0; i < n; ++i) {
-            Joint* joint = new Joint;
-            next.m_joints.push_back(joint);
-            joint->index = static_cast<int>(i);
-            joint->height = static_cast<std::uint8_t>(childCount[i] >> kHeightShift);
-            joint->transform[3] = glm::vec4(data.offsets[i], 1.0f);
-            if (const std::uint32_t count = childCount[i] & kCountMask; count > 0) {
-                joint->children.reserve(count);
-            }
-            // A file that names every parent first (nearly all do) links each
-            // joint while both it and its parent are fresh in the cache; the
-            // children still land in file order.
-            if (parentsFirst && data.parents[i] >= 0) {
-                next.m_joints[data.parents[i]]->children.push_back(joint);
-            }
-        }
-        if (!parentsFirst) {
-            for (std::size_t i = 0; i < n; ++i) {
-                if (data.parents[i] >= 0) {
-                    next.m_joints[data.parents[i]]->children.push_back(next.m_joints[i]);
-                    raiseAncestors(next.m_joints, data.parents, i);
-                }
+            if (data.parents[i] >= 0) {
+                kids[fill[data.parents[i]]++] = static_cast<int>(i);
             }
         }
     }
-    next.m_rootJoint = next.m_joints[data.root];
-    // Offsets never change after a load, so neither do the bones' local
-    // matrices: their two rotated axes are kept, the rest is the offset.
-    skel::detail::reserveLarge(next.m_boneAxes, n);
-    next.m_boneAxes.resize(n);
-    skel::detail::makeBoneAxes(data.offsets.data(), n, next.m_boneAxes.data());
-    next.m_data = std::move(data);
-    next.m_source = std::string(name);
-    swap(next);  // The lists come over empty: computeTransforms() fills them.
+
+    // Where each joint is stored: depth-first pre-order from the root, the
+    // order the recursion visits them in.
+    std::vector<int> slot(n);
+    {
+        std::vector<int> todo{data.root};
+        std::size_t next = 0;
+        while (!todo.empty()) {
+            const int j = todo.back();
+            todo.pop_back();
+            slot[j] = static_cast<int>(next++);
+            for (int c = first[j + 1]; c-- > first[j];) {
+                todo.push_back(kids[c]);
+            }
+        }
+    }
+
+    m_storage.resize(n);
+    m_joints.resize(n);
+    int channel = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        Joint& joint = m_storage[slot[i]];
+        m_joints[i] = &joint;
+        joint.index = static_cast<int>(i);
+        joint.offset = data.offsets[i];
+        joint.transform[3] = glm::vec4(joint.offset, 1.0f);
+        joint.name = named ? std::move(data.names[i]) : "joint" + std::to_string(i);
+        joint.channels = named ? data.channels[i] : skel::skelChannels();
+        joint.endSite = named && data.endSites[i];
+        joint.firstChannel = channel;
+        channel += joint.channels.count;
+        joint.children.reserve(static_cast<std::size_t>(first[i + 1] - first[i]));
+        for (int c = first[i]; c < first[i + 1]; ++c) {
+            joint.children.push_back(&m_storage[slot[kids[c]]]);
+        }
+    }
+    m_rootJoint = m_joints[data.root];
+
+    m_data.parents = std::move(data.parents);
+    m_data.lines = std::move(data.lines);
+    m_data.depths = std::move(data.depths);
+    m_data.root = data.root;
+    m_data.maxDepth = data.maxDepth;
+    m_angles.assign(n, glm::vec3(0.0f));
+    m_clip = std::move(clip);
+    if (!m_clip.empty()) {
+        setFrame(0);
+    } else {
+        computeTransforms();
+    }
     return true;
 }
 
 void SkeletalModel::computeTransforms() {
-    // Every entry is written by the traversal: only the sizes need setting.
-    skel::detail::reserveLarge(jointMatList, m_joints.size());
-    skel::detail::reserveLarge(boneMatList, boneCount());
     jointMatList.resize(m_joints.size());
     boneMatList.resize(boneCount());
     if (!m_rootJoint) {
         return;
     }
     // One stack kept between calls, with room for the deepest joint: the
-    // recursion's copies push into it without ever reallocating.
+    // recursion's copies push into it without reallocating.
     m_matrixStack.clear();
     m_matrixStack.reserve(static_cast<std::size_t>(maxDepth()) + 1);
-    // Joints and bones in one walk: a joint's world matrix is on top of the
-    // stack for both.
-    skel::detail::walkTransforms(walkLists(true, true), m_rootJoint, m_matrixStack);
+    computeJointTransforms(m_rootJoint, m_matrixStack);
+    computeBoneTransforms(m_rootJoint, m_matrixStack);
 }
 
-skel::detail::WalkLists SkeletalModel::walkLists(bool joints, bool bones) {
-    return {jointMatList.data(), boneMatList.data(), m_boneAxes.data(), m_data.root, joints, bones};
-}
-
-// The assignment's two recursions are the one walk, which writes the joints'
-// matrices, the bones' or (computeTransforms) both.
 void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
-    skel::detail::walkTransforms(walkLists(true, false), joint, std::move(matrixStack));
+    matrixStack.push(joint->transform);
+    jointMatList[joint->index] = matrixStack.top();
+    for (Joint* child : joint->children) {
+        computeJointTransforms(child, matrixStack);
+    }
 }
 
 void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
-    skel::detail::walkTransforms(walkLists(false, true), joint, std::move(matrixStack));
+    matrixStack.push(joint->transform);
+    for (Joint* child : joint->children) {
+        // The bone's own transforms are pushed, recorded and popped before the
+        // child's subtree: they are not part of the hierarchy.
+        matrixStack.push(skel::boneLocalMatrix(glm::vec3(child->transform[3])));
+        boneMatList[boneOf(child->index)] = matrixStack.top();
+        matrixStack.pop();
+        computeBoneTransforms(child, matrixStack);
+    }
 }
 
 int SkeletalModel::boneChild(std::size_t bone) const {
     const int k = static_cast<int>(bone);
     return k < m_data.root ? k : k + 1;
+}
+
+std::size_t SkeletalModel::boneOf(int joint) const {
+    return static_cast<std::size_t>(joint < m_data.root ? joint : joint - 1);
+}
+
+int SkeletalModel::findJoint(std::string_view name) const {
+    int found = -1;
+    for (const Joint* j : m_joints) {
+        if (j->name == name) {
+            if (found >= 0) {
+                return -2;
+            }
+            found = j->index;
+        }
+    }
+    return found;
 }
 
 bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY, float angleZ,
@@ -271,33 +396,32 @@ bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY
                                                 : " is out of range: valid joints are 0.." +
                                                       std::to_string(m_joints.size() - 1)));
     }
-    if (!std::isfinite(angleX) || !std::isfinite(angleY) || !std::isfinite(angleZ)) {
-        return skel::fail(diag, m_source, 0, "joint angles must be finite numbers of degrees");
+    const glm::vec3 degrees(angleX, angleY, angleZ);
+    Joint& joint = *m_joints[jointIndex];
+    if (!joint.channels.hasRotation()) {
+        return skel::fail(diag, m_source, 0,
+                          jointLabel(joint) + (joint.endSite ? " is an End Site, which cannot turn"
+                                                             : " has no rotation channels"));
     }
-    setRotation(jointIndex, glm::vec3(angleX, angleY, angleZ));
+    if (!checkAngles(joint, degrees, m_source, diag)) {
+        return false;
+    }
+    setRotation(joint, degrees);
     computeTransforms();
     return true;
 }
 
 // Replaces the rotation part of the joint's local transform; the translation
-// column (the .skel offset) is never touched.
-void SkeletalModel::setRotation(int joint, const glm::vec3& degrees) {
-    if (m_angles.empty()) {  // The first turn: every other joint's angles are zero.
-        skel::detail::reserveLarge(m_angles, m_joints.size());
-        m_angles.assign(m_joints.size(), glm::vec3(0.0f));
-    }
-    const glm::mat3 r = skel::eulerXYZDegrees(degrees);
-    glm::mat4& t = m_joints[joint]->transform;
-    t[0] = glm::vec4(r[0], 0.0f);
-    t[1] = glm::vec4(r[1], 0.0f);
-    t[2] = glm::vec4(r[2], 0.0f);
-    m_angles[joint] = degrees;
+// column is never touched.
+void SkeletalModel::setRotation(Joint& joint, const glm::vec3& degrees) {
+    const glm::mat3 r = skel::rotationDegrees(joint.channels, degrees);
+    joint.transform[0] = glm::vec4(r[0], 0.0f);
+    joint.transform[1] = glm::vec4(r[1], 0.0f);
+    joint.transform[2] = glm::vec4(r[2], 0.0f);
+    m_angles[joint.index] = degrees;
 }
 
 skel::Pose SkeletalModel::pose() const {
-    if (m_angles.empty()) {
-        return skel::Pose{std::vector<glm::vec3>(m_joints.size(), glm::vec3(0.0f))};
-    }
     return skel::Pose{m_angles};
 }
 
@@ -307,13 +431,13 @@ bool SkeletalModel::applyPose(const skel::Pose& pose, skel::Diagnostic* diag) {
                           "the pose has " + std::to_string(pose.angles.size()) +
                               " joints but the skeleton has " + std::to_string(m_joints.size()));
     }
-    for (const glm::vec3& a : pose.angles) {
-        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
-            return skel::fail(diag, m_source, 0, "joint angles must be finite numbers of degrees");
+    for (std::size_t i = 0; i < m_joints.size(); ++i) {
+        if (!checkAngles(*m_joints[i], pose.angles[i], m_source, diag)) {
+            return false;
         }
     }
-    for (std::size_t i = 0; i < m_joints.size(); ++i) {
-        setRotation(static_cast<int>(i), pose.angles[i]);
+    for (Joint* joint : m_joints) {
+        setRotation(*joint, pose.angles[joint->index]);
     }
     computeTransforms();
     return true;
@@ -336,8 +460,13 @@ bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view nam
                                      skel::Diagnostic* diag) {
     skel::Diagnostic local;
     skel::Diagnostic& d = diag ? *diag : local;
+    std::vector<skel::PoseJoint> joints;
+    joints.reserve(m_joints.size());
+    for (const Joint* j : m_joints) {
+        joints.push_back({j->name, j->channels, j->endSite});
+    }
     skel::Pose pose;
-    if (!skel::parsePose(text, name, m_joints.size(), pose, d)) {
+    if (!skel::parsePose(text, name, joints, pose, d)) {
         return false;
     }
     return applyPose(pose, &d);
@@ -346,4 +475,54 @@ bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view nam
 bool SkeletalModel::savePose(const char* filename, skel::Diagnostic* diag) const {
     skel::Diagnostic local;
     return skel::writeFileAtomically(filename, skel::formatPose(pose()), diag ? *diag : local);
+}
+
+bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {
+    if (frame < 0 || frame >= m_clip.frameCount) {
+        return skel::fail(
+            diag, m_source, 0,
+            "frame " + std::to_string(frame) + " is out of range: " +
+                (m_clip.empty()
+                     ? std::string("the model has no motion")
+                     : "the clip has " + std::to_string(m_clip.frameCount) + " frames (0.." +
+                           std::to_string(m_clip.frameCount - 1) + ")"));
+    }
+    const float* row = m_clip.frame(frame);
+    for (Joint& joint : m_storage) {
+        glm::vec3 translation;
+        glm::vec3 degrees;
+        readChannels(joint, row, translation, degrees);
+        setRotation(joint, degrees);
+        joint.transform[3] = glm::vec4(translation, 1.0f);
+    }
+    computeTransforms();
+    return true;
+}
+
+void SkeletalModel::setTime(double seconds) {
+    if (m_clip.empty() || !std::isfinite(seconds)) {
+        return;
+    }
+    const double last = m_clip.frameCount - 1;
+    const double u = std::clamp(seconds / m_clip.frameTime, 0.0, last);
+    const int frame = static_cast<int>(std::floor(u));
+    const float t = static_cast<float>(u - frame);
+    if (t == 0.0f || frame >= m_clip.frameCount - 1) {
+        setFrame(frame);
+        return;
+    }
+    const float* rowA = m_clip.frame(frame);
+    const float* rowB = m_clip.frame(frame + 1);
+    for (Joint& joint : m_storage) {
+        glm::vec3 translationA, translationB, degreesA, degreesB;
+        readChannels(joint, rowA, translationA, degreesA);
+        readChannels(joint, rowB, translationB, degreesB);
+        const glm::quat a = glm::quat_cast(skel::rotationDegrees(joint.channels, degreesA));
+        const glm::quat b = glm::quat_cast(skel::rotationDegrees(joint.channels, degreesB));
+        const glm::mat3 r = glm::mat3_cast(glm::slerp(a, b, t));  // The shorter arc.
+        joint.transform = glm::mat4(r);
+        joint.transform[3] = glm::vec4(glm::mix(translationA, translationB, t), 1.0f);
+        m_angles[joint.index] = t < 0.5f ? degreesA : degreesB;
+    }
+    computeTransforms();
 }

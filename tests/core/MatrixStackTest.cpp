@@ -38,34 +38,6 @@ TEST(MatrixStack, PushMultipliesOnTheRight) {
     EXPECT_TRUE(near(glm::vec3(s.top() * glm::vec4(1, 0, 0, 1)), glm::vec3(1, 3, 3), 1e-6f));
 }
 
-// pushWith is push with the caller's product: the same stack afterwards, the
-// product given the old top, the pushed matrix and the new top's slot, and
-// its result handed back.
-TEST(MatrixStack, PushWithIsPushWithTheCallersProduct) {
-    MatrixStack a, b;
-    a.push(translate(1, 2, 3));
-    b.push(translate(1, 2, 3));
-    const MatrixStack copy = b;  // At the same depth: it keeps its own top.
-    const glm::mat4 m = rotateZ(30);
-    int calls = 0;
-    const float got =
-        b.pushWith(m, [&](const glm::mat4& top, const glm::mat4& pushed, glm::mat4& out) {
-            ++calls;
-            EXPECT_EQ(top, translate(1, 2, 3));
-            EXPECT_EQ(&pushed, &m);
-            out = top * pushed;
-            return out[3][0];
-        });
-    a.push(m);
-    EXPECT_EQ(calls, 1);
-    EXPECT_EQ(got, a.top()[3][0]);
-    EXPECT_EQ(b.top(), a.top());
-    EXPECT_EQ(b.size(), 2u);
-    EXPECT_EQ(copy.top(), translate(1, 2, 3));
-    EXPECT_TRUE(b.pop());
-    EXPECT_EQ(b.top(), translate(1, 2, 3));
-}
-
 TEST(MatrixStack, PopRestoresThePreviousTop) {
     MatrixStack s;
     s.push(translate(1, 0, 0));

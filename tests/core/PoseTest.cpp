@@ -87,7 +87,7 @@ TEST(PoseFile, ParsesLinesLaterLinesWinUnlistedJointsAtRest) {
 TEST(PoseFile, RejectsEveryMalformedLineWithItsNumber) {
     expectPoseError("0 1 2\n", 3, 1, "expected 4 fields 'joint angleX angleY angleZ', found 3");
     expectPoseError("0 0 0 0\n1 2 3 4 5\n", 3, 2, "found 5");
-    expectPoseError("0 0 0 0\nx 0 0 0\n", 3, 2, "field 1 (joint) 'x' is not a number");
+    expectPoseError("0 0 0 0\nx 0 0 0\n", 3, 2, "joint 'x' is not a joint of the skeleton");
     expectPoseError("1.5 0 0 0\n", 3, 1, "'1.5' is not an integer");
     expectPoseError("3 0 0 0\n", 3, 1,
                     "joint index 3 is out of range: the skeleton has 3 joints (0..2)");

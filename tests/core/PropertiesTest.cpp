@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "TestUtil.h"
-#include "TransformWalk.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -97,38 +96,10 @@ void loadAndPose(const RandomTree& t, std::mt19937& rng,
     }
 }
 
-// How many joints the longest path down from `joint` has below it.
-int heightOf(const Joint* joint) {
-    int h = 0;
-    for (const Joint* child : joint->children) {
-        h = std::max(h, 1 + heightOf(child));
-    }
-    return h;
-}
-
-// computeTransforms, and the assignment's two recursions called from the
-// root, each on lists cleared first, give `joints` and `bones`.
-void expectEveryWalkGives(SkeletalModel& m, const std::vector<glm::mat4>& joints,
-                          const std::vector<glm::mat4>& bones, int trial) {
-    Joint* root = const_cast<Joint*>(m.rootJoint());
-    std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
-    std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));
-    m.computeTransforms();
-    EXPECT_EQ(m.jointMatList, joints) << "trial " << trial;
-    EXPECT_EQ(m.boneMatList, bones) << "trial " << trial;
-    std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
-    std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));
-    m.computeJointTransforms(root, MatrixStack());
-    m.computeBoneTransforms(root, MatrixStack());
-    EXPECT_EQ(m.jointMatList, joints) << "trial " << trial;
-    EXPECT_EQ(m.boneMatList, bones) << "trial " << trial;
-}
-
 }  // namespace
 
-// The loader links a file with its parents first in one pass, and any other
-// file in another; both give each joint exactly the joints that name it as
-// their parent, in file order.
+// Whatever the file order, each joint's children are exactly the joints that
+// name it as their parent, in file order.
 TEST(Properties, ChildrenAreTheJointsNamingTheParentInFileOrder) {
     std::mt19937 rng(11);
     for (int trial = 0; trial < 200; ++trial) {
@@ -144,7 +115,7 @@ TEST(Properties, ChildrenAreTheJointsNamingTheParentInFileOrder) {
                     expected.push_back(m.joints()[c]);
                 }
             }
-            const JointList& kids = m.joints()[p]->children;
+            const std::vector<Joint*>& kids = m.joints()[p]->children;
             ASSERT_EQ(std::vector<Joint*>(kids.begin(), kids.end()), expected)
                 << "joint " << p << ", trial " << trial << (shuffled ? " (shuffled)" : "");
             ASSERT_EQ(kids.capacity(), kids.size()) << "one exact allocation per list";
@@ -163,8 +134,6 @@ TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
         skel::Diagnostic d;
         ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel", &d)) << d.str() << "\n" << t.text;
         ASSERT_EQ(m.jointCount(), static_cast<std::size_t>(n));
-        ASSERT_TRUE(m.jointMatList.empty() && m.boneMatList.empty());
-        m.computeTransforms();
         ASSERT_EQ(m.jointMatList.size(), static_cast<std::size_t>(n));
         ASSERT_EQ(m.boneMatList.size(), static_cast<std::size_t>(n - 1));
 
@@ -262,9 +231,8 @@ TEST(Properties, PosesRoundTripThroughPoseFiles) {
     }
 }
 
-// computeTransforms() walks the tree once for joints and bones together; the
-// assignment's two recursions, each called on its own from the root with an
-// empty stack, must give exactly the same entries.
+// The assignment's two recursions, each called on its own from the root with
+// an empty stack, give exactly what computeTransforms() gives.
 TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
     std::mt19937 rng(515);
     std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
@@ -290,112 +258,9 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
     }
 }
 
-// The walk is compiled twice (src/core/TransformWalk.cpp): for AVX with the
-// products inlined, and through the products' table, as a CPU without AVX
-// runs it. Both give the same matrices, bit for bit, over trees that have
-// every kind of step the walk makes by hand: short subtrees of every height
-// it makes from registers (0, a leaf, to kShortLevels); links (an only child
-// with a taller subtree); calls; and last children that go on in a loop.
-TEST(Properties, ThePortableWalkGivesTheSameMatrices) {
-    struct Portable {
-        Portable() { skel::detail::usePortableWalk(true); }
-        ~Portable() { skel::detail::usePortableWalk(false); }
-    };
-    constexpr int kShort = skel::detail::kShortLevels;
-    std::mt19937 rng(77);
-    std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
-    int shortOf[kShort + 1] = {};
-    int links = 0, calls = 0, loops = 0;
-    for (int trial = 0; trial < 500; ++trial) {
-        const int n = 1 + static_cast<int>(rng() % 80);
-        const RandomTree t = makeTree(rng, n);
-        SkeletalModel m;
-        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
-        for (const Joint* j : m.joints()) {
-            const std::size_t siblings = j->children.size();
-            for (std::size_t k = 0; k < siblings; ++k) {
-                const int h = heightOf(j->children[k]);
-                ++(h <= kShort        ? shortOf[h]
-                   : siblings == 1    ? links
-                   : k + 1 < siblings ? calls
-                                      : loops);
-            }
-        }
-        const std::vector<glm::mat4> joints = m.jointMatList;
-        const std::vector<glm::mat4> bones = m.boneMatList;
-        const Portable portable;
-        expectEveryWalkGives(m, joints, bones, trial);
-        ASSERT_FALSE(testing::Test::HasFailure()) << "trial " << trial;
-    }
-    for (int h = 0; h <= kShort; ++h) {
-        EXPECT_GT(shortOf[h], 600) << "short subtrees " << h << " tall";
-    }
-    EXPECT_GT(links, 2000);
-    EXPECT_GT(calls, 700);
-    EXPECT_GT(loops, 450);
-}
-
-// Each joint of a loaded model knows how tall its subtree is (Joint::height),
-// up to the cap, whether the file lists parents first or not.
-TEST(Properties, EveryJointKnowsItsSubtreesHeight) {
-    std::mt19937 rng(8);
-    for (int trial = 0; trial < 400; ++trial) {
-        const bool shuffled = trial % 2 == 0;
-        const RandomTree t = makeTree(rng, 1 + static_cast<int>(rng() % 60), shuffled);
-        SkeletalModel m;
-        ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
-        for (const Joint* j : m.joints()) {
-            ASSERT_EQ(j->height, std::min(heightOf(j), int{Joint::kHeightCap}))
-                << "joint " << j->index << ", trial " << trial << (shuffled ? " (shuffled)" : "");
-        }
-    }
-    // Chains taller than the cap, listed root first and root last.
-    for (const bool rootLast : {false, true}) {
-        const int n = 3 * Joint::kHeightCap;
-        std::string text;
-        for (int i = 0; i < n; ++i) {
-            const int parent = rootLast ? (i + 1 < n ? i + 1 : -1) : i - 1;
-            text += "0 0.1 0 " + std::to_string(parent) + "\n";
-        }
-        SkeletalModel m;
-        ASSERT_TRUE(m.loadSkeletonFromText(text, "chain.skel"));
-        for (const Joint* j : m.joints()) {
-            ASSERT_EQ(j->height, std::min(heightOf(j), int{Joint::kHeightCap}))
-                << "joint " << j->index << (rootLast ? ", root last" : "");
-        }
-    }
-}
-
-// Joint::height is only a hint to the walk: joints that say they are leaves
-// when they have children, or that are taller than they are, or any height
-// at all, still give every matrix, bit for bit, on both compiled walks.
-TEST(Properties, AWrongHeightCostsNoMatrix) {
-    std::mt19937 rng(4321);
-    std::uniform_real_distribution<float> angle(-180.0f, 180.0f);
-    for (int trial = 0; trial < 300; ++trial) {
-        const RandomTree t = makeTree(rng, 1 + static_cast<int>(rng() % 60));
-        SkeletalModel m;
-        ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
-        const std::vector<glm::mat4> joints = m.jointMatList;
-        const std::vector<glm::mat4> bones = m.boneMatList;
-        for (int portable = 0; portable < 2; ++portable) {
-            skel::detail::usePortableWalk(portable == 1);
-            for (Joint* j : m.joints()) {
-                j->height =
-                    static_cast<std::uint8_t>(trial % 3 == 0   ? 0
-                                              : trial % 3 == 1 ? Joint::kHeightCap
-                                                               : rng() % (Joint::kHeightCap + 1));
-            }
-            expectEveryWalkGives(m, joints, bones, trial);
-        }
-        skel::detail::usePortableWalk(false);
-        ASSERT_FALSE(testing::Test::HasFailure()) << "trial " << trial;
-    }
-}
-
-// The bones' axes are made at load and kept with the model: loading another
-// skeleton into the same model, and moving the model, keeps each bone the
-// parent's world matrix times boneLocalMatrix of the child's offset.
+// Loading another skeleton into the same model, and moving the model, keeps
+// each bone the parent's world matrix times boneLocalMatrix of the child's
+// offset.
 TEST(Properties, BonesFollowEveryLoadAndMove) {
     std::mt19937 rng(2026);
     std::uniform_real_distribution<float> angle(-180.0f, 180.0f);

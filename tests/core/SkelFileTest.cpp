@@ -8,7 +8,6 @@
 #include <numeric>
 #include <random>
 
-#include "SkelParse.h"
 #include "TestUtil.h"
 #include "skeleton/Files.h"
 
@@ -161,8 +160,8 @@ TEST(SkelFile, RejectsChainsDeeperThanTheLimit) {
     expectError(text, skel::kMaxDepth + 2, "deeper than the limit of 16384");
 }
 
-// Parents before children (the one-pass way) or in any order (the
-// breadth-first walk): each depth is the number of parent links to the root.
+// Parents before children or in any order: each depth is the number of
+// parent links to the root.
 TEST(SkelFile, DepthsCountTheLinksToTheRootInAnyFileOrder) {
     std::mt19937 rng(11);
     int inOrder = 0;
@@ -209,125 +208,6 @@ TEST(SkelFile, DiagnosticFormat) {
     EXPECT_EQ(d.str(), "m.skel:12: error: bad thing");
     d.line = 0;
     EXPECT_EQ(d.str(), "m.skel: error: bad thing");
-}
-
-// parseSkel reads plain lines on a fast path and all others through the
-// line scanner. Over random texts of every kind of line, good and bad, it
-// must give what reading every line through the scanner gives: the same
-// answer, the same message at the same line, the same records to the bit.
-TEST(SkelFile, TheFastPathReadsEveryLineAsTheScannerDoes) {
-    std::mt19937 rng(2026);
-    const auto pick = [&](std::initializer_list<const char*> options) {
-        return std::string(*(options.begin() + rng() % options.size()));
-    };
-    const auto number = [&]() -> std::string {
-        switch (rng() % 3) {
-            case 0:
-                return pick({"0", "-0", "1", "0.25", "-0.5", ".5", "1.", "-1e-3", "2.5E2", "7",
-                             "0.1000000001", "1e6", "-1e6", "1e-45", "000.5"});
-            default: {
-                char buf[32];
-                std::snprintf(buf, sizeof buf, "%.*g", static_cast<int>(rng() % 9) + 1,
-                              std::uniform_real_distribution<double>(-3, 3)(rng));
-                return buf;
-            }
-        }
-    };
-    const auto blank = [&] { return pick({" ", " ", " ", "\t", "  ", " \t ", "\r", "\v"}); };
-    int accepted = 0;
-    for (int file = 0; file < 20'000; ++file) {
-        // Mostly a valid tree (joint j's parent is an earlier joint), with
-        // now and then a line spoiled in one of the ways a file goes wrong.
-        const int joints = 1 + static_cast<int>(rng() % 12);
-        const int spoil = rng() % 3 == 0 ? 0 : 8 + static_cast<int>(rng() % 400);
-        std::string text = rng() % 20 == 0 ? "\xEF\xBB\xBF" : "";
-        for (int j = 0; j < joints; ++j) {
-            if (rng() % 10 == 0) {
-                text += pick({"", "   ", "# a comment", "\t# x"}) + "\n";
-            }
-            const bool spoiled = spoil > 0 && static_cast<int>(rng() % spoil) < 8;
-            std::string fields[4];
-            for (int f = 0; f < 3; ++f) {
-                fields[f] = number();
-            }
-            fields[3] = j == 0 ? "-1" : std::to_string(rng() % j);
-            int count = 4;
-            bool glued = false;  // No blank between the first two fields.
-            if (spoiled) {
-                switch (rng() % 6) {
-                    case 0:
-                        fields[rng() % 3] =
-                            pick({"+1",           "1.5x", "inf",  "-nan",  "1e50", "0x10",    "1,5",
-                                  "--1",          "+-1",  "1e",   ".",     "-",    "1000001", "1e7",
-                                  "3.4028235e38", "1-1",  ".5.5", "2-0.5", "\x01", "\xEF"});
-                        break;
-                    case 1:
-                        fields[3] = pick({"-1", "-2", "+0", "2.0", "99999999999", "1e1", "x", "007",
-                                          "-0", "12"});
-                        break;
-                    case 2:
-                        count = static_cast<int>(rng() % 7);
-                        break;
-                    case 3:
-                        glued = true;
-                        fields[1] = pick({"-", "."}) + fields[1];
-                        break;
-                    default:
-                        break;
-                }
-            }
-            if (rng() % 4 == 0) {
-                text += blank();
-            }
-            for (int f = 0; f < count; ++f) {
-                text += (f < 4 ? fields[f] : number()) +
-                        (f + 1 < count && !(glued && f == 0) ? blank() : "");
-            }
-            if (rng() % 6 == 0) {
-                text += pick({" ", "\r", " \r", "\t", " # end", "#"});
-            }
-            if (spoiled && rng() % 3 == 0) {
-                switch (rng() % 4) {
-                    case 0:
-                        text += pick({" x", "\x7f", "x"});
-                        break;
-                    case 1:
-                        text += '\0';
-                        break;
-                    case 2:
-                        text += pick({"\v", "\f", " \v"});
-                        break;
-                    default:
-                        text += std::string(skel::kMaxLineBytes - rng() % 40, ' ');
-                        break;
-                }
-            }
-            if (j + 1 < joints || rng() % 2 == 0) {
-                text += rng() % 5 == 0 ? "\r\n" : "\n";
-            }
-        }
-        SkelData fast, scanned;
-        Diagnostic fastDiag, scannedDiag;
-        const bool fastOk = skel::detail::parseSkel(text, "r.skel", fast, fastDiag,
-                                                    skel::detail::LineReading::kPlainLinesFast);
-        const bool scannedOk = skel::detail::parseSkel(text, "r.skel", scanned, scannedDiag,
-                                                       skel::detail::LineReading::kScannerOnly);
-        ASSERT_EQ(fastOk, scannedOk) << text;
-        accepted += fastOk;
-        ASSERT_EQ(fastDiag.str(), scannedDiag.str()) << text;
-        if (fastOk) {
-            ASSERT_EQ(fast.size(), scanned.size());
-            EXPECT_EQ(std::memcmp(fast.offsets.data(), scanned.offsets.data(),
-                                  fast.offsets.size() * sizeof(glm::vec3)),
-                      0)
-                << text;
-            EXPECT_EQ(fast.parents, scanned.parents);
-            EXPECT_EQ(fast.lines, scanned.lines);
-            EXPECT_EQ(fast.depths, scanned.depths);
-            EXPECT_EQ(fast.root, scanned.root);
-        }
-    }
-    EXPECT_GT(accepted, 2'000) << "too few good files to test the fast path's values";
 }
 
 TEST(ReadTextFile, ReadsAFile) {

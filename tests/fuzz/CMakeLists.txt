@@ -2,9 +2,6 @@
 if(BUILD_TESTING)
     skeleton_test(test_fuzz_corpus CorpusTest.cpp FuzzChecks.cpp LIBS skeleton::core)
     target_compile_definitions(test_fuzz_corpus PRIVATE SKELETON_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    # FuzzChecks.cpp holds parseSkel's two line readings to the same results
-    # (src/core/SkelParse.h, private to the core).
-    target_include_directories(test_fuzz_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 endif()
 
 # libFuzzer targets (the fuzz preset: clang, -fsanitize=fuzzer-no-link,address,undefined).
@@ -13,7 +10,6 @@ if(SKELETON_FUZZ)
         add_executable(${target} ${target}.cpp FuzzChecks.cpp)
         target_link_libraries(${target} PRIVATE skeleton::core)
         target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-        target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
         skeleton_warnings(${target})
     endforeach()
 endif()

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <string_view>
 
-#include "SkelParse.h"
 #include "skeleton/DefaultSkeleton.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -96,34 +94,8 @@ void checkPoseRoundTrip(const SkeletalModel& m) {
 
 }  // namespace
 
-namespace {
-
-// parseSkel's fast path for plain lines must read any text exactly as the
-// line scanner alone does: the same answer, message and records.
-void checkBothLineReadings(std::string_view text) {
-    using skel::detail::LineReading;
-    skel::SkelData fast, scanned;
-    skel::Diagnostic fastDiag, scannedDiag;
-    const bool fastOk =
-        skel::detail::parseSkel(text, "fuzz.skel", fast, fastDiag, LineReading::kPlainLinesFast);
-    const bool scannedOk =
-        skel::detail::parseSkel(text, "fuzz.skel", scanned, scannedDiag, LineReading::kScannerOnly);
-    FUZZ_CHECK(fastOk == scannedOk && fastDiag.str() == scannedDiag.str(), "fast: %s / scanner: %s",
-               fastDiag.str().c_str(), scannedDiag.str().c_str());
-    if (fastOk) {
-        FUZZ_CHECK(fast.size() == scanned.size() && fast.parents == scanned.parents &&
-                       fast.lines == scanned.lines && fast.depths == scanned.depths &&
-                       std::memcmp(fast.offsets.data(), scanned.offsets.data(),
-                                   fast.offsets.size() * sizeof(glm::vec3)) == 0,
-                   "the two readings gave different records");
-    }
-}
-
-}  // namespace
-
 void checkSkelInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    checkBothLineReadings(text);
     SkeletalModel model;
     FUZZ_CHECK(model.loadSkeletonFromText(skel::defaultSkeletonText(), "before.skel"), "default");
     model.setJointTransform(4, 10, 20, 30);
@@ -138,9 +110,6 @@ void checkSkelInput(const std::uint8_t* data, std::size_t size) {
     }
     const std::size_t n = countJointLines(text);
     FUZZ_CHECK(model.jointCount() == n, "%zu joints for %zu joint lines", model.jointCount(), n);
-    FUZZ_CHECK(model.jointMatList.empty() && model.boneMatList.empty(),
-               "a load left matrices in the lists");
-    model.computeTransforms();
     FUZZ_CHECK(model.jointMatList.size() == n, "jointMatList has %zu", model.jointMatList.size());
     FUZZ_CHECK(model.boneMatList.size() == n - 1, "boneMatList has %zu", model.boneMatList.size());
     FUZZ_CHECK(finite(model.jointMatList) && finite(model.boneMatList),

@@ -168,6 +168,7 @@ TEST_F(RendererTest, BadSizesAreErrors) {
 TEST_F(RendererTest, AModelWithoutItsMatricesIsAnError) {
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeletonFromText("0 0 0 -1\n0 0.5 0 0\n", "t.skel"));
+    m.jointMatList.clear();
     Image image;
     std::string error;
     EXPECT_FALSE(renderer->render(m, {}, 64, 48, Style{}, image, &error));
