@@ -140,6 +140,10 @@ class SkeletalModel {
     std::size_t boneOf(int joint) const;
     // The name the skeleton was loaded under (a path, or the given name).
     const std::string& sourceName() const { return m_source; }
+    // The format it came in: a .skel model keeps the assignment's view and
+    // sizes, a BVH figure is framed to fit (render::fitView).
+    enum class Format { kSkel, kBvh };
+    Format format() const { return m_format; }
 
     // For reading. Change joints only through the calls above: the model
     // keeps their angles in step with them.
@@ -165,4 +169,5 @@ class SkeletalModel {
     std::vector<glm::vec3> m_angles;  // Rotation channel values (x, y, z) per joint.
     skel::Clip m_clip;
     std::string m_source;
+    Format m_format = Format::kSkel;
 };

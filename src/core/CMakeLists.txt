@@ -10,6 +10,7 @@ add_custom_command(
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
 add_library(skeleton_core STATIC
+    Bounds.cpp
     Channels.cpp
     Diagnostic.cpp
     Files.cpp

@@ -204,6 +204,7 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
     std::swap(m_angles, other.m_angles);
     std::swap(m_clip, other.m_clip);
     std::swap(m_source, other.m_source);
+    std::swap(m_format, other.m_format);
     jointMatList.swap(other.jointMatList);
     boneMatList.swap(other.boneMatList);
 }
@@ -315,6 +316,7 @@ bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::strin
         }
     }
     m_rootJoint = m_joints[data.root];
+    m_format = named ? Format::kBvh : Format::kSkel;
 
     m_data.parents = std::move(data.parents);
     m_data.lines = std::move(data.lines);

@@ -29,14 +29,16 @@ bool OffscreenRenderer::init(std::string* error) {
 }
 
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
-                       int height) {
+                       int height, render::UpAxis up) {
     render::Frame f;
     f.joints = model.jointMatList.data();
     f.jointCount = model.jointMatList.size();
     f.bones = model.boneMatList.data();
     f.boneCount = model.boneMatList.size();
     f.view = view;
-    f.pivot = model.empty() ? glm::vec3(0.0f) : glm::vec3(model.jointMatList[model.rootIndex()][3]);
+    f.fit = render::fitFor(model, up);
+    f.pivot = model.empty() ? glm::vec3(0.0f)
+                            : glm::vec3(f.fit.matrix * model.jointMatList[model.rootIndex()][3]);
     f.width = width;
     f.height = height;
     return f;
@@ -44,7 +46,7 @@ render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view
 
 bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewState& view, int width,
                                int height, const render::Style& style, Image& out,
-                               std::string* error, int highlightJoint) {
+                               std::string* error, int highlightJoint, render::UpAxis up) {
     if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize) {
         if (error) {
             *error = "image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -69,7 +71,7 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
         return false;
     }
     m_impl->target->bind();
-    render::Frame frame = frameFor(model, view, width, height);
+    render::Frame frame = frameFor(model, view, width, height, up);
     frame.highlightJoint = highlightJoint;
     m_impl->renderer->draw(frame, style);
     out.width = width;

@@ -29,7 +29,7 @@ class OffscreenRenderer {
     // Renders `model` as seen through `view` into a width x height image.
     bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
                 const render::Style& style, Image& out, std::string* error,
-                int highlightJoint = -1);
+                int highlightJoint = -1, render::UpAxis up = render::UpAxis::kY);
 
     const render::Renderer::Stats& lastStats() const;
 
@@ -38,8 +38,9 @@ class OffscreenRenderer {
     std::unique_ptr<Impl> m_impl;
 };
 
-// The frame for a model: its matrix lists, and its root as the pivot.
+// The frame for a model: its matrix lists, its fit (render::fitFor), and its
+// root as the pivot.
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
-                       int height);
+                       int height, render::UpAxis up = render::UpAxis::kY);
 
 }  // namespace skel::headless

@@ -1,5 +1,6 @@
 #include "render/Camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -13,6 +14,34 @@ glm::mat4 Camera::view() {
 
 glm::mat4 Camera::projection(float aspect) {
     return glm::perspective(glm::radians(kFovYDegrees), aspect, kNear, kFar);
+}
+
+Fit fitToAssignmentFigure(const skel::Bounds& rest, UpAxis up) {
+    constexpr float kHeight = 0.84f;
+    const glm::vec3 kCentre(0.0f, -0.18f, 0.5f);
+    // Z-up to Y-up: a quarter turn about x takes +z to +y and +y to -z.
+    const glm::mat4 turn = up == UpAxis::kZ
+                               ? glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0))
+                               : glm::mat4(1.0f);
+    const float height = rest.size()[up == UpAxis::kZ ? 2 : 1];
+    const float extent = std::max({rest.size().x, rest.size().y, rest.size().z});
+    // A figure lying flat (no height along its up axis) is sized by its extent.
+    const float size = height > 1e-6f * extent ? height : extent;
+    if (rest.empty() || !(size > 0.0f) || !std::isfinite(size)) {
+        return Fit{};
+    }
+    Fit fit;
+    fit.scale = kHeight / size;
+    fit.matrix = glm::translate(glm::mat4(1.0f), kCentre) *
+                 glm::scale(glm::mat4(1.0f), glm::vec3(fit.scale)) * turn *
+                 glm::translate(glm::mat4(1.0f), -rest.center());
+    return fit;
+}
+
+Fit fitFor(const SkeletalModel& model, UpAxis up) {
+    return model.format() == SkeletalModel::Format::kSkel
+               ? Fit{}
+               : fitToAssignmentFigure(skel::restBounds(model), up);
 }
 
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot) {

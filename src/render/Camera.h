@@ -8,6 +8,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "skeleton/Bounds.h"
+#include "skeleton/SkeletalModel.h"
+
 namespace skel::render {
 
 // The assignment's camera: at (0, 0, 2.5) looking at the origin, up +y, with a
@@ -42,6 +45,26 @@ struct ViewState {
         return rotation == o.rotation && pan == o.pan && zoom == o.zoom;
     }
 };
+
+// Where a figure's own units and up axis meet the assignment's view: the fit
+// matrix maps model space into the space the camera frames, `scale` is the
+// factor it scales by. The identity for a .skel model.
+struct Fit {
+    glm::mat4 matrix{1.0f};
+    float scale = 1.0f;
+};
+
+enum class UpAxis { kY, kZ };
+
+// The fit that shows a figure with rest bounds `rest` as large as the
+// assignment's human (0.84 units tall, its box centred at (0, -0.18, 0.5)):
+// `up` becomes +y, the height along it 0.84, the box's centre that centre.
+// The identity for empty or flat-zero bounds.
+Fit fitToAssignmentFigure(const skel::Bounds& rest, UpAxis up);
+
+// The fit a model is drawn with: the identity for .skel, the assignment
+// figure's size (fitToAssignmentFigure of its rest bounds) for BVH.
+Fit fitFor(const SkeletalModel& model, UpAxis up);
 
 // The model matrix: T(pan) * T(pivot) * R * S(zoom) * T(-pivot).
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot);

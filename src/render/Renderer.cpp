@@ -162,7 +162,7 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
                            const glm::mat4& projection) {
     glUseProgram(m_sphereProgram.id());
     setCommonUniforms(m_sphereProgram, style, modelView, projection);
-    glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius);
+    glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius / frame.fit.scale);
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
     glUniform1i(m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
@@ -187,6 +187,7 @@ void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4
                          const glm::mat4& projection) {
     glUseProgram(m_tubeProgram.id());
     setCommonUniforms(m_tubeProgram, style, modelView, projection);
+    glUniform1f(m_tubeProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
     upload(m_tubes, frame.bones, frame.boneCount);
     // Each quad faces the eye whichever way round its corners go.
     glDisable(GL_CULL_FACE);
@@ -239,7 +240,8 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     }
 
     const float aspect = static_cast<float>(frame.width) / static_cast<float>(frame.height);
-    const glm::mat4 modelView = Camera::view() * modelMatrix(frame.view, frame.pivot);
+    const glm::mat4 modelView =
+        Camera::view() * modelMatrix(frame.view, frame.pivot) * frame.fit.matrix;
     const glm::mat4 projection = Camera::projection(aspect);
     // Bone detail from the on-screen radius at the pivot's depth: one level
     // per draw call, so the call count stays two.
@@ -261,6 +263,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
         } else {
             glUseProgram(m_boneProgram.id());
             setCommonUniforms(m_boneProgram, style, modelView, projection);
+            glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
             const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
             drawBatch(m_cylinders, mesh, mesh.indexCount, frame.bones, frame.boneCount);
         }

@@ -46,7 +46,11 @@ struct Frame {
     const glm::mat4* bones = nullptr;
     std::size_t boneCount = 0;
     ViewState view;
-    glm::vec3 pivot{0.0f};  // The root joint's world position: what the view turns about.
+    // The figure's fit (Camera.h): the matrix lists are in model units, and
+    // joints and bones are drawn as thick on screen as the assignment's
+    // figure's whatever the fit's scale. The identity for .skel models.
+    Fit fit;
+    glm::vec3 pivot{0.0f};  // The root joint after the fit: what the view turns about.
     int width = 0;
     int height = 0;
     int highlightJoint = -1;  // Joint drawn in Style::highlight; -1 for none.

@@ -73,3 +73,31 @@ TEST(ViewState, PixelsPerUnitFollowsZoomAndDepth) {
     const float y1 = project(glm::mat4(1.0f), pivot + glm::vec3(0, 0.1f, 0), 800, 600).y;
     EXPECT_NEAR((y0 - y1) * 10.0f, base, 0.01f);
 }
+
+// A figure of any size and place fits the assignment's human: 0.84 tall along
+// its up axis, its rest box centred where the human's is.
+TEST(Fit, ScalesAndCentresAFigureToTheAssignmentsHuman) {
+    skel::Bounds cm;  // A 170 cm figure standing at x = 300.
+    cm.add(glm::vec3(280, 0, -10));
+    cm.add(glm::vec3(320, 170, 10));
+    const Fit fit = fitToAssignmentFigure(cm, UpAxis::kY);
+    EXPECT_FLOAT_EQ(fit.scale, 0.84f / 170.0f);
+    EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(300, 85, 0, 1)),
+                               glm::vec3(0, -0.18f, 0.5f), 1e-5f));
+    EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(300, 170, 0, 1)),
+                               glm::vec3(0, 0.24f, 0.5f), 1e-5f));
+
+    skel::Bounds zUp;  // 1.8 m tall along z.
+    zUp.add(glm::vec3(-0.2f, -0.1f, 0));
+    zUp.add(glm::vec3(0.2f, 0.1f, 1.8f));
+    const Fit turned = fitToAssignmentFigure(zUp, UpAxis::kZ);
+    EXPECT_FLOAT_EQ(turned.scale, 0.84f / 1.8f);
+    EXPECT_TRUE(skeltest::near(glm::vec3(turned.matrix * glm::vec4(0, 0, 1.8f, 1)),
+                               glm::vec3(0, 0.24f, 0.5f), 1e-5f))
+        << "the top of a Z-up figure is up";
+
+    EXPECT_EQ(fitToAssignmentFigure(skel::Bounds{}, UpAxis::kY).matrix, glm::mat4(1.0f));
+    skel::Bounds point;
+    point.add(glm::vec3(1, 2, 3));
+    EXPECT_EQ(fitToAssignmentFigure(point, UpAxis::kY).scale, 1.0f) << "nothing to size by";
+}

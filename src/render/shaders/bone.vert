@@ -9,16 +9,20 @@ layout(location = 2) in mat4 a_instance;  // locations 2..5
 
 uniform mat4 u_modelView;  // camera view * the mouse's model matrix
 uniform mat4 u_projection;
+uniform float u_boneWidth;  // scales the bone's radius (1 / the figure's fit scale)
 
 out vec3 v_normal;
 out vec3 v_viewPos;
 flat out int v_instance;
 
 void main() {
-    vec4 p = u_modelView * (a_instance * vec4(a_position, 1.0));
+    mat4 bone = a_instance;
+    bone[0] *= u_boneWidth;
+    bone[1] *= u_boneWidth;
+    vec4 p = u_modelView * (bone * vec4(a_position, 1.0));
     // The instance matrices are a rotation times a diagonal scale, so the
     // inverse transpose is the matrix times scale^-2: no inverse per vertex.
-    mat3 b = mat3(a_instance);
+    mat3 b = mat3(bone);
     vec3 s2 = vec3(dot(b[0], b[0]), dot(b[1], b[1]), dot(b[2], b[2]));
     v_normal = mat3(u_modelView) * (b * (a_normal / max(s2, vec3(1e-30))));
     v_viewPos = p.xyz;

@@ -11,6 +11,7 @@ layout(location = 2) in mat4 a_instance;  // the bone's matrix (boneMatList)
 
 uniform mat4 u_modelView;  // camera view * the mouse's model matrix
 uniform mat4 u_projection;
+uniform float u_boneWidth;  // scales the bone's radius (1 / the figure's fit scale)
 
 out vec3 v_viewPos;           // this point of the quad, view space
 flat out vec3 v_center;       // the tube's centre, view space
@@ -22,7 +23,10 @@ flat out int v_instance;
 void main() {
     // A bone matrix is a rotation times scale(r, r, length), then the
     // translation to the bone's midpoint; the view zooms uniformly.
-    mat4 mv = u_modelView * a_instance;
+    mat4 bone = a_instance;
+    bone[0] *= u_boneWidth;
+    bone[1] *= u_boneWidth;
+    mat4 mv = u_modelView * bone;
     vec3 c = mv[3].xyz;
     vec3 along = mv[2].xyz;  // from the parent joint to the child
     float len = length(along);

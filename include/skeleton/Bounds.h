@@ -1,0 +1,25 @@
+// Bounds: the box around a skeleton's joints, for framing it in a view.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <limits>
+
+class SkeletalModel;
+
+namespace skel {
+
+struct Bounds {
+    glm::vec3 min{std::numeric_limits<float>::infinity()};
+    glm::vec3 max{-std::numeric_limits<float>::infinity()};
+
+    bool empty() const { return !(min.x <= max.x); }
+    void add(const glm::vec3& p);
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    glm::vec3 size() const { return empty() ? glm::vec3(0.0f) : max - min; }
+};
+
+// The joints' world positions at rest: no rotation, every translation its
+// rest offset. Empty for an empty model.
+Bounds restBounds(const SkeletalModel& model);
+
+}  // namespace skel
