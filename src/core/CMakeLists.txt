@@ -11,6 +11,7 @@ add_custom_command(
 
 add_library(skeleton_core STATIC
     BoneAxes.cpp
+    BvhFile.cpp
     Channels.cpp
     Diagnostic.cpp
     FastDecimal.cpp

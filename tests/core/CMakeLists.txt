@@ -36,3 +36,8 @@ target_include_directories(test_huge_pages PRIVATE ${PROJECT_SOURCE_DIR}/src/cor
 target_include_directories(test_bone_axes PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 # The walk's switch to its portable path (TransformWalk.h).
 target_include_directories(test_properties PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+# The BVH reader and writer, against the public files in ../shared/bvh/
+# (never copied into the repository; CI has them at the same place).
+skeleton_test(test_bvh_file BvhFileTest.cpp LIBS skeleton::core)
+target_compile_definitions(test_bvh_file PRIVATE
+    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
