@@ -12,7 +12,7 @@ seconds=${1:-60}
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j"$(nproc)"
 
-for kind in skel pose; do
+for kind in skel pose bvh; do
     work=build/fuzz/corpus/$kind
     mkdir -p "$work" build/fuzz/artifacts
     echo "== fuzz_$kind for ${seconds}s"

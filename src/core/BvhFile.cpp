@@ -110,6 +110,22 @@ NumberError readNumber(const char*& p, const char* end, T& out) {
     return NumberError::kNone;
 }
 
+// A count: digits only, a '+' allowed in front. kTooLarge when it does not
+// fit an int.
+NumberError readCount(std::string_view word, int& out) {
+    if (word.size() >= 2 && word[0] == '+' && isDigit(word[1])) {
+        word.remove_prefix(1);
+    }
+    if (word.empty() || !isDigit(word[0])) {
+        return NumberError::kNotANumber;
+    }
+    const auto [next, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
+    if (next != word.data() + word.size()) {
+        return NumberError::kNotANumber;
+    }
+    return ec == std::errc::result_out_of_range ? NumberError::kTooLarge : NumberError::kNone;
+}
+
 const char* describe(NumberError e) {
     switch (e) {
         case NumberError::kNotFinite:
@@ -446,12 +462,8 @@ bool Parser::channels(const Token& keyword) {
     }
     open.hasChannels = true;
     const Token countToken = m_scan.nextOnLine();
-    int count = -1;
-    const auto r = std::from_chars(countToken.text.data(),
-                                   countToken.text.data() + countToken.text.size(), count);
-    if (countToken.text.empty() || r.ec != std::errc() ||
-        r.ptr != countToken.text.data() + countToken.text.size() || count < 0 ||
-        count > kMaxChannels) {
+    int count = 0;
+    if (readCount(countToken.text, count) != NumberError::kNone || count > kMaxChannels) {
         return error(countToken, "expected the number of channels (0 to 6) after CHANNELS, found " +
                                      quoted(countToken.text));
     }
@@ -550,18 +562,15 @@ bool Parser::motion() {
         return false;
     }
     const Token framesToken = m_scan.nextOnLine();
-    int frames = -1;
-    const auto r = std::from_chars(framesToken.text.data(),
-                                   framesToken.text.data() + framesToken.text.size(), frames);
-    if (framesToken.text.empty() || r.ptr != framesToken.text.data() + framesToken.text.size() ||
-        (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) ||
-        (r.ec == std::errc() && frames < 0) || framesToken.text[0] == '-') {
+    int frames = 0;
+    const NumberError e = readCount(framesToken.text, frames);
+    if (e == NumberError::kNotANumber) {
         return error(framesToken,
                      "expected the number of frames (a whole number, 0 or more) after "
                      "'Frames:', found " +
                          quoted(framesToken.text));
     }
-    if (r.ec == std::errc::result_out_of_range || frames > kMaxFrames) {
+    if (e == NumberError::kTooLarge || frames > kMaxFrames) {
         return error(framesToken, "Frames: " + std::string(framesToken.text) +
                                       " is more than the limit of " + std::to_string(kMaxFrames) +
                                       " frames");
@@ -588,10 +597,10 @@ bool Parser::motion() {
     }
     const char* p = m_scan.pos();
     double frameTime = 0.0;
-    const NumberError e = readNumber(p, m_scan.end(), frameTime);
-    if (e != NumberError::kNone) {
+    const NumberError timeError = readNumber(p, m_scan.end(), frameTime);
+    if (timeError != NumberError::kNone) {
         const Token w = m_scan.word();
-        return error(w, "Frame Time " + quoted(w.text) + " " + describe(e));
+        return error(w, "Frame Time " + quoted(w.text) + " " + describe(timeError));
     }
     if (frameTime < 0.0) {
         const Token w = m_scan.word();
@@ -731,7 +740,7 @@ bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, C
     if (text.substr(0, kBom.size()) == kBom) {
         text.remove_prefix(kBom.size());
     }
-    if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
+    if (const void* nul = text.empty() ? nullptr : std::memchr(text.data(), '\0', text.size())) {
         const auto [line, column] = lineAndColumn(
             text, static_cast<std::size_t>(static_cast<const char*>(nul) - text.data()));
         return fail(&diag, std::string(fileName), line, column,

@@ -81,7 +81,8 @@ ChannelList channels(std::initializer_list<Channel> list) {
 }
 
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 bool sameBits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
@@ -589,6 +590,15 @@ TEST(BvhFile, RowsAfterTheCountAreIgnoredWithAWarning) {
     EXPECT_EQ(p.clip.values.size(), 9u);
     EXPECT_EQ(p.warnings, (std::vector<std::string>{"t.bvh:20: warning: 2 lines after the 1 row "
                                                     "that Frames: says are ignored"}));
+}
+
+TEST(BvhFile, CountsMayHaveAPlusSign) {
+    const Parsed p = parseOk(
+        root("OFFSET 0 0 0\nCHANNELS +1 Xrotation\n", "MOTION\nFrames: +1\nFrame Time: +1\n+5\n"));
+    EXPECT_EQ(p.clip.values, (std::vector<float>{5}));
+    EXPECT_EQ(parseError(root("OFFSET 0 0 0\n  CHANNELS +-1\n")),
+              "t.bvh:5:12: error: expected the number of channels (0 to 6) after CHANNELS, found "
+              "'+-1'");
 }
 
 TEST(BvhFile, LeafJointsAndJointsWithoutChannels) {

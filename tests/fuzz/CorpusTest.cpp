@@ -45,7 +45,16 @@ TEST(FuzzCorpus, PoseRegressions) {
     replay(kFuzzDir + "/regressions/pose", skelfuzz::checkPoseInput, 1);
 }
 
+TEST(FuzzCorpus, BvhSeeds) {
+    replay(kFuzzDir + "/corpus/bvh", skelfuzz::checkBvhInput, 20);
+}
+
+TEST(FuzzCorpus, BvhRegressions) {
+    replay(kFuzzDir + "/regressions/bvh", skelfuzz::checkBvhInput, 1);
+}
+
 TEST(FuzzCorpus, EmptyInputs) {
     skelfuzz::checkSkelInput(nullptr, 0);
     skelfuzz::checkPoseInput(nullptr, 0);
+    skelfuzz::checkBvhInput(nullptr, 0);
 }

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "SkelParse.h"
+#include "skeleton/BvhFile.h"
 #include "skeleton/DefaultSkeleton.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -172,6 +173,116 @@ void checkPoseInput(const std::uint8_t* data, std::size_t size) {
     }
     FUZZ_CHECK(finite(model.jointMatList) && finite(model.boneMatList), "non-finite matrix");
     checkPoseRoundTrip(model);
+}
+
+namespace {
+
+// Lines as BVH counts them: LF, CRLF and a lone CR each end one.
+std::size_t countBvhLines(std::string_view text) {
+    std::size_t lines = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
+            ++lines;
+        }
+    }
+    return lines;
+}
+
+template <class T>
+bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+bool sameRecords(const skel::SkelData& a, const skel::Clip& ac, const skel::SkelData& b,
+                 const skel::Clip& bc, bool compareLines) {
+    return sameBytes(a.offsets, b.offsets) && a.parents == b.parents &&
+           (!compareLines || a.lines == b.lines) && a.depths == b.depths && a.root == b.root &&
+           a.maxDepth == b.maxDepth && a.names == b.names && a.channels == b.channels &&
+           a.endSites == b.endSites && std::memcmp(&ac.frameTime, &bc.frameTime, 8) == 0 &&
+           ac.frameCount == bc.frameCount && ac.channelCount == bc.channelCount &&
+           sameBytes(ac.values, bc.values);
+}
+
+// Joint indices, depths, End Sites and the clip's sizes agree.
+void checkBvhRecords(const skel::SkelData& d, const skel::Clip& c) {
+    const std::size_t n = d.size();
+    FUZZ_CHECK(n >= 1 && d.offsets.size() == n && d.lines.size() == n && d.depths.size() == n &&
+                   d.names.size() == n && d.channels.size() == n && d.endSites.size() == n,
+               "record sizes differ (%zu joints)", n);
+    FUZZ_CHECK(d.root == 0 && d.parents[0] == -1 && d.depths[0] == 0 && !d.endSites[0], "bad root");
+    int maxDepth = 0, channels = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int p = d.parents[i];
+        FUZZ_CHECK(i == 0 || (p >= 0 && static_cast<std::size_t>(p) < i), "parent %d of %zu", p, i);
+        FUZZ_CHECK(i == 0 || (d.depths[i] == d.depths[p] + 1 && !d.endSites[p]),
+                   "depth or End Site parent of %zu", i);
+        FUZZ_CHECK(!d.endSites[i] || d.channels[i].count == 0, "End Site %zu with channels", i);
+        FUZZ_CHECK(!d.names[i].empty(), "joint %zu has no name", i);
+        FUZZ_CHECK(d.channels[i].count <= skel::kMaxChannels, "channel count of %zu", i);
+        for (int k = 0; k < 3; ++k) {
+            FUZZ_CHECK(
+                std::isfinite(d.offsets[i][k]) && std::abs(d.offsets[i][k]) <= skel::kMaxCoordinate,
+                "offset of %zu", i);
+        }
+        maxDepth = std::max(maxDepth, d.depths[i]);
+        channels += d.channels[i].count;
+    }
+    FUZZ_CHECK(d.maxDepth == maxDepth && maxDepth <= skel::kMaxDepth, "maxDepth %d", d.maxDepth);
+    FUZZ_CHECK(c.channelCount == channels, "channelCount %d for %d channels", c.channelCount,
+               channels);
+    FUZZ_CHECK(c.frameCount >= 0 && c.frameCount <= skel::kMaxFrames &&
+                   c.values.size() == static_cast<std::size_t>(c.frameCount) *
+                                          static_cast<std::size_t>(c.channelCount),
+               "%zu values for %d frames", c.values.size(), c.frameCount);
+    FUZZ_CHECK(std::isfinite(c.frameTime) && c.frameTime > 0.0, "frame time %g", c.frameTime);
+    FUZZ_CHECK(
+        std::all_of(c.values.begin(), c.values.end(), [](float v) { return std::isfinite(v); }),
+        "a non-finite value");
+}
+
+}  // namespace
+
+void checkBvhInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    // Outputs already holding a model, which a rejection must leave alone.
+    static const std::string kBefore =
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 1 2 3\nCHANNELS 2 Zrotation Xposition\nEnd Site\n{\n"
+        "OFFSET 0 1 0\n}\n}\nMOTION\nFrames: 2\nFrame Time: 0.5\n10 20\n30 40\n";
+    skel::SkelData before, out;
+    skel::Clip beforeClip, clip;
+    skel::Diagnostic d;
+    FUZZ_CHECK(skel::parseBvh(kBefore, "before.bvh", before, beforeClip, d), "%s", d.str().c_str());
+    out = before;
+    clip = beforeClip;
+    std::vector<std::string> warnings{"kept"};
+
+    if (!skel::parseBvh(text, "fuzz.bvh", out, clip, d, &warnings)) {
+        FUZZ_CHECK(d.file == "fuzz.bvh" && !d.message.empty(), "%s", d.str().c_str());
+        FUZZ_CHECK(
+            d.line >= 1 && static_cast<std::size_t>(d.line) <= countBvhLines(text) && d.column >= 0,
+            "line %d, column %d: %s", d.line, d.column, d.str().c_str());
+        FUZZ_CHECK(sameRecords(out, clip, before, beforeClip, true) && warnings.size() == 1,
+                   "a failed parse changed its outputs: %s", d.str().c_str());
+        return;
+    }
+    FUZZ_CHECK(!warnings.empty() && warnings[0] == "kept", "warnings replaced");
+    for (std::size_t i = 1; i < warnings.size(); ++i) {
+        FUZZ_CHECK(warnings[i].rfind("fuzz.bvh:", 0) == 0 &&
+                       warnings[i].find(": warning: ") != std::string::npos,
+                   "warning '%s'", warnings[i].c_str());
+    }
+    checkBvhRecords(out, clip);
+
+    const std::string written = skel::formatBvh(out, clip);
+    skel::SkelData back;
+    skel::Clip backClip;
+    std::vector<std::string> backWarnings;
+    FUZZ_CHECK(skel::parseBvh(written, "written.bvh", back, backClip, d, &backWarnings),
+               "formatBvh wrote what parseBvh rejects: %s", d.str().c_str());
+    FUZZ_CHECK(backWarnings.empty(), "%s", backWarnings[0].c_str());
+    FUZZ_CHECK(sameRecords(out, clip, back, backClip, false),
+               "formatBvh -> parseBvh changed the records");
 }
 
 }  // namespace skelfuzz

@@ -20,4 +20,11 @@ void checkSkelInput(const std::uint8_t* data, std::size_t size);
 // back identically.
 void checkPoseInput(const std::uint8_t* data, std::size_t size);
 
+// A BVH text: either rejected with a FILE:LINE:COL message naming a line of
+// the input, leaving the records and clip passed in exactly as they were, or
+// accepted with consistent records (one entry per joint, parents first, a
+// clip of frameCount * channelCount finite values); then formatBvh and
+// parseBvh give back the same records and bit-identical values.
+void checkBvhInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace skelfuzz
