@@ -259,7 +259,7 @@ class Parser {
     bool endSite(int j) const { return data.endSites[j] != 0; }
     // "joint 'Hips'" or "End Site 'LeftHand_End'", with its line.
     std::string what(int j) const {
-        return (endSite(j) ? "End Site '" : "joint '") + data.names[j] + "' (line " +
+        return (endSite(j) ? "End Site " : "joint ") + text::quoteField(data.names[j]) + " (line " +
                std::to_string(data.lines[j]) + ")";
     }
 
@@ -359,6 +359,7 @@ bool Parser::openJoint(const Token& keyword, Kind kind) {
     bool braceOnLine = false;
     m_scan.skipBlanks();
     const int nameColumn = m_scan.column();
+    int braceColumn = 0;
     for (Token w = m_scan.nextOnLine(); !w.text.empty(); w = m_scan.nextOnLine()) {
         if (braceOnLine) {
             name += name.empty() ? "{" : " {";
@@ -366,12 +367,20 @@ bool Parser::openJoint(const Token& keyword, Kind kind) {
         }
         if (w.text == "{") {
             braceOnLine = true;
+            braceColumn = w.column;
             continue;
         }
         if (!name.empty()) {
             name += ' ';
         }
         name.append(w.text);
+    }
+    // "JOINT A { {": a name cannot end in the word '{', or it would not read
+    // back as written.
+    if (braceOnLine &&
+        (name == "{" || (name.size() >= 2 && name.compare(name.size() - 2, 2, " {") == 0))) {
+        return error(keyword.line, braceColumn,
+                     std::string("extra '{' after ") + keywordText + ": its block is already open");
     }
     const int parent = m_open.empty() ? -1 : m_open.back().joint;
     if (name.empty()) {
@@ -384,10 +393,10 @@ bool Parser::openJoint(const Token& keyword, Kind kind) {
     if (!braceOnLine) {
         const Token brace = m_scan.next();
         if (brace.text != "{") {
-            return error(
-                brace,
-                std::string("expected '{' after ") + keywordText + " '" + name + "', found " +
-                    (brace.text.empty() ? std::string("the end of the file") : quoted(brace.text)));
+            return error(brace, std::string("expected '{' after ") + keywordText + " " +
+                                    text::quoteField(name) + ", found " +
+                                    (brace.text.empty() ? std::string("the end of the file")
+                                                        : quoted(brace.text)));
         }
     }
     if (data.size() == kMaxJoints) {
@@ -396,8 +405,8 @@ bool Parser::openJoint(const Token& keyword, Kind kind) {
     }
     const int depth = static_cast<int>(m_open.size());
     if (depth > kMaxDepth) {
-        return error(keyword, std::string(keywordText) + " '" + name +
-                                  "' is nested deeper than the limit of " +
+        return error(keyword, std::string(keywordText) + " " + text::quoteField(name) +
+                                  " is nested deeper than the limit of " +
                                   std::to_string(kMaxDepth) + " levels");
     }
     const int index = static_cast<int>(data.size());
@@ -514,8 +523,9 @@ bool Parser::afterHierarchy() {
         return motion();
     }
     if (is(t.text, "root")) {
-        return error(t, "a second ROOT: a BVH file holds one skeleton, and ROOT '" + data.names[0] +
-                            "' (line " + std::to_string(data.lines[0]) + ") is it");
+        return error(t, "a second ROOT: a BVH file holds one skeleton, and ROOT " +
+                            text::quoteField(data.names[0]) + " (line " +
+                            std::to_string(data.lines[0]) + ") is it");
     }
     if (t.text == "}") {
         return error(t, "extra '}': every joint is already closed");

@@ -671,6 +671,12 @@ TEST(BvhFile, RejectsMissingAndExtraBraces) {
               "t.bvh:9:1: error: missing '}': joint 'A' (line 2) is not closed before MOTION");
     EXPECT_EQ(parseError(root("OFFSET 0 0 0\n", "}\n")),
               "t.bvh:6:1: error: extra '}': every joint is already closed");
+    EXPECT_EQ(parseError("HIERARCHY\nROOT A { {\n"),
+              "t.bvh:2:10: error: extra '{' after ROOT: its block is already open");
+    EXPECT_EQ(parseError("HIERARCHY\nROOT { {\n"),
+              "t.bvh:2:8: error: extra '{' after ROOT: its block is already open");
+    // A '{' inside a name is part of it.
+    EXPECT_EQ(parseOk("HIERARCHY\nROOT A { b {\nOFFSET 0 0 0\n}\n").data.names[0], "A { b");
     EXPECT_EQ(parseError("HIERARCHY\nROOT A {\n  {\n"),
               "t.bvh:3:3: error: extra '{' in joint 'A' (line 2): its block is already open");
 }
