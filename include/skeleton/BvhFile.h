@@ -6,7 +6,8 @@
 //   - Keywords in any letter case; LF, CRLF or CR-only line ends; spaces,
 //     tabs; a UTF-8 byte order mark; no final newline; `{` on the ROOT/JOINT
 //     line; a name after `End Site`; names with spaces (kept single-spaced),
-//     colons, dots, dashes (a name is the rest of its line).
+//     colons, dots, dashes (a name is the rest of its line, but for a final
+//     `{`, and may not end in a second one).
 //   - Numbers in decimal C float syntax (`+1`, `.5`, `1.`, `1e-007`); a value
 //     too small for a float reads as 0. NaN, infinities, hex and values too
 //     large for a float are errors.
@@ -56,12 +57,14 @@ bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, C
 
 // Writes `data` and `clip` as BVH text that parseBvh reads back to the same
 // records and bit-identical values (every number is written as the shortest
-// text that reads back exactly). Tab-indented; joints in depth-first pre-order
-// from the root, children in index order (index order itself for anything
-// parseBvh produced); End Sites as `End Site` blocks; each joint's own
-// CHANNELS in its order.
-// Needs a valid tree (SkelData's contract), and per joint a name without line
-// breaks (or no names at all: joints are then written as joint0, joint1, ...),
+// text that reads back exactly). Tab-indented (at most 64 tabs, so a deep
+// chain stays linear in size); joints in depth-first pre-order from the root,
+// children in index order (index order itself for anything parseBvh produced);
+// End Sites as `End Site` blocks; each other joint with its own CHANNELS in
+// its order, `CHANNELS 0` when it has none (three.js's loader needs the line).
+// Needs a valid tree (SkelData's contract), and per joint a name as parseBvh
+// gives them: non-empty, single-spaced, on one line, not ending in the word
+// `{` (or no names at all: joints are then written as joint0, joint1, ...),
 // a ChannelList (or none at all: no channels), an End Site flag (or none) set
 // only on a leaf without channels. The clip must match: channelCount = the sum
 // of the channel counts and values.size() = frameCount * channelCount;
