@@ -144,6 +144,9 @@ class SkeletalModel {
     // sizes, a BVH figure is framed to fit (render::fitView).
     enum class Format { kSkel, kBvh };
     Format format() const { return m_format; }
+    // What the last successful load warned of, one "FILE:LINE: warning: ..."
+    // line each (a BVH frame time of 0, rows past the frame count).
+    const std::vector<std::string>& loadWarnings() const { return m_warnings; }
 
     // For reading. Change joints only through the calls above: the model
     // keeps their angles in step with them.
@@ -170,4 +173,5 @@ class SkeletalModel {
     skel::Clip m_clip;
     std::string m_source;
     Format m_format = Format::kSkel;
+    std::vector<std::string> m_warnings;
 };

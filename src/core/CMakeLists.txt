@@ -14,6 +14,7 @@ add_library(skeleton_core STATIC
     BvhFile.cpp
     Channels.cpp
     Diagnostic.cpp
+    Export.cpp
     Files.cpp
     MatrixStack.cpp
     Pose.cpp

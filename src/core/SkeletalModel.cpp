@@ -5,6 +5,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <utility>
 
+#include "skeleton/BvhFile.h"
 #include "skeleton/Files.h"
 #include "skeleton/SkelFile.h"
 
@@ -59,8 +60,11 @@ using skel::ChannelList;
 using skel::Diagnostic;
 
 // Parses a file's text by its format (see loadSkeleton).
-bool parseText(std::string_view text, std::string_view name, skel::SkelData& data, skel::Clip& clip,
-               Diagnostic& diag) {
+bool parseText(std::string_view text, std::string_view name, skel::SkelData& data,
+               skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
+    if (skel::isBvhText(text)) {
+        return skel::parseBvh(text, name, data, clip, diag, &warnings);
+    }
     clip = skel::Clip{};
     return skel::parseSkel(text, name, data, diag);
 }
@@ -205,6 +209,7 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
     std::swap(m_clip, other.m_clip);
     std::swap(m_source, other.m_source);
     std::swap(m_format, other.m_format);
+    std::swap(m_warnings, other.m_warnings);
     jointMatList.swap(other.jointMatList);
     boneMatList.swap(other.boneMatList);
 }
@@ -217,14 +222,19 @@ bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
     }
     skel::SkelData data;
     skel::Clip clip;
+    std::vector<std::string> warnings;
     {
         std::string text;  // Freed before the tree is built.
         if (!skel::readTextFile(filename, skel::kMaxFileBytes, text, d) ||
-            !parseText(text, filename, data, clip, d)) {
+            !parseText(text, filename, data, clip, warnings, d)) {
             return false;
         }
     }
-    return loadSkeletonData(std::move(data), std::move(clip), filename, &d);
+    if (!loadSkeletonData(std::move(data), std::move(clip), filename, &d)) {
+        return false;
+    }
+    m_warnings = std::move(warnings);
+    return true;
 }
 
 bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view name,
@@ -233,8 +243,13 @@ bool SkeletalModel::loadSkeletonFromText(std::string_view text, std::string_view
     skel::Diagnostic& d = diag ? *diag : local;
     skel::SkelData data;
     skel::Clip clip;
-    return parseText(text, name, data, clip, d) &&
-           loadSkeletonData(std::move(data), std::move(clip), name, &d);
+    std::vector<std::string> warnings;
+    if (!parseText(text, name, data, clip, warnings, d) ||
+        !loadSkeletonData(std::move(data), std::move(clip), name, &d)) {
+        return false;
+    }
+    m_warnings = std::move(warnings);
+    return true;
 }
 
 bool SkeletalModel::loadSkeletonData(skel::SkelData data, skel::Clip clip, std::string_view name,

@@ -1,0 +1,185 @@
+// BVH files through SkeletalModel: the real files in ../shared/bvh/ load,
+// sample to the positions another tool wrote, keep their bone lengths, and
+// convert back to BVH without losing a bit.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "TestUtil.h"
+#include "skeleton/BvhFile.h"
+#include "skeleton/Export.h"
+#include "skeleton/SkeletalModel.h"
+
+using skel::Diagnostic;
+
+namespace {
+
+const char* const kRealFiles[] = {
+    "bandai_bow_6ch_zxy.bvh",  "bandai_dance_6ch_large.bvh", "cmu_01_01_zyx.bvh",
+    "mixamo_colon_names_zyx.bvh", "mocapbank_crlf_zxy.bvh",  "pfnn_rest_crlf_zyx.bvh",
+    "pymo_walk_xyz_rootoffset.bvh", "sinusoidal_tiny_xyz.bvh", "walk01_zxy.bvh"};
+
+std::string shared(const std::string& name) {
+    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
+}
+
+void load(SkeletalModel& m, const std::string& path) {
+    Diagnostic d;
+    ASSERT_TRUE(m.loadSkeleton(path.c_str(), &d)) << d.str();
+}
+
+// Every world matrix of every frame.
+std::vector<glm::mat4> everyFrame(SkeletalModel& m) {
+    std::vector<glm::mat4> all;
+    for (int f = 0; f < std::max(1, m.clip().frameCount); ++f) {
+        if (!m.clip().empty()) {
+            EXPECT_TRUE(m.setFrame(f));
+        }
+        all.insert(all.end(), m.jointMatList.begin(), m.jointMatList.end());
+        all.insert(all.end(), m.boneMatList.begin(), m.boneMatList.end());
+    }
+    return all;
+}
+
+}  // namespace
+
+TEST(BvhModel, EveryRealFileLoadsAsABvhFigure) {
+    for (const char* name : kRealFiles) {
+        SkeletalModel m;
+        ASSERT_NO_FATAL_FAILURE(load(m, shared(name))) << name;
+        EXPECT_EQ(m.format(), SkeletalModel::Format::kBvh) << name;
+        EXPECT_GT(m.clip().frameCount, 0) << name;
+        EXPECT_EQ(m.jointMatList.size(), m.jointCount()) << name;
+        for (const glm::mat4& w : m.jointMatList) {
+            ASSERT_TRUE(skeltest::allFinite(w)) << name;
+        }
+    }
+}
+
+// walk01_pos.csv holds the world position of every joint (End Sites too) in
+// every frame, written by another tool as %10.5f: ours match within that
+// rounding and float precision.
+TEST(BvhModel, Walk01MatchesThePositionsAnotherToolWrote) {
+    SkeletalModel m;
+    ASSERT_NO_FATAL_FAILURE(load(m, shared("walk01_zxy.bvh")));
+    std::ifstream csv(shared("walk01_pos.csv"));
+    ASSERT_TRUE(csv) << "walk01_pos.csv";
+    std::string header;
+    std::getline(csv, header);
+    std::vector<std::string> columns;
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) {
+        columns.push_back(c);
+    }
+    ASSERT_EQ(columns.size(), 1 + 3 * m.jointCount());
+    std::vector<int> jointOfColumn(columns.size(), -1);
+    for (std::size_t c = 1; c < columns.size(); ++c) {
+        const std::string joint = columns[c].substr(0, columns[c].size() - 2);
+        jointOfColumn[c] = m.findJoint(joint);
+        ASSERT_GE(jointOfColumn[c], 0) << "no joint " << joint;
+    }
+    int frame = 0;
+    double worst = 0.0;
+    for (std::string row; std::getline(csv, row); ++frame) {
+        ASSERT_TRUE(m.setFrame(frame)) << frame;
+        std::stringstream rs(row);
+        std::string cell;
+        std::getline(rs, cell, ',');  // time
+        for (std::size_t c = 1; std::getline(rs, cell, ','); ++c) {
+            const int axis = static_cast<int>((c - 1) % 3);
+            const double expected = std::stod(cell);
+            const double got = m.jointMatList[jointOfColumn[c]][3][axis];
+            worst = std::max(worst, std::abs(got - expected));
+        }
+    }
+    EXPECT_EQ(frame, m.clip().frameCount);
+    // %10.5f rounds to 5e-6; floats of ~100 cm carry ~1e-5 each through a
+    // chain of a dozen products.
+    EXPECT_LT(worst, 2e-3) << "largest difference in cm";
+}
+
+// Where no position channel animates a bone, its length is the same in every
+// frame (rotations only turn it).
+TEST(BvhModel, BoneLengthsStayConstantWithoutPositionChannels) {
+    for (const char* name : kRealFiles) {
+        SkeletalModel m;
+        ASSERT_NO_FATAL_FAILURE(load(m, shared(name)));
+        std::vector<float> rest(m.boneCount());
+        for (int f = 0; f < m.clip().frameCount; f += std::max(1, m.clip().frameCount / 50)) {
+            ASSERT_TRUE(m.setFrame(f));
+            for (std::size_t k = 0; k < m.boneCount(); ++k) {
+                const int c = m.boneChild(k);
+                const Joint& child = *m.joints()[c];
+                if (child.channels.has(skel::Channel::kXposition) ||
+                    child.channels.has(skel::Channel::kYposition) ||
+                    child.channels.has(skel::Channel::kZposition)) {
+                    continue;
+                }
+                const float length = glm::length(glm::vec3(m.jointMatList[c][3]) -
+                                                 glm::vec3(m.jointMatList[m.parent(c)][3]));
+                if (f == 0) {
+                    rest[k] = length;
+                    EXPECT_NEAR(length, glm::length(child.offset), 1e-4f * (1 + length));
+                } else {
+                    ASSERT_NEAR(length, rest[k], 1e-4f * (1 + length))
+                        << name << ", bone to " << child.name << ", frame " << f;
+                }
+            }
+        }
+    }
+}
+
+// Exported and read back, every real file gives the same matrices in every
+// frame, bit for bit, and the same names and channels.
+TEST(BvhModel, ConvertRoundTripsEveryRealFileBitForBit) {
+    for (const char* name : kRealFiles) {
+        SkeletalModel m;
+        ASSERT_NO_FATAL_FAILURE(load(m, shared(name)));
+        skel::SkelData data;
+        skel::Clip clip;
+        skel::exportRecords(m, skel::ExportMotion::kAsLoaded, data, clip);
+        SkeletalModel back;
+        Diagnostic d;
+        ASSERT_TRUE(back.loadSkeletonFromText(skel::formatBvh(data, clip), "back.bvh", &d))
+            << name << ": " << d.str();
+        ASSERT_EQ(back.jointCount(), m.jointCount());
+        for (std::size_t i = 0; i < m.jointCount(); ++i) {
+            ASSERT_EQ(back.jointName(static_cast<int>(i)), m.jointName(static_cast<int>(i)));
+            ASSERT_EQ(back.joints()[i]->channels, m.joints()[i]->channels);
+        }
+        EXPECT_EQ(back.clip().frameTime, m.clip().frameTime) << name;
+        EXPECT_EQ(back.clip().values, m.clip().values) << name;
+        EXPECT_TRUE(everyFrame(back) == everyFrame(m)) << name;
+    }
+}
+
+// A .skel model, posed, exported as one BVH frame: every joint (matched by
+// name, as the BVH lists them depth-first) has the same world matrix, and
+// the root's offset became its position channels over an OFFSET of zero.
+TEST(BvhModel, ASkelModelExportsAsOneFrameWithTheSameMatrices) {
+    for (const char* file : {"human.skel", "hand.skel", "quadruped.skel", "snake.skel"}) {
+        SkeletalModel m;
+        ASSERT_NO_FATAL_FAILURE(load(m, skeltest::dataPath(file)));
+        for (std::size_t i = 0; i < m.jointCount(); ++i) {
+            const float a = static_cast<float>(i);
+            ASSERT_TRUE(m.setJointTransform(static_cast<int>(i), 7 * a - 40, 13 - 3 * a, 5 * a));
+        }
+        skel::SkelData data;
+        skel::Clip clip;
+        skel::exportRecords(m, skel::ExportMotion::kAsLoaded, data, clip);
+        EXPECT_EQ(data.offsets[0], glm::vec3(0.0f));
+        EXPECT_EQ(clip.frameCount, 1);
+        SkeletalModel back;
+        Diagnostic d;
+        ASSERT_TRUE(back.loadSkeletonFromText(skel::formatBvh(data, clip), "back.bvh", &d))
+            << d.str();
+        ASSERT_EQ(back.jointCount(), m.jointCount());
+        for (std::size_t i = 0; i < m.jointCount(); ++i) {
+            const int j = back.findJoint(m.jointName(static_cast<int>(i)));
+            ASSERT_GE(j, 0);
+            EXPECT_EQ(back.jointMatList[j], m.jointMatList[i]) << file << " joint " << i;
+            EXPECT_EQ(back.jointAngles(j), m.jointAngles(static_cast<int>(i)));
+        }
+    }
+}
