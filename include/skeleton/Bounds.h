@@ -22,4 +22,11 @@ struct Bounds {
 // rest offset. Empty for an empty model.
 Bounds restBounds(const SkeletalModel& model);
 
+// The joints' world positions now (jointMatList).
+Bounds currentBounds(const SkeletalModel& model);
+
+// The joints' world positions over every frame of the clip; without a clip,
+// currentBounds. The model is not changed.
+Bounds clipBounds(const SkeletalModel& model);
+
 }  // namespace skel

@@ -58,6 +58,12 @@ const char* channelName(Channel c);
 // The channel a BVH name denotes, in any letter case; false for another word.
 bool channelFromName(std::string_view name, Channel& out);
 
+// Reads a joint's channel values (`values`, in the list's order): a position
+// channel's value replaces its component of `translation`, a rotation
+// channel's its component of `degrees` (x, y, z). Others are left as given.
+void readChannelValues(const ChannelList& channels, const float* values, glm::vec3& translation,
+                       glm::vec3& degrees);
+
 // The product of the listed rotation channels, left to right, with the angle
 // of each axis taken from `degrees` (x, y, z): Zrotation Xrotation Yrotation
 // gives Rz(z) * Rx(x) * Ry(y). The identity when none is listed.

@@ -21,7 +21,40 @@ void addRest(const Joint& joint, const glm::vec3& parent, Bounds& out) {
     }
 }
 
+// One frame's world positions, computed apart from the model's own state.
+void addFrame(const Joint& joint, const glm::mat4& parent, const float* row, Bounds& out) {
+    glm::vec3 translation = joint.offset;
+    glm::vec3 degrees(0.0f);
+    readChannelValues(joint.channels, row + joint.firstChannel, translation, degrees);
+    glm::mat4 local(rotationDegrees(joint.channels, degrees));
+    local[3] = glm::vec4(translation, 1.0f);
+    const glm::mat4 world = parent * local;
+    out.add(glm::vec3(world[3]));
+    for (const Joint* child : joint.children) {
+        addFrame(*child, world, row, out);
+    }
+}
+
 }  // namespace
+
+Bounds currentBounds(const SkeletalModel& model) {
+    Bounds b;
+    for (const glm::mat4& m : model.jointMatList) {
+        b.add(glm::vec3(m[3]));
+    }
+    return b;
+}
+
+Bounds clipBounds(const SkeletalModel& model) {
+    if (model.clip().empty() || !model.rootJoint()) {
+        return currentBounds(model);
+    }
+    Bounds b;
+    for (int f = 0; f < model.clip().frameCount; ++f) {
+        addFrame(*model.rootJoint(), glm::mat4(1.0f), model.clip().frame(f), b);
+    }
+    return b;
+}
 
 Bounds restBounds(const SkeletalModel& model) {
     Bounds b;

@@ -72,6 +72,13 @@ bool channelFromName(std::string_view name, Channel& out) {
     return false;
 }
 
+void readChannelValues(const ChannelList& channels, const float* values, glm::vec3& translation,
+                       glm::vec3& degrees) {
+    for (const Channel c : channels) {
+        (isRotation(c) ? degrees : translation)[channelAxis(c)] = *values++;
+    }
+}
+
 // Multiplying by the elementary matrices one at a time rounds exactly as the
 // closed form of Rz * Ry * Rx does (eulerXYZDegrees): every other term of
 // each sum is a product with an exact 0 or 1.

@@ -74,10 +74,7 @@ void readChannels(const Joint& joint, const float* row, glm::vec3& translation,
                   glm::vec3& degrees) {
     translation = joint.offset;
     degrees = glm::vec3(0.0f);
-    const float* value = row + joint.firstChannel;
-    for (const Channel c : joint.channels) {
-        (skel::isRotation(c) ? degrees : translation)[skel::channelAxis(c)] = *value++;
-    }
+    skel::readChannelValues(joint.channels, row + joint.firstChannel, translation, degrees);
 }
 
 std::string jointLabel(const Joint& joint) {

@@ -16,32 +16,33 @@ glm::mat4 Camera::projection(float aspect) {
     return glm::perspective(glm::radians(kFovYDegrees), aspect, kNear, kFar);
 }
 
-Fit fitToAssignmentFigure(const skel::Bounds& rest, UpAxis up) {
+Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up) {
     constexpr float kHeight = 0.84f;
     const glm::vec3 kCentre(0.0f, -0.18f, 0.5f);
-    // Z-up to Y-up: a quarter turn about x takes +z to +y and +y to -z.
-    const glm::mat4 turn = up == UpAxis::kZ
-                               ? glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0))
-                               : glm::mat4(1.0f);
-    const float height = rest.size()[up == UpAxis::kZ ? 2 : 1];
-    const float extent = std::max({rest.size().x, rest.size().y, rest.size().z});
-    // A figure lying flat (no height along its up axis) is sized by its extent.
-    const float size = height > 1e-6f * extent ? height : extent;
-    if (rest.empty() || !(size > 0.0f) || !std::isfinite(size)) {
+    if (!(size > 0.0f) || !std::isfinite(size)) {
         return Fit{};
     }
+    // Z-up to Y-up: a quarter turn about x takes +z to +y and +y to -z.
+    const glm::mat4 turn = up == UpAxis::kZ ? glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f),
+                                                          glm::vec3(1, 0, 0))
+                                            : glm::mat4(1.0f);
     Fit fit;
     fit.scale = kHeight / size;
     fit.matrix = glm::translate(glm::mat4(1.0f), kCentre) *
                  glm::scale(glm::mat4(1.0f), glm::vec3(fit.scale)) * turn *
-                 glm::translate(glm::mat4(1.0f), -rest.center());
+                 glm::translate(glm::mat4(1.0f), -centre);
     return fit;
 }
 
 Fit fitFor(const SkeletalModel& model, UpAxis up) {
-    return model.format() == SkeletalModel::Format::kSkel
-               ? Fit{}
-               : fitToAssignmentFigure(skel::restBounds(model), up);
+    if (model.format() == SkeletalModel::Format::kSkel || model.empty()) {
+        return Fit{};
+    }
+    const glm::vec3 rest = skel::restBounds(model).size();
+    const int vertical = up == UpAxis::kZ ? 2 : 1;
+    glm::vec3 centre = skel::currentBounds(model).center();
+    centre[vertical] = skel::clipBounds(model).center()[vertical];
+    return fitToAssignmentFigure(std::max({rest.x, rest.y, rest.z}), centre, up);
 }
 
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot) {

@@ -56,14 +56,17 @@ struct Fit {
 
 enum class UpAxis { kY, kZ };
 
-// The fit that shows a figure with rest bounds `rest` as large as the
-// assignment's human (0.84 units tall, its box centred at (0, -0.18, 0.5)):
-// `up` becomes +y, the height along it 0.84, the box's centre that centre.
-// The identity for empty or flat-zero bounds.
-Fit fitToAssignmentFigure(const skel::Bounds& rest, UpAxis up);
+// The fit that shows a figure `size` units large as large as the assignment's
+// human (0.84 units tall, its box centred at (0, -0.18, 0.5)): `up` becomes
+// +y, `size` becomes 0.84 and `centre` the human's centre. The identity for
+// a size that is not positive and finite.
+Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up);
 
-// The fit a model is drawn with: the identity for .skel, the assignment
-// figure's size (fitToAssignmentFigure of its rest bounds) for BVH.
+// The fit a model is drawn with: the identity for .skel. A BVH figure is
+// sized by the largest side of its rest pose's box (rest poses stand up, lie
+// along an axis or spread their arms), and centred on its current pose
+// across the up axis and on its whole clip's box along it, so that a
+// sequence of frames follows the figure and keeps the ground still.
 Fit fitFor(const SkeletalModel& model, UpAxis up);
 
 // The model matrix: T(pan) * T(pivot) * R * S(zoom) * T(-pivot).

@@ -74,30 +74,46 @@ TEST(ViewState, PixelsPerUnitFollowsZoomAndDepth) {
     EXPECT_NEAR((y0 - y1) * 10.0f, base, 0.01f);
 }
 
-// A figure of any size and place fits the assignment's human: 0.84 tall along
-// its up axis, its rest box centred where the human's is.
+// A figure of any size and place fits the assignment's human: `size` becomes
+// 0.84, `centre` the human's box centre, and `up` +y.
 TEST(Fit, ScalesAndCentresAFigureToTheAssignmentsHuman) {
-    skel::Bounds cm;  // A 170 cm figure standing at x = 300.
-    cm.add(glm::vec3(280, 0, -10));
-    cm.add(glm::vec3(320, 170, 10));
-    const Fit fit = fitToAssignmentFigure(cm, UpAxis::kY);
+    const Fit fit = fitToAssignmentFigure(170.0f, glm::vec3(300, 85, 0), UpAxis::kY);
     EXPECT_FLOAT_EQ(fit.scale, 0.84f / 170.0f);
     EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(300, 85, 0, 1)),
                                glm::vec3(0, -0.18f, 0.5f), 1e-5f));
     EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(300, 170, 0, 1)),
                                glm::vec3(0, 0.24f, 0.5f), 1e-5f));
 
-    skel::Bounds zUp;  // 1.8 m tall along z.
-    zUp.add(glm::vec3(-0.2f, -0.1f, 0));
-    zUp.add(glm::vec3(0.2f, 0.1f, 1.8f));
-    const Fit turned = fitToAssignmentFigure(zUp, UpAxis::kZ);
+    const Fit turned = fitToAssignmentFigure(1.8f, glm::vec3(0, 0, 0.9f), UpAxis::kZ);
     EXPECT_FLOAT_EQ(turned.scale, 0.84f / 1.8f);
     EXPECT_TRUE(skeltest::near(glm::vec3(turned.matrix * glm::vec4(0, 0, 1.8f, 1)),
                                glm::vec3(0, 0.24f, 0.5f), 1e-5f))
         << "the top of a Z-up figure is up";
 
-    EXPECT_EQ(fitToAssignmentFigure(skel::Bounds{}, UpAxis::kY).matrix, glm::mat4(1.0f));
-    skel::Bounds point;
-    point.add(glm::vec3(1, 2, 3));
-    EXPECT_EQ(fitToAssignmentFigure(point, UpAxis::kY).scale, 1.0f) << "nothing to size by";
+    EXPECT_EQ(fitToAssignmentFigure(0.0f, glm::vec3(1), UpAxis::kY).matrix, glm::mat4(1.0f));
+    EXPECT_EQ(fitToAssignmentFigure(std::nanf(""), glm::vec3(1), UpAxis::kY).scale, 1.0f);
+}
+
+// .skel models keep the assignment's view; a BVH figure is sized by its rest
+// box and centred on where it is now, its clip's box along the up axis.
+TEST(Fit, SkelModelsKeepTheAssignmentsViewAndBvhFiguresFit) {
+    SkeletalModel skelModel;
+    ASSERT_TRUE(skelModel.loadSkeletonFromText("0 0 0 -1\n0 50 0 0\n", "tall.skel"));
+    EXPECT_EQ(fitFor(skelModel, UpAxis::kY).matrix, glm::mat4(1.0f));
+
+    // A 2-joint figure 100 units long along x at rest, stood up by its
+    // root's rotation, moving along x from frame to frame.
+    const std::string bvh =
+        "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+        "Zrotation Xrotation Yrotation\n JOINT b\n {\n  OFFSET 100 0 0\n  CHANNELS 0\n }\n}\n"
+        "MOTION\nFrames: 2\nFrame Time: 0.1\n0 0 0 90 0 0\n500 20 0 90 0 0\n";
+    SkeletalModel m;
+    skel::Diagnostic d;
+    ASSERT_TRUE(m.loadSkeletonFromText(bvh, "t.bvh", &d)) << d.str();
+    ASSERT_TRUE(m.setFrame(1));
+    const Fit fit = fitFor(m, UpAxis::kY);
+    EXPECT_FLOAT_EQ(fit.scale, 0.84f / 100.0f);
+    // Now from (500, 20) up to (500, 120); the clip's box spans y 0..120.
+    EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(500, 60, 0, 1)),
+                               glm::vec3(0, -0.18f, 0.5f), 1e-5f));
 }
