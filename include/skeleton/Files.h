@@ -1,5 +1,19 @@
-// Files: reading an input whole, and writing an output so that a failure
-// never leaves a half-written file.
+// Files: reading an input, and writing an output so that a failure never
+// leaves a half-written file and nothing that is not a file is replaced.
+//
+// Inputs: "-" is standard input. A regular file, a pipe or socket (process
+// substitution, /dev/stdin on a pipe) and the process's own standard input are
+// read; the limit is enforced as the bytes arrive. Anything else (a directory,
+// a device such as /dev/zero) is refused without reading it.
+//
+// Outputs: "-", and any path that is the process's standard output
+// (/dev/stdout), write to standard output. A symbolic link is followed to its
+// final target, which is then written as a path would be. A regular file or
+// a new path is written atomically (a temporary file in the target's folder,
+// then renamed over it, keeping an existing file's permissions). The null
+// device is written into (its bytes are discarded; it stays the device).
+// Any other existing path that is not a regular file (directory, FIFO,
+// socket, other device) is refused, naming its kind.
 #pragma once
 
 #include <cstddef>
@@ -10,13 +24,30 @@
 
 namespace skel {
 
-// Reads a whole regular file of at most maxBytes. Rejects directories,
-// missing, unreadable or oversized files with a message naming the path.
+// The name of standard input and output in messages ("-" on the command line).
+inline constexpr const char* kStdinName = "<stdin>";
+inline constexpr const char* kStdoutName = "<stdout>";
+
+// The name an input path goes by in messages: kStdinName for "-".
+std::string inputName(const std::string& path);
+
+// Reads a whole input of at most maxBytes into `out`. Text has no NUL byte:
+// the first one is reported at its line (FILE:LINE: error: NUL byte ...), as
+// soon as the chunk holding it is read. On failure fills `diag` (naming the
+// input by inputName), leaves `out` as it was and reads no further.
 bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
                   Diagnostic& diag);
 
-// Writes `contents` to a temporary file beside `path`, then renames it over
-// `path`: a failure leaves any old file as it was.
+// The same for any bytes (images): NUL bytes are allowed.
+bool readBinaryFile(const std::string& path, std::size_t maxBytes, std::string& out,
+                    Diagnostic& diag);
+
+// True when writing `path` writes to standard output ("-", /dev/stdout, or
+// a path naming the very file, pipe or terminal that standard output is).
+bool isStandardOutput(const std::string& path);
+
+// Writes `contents` to `path` by the rules above. On failure fills `diag`
+// naming `path` as given, and any old file is left as it was.
 bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag);
 
 }  // namespace skel

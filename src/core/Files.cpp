@@ -1,76 +1,323 @@
 #include "skeleton/Files.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <memory>
-#include <system_error>
 
 namespace skel {
 
-bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                  Diagnostic& diag) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st)) {
-        return fail(&diag, path, 0, "cannot open file: no such file");
+namespace {
+
+constexpr std::size_t kChunkBytes = std::size_t{1} << 16;
+constexpr int kMaxLinkHops = 40;  // As the kernel's own limit (ELOOP).
+
+// "a directory", "a character device", ...: what a path is, for messages.
+std::string kindOf(mode_t mode) {
+    if (S_ISDIR(mode)) {
+        return "a directory";
     }
-    if (fs::is_directory(st)) {
-        return fail(&diag, path, 0, "cannot read: it is a directory, not a file");
+    if (S_ISCHR(mode)) {
+        return "a character device";
     }
-    if (!fs::is_regular_file(st)) {
-        return fail(&diag, path, 0, "cannot read: not a regular file");
+    if (S_ISBLK(mode)) {
+        return "a block device";
     }
-    const auto size = fs::file_size(path, ec);
-    if (!ec && size > maxBytes) {
-        return fail(&diag, path, 0,
-                    "file is " + std::to_string(size) + " bytes, over the limit of " +
-                        std::to_string(maxBytes));
+    if (S_ISFIFO(mode)) {
+        return "a FIFO (named pipe)";
     }
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) {
-        return fail(&diag, path, 0, std::string("cannot open file: ") + std::strerror(errno));
+    if (S_ISSOCK(mode)) {
+        return "a socket";
     }
-    std::string text;
-    char buf[1 << 16];
-    text.reserve(ec ? 0 : static_cast<std::size_t>(size));
-    while (const std::size_t got = std::fread(buf, 1, sizeof buf, f.get())) {
-        if (text.size() + got > maxBytes) {  // The file grew since it was measured.
-            return fail(&diag, path, 0,
-                        "file is over the limit of " + std::to_string(maxBytes) + " bytes");
+    return "a special file";
+}
+
+bool sameFile(const struct stat& a, const struct stat& b) {
+    return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+// True when `st` is the file, pipe or terminal open as descriptor `fd`.
+bool isDescriptor(int fd, const struct stat& st) {
+    struct stat fdStat;
+    return ::fstat(fd, &fdStat) == 0 && sameFile(fdStat, st);
+}
+
+bool isNullDevice(const struct stat& st) {
+    struct stat null;
+    return S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 && S_ISCHR(null.st_mode) &&
+           st.st_rdev == null.st_rdev;
+}
+
+std::string errorText(int e) {
+    return std::strerror(e);
+}
+
+// Closes a descriptor this file opened (never standard input or output).
+class OwnedFd {
+  public:
+    explicit OwnedFd(int fd) : m_fd(fd) {}
+    OwnedFd(const OwnedFd&) = delete;
+    OwnedFd& operator=(const OwnedFd&) = delete;
+    ~OwnedFd() {
+        if (m_fd >= 0) {
+            ::close(m_fd);
         }
-        text.append(buf, got);
     }
-    if (std::ferror(f.get())) {
-        return fail(&diag, path, 0, std::string("cannot read file: ") + std::strerror(errno));
+    // Closes now, reporting the error (a write can first fail at close).
+    bool close() {
+        const int fd = m_fd;
+        m_fd = -1;
+        return ::close(fd) == 0;
+    }
+
+  private:
+    int m_fd;
+};
+
+// Reads `fd` to its end into `text`. For text, stops at the first chunk that
+// holds a NUL byte and reports its line.
+bool readStream(int fd, const std::string& name, std::size_t maxBytes, bool isText,
+                std::string& text, Diagnostic& diag) {
+    char buf[kChunkBytes];
+    for (;;) {
+        const ssize_t got = ::read(fd, buf, sizeof buf);
+        if (got < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            const int e = errno;
+            if (e == EISDIR) {
+                return fail(&diag, name, 0, "cannot read: it is a directory, not a regular file");
+            }
+            return fail(&diag, name, 0, "cannot read file: " + errorText(e));
+        }
+        if (got == 0) {
+            return true;
+        }
+        const std::size_t n = static_cast<std::size_t>(got);
+        if (n > maxBytes - text.size()) {
+            return fail(&diag, name, 0,
+                        "input is over the limit of " + std::to_string(maxBytes) + " bytes");
+        }
+        if (isText) {
+            if (const void* nul = std::memchr(buf, '\0', n)) {
+                const char* at = static_cast<const char*>(nul);
+                const auto lines = std::count(text.begin(), text.end(), '\n') +
+                                   std::count(static_cast<const char*>(buf), at, '\n');
+                return fail(&diag, name, static_cast<int>(lines + 1),
+                            "NUL byte in line: this is not a text file");
+            }
+        }
+        text.append(buf, n);
+    }
+}
+
+bool readInput(const std::string& path, std::size_t maxBytes, bool isText, std::string& out,
+               Diagnostic& diag) {
+    const std::string name = inputName(path);
+    if (path.empty()) {
+        return fail(&diag, name, 0, "cannot open file: no file name given");
+    }
+    int fd = STDIN_FILENO;
+    if (path != "-") {
+        struct stat st;
+        if (::stat(path.c_str(), &st) != 0) {
+            const int e = errno;
+            return fail(&diag, name, 0,
+                        e == ENOENT ? std::string("cannot open file: no such file")
+                                    : "cannot open file: " + errorText(e));
+        }
+        // Standard input is read as a stream, whatever it is (/dev/stdin);
+        // so is a pipe.
+        if (!isDescriptor(STDIN_FILENO, st)) {
+            if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+                return fail(&diag, name, 0,
+                            "cannot read: it is " + kindOf(st.st_mode) + ", not a regular file");
+            }
+            fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) {
+                return fail(&diag, name, 0, "cannot open file: " + errorText(errno));
+            }
+        }
+    }
+    OwnedFd owned(fd == STDIN_FILENO ? -1 : fd);
+    std::string text;
+    struct stat st;
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const auto size = static_cast<unsigned long long>(st.st_size);
+        if (size > maxBytes) {
+            return fail(&diag, name, 0,
+                        "file is " + std::to_string(size) + " bytes, over the limit of " +
+                            std::to_string(maxBytes));
+        }
+        text.reserve(static_cast<std::size_t>(size));
+    }
+    if (!readStream(fd, name, maxBytes, isText, text, diag)) {
+        return false;
     }
     out = std::move(text);
     return true;
 }
 
-bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag) {
-    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) {
-        return fail(&diag, path, 0, std::string("cannot write: ") + std::strerror(errno));
-    }
-    const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
-    const int writeErrno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!wrote || !closed) {
-        std::remove(tmp.c_str());
-        return fail(&diag, path, 0,
-                    std::string("cannot write: ") + std::strerror(wrote ? errno : writeErrno));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        return fail(&diag, path, 0, std::string("cannot replace file: ") + std::strerror(e));
+// Writes all of `bytes` to `fd`, through short writes and signals.
+bool writeAll(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t put = ::write(fd, bytes.data(), bytes.size());
+        if (put < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            return false;
+        }
+        bytes.remove_prefix(static_cast<std::size_t>(put));
     }
     return true;
+}
+
+bool writeStandardOutput(const std::string& path, std::string_view contents, Diagnostic& diag) {
+    const std::string name = path == "-" ? kStdoutName : path;
+    std::fflush(stdout);  // Whatever the program printed before goes first.
+    if (!writeAll(STDOUT_FILENO, contents)) {
+        return fail(&diag, name, 0, "cannot write: " + errorText(errno));
+    }
+    return true;
+}
+
+std::string folderOf(const std::string& path) {
+    const auto slash = path.rfind('/');
+    if (slash == std::string::npos) {
+        return ".";
+    }
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// Follows `path` through symbolic links to the path that would be written:
+// sets `target`, and `exists` with its `st`. A dangling link's target is a
+// new path.
+bool finalTarget(const std::string& path, std::string& target, bool& exists, struct stat& st,
+                 Diagnostic& diag) {
+    std::string at = path;
+    for (int hops = 0;; ++hops) {
+        if (::lstat(at.c_str(), &st) != 0) {
+            const int e = errno;
+            if (e != ENOENT) {
+                return fail(&diag, path, 0, "cannot write: " + errorText(e));
+            }
+            exists = false;
+            target = at;
+            return true;
+        }
+        if (!S_ISLNK(st.st_mode)) {
+            exists = true;
+            target = at;
+            return true;
+        }
+        if (hops == kMaxLinkHops) {
+            return fail(&diag, path, 0, "cannot write: " + errorText(ELOOP));
+        }
+        std::string link(static_cast<std::size_t>(st.st_size > 0 ? st.st_size : 4096), '\0');
+        const ssize_t n = ::readlink(at.c_str(), link.data(), link.size());
+        if (n < 0) {
+            return fail(&diag, path, 0, "cannot write: " + errorText(errno));
+        }
+        link.resize(static_cast<std::size_t>(n));
+        at = (!link.empty() && link[0] == '/') ? link : folderOf(at) + "/" + link;
+    }
+}
+
+// A temporary file beside `target`, then renamed over it.
+bool replaceAtomically(const std::string& path, const std::string& target, bool exists,
+                       const struct stat& st, std::string_view contents, Diagnostic& diag) {
+    static std::atomic<unsigned> counter{0};
+    std::string tmp;
+    int fd = -1;
+    for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
+        tmp = target + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST) {
+            break;
+        }
+    }
+    if (fd < 0) {
+        return fail(&diag, path, 0, "cannot write: " + errorText(errno));
+    }
+    OwnedFd owned(fd);
+    // An existing file keeps its permissions; a new one gets 0666 less umask.
+    bool ok = !exists || ::fchmod(fd, st.st_mode & 07777) == 0;
+    ok = ok && writeAll(fd, contents);
+    const int writeErrno = errno;
+    const bool closed = owned.close();
+    if (!ok || !closed) {
+        const int e = ok ? errno : writeErrno;
+        ::unlink(tmp.c_str());
+        return fail(&diag, path, 0, "cannot write: " + errorText(e));
+    }
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(tmp.c_str());
+        return fail(&diag, path, 0, "cannot replace file: " + errorText(e));
+    }
+    return true;
+}
+
+}  // namespace
+
+std::string inputName(const std::string& path) {
+    return path == "-" ? kStdinName : path;
+}
+
+bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
+                  Diagnostic& diag) {
+    return readInput(path, maxBytes, true, out, diag);
+}
+
+bool readBinaryFile(const std::string& path, std::size_t maxBytes, std::string& out,
+                    Diagnostic& diag) {
+    return readInput(path, maxBytes, false, out, diag);
+}
+
+bool isStandardOutput(const std::string& path) {
+    struct stat st;
+    return path == "-" ||
+           (!path.empty() && ::stat(path.c_str(), &st) == 0 && isDescriptor(STDOUT_FILENO, st));
+}
+
+bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag) {
+    if (path.empty()) {
+        return fail(&diag, "''", 0, "cannot write: no file name given");
+    }
+    if (isStandardOutput(path)) {
+        return writeStandardOutput(path, contents, diag);
+    }
+    std::string target;
+    bool exists = false;
+    struct stat st;
+    if (!finalTarget(path, target, exists, st, diag)) {
+        return false;
+    }
+    if (!exists || S_ISREG(st.st_mode)) {
+        return replaceAtomically(path, target, exists, st, contents, diag);
+    }
+    if (isNullDevice(st)) {
+        // Written into, as any tool does: the bytes go nowhere, the device stays.
+        const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0) {
+            return fail(&diag, path, 0, "cannot write: " + errorText(errno));
+        }
+        OwnedFd owned(fd);
+        const bool wrote = writeAll(fd, contents);
+        const int e = errno;
+        if (!owned.close() || !wrote) {
+            return fail(&diag, path, 0, "cannot write: " + errorText(wrote ? errno : e));
+        }
+        return true;
+    }
+    return fail(&diag, path, 0, "is " + kindOf(st.st_mode) + ", not a file");
 }
 
 }  // namespace skel

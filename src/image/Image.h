@@ -35,8 +35,9 @@ struct Image {
 inline constexpr int kPngCompressionLevel = 1;
 inline constexpr int kPngRowFilter = 2;  // "Up": the difference from the row above.
 
-// Writes a PNG atomically (temporary file, then rename): a failure leaves any
-// old file as it was and names the path and the reason.
+// Writes a PNG by skel::writeFileAtomically's rules (Files.h): atomically
+// to a file, through a symlink, to standard output for "-"; a failure leaves
+// any old file as it was and names the path and the reason.
 bool writePng(const std::string& path, const Image& image, Diagnostic& diag);
 
 // Reads a PNG (or any format stb_image reads) as RGBA8.
