@@ -1,5 +1,8 @@
 #include "headless/OffscreenRender.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include "headless/OsmesaContext.h"
 #include "render/RenderTarget.h"
 
@@ -10,6 +13,7 @@ struct OffscreenRenderer::Impl {
     OsmesaContext context;
     std::unique_ptr<render::Renderer> renderer;
     std::unique_ptr<render::RenderTarget> target;
+    int maxImageSize = 0;
     ~Impl() {
         target.reset();
         renderer.reset();
@@ -25,7 +29,22 @@ bool OffscreenRenderer::init(std::string* error) {
     }
     m_impl->renderer = std::make_unique<render::Renderer>();
     m_impl->target = std::make_unique<render::RenderTarget>();
+    // Every tile is drawn through the whole image's viewport, offset by as
+    // much as the image is larger than a tile.
+    GLint dims[2] = {0, 0};
+    GLfloat bounds[2] = {0.0f, 0.0f};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
+    if (glGetError() != GL_NO_ERROR || bounds[0] >= 0.0f) {
+        bounds[0] = -2.0f * static_cast<float>(std::max(dims[0], dims[1]));  // GL 3.3: no bound.
+    }
+    const int offsetLimit = static_cast<int>(std::min(-bounds[0], 1e9f)) + kTileSide;
+    m_impl->maxImageSize = std::min({kMaxImageSize, dims[0], dims[1], offsetLimit});
     return m_impl->renderer->init(error);
+}
+
+int OffscreenRenderer::maxImageSize() const {
+    return m_impl->maxImageSize;
 }
 
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
@@ -45,10 +64,11 @@ render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view
 bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewState& view, int width,
                                int height, const render::Style& style, Image& out,
                                std::string* error, int highlightJoint) {
-    if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize) {
+    const int maxSide = m_impl->maxImageSize;
+    if (width < 1 || height < 1 || width > maxSide || height > maxSide) {
         if (error) {
             *error = "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " is invalid: each side must be 1.." + std::to_string(kMaxImageSize);
+                     " is invalid: each side must be 1.." + std::to_string(maxSide);
         }
         return false;
     }
@@ -65,16 +85,50 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
         }
         return false;
     }
-    if (!m_impl->target->resize(width, height, error)) {
-        return false;
-    }
-    m_impl->target->bind();
     render::Frame frame = frameFor(model, view, width, height);
     frame.highlightJoint = highlightJoint;
-    m_impl->renderer->draw(frame, style);
+    render::RenderTarget& target = *m_impl->target;
+    const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (pixels <= static_cast<std::size_t>(kTileSide) * kTileSide) {
+        if (!target.resize(width, height, error)) {
+            return false;
+        }
+        target.bind();
+        m_impl->renderer->draw(frame, style);
+        out.width = width;
+        out.height = height;
+        out.rgba = target.readPixels();
+        return true;
+    }
+    // Tiles, top to bottom and left to right, each into one kTileSide square.
+    const int side = kTileSide;
+    if (!target.resize(side, side, error)) {
+        return false;
+    }
     out.width = width;
     out.height = height;
-    out.rgba = m_impl->target->readPixels();
+    out.rgba.assign(pixels * 4, 0);
+    for (int top = 0; top < height; top += side) {
+        for (int left = 0; left < width; left += side) {
+            const int w = std::min(side, width - left);
+            const int h = std::min(side, height - top);
+            target.bind();
+            // GL counts rows from the bottom: the tile's lowest row is the
+            // image's row height - top - h, which goes to the target's row 0.
+            glViewport(-left, -(height - top - h), width, height);
+            m_impl->renderer->draw(frame, style);
+            const std::vector<std::uint8_t> tile = target.readPixels();
+            // readPixels' rows run top to bottom: the tile is the last h.
+            for (int y = 0; y < h; ++y) {
+                const std::uint8_t* from =
+                    tile.data() + (static_cast<std::size_t>(side - h + y) * side) * 4;
+                std::uint8_t* to = out.rgba.data() + ((static_cast<std::size_t>(top + y) * width) +
+                                                      static_cast<std::size_t>(left)) *
+                                                         4;
+                std::memcpy(to, from, static_cast<std::size_t>(w) * 4);
+            }
+        }
+    }
     return true;
 }
 

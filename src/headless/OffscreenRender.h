@@ -13,8 +13,14 @@
 
 namespace skel::headless {
 
-// Largest width or height accepted, in pixels.
+// Largest width or height accepted, in pixels, whatever the GL allows.
 inline constexpr int kMaxImageSize = 16384;
+// Images of more pixels than a kTileSide-square are drawn in tiles of that
+// side, each through the whole image's viewport moved so the tile is in the
+// render target: the GL's limit on one multisampled target (llvmpipe's is
+// 16384x8192 at 4 samples, well below its 16384 a side) and its memory (16
+// bytes a pixel for colour and depth) then no longer bound the image.
+inline constexpr int kTileSide = 4096;
 
 // Owns the OSMesa context, the renderer and the render target, so that many
 // frames can be rendered without setting up GL each time.
@@ -26,7 +32,12 @@ class OffscreenRenderer {
     // Creates the context and the renderer. False with a message on failure.
     bool init(std::string* error);
 
-    // Renders `model` as seen through `view` into a width x height image.
+    // The largest width or height render() accepts: kMaxImageSize, or less
+    // when the context's viewport is smaller. 0 before init().
+    int maxImageSize() const;
+
+    // Renders `model` as seen through `view` into a width x height image,
+    // each side 1..maxImageSize().
     bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
                 const render::Style& style, Image& out, std::string* error,
                 int highlightJoint = -1);
