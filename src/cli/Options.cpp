@@ -1,0 +1,117 @@
+#include "cli/Options.h"
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include "headless/OffscreenRender.h"
+
+namespace skel::cli {
+
+namespace {
+
+enum class Parsed { Good, Invalid, OutOfRange };
+
+// `text` as exactly `count` comma-separated finite numbers, each in [lo, hi].
+Parsed parseNumbers(const std::string& text, std::size_t count, float lo, float hi,
+                    std::vector<float>& out) {
+    out.clear();
+    const char* p = text.data();
+    const char* end = p + text.size();
+    bool inRange = true;
+    for (;;) {
+        float v = 0.0f;
+        const auto r = std::from_chars(p, end, v);
+        if (r.ec == std::errc::result_out_of_range) {
+            inRange = false;  // Beyond a float's range: out of range too.
+        } else if (r.ec != std::errc() || r.ptr == p) {
+            return Parsed::Invalid;
+        }
+        inRange = inRange && std::isfinite(v) && v >= lo && v <= hi;
+        out.push_back(v);
+        p = r.ptr;
+        if (p == end) {
+            break;
+        }
+        if (*p != ',' || out.size() == count) {
+            return Parsed::Invalid;
+        }
+        ++p;
+    }
+    if (out.size() != count) {
+        return Parsed::Invalid;
+    }
+    return inRange ? Parsed::Good : Parsed::OutOfRange;
+}
+
+std::string message(const char* option, const std::string& text, Parsed why,
+                    const std::string& expected) {
+    return std::string(option) + " '" + text + "' is " +
+           (why == Parsed::Invalid ? "invalid" : "out of range") + ": expected " + expected;
+}
+
+// "0.02" rather than "0.020000", for the ranges in messages.
+std::string shortText(float v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::string sizeExpected(int maxSide) {
+    return "WIDTHxHEIGHT, each side 1 to " + std::to_string(maxSide) + " pixels (e.g. 800x600)";
+}
+
+}  // namespace
+
+std::string sizeError(const std::string& text, int maxSide) {
+    return message("--size", text, Parsed::OutOfRange, sizeExpected(maxSide));
+}
+
+std::string parseRender(const RenderText& text, RenderSettings& out) {
+    const int maxSide = headless::kMaxImageSize;
+    {
+        const std::string& s = text.size;
+        const auto x = s.find('x');
+        const char* begin = s.data();
+        const char* end = begin + s.size();
+        int w = 0, h = 0;
+        const auto rw = std::from_chars(begin, begin + (x == std::string::npos ? 0 : x), w);
+        const auto rh = x == std::string::npos ? rw : std::from_chars(begin + x + 1, end, h);
+        const bool numbers = x != std::string::npos && rw.ptr == begin + x && rh.ptr == end &&
+                             x > 0 && x + 1 < s.size();
+        const bool fit = rw.ec == std::errc() && rh.ec == std::errc() && w >= 1 && h >= 1 &&
+                         w <= maxSide && h <= maxSide;
+        // "-5x600" and "99999999999x1" are numbers, out of range.
+        if (!numbers || !fit) {
+            return message("--size", s, numbers ? Parsed::OutOfRange : Parsed::Invalid,
+                           sizeExpected(maxSide));
+        }
+        out.sizeText = s;
+        out.width = w;
+        out.height = h;
+    }
+    std::vector<float> rotate, zoom, pan;
+    const std::string angle = shortText(kMaxAngle);
+    if (const Parsed p = parseNumbers(text.rotate, 3, -kMaxAngle, kMaxAngle, rotate);
+        p != Parsed::Good) {
+        return message("--rotate", text.rotate, p,
+                       "X,Y,Z in degrees, each from -" + angle + " to " + angle);
+    }
+    using render::ViewState;
+    if (const Parsed p = parseNumbers(text.zoom, 1, ViewState::kMinZoom, ViewState::kMaxZoom, zoom);
+        p != Parsed::Good) {
+        return message("--zoom", text.zoom, p,
+                       "a scale from " + shortText(ViewState::kMinZoom) + " to " +
+                           shortText(ViewState::kMaxZoom) + ", as in the window");
+    }
+    const std::string panLimit = shortText(kMaxPan);
+    if (const Parsed p = parseNumbers(text.pan, 2, -kMaxPan, kMaxPan, pan); p != Parsed::Good) {
+        return message("--pan", text.pan, p,
+                       "X,Y in view units, each from -" + panLimit + " to " + panLimit);
+    }
+    out.view = render::viewFromEuler(glm::vec3(rotate[0], rotate[1], rotate[2]), zoom[0]);
+    out.view.pan = glm::vec2(pan[0], pan[1]);
+    return "";
+}
+
+}  // namespace skel::cli

@@ -1,0 +1,53 @@
+// The render command's options: their text as typed, their ranges, and the
+// one message every bad value gets ("--zoom '100' is out of range: expected
+// ..."), so that each range is written once, here.
+#pragma once
+
+#include <string>
+
+#include "render/Camera.h"
+
+namespace skel::cli {
+
+// The largest --pan, in view units (model units at zoom 1). The view is
+// about 2.07 units tall at the root's distance: 20 moves the root ten view
+// heights away, past where any model that fits the view is seen, while any
+// further only makes an empty picture.
+inline constexpr float kMaxPan = 20.0f;
+// --rotate: one turn either way about each axis, in degrees.
+inline constexpr float kMaxAngle = 360.0f;
+
+inline constexpr const char* kSizeHelp =
+    "Image size WIDTHxHEIGHT, each side 1 to the renderer's "
+    "limit (16384 with llvmpipe)";
+inline constexpr const char* kRotateHelp =
+    "View rotation X,Y,Z about the root, each -360 to 360 degrees (R = Rz*Ry*Rx)";
+inline constexpr const char* kZoomHelp = "Scale about the root, 0.02 to 50 (1 = as loaded)";
+inline constexpr const char* kPanHelp =
+    "Screen-space translation X,Y in view units (model units at zoom 1), each -20 to 20";
+
+// The options as typed (CLI11 only splits the words), with their defaults.
+struct RenderText {
+    std::string size = "800x600";
+    std::string rotate = "0,0,0";
+    std::string zoom = "1";
+    std::string pan = "0,0";
+};
+
+struct RenderSettings {
+    std::string sizeText;
+    int width = 0;
+    int height = 0;
+    render::ViewState view;
+};
+
+// Checks every option and fills `out`. Returns "" when all are good, or the
+// usage message of the first bad one, which names its range. The size is
+// checked against headless::kMaxImageSize; the renderer's own limit may be
+// smaller (sizeError).
+std::string parseRender(const RenderText& text, RenderSettings& out);
+
+// The message for a --size outside 1..maxSide.
+std::string sizeError(const std::string& text, int maxSide);
+
+}  // namespace skel::cli
