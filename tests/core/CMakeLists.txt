@@ -24,6 +24,7 @@ target_include_directories(test_skel_file PRIVATE ${PROJECT_SOURCE_DIR}/src/core
 skeleton_test(test_fast_decimal FastDecimalTest.cpp LIBS skeleton::core)
 target_include_directories(test_fast_decimal PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 skeleton_test(test_pose PoseTest.cpp LIBS skeleton::core)
+skeleton_test(test_files FilesTest.cpp LIBS skeleton::core)
 skeleton_test(test_skeletal_model SkeletalModelTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale ScaleTest.cpp LIBS skeleton::core)
