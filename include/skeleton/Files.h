@@ -1,10 +1,11 @@
 // Files: reading an input, and writing an output so that a failure never
 // leaves a half-written file and nothing that is not a file is replaced.
 //
-// Inputs: "-" is standard input. A regular file, a pipe or socket (process
-// substitution, /dev/stdin on a pipe) and the process's own standard input are
-// read; the limit is enforced as the bytes arrive. Anything else (a directory,
-// a device such as /dev/zero) is refused without reading it.
+// Inputs: "-" and /dev/stdin are standard input, read as a stream whatever it
+// is; so are pipes (process substitution's /dev/fd/63). A regular file is
+// read too; the limit is enforced as the bytes arrive. Anything else (a
+// directory, a device such as /dev/zero or /dev/null) is refused without
+// reading it.
 //
 // Outputs: "-", and any path that is the process's standard output
 // (/dev/stdout), write to standard output. A symbolic link is followed to its

@@ -47,6 +47,13 @@ bool isDescriptor(int fd, const struct stat& st) {
     return ::fstat(fd, &fdStat) == 0 && sameFile(fdStat, st);
 }
 
+// True for /dev/stdin and its other names, when they are standard input. A
+// device named otherwise (/dev/null) is not read even when it is stdin.
+bool namesStandardInput(const std::string& path, const struct stat& st) {
+    return (path == "/dev/stdin" || path == "/dev/fd/0" || path == "/proc/self/fd/0") &&
+           isDescriptor(STDIN_FILENO, st);
+}
+
 bool isNullDevice(const struct stat& st) {
     struct stat null;
     return S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 && S_ISCHR(null.st_mode) &&
@@ -132,9 +139,8 @@ bool readInput(const std::string& path, std::size_t maxBytes, bool isText, std::
                         e == ENOENT ? std::string("cannot open file: no such file")
                                     : "cannot open file: " + errorText(e));
         }
-        // Standard input is read as a stream, whatever it is (/dev/stdin);
-        // so is a pipe.
-        if (!isDescriptor(STDIN_FILENO, st)) {
+        // Standard input is read as a stream, whatever it is; so is a pipe.
+        if (!namesStandardInput(path, st)) {
             if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
                 return fail(&diag, name, 0,
                             "cannot read: it is " + kindOf(st.st_mode) + ", not a regular file");
