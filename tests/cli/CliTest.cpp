@@ -1,9 +1,11 @@
 // skeleton-cli end to end: the real binary, its output, messages and exit codes.
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "ImageCompare.h"
@@ -38,6 +40,47 @@ CliRun cli(const std::string& args, const std::string& env = "") {
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r.err = skeltest::readAll(errPath);
     return r;
+}
+
+// Runs `before` SKELETON_CLI `args` in the shell: "cat f |" pipes into it.
+CliRun piped(const std::string& before, const std::string& args) {
+    const std::string errPath = skeltest::tmpPath("cli-stderr.txt");
+    const std::string cmd = before + " " + SKELETON_CLI + " " + args + " 2>" + errPath;
+    CliRun r;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) {
+        return r;
+    }
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) {
+        r.out.append(buf.data(), n);
+    }
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    r.err = skeltest::readAll(errPath);
+    return r;
+}
+
+// A usage error: exit 2, nothing on stdout, one line on stderr in the
+// program's style pointing to --help.
+::testing::AssertionResult isUsageError(const CliRun& r) {
+    const bool oneLine = !r.err.empty() && r.err.find('\n') == r.err.size() - 1;
+    if (r.status == 2 && r.out.empty() && oneLine && r.err.rfind("skeleton-cli: error: ", 0) == 0 &&
+        r.err.find("--help") != std::string::npos) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+           << "exit " << r.status << ", stdout '" << r.out << "', stderr '" << r.err << "'";
+}
+
+bool isCharDevice(const std::string& path) {
+    struct stat st;
+    return ::lstat(path.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+bool isPng(const std::string& bytes) {
+    return bytes.rfind("\x89PNG\r\n", 0) == 0;
 }
 
 }  // namespace
@@ -93,15 +136,35 @@ TEST(CliCheck, BadFileIsExitOneWithFileAndLine) {
 }
 
 TEST(CliUsage, HelpAndUsageErrors) {
-    for (const char* args : {"--help", "check --help", "dump --help"}) {
+    for (const char* args : {"--help", "check --help", "dump --help", "render --help"}) {
         const CliRun r = cli(args);
         EXPECT_EQ(r.status, 0) << args;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
     }
-    for (const char* args : {"", "frobnicate", "check --bogus", "dump --pose", "check a b"}) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"",
+         "skeleton-cli: error: a command is required: check, dump or render (see "
+         "'skeleton-cli --help')\n"},
+        {"frobnicate",
+         "skeleton-cli: error: unknown command 'frobnicate': expected check, dump "
+         "or render (see 'skeleton-cli --help')\n"},
+        {"check --bogus",
+         "skeleton-cli: error: unexpected argument '--bogus' (see 'skeleton-cli "
+         "check --help')\n"},
+        {"dump --pose",
+         "skeleton-cli: error: --pose needs a value (see 'skeleton-cli dump "
+         "--help')\n"},
+        {"check a b",
+         "skeleton-cli: error: unexpected argument 'b' (see 'skeleton-cli check "
+         "--help')\n"},
+        {"dump - --pose -",
+         "skeleton-cli: error: FILE and --pose cannot both be '-': standard "
+         "input can be read once (see 'skeleton-cli dump --help')\n"},
+    };
+    for (const auto& [args, message] : cases) {
         const CliRun r = cli(args);
-        EXPECT_EQ(r.status, 2) << "'" << args << "'";
-        EXPECT_NE((r.out + r.err).find("Usage"), std::string::npos) << args;
+        EXPECT_TRUE(isUsageError(r)) << "'" << args << "'";
+        EXPECT_EQ(r.err, message) << "'" << args << "'";
     }
 }
 
@@ -175,28 +238,75 @@ TEST(CliRender, SizeRotateZoomAndPose) {
     EXPECT_EQ(image.height, 240);
 }
 
-TEST(CliRender, BadValuesAreExitOneWithAMessage) {
+// Every option's bad values: a usage error naming the option, the value and
+// its range, before any file is read or written.
+TEST(CliRender, BadValuesAreUsageErrorsNamingTheRange) {
     const std::string out = skeltest::tmpPath("never.png");
-    const std::pair<const char*, const char*> cases[] = {
-        {"--size 0x600", "--size '0x600' is invalid"},
-        {"--size -5x600", "is invalid"},
-        {"--size 20000x10", "each 1..16384"},
-        {"--size big", "expected WIDTHxHEIGHT"},
-        {"--size 800x600x2", "is invalid"},
-        {"--zoom 0", "--zoom must be from 0.02 to 50, as in the window"},
-        {"--zoom -2", "--zoom must be from"},
-        {"--zoom 0.019", "--zoom must be from"},
-        {"--zoom 50.1", "--zoom must be from"},
-        {"--zoom 1e30", "--zoom must be from"},
-        {"--zoom nan", "--zoom must be from"},
-        {"--rotate nan,0,0", "--rotate angles must be finite"},
+    const std::string size = "expected WIDTHxHEIGHT, each side 1 to 16384 pixels (e.g. 800x600)";
+    const std::string zoom = "expected a scale from 0.02 to 50, as in the window";
+    const std::string rotate = "expected X,Y,Z in degrees, each from -360 to 360";
+    const std::string pan = "expected X,Y in view units, each from -20 to 20";
+    const std::pair<const char*, std::string> cases[] = {
+        {"--size abc", "--size 'abc' is invalid: " + size},
+        {"--size big", "--size 'big' is invalid: " + size},
+        {"--size 800x600x2", "--size '800x600x2' is invalid: " + size},
+        {"--size 800x", "--size '800x' is invalid: " + size},
+        {"--size x600", "--size 'x600' is invalid: " + size},
+        {"--size 0x5", "--size '0x5' is out of range: " + size},
+        {"--size 0x600", "--size '0x600' is out of range: " + size},
+        {"--size -5x600", "--size '-5x600' is out of range: " + size},
+        {"--size 20000x10", "--size '20000x10' is out of range: " + size},
+        {"--size 16385x16384", "--size '16385x16384' is out of range: " + size},
+        {"--size 99999999999x1", "--size '99999999999x1' is out of range: " + size},
+        {"--zoom abc", "--zoom 'abc' is invalid: " + zoom},
+        {"--zoom 1,2", "--zoom '1,2' is invalid: " + zoom},
+        {"--zoom 0", "--zoom '0' is out of range: " + zoom},
+        {"--zoom -2", "--zoom '-2' is out of range: " + zoom},
+        {"--zoom 0.019", "--zoom '0.019' is out of range: " + zoom},
+        {"--zoom 50.1", "--zoom '50.1' is out of range: " + zoom},
+        {"--zoom 100", "--zoom '100' is out of range: " + zoom},
+        {"--zoom 1e30", "--zoom '1e30' is out of range: " + zoom},
+        {"--zoom 1e999", "--zoom '1e999' is out of range: " + zoom},
+        {"--zoom nan", "--zoom 'nan' is out of range: " + zoom},
+        {"--zoom inf", "--zoom 'inf' is out of range: " + zoom},
+        {"--rotate 1,2", "--rotate '1,2' is invalid: " + rotate},
+        {"--rotate 1,2,3,4", "--rotate '1,2,3,4' is invalid: " + rotate},
+        {"--rotate 1,,3", "--rotate '1,,3' is invalid: " + rotate},
+        {"--rotate a,b,c", "--rotate 'a,b,c' is invalid: " + rotate},
+        {"--rotate nan,0,0", "--rotate 'nan,0,0' is out of range: " + rotate},
+        {"--rotate 0,inf,0", "--rotate '0,inf,0' is out of range: " + rotate},
+        {"--rotate 0,0,361", "--rotate '0,0,361' is out of range: " + rotate},
+        {"--pan 1", "--pan '1' is invalid: " + pan},
+        {"--pan 1,2,3", "--pan '1,2,3' is invalid: " + pan},
+        {"--pan 1e30,0", "--pan '1e30,0' is out of range: " + pan},
+        {"--pan 0,-20.5", "--pan '0,-20.5' is out of range: " + pan},
+        {"--pan nan,0", "--pan 'nan,0' is out of range: " + pan},
     };
     for (const auto& [args, words] : cases) {
         const CliRun r = cli("render -o " + out + " " + args);
-        EXPECT_EQ(r.status, 1) << args << ": " << r.err;
-        EXPECT_NE(r.err.find(words), std::string::npos) << args << ": " << r.err;
+        EXPECT_TRUE(isUsageError(r)) << args;
+        EXPECT_EQ(r.err, "skeleton-cli: error: " + words + " (see 'skeleton-cli render --help')\n")
+            << args;
     }
+    // CLI11's own checks come out the same way.
+    for (const char* args : {"--zoom", "--size", "--rotate", "--pan", "--pose", "-o"}) {
+        const CliRun r = cli(std::string("render -o ") + out + " " + args);
+        EXPECT_TRUE(isUsageError(r)) << args;
+    }
+    const CliRun empty = cli("render -o ''");
+    EXPECT_TRUE(isUsageError(empty));
+    EXPECT_NE(empty.err.find("--output is empty"), std::string::npos) << empty.err;
     EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliRender, ValuesAtTheEndsOfEachRangeAreAccepted) {
+    const std::string out = skeltest::tmpPath("edges.png");
+    for (const char* args : {"--size 1x1 --zoom 0.02 --rotate -360,360,0 --pan -20,20",
+                             "--size 16384x1 --zoom 50", "--size 1x16384 --rotate=-10,0,0"}) {
+        const CliRun r = cli("render -o " + out + " " + args);
+        EXPECT_EQ(r.status, 0) << args << ": " << r.err;
+        EXPECT_EQ(r.err, "") << args;
+    }
 }
 
 TEST(CliRender, UnwritableOutputNamesThePath) {
@@ -228,4 +338,196 @@ TEST(CliRender, MissingOutputIsUsage) {
     const CliRun r = cli("render");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--output is required"), std::string::npos) << r.err;
+}
+
+// ---- Inputs: standard input, pipes, and what is refused.
+
+TEST(CliInput, DashPipesAndDevStdinAreRead) {
+    const std::string path = skeltest::dataPath("human.skel");
+    const std::string summary = ": 13 joints, 12 bones, depth 5, root joint 0\n";
+    const CliRun dash = piped("cat " + path + " |", "check -");
+    EXPECT_EQ(dash.status, 0) << dash.err;
+    EXPECT_EQ(dash.out, "<stdin>" + summary);
+    const CliRun redirected = cli("check - < " + path);
+    EXPECT_EQ(redirected.out, "<stdin>" + summary) << redirected.err;
+    const CliRun devStdin = piped("cat " + path + " |", "check /dev/stdin");
+    EXPECT_EQ(devStdin.status, 0) << devStdin.err;
+    EXPECT_EQ(devStdin.out, "/dev/stdin" + summary);
+    const CliRun devStdinFile = cli("check /dev/stdin < " + path);
+    EXPECT_EQ(devStdinFile.out, "/dev/stdin" + summary) << devStdinFile.err;
+    // Process substitution: a pipe named /dev/fd/N.
+    const CliRun substituted = piped("bash -c '", std::string("check <(cat ") + path + ")'");
+    EXPECT_EQ(substituted.status, 0) << substituted.err;
+    EXPECT_NE(substituted.out.find("/dev/fd/"), std::string::npos) << substituted.out;
+    EXPECT_NE(substituted.out.find(summary), std::string::npos) << substituted.out;
+}
+
+TEST(CliInput, APoseFromStandardInput) {
+    const std::string skel = skeltest::dataPath("human.skel");
+    const CliRun fromFile =
+        cli("dump " + skel + " --pose " + skeltest::dataPath("poses/human-wave.pose"));
+    const CliRun fromPipe = piped("cat " + skeltest::dataPath("poses/human-wave.pose") + " |",
+                                  "dump " + skel + " --pose -");
+    ASSERT_EQ(fromPipe.status, 0) << fromPipe.err;
+    EXPECT_EQ(fromPipe.out, fromFile.out);
+    const CliRun bad = piped("printf '40 0 0 0\\n' |", "dump --pose -");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_EQ(bad.err,
+              "<stdin>:1: error: joint index 40 is out of range: the skeleton has 13 "
+              "joints (0..12)\n");
+}
+
+TEST(CliInput, BadStreamsNameTheirLine) {
+    const CliRun r = piped("printf '0 0 0 -1\\n0 0 x 0\\n' |", "check -");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "<stdin>:2: error: field 3 (tz) 'x' is not a number\n");
+    const CliRun nul = piped("printf '0 0 0 -1\\n\\n0 1\\0 0 0\\n' |", "check -");
+    EXPECT_EQ(nul.status, 1);
+    EXPECT_EQ(nul.err, "<stdin>:3: error: NUL byte in line: this is not a text file\n");
+}
+
+TEST(CliInput, DevicesAndDirectoriesAreRefusedAtOnce) {
+    const CliRun zero = cli("check /dev/zero");
+    EXPECT_EQ(zero.status, 1);
+    EXPECT_EQ(zero.err,
+              "/dev/zero: error: cannot read: it is a character device, not a regular "
+              "file\n");
+    // Standard input that never ends: stopped at its first chunk.
+    const CliRun zeroStdin = cli("check - < /dev/zero");
+    EXPECT_EQ(zeroStdin.status, 1);
+    EXPECT_EQ(zeroStdin.err, "<stdin>:1: error: NUL byte in line: this is not a text file\n");
+    const CliRun dir = cli("check " + skeltest::tmpDir());
+    EXPECT_EQ(dir.status, 1);
+    EXPECT_EQ(dir.err,
+              skeltest::tmpDir() + ": error: cannot read: it is a directory, not a regular file\n");
+    const CliRun pose = cli("dump --pose /dev/zero");
+    EXPECT_EQ(pose.status, 1);
+    EXPECT_NE(pose.err.find("/dev/zero: error: cannot read: it is a character device"),
+              std::string::npos)
+        << pose.err;
+}
+
+TEST(CliInput, AFileOfZerosIsRejectedAtLineOne) {
+    // 300 MB, sparse: rejected at its first chunk, not read whole.
+    const std::string path = skeltest::tmpPath("zeros.skel");
+    std::filesystem::remove(path);
+    { std::ofstream(path, std::ios::binary); }
+    std::filesystem::resize_file(path, std::uintmax_t{300} << 20);
+    const CliRun r = cli("check " + path);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, path + ":1: error: NUL byte in line: this is not a text file\n");
+    std::filesystem::remove(path);
+}
+
+// ---- Outputs: by kind of path.
+
+TEST(CliOutput, ASymlinkIsWrittenThroughAndKept) {
+    const std::string real = skeltest::writeTmp("real.png", "old");
+    const std::string link = skeltest::tmpPath("link.png");
+    std::filesystem::remove(link);
+    std::filesystem::create_symlink("real.png", link);
+    const CliRun r = cli("render --size 64x48 -o " + link);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, link + "\n");
+    EXPECT_TRUE(std::filesystem::is_symlink(link));
+    EXPECT_EQ(std::filesystem::read_symlink(link), "real.png");
+    EXPECT_TRUE(isPng(skeltest::readAll(real)));
+}
+
+TEST(CliOutput, DevNullIsWrittenIntoAndStaysADevice) {
+    const CliRun r = cli("render --size 64x48 -o /dev/null");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "/dev/null\n");
+    EXPECT_TRUE(isCharDevice("/dev/null"));
+    const CliRun full = cli("render --size 64x48 -o /dev/full");
+    EXPECT_EQ(full.status, 1);
+    EXPECT_EQ(full.err, "/dev/full: error: is a character device, not a file\n");
+    EXPECT_TRUE(isCharDevice("/dev/full"));
+}
+
+TEST(CliOutput, DashAndDevStdoutWriteThePngToStandardOutput) {
+    for (const char* path : {"-", "/dev/stdout"}) {
+        const CliRun r = cli(std::string("render --size 64x48 -o ") + path);
+        ASSERT_EQ(r.status, 0) << path << ": " << r.err;
+        EXPECT_TRUE(isPng(r.out)) << path;  // The PNG alone: no path after it.
+        const std::string file = skeltest::writeTmp("from-stdout.png", r.out);
+        skel::Image image;
+        skel::Diagnostic d;
+        ASSERT_TRUE(skel::readPng(file, image, d)) << d.str();
+        EXPECT_EQ(image.width, 64);
+        EXPECT_EQ(image.height, 48);
+    }
+    EXPECT_FALSE(std::filesystem::exists("-"));
+    // Standard output sent to /dev/null: written into, still the device.
+    const CliRun toNull = cli("render --size 64x48 -o /dev/stdout > /dev/null");
+    EXPECT_EQ(toNull.status, 0) << toNull.err;
+    EXPECT_TRUE(isCharDevice("/dev/null"));
+    EXPECT_TRUE(std::filesystem::is_symlink("/dev/stdout"));
+    // Standard output sent to a file: the file is the PNG.
+    const std::string file = skeltest::tmpPath("redirected.png");
+    const CliRun toFile = cli("render --size 64x48 -o /dev/stdout > " + file);
+    EXPECT_EQ(toFile.status, 0) << toFile.err;
+    EXPECT_TRUE(isPng(skeltest::readAll(file)));
+}
+
+TEST(CliOutput, ADirectoryOrAFifoIsRefusedByKind) {
+    const std::string dir = skeltest::tmpPath("out.png");
+    std::filesystem::create_directories(dir);
+    const CliRun r = cli("render --size 64x48 -o " + dir);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, dir + ": error: is a directory, not a file\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_TRUE(std::filesystem::is_directory(dir));
+
+    const std::string fifo = skeltest::tmpPath("fifo.png");
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const CliRun f = cli("render --size 64x48 -o " + fifo);  // No reader: must not block.
+    EXPECT_EQ(f.status, 1);
+    EXPECT_EQ(f.err, fifo + ": error: is a FIFO (named pipe), not a file\n");
+    EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+// ---- dump's bytes, and the largest size.
+
+TEST(CliDump, OutputIsExactlyNlohmannsDumpOfTheSameDocument) {
+    for (const std::string& args :
+         {std::string(""), skeltest::dataPath("snake.skel") + " --pose " +
+                               skeltest::dataPath("poses/snake-coil.pose")}) {
+        const CliRun r = cli("dump " + args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(nlohmann::ordered_json::parse(r.out).dump() + "\n", r.out) << args;
+    }
+    const CliRun one = cli("dump " + skeltest::writeTmp("one.skel", "0 0 0 -1\n"));
+    EXPECT_EQ(one.out,
+              "{\"joints\":[{\"index\":0,\"parent\":-1,\"world\":[1.0,0.0,0.0,0.0,0.0,1.0,0.0,"
+              "0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0]}],\"bones\":[]}\n");
+}
+
+// The largest image the renderer takes (drawn in tiles; about 30 s on
+// llvmpipe with two cores): the whole of it is drawn, seams included.
+TEST(CliRender, TheLargestSizeRenders) {
+    const std::string out = skeltest::tmpPath("largest.png");
+    const CliRun r = cli("render --size 16384x16384 -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    skel::Image image;
+    skel::Diagnostic d;
+    ASSERT_TRUE(skel::readPng(out, image, d)) << d.str();
+    std::filesystem::remove(out);
+    ASSERT_EQ(image.width, 16384);
+    ASSERT_EQ(image.height, 16384);
+    // Background (0.95 grey) at the corners and either side of a tile's
+    // edge, and the green skeleton drawn.
+    for (const auto& [x, y] :
+         {std::pair{0, 0}, {16383, 0}, {0, 16383}, {16383, 16383}, {4095, 100}, {4096, 100}}) {
+        EXPECT_EQ(image.pixel(x, y)[0], 242) << x << "," << y;
+    }
+    std::size_t skeletonPixels = 0;
+    for (int y = 0; y < image.height; y += 7) {
+        for (int x = 0; x < image.width; x += 7) {
+            const std::uint8_t* p = image.pixel(x, y);
+            skeletonPixels += p[1] > p[0] + 40;
+        }
+    }
+    EXPECT_GT(skeletonPixels, 1000u);
 }
