@@ -51,4 +51,12 @@ bool isStandardOutput(const std::string& path);
 // naming `path` as given, and any old file is left as it was.
 bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag);
 
+// Makes `dir` a folder to write files into: an existing directory (links
+// followed), or a new one (its parent must exist). Anything else is refused,
+// naming its kind.
+bool makeOutputDirectory(const std::string& dir, Diagnostic& diag);
+
+// `dir` and `name` joined by one slash.
+std::string joinPath(const std::string& dir, const std::string& name);
+
 }  // namespace skel

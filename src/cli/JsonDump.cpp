@@ -72,10 +72,16 @@ bool dumpJson(const SkeletalModel& model, std::FILE* out) {
     Writer w(out);
     w.text("{\"joints\":[");
     for (std::size_t i = 0; i < model.jointCount(); ++i) {
+        const Joint& joint = *model.joints()[i];
         w.text(i == 0 ? "{\"index\":" : ",{\"index\":");
         w.integer(static_cast<long long>(i));
+        w.text(",\"name\":");
+        // nlohmann escapes the name; bytes that are not UTF-8 become U+FFFD.
+        w.text(nlohmann::json(joint.name).dump(-1, ' ', false,
+                                                nlohmann::json::error_handler_t::replace));
         w.text(",\"parent\":");
         w.integer(model.parent(static_cast<int>(i)));
+        w.text(joint.endSite ? ",\"end_site\":true" : ",\"end_site\":false");
         w.text(",\"world\":");
         w.matrix(model.jointMatList[i]);
         w.text("}");

@@ -1,7 +1,8 @@
 // `skeleton-cli dump`'s JSON, written as it goes: memory does not grow with
 // the output, which is hundreds of bytes per joint.
 //
-// {"joints":[{"index":i,"parent":p,"world":[16 numbers]},...],
+// {"joints":[{"index":i,"name":"...","parent":p,"end_site":false,
+//   "world":[16 numbers]},...],
 //  "bones":[{"parent":p,"child":c,"world":[16 numbers]},...]} and a newline,
 // on one line, matrices column-major. Each number is the float's shortest
 // round-trip text read as a double and printed as nlohmann::json prints that

@@ -1,6 +1,7 @@
 #include "cli/Options.h"
 
 #include <charconv>
+#include <string_view>
 #include <cmath>
 #include <vector>
 
@@ -62,6 +63,68 @@ std::string sizeExpected(int maxSide) {
 }
 
 }  // namespace
+
+namespace {
+
+// A whole non-negative decimal integer within an int.
+bool parseIndex(std::string_view text, int& out) {
+    const char* end = text.data() + text.size();
+    const auto r = std::from_chars(text.data(), end, out);
+    return !text.empty() && r.ec == std::errc() && r.ptr == end && out >= 0;
+}
+
+}  // namespace
+
+std::string parseMoment(const MomentText& text, Moment& out) {
+    const int given = !text.frame.empty() + !text.time.empty() + !text.frames.empty();
+    if (given > 1) {
+        return "--frame, --time and --frames choose the same thing: give one of them";
+    }
+    if (!text.frame.empty()) {
+        if (!parseIndex(text.frame, out.frame)) {
+            return "--frame '" + text.frame + "' is invalid: expected a frame number, 0 or more";
+        }
+        out.kind = Moment::Kind::kFrame;
+    }
+    if (!text.time.empty()) {
+        std::vector<float> t;
+        if (const Parsed p = parseNumbers(text.time, 1, 0.0f, 1e9f, t); p != Parsed::Good) {
+            return message("--time", text.time, p, "seconds from the first frame, 0 or more");
+        }
+        out.kind = Moment::Kind::kTime;
+        out.time = t[0];
+    }
+    if (!text.frames.empty()) {
+        const std::string& s = text.frames;
+        const auto colon = s.find(':');
+        const auto second = colon == std::string::npos ? colon : s.find(':', colon + 1);
+        const std::string_view view(s);
+        bool ok = colon != std::string::npos &&
+                  parseIndex(view.substr(0, colon), out.frame) &&
+                  parseIndex(view.substr(colon + 1, second == std::string::npos
+                                                        ? std::string::npos
+                                                        : second - colon - 1),
+                             out.last);
+        out.step = 1;
+        if (ok && second != std::string::npos) {
+            ok = parseIndex(view.substr(second + 1), out.step) && out.step >= 1;
+        }
+        if (!ok || out.last < out.frame) {
+            return "--frames '" + s +
+                   "' is invalid: expected FIRST:LAST or FIRST:LAST:STEP, frame numbers with "
+                   "FIRST <= LAST and STEP >= 1 (e.g. 0:299)";
+        }
+        out.kind = Moment::Kind::kSequence;
+    }
+    if (text.up == "y" || text.up == "Y") {
+        out.up = render::UpAxis::kY;
+    } else if (text.up == "z" || text.up == "Z") {
+        out.up = render::UpAxis::kZ;
+    } else {
+        return "--up '" + text.up + "' is invalid: expected y or z";
+    }
+    return "";
+}
 
 std::string sizeError(const std::string& text, int maxSide) {
     return message("--size", text, Parsed::OutOfRange, sizeExpected(maxSide));

@@ -41,6 +41,28 @@ struct RenderSettings {
     render::ViewState view;
 };
 
+// Which moment of a clip a command shows, as typed: --frame N or --time T
+// (at most one), or for render --frames A:B[:STEP]; and --up.
+struct MomentText {
+    std::string frame;
+    std::string time;
+    std::string frames;
+    std::string up = "y";
+};
+
+struct Moment {
+    enum class Kind { kFirstFrame, kFrame, kTime, kSequence };
+    Kind kind = Kind::kFirstFrame;
+    int frame = 0;      // kFrame; kSequence: the first
+    int last = 0;       // kSequence: the last, included
+    int step = 1;       // kSequence
+    double time = 0.0;  // kTime, in seconds
+    render::UpAxis up = render::UpAxis::kY;
+};
+
+// Checks the moment's options as text. "" when good, else the usage message.
+std::string parseMoment(const MomentText& text, Moment& out);
+
 // Checks every option and fills `out`. Returns "" when all are good, or the
 // usage message of the first bad one, which names its range. The size is
 // checked against headless::kMaxImageSize; the renderer's own limit may be

@@ -1,4 +1,4 @@
-// skeleton-cli: check, dump and render .skel files from the shell.
+// skeleton-cli: check, dump, render and convert skeletons (.skel, BVH) from the shell.
 //
 // Exit status: 0 success; 1 bad input, reported as FILE[:LINE[:COL]]: error:
 // WHAT; 2 bad usage, reported on one line as skeleton-cli: error: WHAT.
@@ -19,11 +19,14 @@
 #include <regex>
 #include <string>
 
+#include "cli/FrameWriter.h"
 #include "cli/JsonDump.h"
 #include "cli/Options.h"
 #include "headless/OffscreenRender.h"
 #include "image/Image.h"
+#include "skeleton/BvhFile.h"
 #include "skeleton/DefaultSkeleton.h"
+#include "skeleton/Export.h"
 #include "skeleton/Files.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -54,9 +57,9 @@ std::string checkInputs(const Inputs& in) {
     return "";
 }
 
-// Reads the skeleton and the pose into `model`, which then has its matrices.
-// Prints the error and returns false when either fails.
-bool loadInputs(const Inputs& in, SkeletalModel& model) {
+// Reads the skeleton into `model` (its matrices computed), printing its
+// warnings. Prints the error and returns false when it fails.
+bool loadSkeletonInput(const Inputs& in, SkeletalModel& model) {
     skel::Diagnostic diag;
     bool ok = true;
     if (in.skelPath.empty()) {
@@ -67,15 +70,63 @@ bool loadInputs(const Inputs& in, SkeletalModel& model) {
         ok = skel::readTextFile(in.skelPath, skel::kMaxFileBytes, text, diag) &&
              model.loadSkeletonFromText(text, skel::inputName(in.skelPath), &diag);
     }
-    if (ok && !in.posePath.empty()) {
-        std::string text;
-        ok = skel::readTextFile(in.posePath, skel::kMaxPoseFileBytes, text, diag) &&
-             model.loadPoseFromText(text, skel::inputName(in.posePath), &diag);
-    }
     if (!ok) {
         std::cerr << diag.str() << '\n';
+        return false;
     }
-    return ok;
+    for (const std::string& warning : model.loadWarnings()) {
+        std::cerr << warning << '\n';
+    }
+    return true;
+}
+
+// Samples the moment a command asked for (not a sequence). Prints the error
+// and returns false when the clip has no such frame or time.
+bool applyMoment(const skel::cli::Moment& moment, SkeletalModel& model) {
+    using Kind = skel::cli::Moment::Kind;
+    skel::Diagnostic diag;
+    const skel::Clip& clip = model.clip();
+    if (moment.kind == Kind::kFrame && !(moment.frame == 0 && clip.empty()) &&
+        !model.setFrame(moment.frame, &diag)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    if (moment.kind == Kind::kTime) {
+        if (!(moment.time <= clip.duration())) {
+            char lasts[64];
+            std::snprintf(lasts, sizeof lasts, "%g", clip.duration());
+            std::cerr << model.sourceName() << ": error: time " << moment.time
+                      << " s is out of range: "
+                      << (clip.empty() ? std::string("the model has no motion (only time 0)")
+                                       : "the clip lasts " + std::string(lasts) + " s (0.." +
+                                             lasts + ")")
+                      << '\n';
+            return false;
+        }
+        model.setTime(moment.time);
+    }
+    return true;
+}
+
+// Applies the pose file, if any. Prints the error and returns false when it
+// fails.
+bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
+    if (in.posePath.empty()) {
+        return true;
+    }
+    skel::Diagnostic diag;
+    std::string text;
+    if (!skel::readTextFile(in.posePath, skel::kMaxPoseFileBytes, text, diag) ||
+        !model.loadPoseFromText(text, skel::inputName(in.posePath), &diag)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    return true;
+}
+
+// The skeleton, at the moment asked for, with the pose applied.
+bool loadInputs(const Inputs& in, const skel::cli::Moment& moment, SkeletalModel& model) {
+    return loadSkeletonInput(in, model) && applyMoment(moment, model) && loadPoseInput(in, model);
 }
 
 // "1 joint", "2 joints", "0 bones".
@@ -83,23 +134,42 @@ std::string counted(std::size_t n, const char* noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+// A number as %g prints it: "0.0083333", "22.925".
+std::string g(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 int runCheck(const Inputs& in) {
     SkeletalModel model;
-    if (!loadInputs(in, model)) {
+    if (!loadSkeletonInput(in, model)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
               << counted(model.boneCount(), "bone") << ", depth " << model.maxDepth()
-              << ", root joint " << model.rootIndex() << '\n';
+              << ", root joint " << model.rootIndex();
+    if (model.format() == SkeletalModel::Format::kBvh) {
+        std::size_t ends = 0;
+        for (const Joint* j : model.joints()) {
+            ends += j->endSite ? 1 : 0;
+        }
+        const skel::Clip& clip = model.clip();
+        std::cout << " (" << model.jointName(model.rootIndex()) << "); "
+                  << counted(ends, "End Site") << ", " << counted(static_cast<std::size_t>(clip.channelCount), "channel")
+                  << ", " << counted(static_cast<std::size_t>(clip.frameCount), "frame")
+                  << " of " << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime)
+                  << " fps), " << g(clip.duration()) << " s";
+    }
+    std::cout << '\n';
     return 0;
 }
 
-int runDump(const Inputs& in) {
+int runDump(const Inputs& in, const skel::cli::Moment& moment) {
     SkeletalModel model;
-    if (!loadInputs(in, model)) {
+    if (!loadInputs(in, moment, model)) {
         return kExitInput;
     }
-    model.computeTransforms();  // A pose or a load may already have.
     if (!skel::cli::dumpJson(model, stdout)) {
         std::cerr << skel::kStdoutName << ": error: cannot write: " << std::strerror(errno) << '\n';
         return kExitInput;
@@ -107,15 +177,11 @@ int runDump(const Inputs& in) {
     return 0;
 }
 
-int runRender(const Inputs& in, const std::string& output,
-              const skel::cli::RenderSettings& settings) {
-    SkeletalModel model;
-    if (!loadInputs(in, model)) {
-        return kExitInput;
-    }
-    model.computeTransforms();
+// The renderer, ready, with the size checked against what it can draw.
+// Prints the error and returns its exit status, or 0.
+int startRenderer(skel::headless::OffscreenRenderer& renderer,
+                  const skel::cli::RenderSettings& settings) {
     std::string error;
-    skel::headless::OffscreenRenderer renderer;
     if (!renderer.init(&error)) {
         std::cerr << "skeleton-cli: error: " << error << '\n';
         return kExitInput;
@@ -124,9 +190,23 @@ int runRender(const Inputs& in, const std::string& output,
     if (settings.width > maxSize || settings.height > maxSize) {
         return usageError(skel::cli::sizeError(settings.sizeText, maxSize), "render");
     }
+    return 0;
+}
+
+int runRender(const Inputs& in, const skel::cli::Moment& moment, const std::string& output,
+              const skel::cli::RenderSettings& settings) {
+    SkeletalModel model;
+    if (!loadInputs(in, moment, model)) {
+        return kExitInput;
+    }
+    skel::headless::OffscreenRenderer renderer;
+    if (const int status = startRenderer(renderer, settings)) {
+        return status;
+    }
+    std::string error;
     skel::Image image;
     if (!renderer.render(model, settings.view, settings.width, settings.height,
-                         skel::render::Style{}, image, &error)) {
+                         skel::render::Style{}, image, &error, -1, moment.up)) {
         std::cerr << "skeleton-cli: error: " << error << '\n';
         return kExitInput;
     }
@@ -141,6 +221,91 @@ int runRender(const Inputs& in, const std::string& output,
     return 0;
 }
 
+// render --frames A:B[:STEP] -o DIR: one PNG a frame, DIR/frame_00000.png
+// and on, numbered by frame. One context renders every frame while a second
+// thread encodes and writes the one before.
+int runRenderSequence(const Inputs& in, const skel::cli::Moment& moment, const std::string& dir,
+                      const skel::cli::RenderSettings& settings) {
+    SkeletalModel model;
+    if (!loadSkeletonInput(in, model) || !loadPoseInput(in, model)) {
+        return kExitInput;
+    }
+    const skel::Pose pose = model.pose();
+    const int frames = std::max(1, model.clip().frameCount);
+    if (moment.last >= frames) {
+        std::cerr << model.sourceName() << ": error: --frames " << moment.frame << ":"
+                  << moment.last << " is out of range: "
+                  << (model.clip().empty()
+                          ? std::string("the model has no motion (only frame 0)")
+                          : "the clip has " + std::to_string(frames) + " frames (0.." +
+                                std::to_string(frames - 1) + ")")
+                  << '\n';
+        return kExitInput;
+    }
+    skel::Diagnostic diag;
+    if (!skel::makeOutputDirectory(dir, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    skel::headless::OffscreenRenderer renderer;
+    if (const int status = startRenderer(renderer, settings)) {
+        return status;
+    }
+    skel::cli::FrameWriter writer;
+    std::string error;
+    int written = 0;
+    for (int f = moment.frame; f <= moment.last; f += moment.step) {
+        if (!model.clip().empty()) {
+            model.setFrame(f);
+            if (!in.posePath.empty()) {
+                model.applyPose(pose);
+            }
+        }
+        skel::Image image;
+        if (!renderer.render(model, settings.view, settings.width, settings.height,
+                             skel::render::Style{}, image, &error, -1, moment.up)) {
+            std::cerr << "skeleton-cli: error: " << error << '\n';
+            return kExitInput;
+        }
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", f);
+        if (!writer.write(skel::joinPath(dir, name), std::move(image))) {
+            break;
+        }
+        ++written;
+    }
+    if (!writer.finish(diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    std::cout << dir << ": " << counted(static_cast<std::size_t>(written), "frame") << '\n';
+    return 0;
+}
+
+// convert IN -o OUT.bvh: a BVH file of the model, written atomically.
+int runConvert(const Inputs& in, const skel::cli::Moment& moment, const std::string& output) {
+    SkeletalModel model;
+    if (!loadInputs(in, moment, model)) {
+        return kExitInput;
+    }
+    // A BVH goes out as read, unless a pose or a moment picks one frame.
+    const bool oneFrame = !in.posePath.empty() || moment.kind != skel::cli::Moment::Kind::kFirstFrame;
+    skel::SkelData data;
+    skel::Clip clip;
+    skel::exportRecords(model,
+                        oneFrame ? skel::ExportMotion::kCurrentPose : skel::ExportMotion::kAsLoaded,
+                        data, clip);
+    skel::Diagnostic diag;
+    if (!skel::writeFileAtomically(output, skel::formatBvh(data, clip), diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    if (!skel::isStandardOutput(output)) {
+        std::cout << output << '\n';
+    }
+    return 0;
+}
+
 // CLI11's message on one line, in this program's words where they differ.
 std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
     std::string what = e.what();
@@ -150,9 +315,9 @@ std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
     }
     if (what.rfind("A subcommand is required", 0) == 0) {
         if (argc > 1 && argv[1][0] != '-') {
-            return std::string("unknown command '") + argv[1] + "': expected check, dump or render";
+            return std::string("unknown command '") + argv[1] + "': expected check, dump, render or convert";
         }
-        return "a command is required: check, dump or render";
+        return "a command is required: check, dump, render or convert";
     }
     // "--pose: 1 required TEXT missing"
     static const std::regex missing("^(\\S+): [0-9]+ required \\S+ missing$");
@@ -183,34 +348,66 @@ std::string failingCommand(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"skeleton-cli: check, dump and render hierarchical skeletons (.skel files)."};
+    CLI::App app{
+        "skeleton-cli: check, dump, render and convert hierarchical skeletons (.skel and BVH "
+        "files)."};
     app.require_subcommand(1);
     const std::string fileHelp =
-        "Skeleton file, or - for standard input (default: the built-in 13-joint human figure)";
-    const std::string poseHelp = "Pose file (.pose) to apply first, or - for standard input";
+        "Skeleton file (.skel or .bvh, told apart by content), or - for standard input "
+        "(default: the built-in 13-joint human figure)";
+    const std::string poseHelp =
+        "Pose file (.pose) to apply after the frame is sampled, or - for standard input";
+    const std::string frameHelp = "Frame of the clip, from 0 (default 0)";
+    const std::string timeHelp = "Time in seconds from the first frame (interpolated)";
 
     Inputs inputs;
-    CLI::App* check = app.add_subcommand("check", "Validate a .skel file and print a summary line");
+    skel::cli::MomentText momentText;
+    const auto addMoment = [&](CLI::App* command) {
+        command->add_option("--frame", momentText.frame, frameHelp);
+        command->add_option("--time", momentText.time, timeHelp);
+    };
+
+    CLI::App* check = app.add_subcommand(
+        "check", "Validate a skeleton file and print a summary line (for BVH: its motion too)");
     check->add_option("FILE", inputs.skelPath, fileHelp);
 
     CLI::App* dump = app.add_subcommand(
         "dump", "Print every joint's and bone's world matrix as JSON (column-major)");
     dump->add_option("FILE", inputs.skelPath, fileHelp);
     dump->add_option("--pose", inputs.posePath, poseHelp);
+    addMoment(dump);
 
     std::string output;
     skel::cli::RenderText renderText;
     CLI::App* render = app.add_subcommand(
         "render", "Render to a PNG headless (OSMesa, no display needed); prints the PNG's path");
     render->add_option("FILE", inputs.skelPath, fileHelp);
-    render->add_option("-o,--output", output, "PNG file to write, or - for standard output")
+    render
+        ->add_option("-o,--output", output,
+                     "PNG file to write, or - for standard output; with --frames, a folder")
         ->required();
     render->add_option("--pose", inputs.posePath, poseHelp);
+    addMoment(render);
+    render->add_option("--frames", momentText.frames,
+                       "Frames FIRST:LAST[:STEP] (LAST included), one PNG each in the --output "
+                       "folder: frame_00000.png, ...");
+    render->add_option("--up", momentText.up, "The figure's up axis, y or z (BVH figures)")
+        ->capture_default_str();
     render->add_option("--size", renderText.size, skel::cli::kSizeHelp)->capture_default_str();
     render->add_option("--rotate", renderText.rotate, skel::cli::kRotateHelp)
         ->capture_default_str();
     render->add_option("--zoom", renderText.zoom, skel::cli::kZoomHelp)->capture_default_str();
     render->add_option("--pan", renderText.pan, skel::cli::kPanHelp)->capture_default_str();
+
+    CLI::App* convert = app.add_subcommand(
+        "convert",
+        "Write the skeleton and its motion as BVH: a .bvh as read, a .skel (or a --pose, "
+        "--frame or --time) as one frame");
+    convert->add_option("FILE", inputs.skelPath, fileHelp)->required();
+    convert->add_option("-o,--output", output, "BVH file to write, or - for standard output")
+        ->required();
+    convert->add_option("--pose", inputs.posePath, poseHelp);
+    addMoment(convert);
 
     try {
         app.parse(argc, argv);
@@ -223,25 +420,39 @@ int main(int argc, char** argv) {
     }
 
     const CLI::App* command = app.get_subcommands().front();
+    const std::string name = command->get_name();
     if (const std::string why = checkInputs(inputs); !why.empty()) {
-        return usageError(why, command->get_name());
+        return usageError(why, name);
+    }
+    skel::cli::Moment moment;
+    if (const std::string why = skel::cli::parseMoment(momentText, moment); !why.empty()) {
+        return usageError(why, name);
     }
     if (command == check) {
         return runCheck(inputs);
     }
     if (command == dump) {
-        return runDump(inputs);
+        return runDump(inputs, moment);
+    }
+    if (output.empty()) {
+        return usageError("--output is empty: give a file name, or - for standard output", name);
+    }
+    if (command == convert) {
+        return runConvert(inputs, moment, output);
     }
     skel::cli::RenderSettings settings;
     if (const std::string why = skel::cli::parseRender(renderText, settings); !why.empty()) {
         return usageError(why, "render");
     }
-    if (output.empty()) {
-        return usageError("--output is empty: give a file name, or - for standard output",
-                          "render");
+    if (moment.kind == skel::cli::Moment::Kind::kSequence) {
+        if (skel::isStandardOutput(output)) {
+            return usageError("--frames writes one PNG a frame: --output must be a folder",
+                              "render");
+        }
+        return runRenderSequence(inputs, moment, output, settings);
     }
     if (skel::isStandardOutput(output) && ::isatty(STDOUT_FILENO)) {
         return usageError("will not write a PNG to a terminal: redirect standard output", "render");
     }
-    return runRender(inputs, output, settings);
+    return runRender(inputs, moment, output, settings);
 }

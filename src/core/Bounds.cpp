@@ -45,12 +45,14 @@ Bounds currentBounds(const SkeletalModel& model) {
     return b;
 }
 
-Bounds clipBounds(const SkeletalModel& model) {
+Bounds clipBounds(const SkeletalModel& model, int frame) {
     if (model.clip().empty() || !model.rootJoint()) {
-        return currentBounds(model);
+        return restBounds(model);
     }
     Bounds b;
-    for (int f = 0; f < model.clip().frameCount; ++f) {
+    const int first = frame < 0 ? 0 : frame;
+    const int last = frame < 0 ? model.clip().frameCount - 1 : frame;
+    for (int f = first; f <= last; ++f) {
         addFrame(*model.rootJoint(), glm::mat4(1.0f), model.clip().frame(f), b);
     }
     return b;

@@ -326,4 +326,25 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, Dia
     return fail(&diag, path, 0, "is " + kindOf(st.st_mode) + ", not a file");
 }
 
+bool makeOutputDirectory(const std::string& dir, Diagnostic& diag) {
+    if (dir.empty()) {
+        return fail(&diag, "(empty)", 0, "no folder name given");
+    }
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) == 0) {
+        return S_ISDIR(st.st_mode) ||
+               fail(&diag, dir, 0,
+                    "is " + (S_ISREG(st.st_mode) ? std::string("a file") : kindOf(st.st_mode)) +
+                        ", not a folder to write into");
+    }
+    if (::mkdir(dir.c_str(), 0777) != 0) {
+        return fail(&diag, dir, 0, "cannot make the folder: " + errorText(errno));
+    }
+    return true;
+}
+
+std::string joinPath(const std::string& dir, const std::string& name) {
+    return !dir.empty() && dir.back() == '/' ? dir + name : dir + "/" + name;
+}
+
 }  // namespace skel

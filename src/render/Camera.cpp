@@ -38,11 +38,11 @@ Fit fitFor(const SkeletalModel& model, UpAxis up) {
     if (model.format() == SkeletalModel::Format::kSkel || model.empty()) {
         return Fit{};
     }
-    const glm::vec3 rest = skel::restBounds(model).size();
+    const glm::vec3 first = skel::clipBounds(model, 0).size();
     const int vertical = up == UpAxis::kZ ? 2 : 1;
     glm::vec3 centre = skel::currentBounds(model).center();
     centre[vertical] = skel::clipBounds(model).center()[vertical];
-    return fitToAssignmentFigure(std::max({rest.x, rest.y, rest.z}), centre, up);
+    return fitToAssignmentFigure(std::max({first.x, first.y, first.z}), centre, up);
 }
 
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot) {

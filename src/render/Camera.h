@@ -63,10 +63,12 @@ enum class UpAxis { kY, kZ };
 Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up);
 
 // The fit a model is drawn with: the identity for .skel. A BVH figure is
-// sized by the largest side of its rest pose's box (rest poses stand up, lie
-// along an axis or spread their arms), and centred on its current pose
-// across the up axis and on its whole clip's box along it, so that a
-// sequence of frames follows the figure and keeps the ground still.
+// sized by the largest side of its box in the clip's first frame (the rest
+// pose without a clip): rest poses in the wild may lie along an axis or
+// leave the hips far from the root, as Bandai-Namco's do, and a figure
+// stands, walks or spreads its arms to about its height. It is centred on
+// its current pose across the up axis and on its whole clip's box along it,
+// so that a sequence of frames follows the figure and keeps the ground still.
 Fit fitFor(const SkeletalModel& model, UpAxis up);
 
 // The model matrix: T(pan) * T(pivot) * R * S(zoom) * T(-pivot).

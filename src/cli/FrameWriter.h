@@ -1,0 +1,49 @@
+// FrameWriter: writes the PNGs of a frame sequence on a thread of its own, so
+// that encoding one frame overlaps rendering the next and both cores work.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "image/Image.h"
+#include "skeleton/Diagnostic.h"
+
+namespace skel::cli {
+
+class FrameWriter {
+  public:
+    FrameWriter();
+    ~FrameWriter();  // Writes what is queued, then stops.
+    FrameWriter(const FrameWriter&) = delete;
+    FrameWriter& operator=(const FrameWriter&) = delete;
+
+    // Queues `image` for `path` (skel::writePng), waiting while kQueued
+    // images are already waiting. False once a write has failed.
+    bool write(std::string path, Image image);
+
+    // Waits until every queued image is written. False, with the first
+    // failure in `diag`, when any write failed.
+    bool finish(Diagnostic& diag);
+
+  private:
+    static constexpr std::size_t kQueued = 2;
+    struct Job {
+        std::string path;
+        Image image;
+    };
+    void run();
+
+    std::mutex m_mutex;
+    std::condition_variable m_changed;
+    std::deque<Job> m_jobs;
+    bool m_busy = false;
+    bool m_stop = false;
+    bool m_failed = false;
+    Diagnostic m_failure;
+    std::thread m_thread;
+};
+
+}  // namespace skel::cli
