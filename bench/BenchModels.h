@@ -1,8 +1,12 @@
 // Skeletons the benchmarks generate: many human figures under one root, a
-// star, a chain. Text and models are made in memory, the same every run.
+// chain, and a motion-capture figure with a clip. Text and models are made in
+// memory, the same every run.
 #pragma once
 
 #include <string>
+
+#include "skeleton/Clip.h"
+#include "skeleton/SkelData.h"
 
 namespace skelbench {
 
@@ -10,11 +14,19 @@ namespace skelbench {
 // on a grid so that rendered joints do not all overlap.
 std::string humanCrowd(int figures);
 
-// One root with n - 1 children.
-std::string star(int n);
-
 // A chain of n joints.
 std::string chain(int n);
+
+// The hierarchy of ../shared/bvh/cmu_01_01_zyx.bvh (38 joints, 7 of them End
+// Sites; the root with Xposition Yposition Zposition Zrotation Yrotation
+// Xrotation, every other joint Zrotation Yrotation Xrotation: 96 channels)
+// with a clip of the same size, 2,752 frames at 120 Hz, of smooth made-up
+// motion. For SkeletalModel::loadSkeletonData.
+struct Motion {
+    skel::SkelData data;
+    skel::Clip clip;
+};
+Motion cmuShapedMotion();
 
 // Number of joints in humanCrowd(figures).
 inline int crowdJoints(int figures) {

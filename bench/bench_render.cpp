@@ -1,6 +1,6 @@
 // Rendering, headless (OSMesa llvmpipe) at 800x600: one frame including the
-// read-back (glReadPixels, which waits for the GPU work like glFinish), for a
-// 13-joint figure and crowds of 10^4 and 10^5 joints.
+// read-back (glReadPixels, which waits for the GPU work like glFinish), as a
+// playback frame draws it, for a 13-joint figure and a crowd of 10^4 joints.
 //   (a) the project's Renderer: two instanced draws, detail by on-screen size,
 //       back faces culled
 //   (b) textbook: 50x50-segment spheres and 36-slice cylinders, one draw call
@@ -53,7 +53,6 @@ const SkeletalModel& model(int joints) {
         } else {
             slot->loadSkeletonFromText(skelbench::humanCrowd((joints - 1) / 13), "crowd.skel");
         }
-        slot->computeTransforms();
     }
     return *slot;
 }
@@ -196,19 +195,11 @@ void Baseline(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(Project)
-    ->Arg(13)
-    ->Arg(10011)
-    ->Arg(100010)
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(1.0)
-    ->UseRealTime();
+BENCHMARK(Project)->Arg(13)->Arg(10011)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
 BENCHMARK(Baseline)
     ->Arg(13)
     ->Arg(10011)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();
-// A baseline frame of 10^5 joints takes minutes (10x the 10^4 one): one.
-BENCHMARK(Baseline)->Arg(100010)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();
