@@ -196,10 +196,7 @@ void Baseline(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(Project)->Arg(13)->Arg(10011)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
-BENCHMARK(Baseline)
-    ->Arg(13)
-    ->Arg(10011)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3)
-    ->UseRealTime();
+BENCHMARK(Baseline)->Arg(13)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+// A baseline frame of 10^4 joints takes about 20-30 s here: one.
+BENCHMARK(Baseline)->Arg(10011)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();

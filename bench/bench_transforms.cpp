@@ -13,7 +13,7 @@
 //                   and a glm::rotate per rotation channel, then the
 //                   textbook recursions for joints and bones
 // Shapes: a crowd of 13-joint figures under one root (10^3, 10^5, 10^6
-// joints), a chain of 10^4, and the 38-joint motion-capture figure.
+// joints), chains of 10^3 and 10^4, and the 38-joint motion-capture figure.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -219,12 +219,21 @@ void BaselineClip(benchmark::State& state) {
     state.counters["max_diff"] = maxDifference(t.jointMatList, m.jointMatList);
 }
 
+// The crowds, the motion-capture figure and a chain of 10^3: every benchmark.
 void shapes(benchmark::internal::Benchmark* b) {
     b->Args({kMocap, 38})->Args({kHuman, 1000})->Args({kHuman, 100000})->Args({kHuman, 1000000});
-    b->Args({kChain, 10000});
+    b->Args({kChain, 1000});
     b->ArgNames({"shape", "joints"});
     b->Unit(benchmark::kMicrosecond);
     skelbench::reportMinimum(b);
+}
+
+// And the chain of 10^4, for the project only: with a stack copied at every
+// call it is quadratic, and one textbook pass took 13.6 s of CPU (once, on
+// 2026-12-20), 1.3 ms a joint.
+void shapesAndLongChain(benchmark::internal::Benchmark* b) {
+    shapes(b);
+    b->Args({kChain, 10000});
 }
 
 void clip(benchmark::internal::Benchmark* b) {
@@ -234,8 +243,8 @@ void clip(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
-BENCHMARK(ProjectJoints)->Apply(shapes);
-BENCHMARK(ProjectJointsAndBones)->Apply(shapes);
+BENCHMARK(ProjectJoints)->Apply(shapesAndLongChain);
+BENCHMARK(ProjectJointsAndBones)->Apply(shapesAndLongChain);
 BENCHMARK(BaselineJoints)->Apply(shapes);
 BENCHMARK(BaselineJointsAndBones)->Apply(shapes);
 BENCHMARK(VectorStackJoints)->Apply(shapes);

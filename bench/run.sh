@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark (the bench preset, Release) and prints one table: each
-# figure, its naive baseline and physical floor from the same run, the
-# ratios, and whether the targets of the benchmarks issue are met.
+# figure, the textbook baseline's from the same run, the ratio, and whether
+# issue 27's targets are met. A few minutes in all.
 #   bench/run.sh            # writes build/bench/results/*.json, prints the table
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,34 +11,37 @@ cmake --build --preset bench -j"$(nproc)" >/dev/null
 out=build/bench/results
 mkdir -p "$out"
 b=build/bench/bench
-# Ten runs of each; the table takes the minimum (bench/Stats.h says why).
-# The runs of all benchmarks are interleaved in random order, so that a slow
-# spell of the machine, which can last minutes, is shared out instead of
-# falling on every run of one figure. (With five, three of four full runs on
-# 2026-12-15 still had a figure whose every run fell in one.) About 18
-# minutes in all, three of them the baseline's one frame of 10^5 joints.
-reps=(--benchmark_repetitions=10 --benchmark_report_aggregates_only=true
-      --benchmark_enable_random_interleaving=true)
-"$b/bench_transforms" --benchmark_min_time=0.15 "${reps[@]}" --benchmark_format=json >"$out/transforms.json"
-"$b/bench_load" "${reps[@]}" --benchmark_format=json >"$out/load.json"
-"$b/bench_load" --memory >"$out/memory.json"
+# Several runs of each; the table takes the minimum (bench/Stats.h says why).
+# The runs of all benchmarks of a program are interleaved in random order, so
+# that a slow spell of the machine is shared out instead of falling on every
+# run of one figure.
+reps=(--benchmark_report_aggregates_only=true --benchmark_enable_random_interleaving=true)
+"$b/bench_transforms" --benchmark_min_time=0.1 --benchmark_repetitions=8 "${reps[@]}" \
+    --benchmark_format=json >"$out/transforms.json"
+"$b/bench_load" --benchmark_repetitions=8 "${reps[@]}" --benchmark_format=json >"$out/load.json"
 "$b/bench_render" --benchmark_format=json >"$out/render.json"
 cli=build/bench/src/cli/skeleton-cli
 big=$(mktemp --suffix=.skel)
-trap 'rm -f "$big"' EXIT
+png=$(mktemp --suffix=.png)
+trap 'rm -f "$big" "$png"' EXIT
 "$b/bench_load" --write "$big"
-/usr/bin/python3 - "$cli" "$big" >"$out/process.json" <<'PY'
-import json, subprocess, sys, time
-cli, big = sys.argv[1], sys.argv[2]
-def best(args, runs=15):
-    times = []
-    for _ in range(runs):
-        t = time.perf_counter()
-        subprocess.run([cli] + args, check=True, stdout=subprocess.DEVNULL)
-        times.append(time.perf_counter() - t)
-    return min(times) * 1000
-print(json.dumps({"render_ms": best(["render", "-o", "/tmp/skeleton-bench.png"]),
-                  "empty_ms": best(["check"]),
-                  "check_1m_ms": best(["check", big], runs=5)}))
+# Peak resident memory, each in a fresh process.
+{
+    echo "{\"project\": $("$b/bench_load" --memory project "$big"),"
+    echo " \"baseline\": $("$b/bench_load" --memory baseline "$big")}"
+} >"$out/memory.json"
+/usr/bin/python3 - "$cli" "$big" "$png" >"$out/process.json" <<'PY'
+import json, os, subprocess, sys, time
+cli, big, png = sys.argv[1:]
+def peak(args):
+    """Whole-process peak RSS (bytes) and wall time of one run."""
+    start = time.perf_counter()
+    p = subprocess.Popen([cli] + args, stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(p.pid, 0)
+    if status != 0:
+        sys.exit(f"skeleton-cli {' '.join(args)} failed")
+    return {"peak_rss_bytes": usage.ru_maxrss * 1024, "seconds": time.perf_counter() - start}
+print(json.dumps({"joints": 1 + 13 * ((10**6 - 1) // 13), "dump": peak(["dump", big]),
+                  "render": peak(["render", big, "-o", png])}))
 PY
 /usr/bin/python3 bench/table.py "$out"
