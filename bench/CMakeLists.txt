@@ -10,6 +10,9 @@ foreach(b bench_load bench_transforms)
     target_link_libraries(${b} PRIVATE skeleton_bench_models benchmark::benchmark)
     skeleton_warnings(${b})
 endforeach()
+# The motion-capture clip of the clip benchmark, beside the project's tree.
+target_compile_definitions(bench_transforms PRIVATE
+    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/../shared/bvh/cmu_01_01_zyx.bvh")
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE skeleton_bench_models skeleton_headless benchmark::benchmark)
 skeleton_warnings(bench_render)

@@ -7,8 +7,9 @@
 //   VectorStack*    the project's joint recursion with the textbook's stack,
 //                   a std::vector<glm::mat4> copied at every call: what the
 //                   copy-on-write MatrixStack saves
-//   ProjectClip     setFrame(f) for every frame of a clip shaped like
-//                   cmu_01_01_zyx.bvh (bench/BenchModels.h)
+//   ProjectClip     setFrame(f) for every frame of ../shared/bvh/cmu_01_01_zyx.bvh
+//                   (real_file = 1), or where that file is not at hand of a
+//                   clip of its shape (bench/BenchModels.h, real_file = 0)
 //   BaselineClip    per frame: each joint's local matrix by glm::translate
 //                   and a glm::rotate per rotation channel, then the
 //                   textbook recursions for joints and bones
@@ -42,8 +43,12 @@ SkeletalModel& model(Shape shape, int joints) {
         slot = std::make_unique<SkeletalModel>();
         bool ok = false;
         if (shape == kMocap) {
-            skelbench::Motion m = skelbench::cmuShapedMotion();
-            ok = slot->loadSkeletonData(std::move(m.data), std::move(m.clip), "cmu-shaped");
+            // The real file where it is at hand; else a clip of its shape.
+            ok = slot->loadSkeleton(SKELETON_CMU_BVH);
+            if (!ok) {
+                skelbench::Motion m = skelbench::cmuShapedMotion();
+                ok = slot->loadSkeletonData(std::move(m.data), std::move(m.clip), "cmu-shaped");
+            }
         } else {
             ok = slot->loadSkeletonFromText(shape == kHuman
                                                 ? skelbench::humanCrowd((joints - 1) / 13)
@@ -172,6 +177,7 @@ void ProjectClip(benchmark::State& state) {
         }
     }
     perJointFrame(state, m);
+    state.counters["real_file"] = m.sourceName() == SKELETON_CMU_BVH ? 1 : 0;
 }
 
 // Joint i's local matrix in frame `row`, as the textbook builds it: the

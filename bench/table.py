@@ -64,7 +64,7 @@ row("  copy-on-write stack: joints, chain 10^3 (baseline: by-value vector stack)
 row("  copy-on-write stack: joints, 38-joint mocap figure (baseline: by-value vector stack)",
     tr("ProjectJoints", MOCAP, 38), "ns/joint", tr("VectorStackJoints", MOCAP, 38))
 pc, bc = t["ProjectClip"]["ns/joint-frame"], t["BaselineClip"]["ns/joint-frame"]
-row("clip: setFrame, every frame of 2752 x 38 joints", pc, "ns/joint-frame", bc,
+row("clip: setFrame, every frame of cmu_01_01_zyx.bvh (2752 x 38)" if t["ProjectClip"].get("real_file") else "clip: setFrame, every frame of a 2752 x 38 clip of its shape", pc, "ns/joint-frame", bc,
     ">= 3x baseline", bc >= 3 * pc)
 
 ld = by_name(load("load.json"))
