@@ -36,8 +36,9 @@ struct ChannelList {
     bool operator!=(const ChannelList& o) const { return !(*this == o); }
     // True when `c` is listed.
     bool has(Channel c) const;
-    // True when at least one rotation channel is listed.
+    // True when at least one rotation (position) channel is listed.
     bool hasRotation() const;
+    bool hasPosition() const;
     // The rotation axes in listed order, e.g. "ZXY"; "" without rotations.
     std::string rotationOrder() const;
 };

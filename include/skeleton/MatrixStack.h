@@ -117,7 +117,7 @@ inline void MatrixStack::leave() {
     }
 }
 
-inline void MatrixStack::push(const glm::mat4& m) {
+[[gnu::always_inline]] inline void MatrixStack::push(const glm::mat4& m) {
     if (!m_arena) {
         makeArena();
     } else if (m_arena->deepest > m_depth) {

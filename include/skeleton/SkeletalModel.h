@@ -160,6 +160,7 @@ class SkeletalModel {
     bool buildFrom(skel::SkelData& data, skel::Clip& clip, std::string_view name,
                    skel::Diagnostic& diag);
     void setRotation(Joint& joint, const glm::vec3& degrees);
+    void updateBoneLocal(const Joint& joint);
     void swap(SkeletalModel& other) noexcept;
 
     // The joints, stored parents first in the order the recursion visits
@@ -170,6 +171,8 @@ class SkeletalModel {
     MatrixStack m_matrixStack;
     skel::SkelData m_data;            // Parents, lines and depths; the rest is in the joints.
     std::vector<glm::vec3> m_angles;  // Rotation channel values (x, y, z) per joint.
+    // boneLocalMatrix of each bone's child's translation, by bone.
+    std::vector<glm::mat4> m_boneLocals;
     skel::Clip m_clip;
     std::string m_source;
     Format m_format = Format::kSkel;

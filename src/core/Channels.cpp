@@ -35,6 +35,10 @@ bool ChannelList::hasRotation() const {
     return std::any_of(begin(), end(), isRotation);
 }
 
+bool ChannelList::hasPosition() const {
+    return !std::all_of(begin(), end(), isRotation);
+}
+
 std::string ChannelList::rotationOrder() const {
     std::string order;
     for (const Channel c : *this) {

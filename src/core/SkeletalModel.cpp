@@ -60,8 +60,8 @@ using skel::ChannelList;
 using skel::Diagnostic;
 
 // Parses a file's text by its format (see loadSkeleton).
-bool parseText(std::string_view text, std::string_view name, skel::SkelData& data,
-               skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
+bool parseText(std::string_view text, std::string_view name, skel::SkelData& data, skel::Clip& clip,
+               std::vector<std::string>& warnings, Diagnostic& diag) {
     if (skel::isBvhText(text)) {
         return skel::parseBvh(text, name, data, clip, diag, &warnings);
     }
@@ -203,6 +203,7 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
     std::swap(m_matrixStack, other.m_matrixStack);
     std::swap(m_data, other.m_data);
     std::swap(m_angles, other.m_angles);
+    std::swap(m_boneLocals, other.m_boneLocals);
     std::swap(m_clip, other.m_clip);
     std::swap(m_source, other.m_source);
     std::swap(m_format, other.m_format);
@@ -336,6 +337,10 @@ bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::strin
     m_data.root = data.root;
     m_data.maxDepth = data.maxDepth;
     m_angles.assign(n, glm::vec3(0.0f));
+    m_boneLocals.resize(n - 1);
+    for (const Joint* joint : m_joints) {
+        updateBoneLocal(*joint);
+    }
     m_clip = std::move(clip);
     if (!m_clip.empty()) {
         setFrame(0);
@@ -372,7 +377,7 @@ void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack)
     for (Joint* child : joint->children) {
         // The bone's own transforms are pushed, recorded and popped before the
         // child's subtree: they are not part of the hierarchy.
-        matrixStack.push(skel::boneLocalMatrix(glm::vec3(child->transform[3])));
+        matrixStack.push(m_boneLocals[boneOf(child->index)]);
         boneMatList[boneOf(child->index)] = matrixStack.top();
         matrixStack.pop();
         computeBoneTransforms(child, matrixStack);
@@ -423,6 +428,14 @@ bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY
     setRotation(joint, degrees);
     computeTransforms();
     return true;
+}
+
+// The bone to a joint depends on the joint's translation alone: remade when
+// a frame may have moved it (its position channels), never otherwise.
+void SkeletalModel::updateBoneLocal(const Joint& joint) {
+    if (joint.index != m_data.root) {
+        m_boneLocals[boneOf(joint.index)] = skel::boneLocalMatrix(glm::vec3(joint.transform[3]));
+    }
 }
 
 // Replaces the rotation part of the joint's local transform; the translation
@@ -508,6 +521,9 @@ bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {
         readChannels(joint, row, translation, degrees);
         setRotation(joint, degrees);
         joint.transform[3] = glm::vec4(translation, 1.0f);
+        if (joint.channels.hasPosition()) {
+            updateBoneLocal(joint);
+        }
     }
     computeTransforms();
     return true;
@@ -536,6 +552,9 @@ void SkeletalModel::setTime(double seconds) {
         const glm::mat3 r = glm::mat3_cast(glm::slerp(a, b, t));  // The shorter arc.
         joint.transform = glm::mat4(r);
         joint.transform[3] = glm::vec4(glm::mix(translationA, translationB, t), 1.0f);
+        if (joint.channels.hasPosition()) {
+            updateBoneLocal(joint);
+        }
         m_angles[joint.index] = t < 0.5f ? degreesA : degreesB;
     }
     computeTransforms();

@@ -143,11 +143,11 @@ TEST(CliUsage, HelpAndUsageErrors) {
     }
     const std::pair<const char*, const char*> cases[] = {
         {"",
-         "skeleton-cli: error: a command is required: check, dump or render (see "
+         "skeleton-cli: error: a command is required: check, dump, render or convert (see "
          "'skeleton-cli --help')\n"},
         {"frobnicate",
-         "skeleton-cli: error: unknown command 'frobnicate': expected check, dump "
-         "or render (see 'skeleton-cli --help')\n"},
+         "skeleton-cli: error: unknown command 'frobnicate': expected check, dump, "
+         "render or convert (see 'skeleton-cli --help')\n"},
         {"check --bogus",
          "skeleton-cli: error: unexpected argument '--bogus' (see 'skeleton-cli "
          "check --help')\n"},
@@ -500,8 +500,9 @@ TEST(CliDump, OutputIsExactlyNlohmannsDumpOfTheSameDocument) {
     }
     const CliRun one = cli("dump " + skeltest::writeTmp("one.skel", "0 0 0 -1\n"));
     EXPECT_EQ(one.out,
-              "{\"joints\":[{\"index\":0,\"parent\":-1,\"world\":[1.0,0.0,0.0,0.0,0.0,1.0,0.0,"
-              "0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0]}],\"bones\":[]}\n");
+              "{\"joints\":[{\"index\":0,\"name\":\"joint0\",\"parent\":-1,\"end_site\":false,"
+              "\"world\":[1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0]}],"
+              "\"bones\":[]}\n");
 }
 
 // The largest image the renderer takes (drawn in tiles; about 30 s on
