@@ -1,5 +1,6 @@
-// Golden images: every data/ model at rest and in two poses, rendered headless
-// exactly as `skeleton-cli render` does, compared with tests/golden/*.png.
+// Golden images: every data/ model at rest and in two poses, and frames of
+// real BVH clips from ../shared/bvh/, rendered headless exactly as
+// `skeleton-cli render` does, compared with tests/golden/*.png.
 //
 // To regenerate after an intended change: scripts/update-goldens.sh (then
 // open every image in tests/golden/ and look at it before committing).
@@ -9,6 +10,8 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
+#include "skeleton/BvhFile.h"
+#include "skeleton/Export.h"
 
 using namespace skel;
 
@@ -107,6 +110,82 @@ TEST_P(Golden, MatchesTheCommittedImage) {
 
 INSTANTIATE_TEST_SUITE_P(DataModels, Golden, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<GoldenCase>& param) {
+                             std::string n = param.param.name;
+                             for (char& ch : n) {
+                                 ch = ch == '-' ? '_' : ch;
+                             }
+                             return n;
+                         });
+
+// Motion: frames of real BVH files (framed to fit, as render frames any BVH
+// figure), and a posed .skel model converted to BVH and read back.
+struct MotionCase {
+    const char* name;
+    const char* file;  // In ../shared/bvh/, or data/ for a .skel to convert.
+    int frame;
+    glm::vec3 rotate;
+    const char* pose;  // For a converted .skel; "" otherwise.
+};
+
+const MotionCase kMotionCases[] = {
+    {"cmu-walk-0", "cmu_01_01_zyx.bvh", 0, {0, 0, 0}, ""},
+    {"cmu-walk-900", "cmu_01_01_zyx.bvh", 900, {10, -50, 0}, ""},
+    {"cmu-walk-1800", "cmu_01_01_zyx.bvh", 1800, {10, 60, 0}, ""},
+    {"bandai-bow-64", "bandai_bow_6ch_zxy.bvh", 64, {0, 70, 0}, ""},
+    {"walk01-50", "walk01_zxy.bvh", 50, {0, -60, 0}, ""},
+    {"human-wave-converted", "human.skel", 0, {0, -35, 0}, "poses/human-wave.pose"},
+};
+
+SkeletalModel loadMotionCase(const MotionCase& c) {
+    SkeletalModel m;
+    Diagnostic d;
+    if (*c.pose) {
+        SkeletalModel skelModel;
+        EXPECT_TRUE(skelModel.loadSkeleton(skeltest::dataPath(c.file).c_str(), &d)) << d.str();
+        EXPECT_TRUE(skelModel.loadPose(skeltest::dataPath(c.pose).c_str(), &d)) << d.str();
+        SkelData data;
+        Clip clip;
+        exportRecords(skelModel, ExportMotion::kAsLoaded, data, clip);
+        EXPECT_TRUE(m.loadSkeletonFromText(formatBvh(data, clip), "converted.bvh", &d)) << d.str();
+        return m;
+    }
+    const std::string path = std::string(SKELETON_SHARED_BVH_DIR) + "/" + c.file;
+    EXPECT_TRUE(m.loadSkeleton(path.c_str(), &d)) << d.str();
+    EXPECT_TRUE(m.setFrame(c.frame, &d)) << d.str();
+    return m;
+}
+
+class MotionGolden : public ::testing::TestWithParam<MotionCase> {};
+
+TEST_P(MotionGolden, MatchesTheCommittedImage) {
+    const MotionCase& c = GetParam();
+    const SkeletalModel m = loadMotionCase(c);
+    Image actual;
+    std::string error;
+    ASSERT_TRUE(skeltest::sharedRenderer().render(m, render::viewFromEuler(c.rotate, 1.0f), kWidth,
+                                                  kHeight, render::Style{}, actual, &error))
+        << error;
+    Diagnostic d;
+    if (updating()) {
+        ASSERT_TRUE(writePng(goldenPath(c.name), actual, d)) << d.str();
+        std::cout << "updated " << goldenPath(c.name) << "\n";
+        return;
+    }
+    Image expected;
+    ASSERT_TRUE(readPng(goldenPath(c.name), expected, d))
+        << d.str() << "\n(regenerate with scripts/update-goldens.sh)";
+    const skeltest::Comparison cmp = skeltest::compareImages(expected, actual);
+    if (!cmp.matches()) {
+        const std::string actualPath = skeltest::tmpPath(std::string(c.name) + "-actual.png");
+        writePng(actualPath, actual, d);
+        ADD_FAILURE() << c.name << ": " << cmp.differing << " of " << cmp.total
+                      << " pixels differ\n  expected: " << goldenPath(c.name)
+                      << "\n  actual:   " << actualPath;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Motion, MotionGolden, ::testing::ValuesIn(kMotionCases),
+                         [](const ::testing::TestParamInfo<MotionCase>& param) {
                              std::string n = param.param.name;
                              for (char& ch : n) {
                                  ch = ch == '-' ? '_' : ch;
