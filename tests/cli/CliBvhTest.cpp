@@ -1,0 +1,181 @@
+// skeleton-cli on BVH files: check's summary, frames and times, frame
+// sequences, convert's round trips, and the errors of each.
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "CliRun.h"
+#include "image/Image.h"
+
+namespace {
+
+std::string shared(const std::string& name) {
+    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
+}
+
+// The joints of a dump, by name: name -> its world matrix as 16 numbers.
+std::map<std::string, std::vector<double>> jointsByName(const std::string& json) {
+    std::map<std::string, std::vector<double>> out;
+    for (const auto& j : nlohmann::json::parse(json)["joints"]) {
+        out[j["name"].get<std::string>()] = j["world"].get<std::vector<double>>();
+    }
+    return out;
+}
+
+const char* const kTiny =
+    "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+    "Zrotation Xrotation Yrotation\n JOINT Chest\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation "
+    "Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\nMOTION\nFrames: 3\nFrame "
+    "Time: 0.5\n0 0 0 0 0 0 0 0 0\n1 2 3 10 20 30 40 50 60\n2 4 6 20 40 60 80 90 100\n";
+
+}  // namespace
+
+TEST(CliBvh, CheckSummarisesTheMotion) {
+    const CliRun r = cli("check " + shared("cmu_01_01_zyx.bvh"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, shared("cmu_01_01_zyx.bvh") +
+                         ": 38 joints, 37 bones, depth 10, root joint 0 (Hips); 7 End Sites, 96 "
+                         "channels, 2752 frames of 0.0083333 s (120 fps), 22.9249 s\n");
+    EXPECT_EQ(r.err, "");
+}
+
+TEST(CliBvh, DumpTakesAFrameOrATimeAndNamesTheRangeOtherwise) {
+    const std::string tiny = skeltest::writeTmp("tiny.bvh", kTiny);
+    const CliRun first = cli("dump " + tiny);
+    const CliRun frame0 = cli("dump " + tiny + " --frame 0");
+    const CliRun frame2 = cli("dump " + tiny + " --frame 2");
+    ASSERT_EQ(frame2.status, 0) << frame2.err;
+    EXPECT_EQ(first.out, frame0.out);
+    EXPECT_NE(frame0.out, frame2.out);
+    const auto joints = nlohmann::json::parse(frame2.out)["joints"];
+    ASSERT_EQ(joints.size(), 3u);
+    EXPECT_EQ(joints[0]["name"], "Hips");
+    EXPECT_EQ(joints[2]["name"], "Chest_End");
+    EXPECT_EQ(joints[2]["end_site"], true);
+    EXPECT_EQ(joints[0]["end_site"], false);
+    // The root's position channels replace its offset: (2, 4, 6) in frame 2.
+    EXPECT_EQ(joints[0]["world"][12], 2.0);
+    EXPECT_EQ(joints[0]["world"][13], 4.0);
+    EXPECT_EQ(joints[0]["world"][14], 6.0);
+    // Time 1 s is frame 2 (0.5 s a frame); halfway between frames interpolates.
+    EXPECT_EQ(cli("dump " + tiny + " --time 1").out, frame2.out);
+    const auto half = nlohmann::json::parse(cli("dump " + tiny + " --time 0.25").out);
+    EXPECT_DOUBLE_EQ(half["joints"][0]["world"][12].get<double>(), 0.5);
+
+    const CliRun past = cli("dump " + tiny + " --frame 3");
+    EXPECT_EQ(past.status, 1);
+    EXPECT_EQ(past.err, tiny + ": error: frame 3 is out of range: the clip has 3 frames (0..2)\n");
+    const CliRun late = cli("dump " + tiny + " --time 1.5");
+    EXPECT_EQ(late.status, 1);
+    EXPECT_EQ(late.err, tiny + ": error: time 1.5 s is out of range: the clip lasts 1 s (0..1)\n");
+    EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame 1 --time 0")));
+    EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame -1")));
+    EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --time nan")));
+}
+
+// A file with Frames: 0 (or no MOTION) is a skeleton at rest: frame 0 is its
+// rest pose, frame 1 does not exist.
+TEST(CliBvh, ASkeletonAtRestHasOnlyFrameZero) {
+    const std::string rest =
+        skeltest::writeTmp("rest.bvh",
+                           "HIERARCHY\nROOT A\n{\n OFFSET 1 2 3\n CHANNELS 3 Zrotation Xrotation "
+                           "Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: "
+                           "0\nFrame Time: 0.1\n");
+    const CliRun r = cli("dump " + rest);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["joints"][0]["world"][13], 2.0);
+    EXPECT_EQ(cli("dump " + rest + " --frame 0").out, r.out);
+    const CliRun one = cli("dump " + rest + " --frame 1");
+    EXPECT_EQ(one.status, 1);
+    EXPECT_EQ(one.err, rest + ": error: frame 1 is out of range: the model has no motion\n");
+}
+
+TEST(CliBvh, WarningsGoToStandardError) {
+    std::string text = kTiny;
+    text.replace(text.find("Time: 0.5"), 9, "Time: 0");
+    const std::string file = skeltest::writeTmp("zero-time.bvh", text);
+    const CliRun r = cli("check " + file);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find(file + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("3 frames of 0.0333333 s (30 fps)"), std::string::npos) << r.out;
+}
+
+TEST(CliBvh, BrokenFilesNameTheirLineAndColumn) {
+    std::string text = kTiny;
+    text.replace(text.find("CHANNELS 3"), 10, "CHANNELS 4");
+    const std::string file = skeltest::writeTmp("broken.bvh", text);
+    const CliRun r = cli("dump " + file);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, file + ":9:43: error: CHANNELS says 4 but lists 3 channel names\n");
+}
+
+// convert: a .bvh goes out as read, so a dump of the output equals a dump of
+// the input at every frame asked; a .skel goes out as one frame of its pose,
+// whose joints have the .skel's matrices.
+TEST(CliBvh, ConvertRoundTripsBvhAndWritesSkelPoses) {
+    for (const char* name :
+         {"walk01_zxy.bvh", "bandai_bow_6ch_zxy.bvh", "mixamo_colon_names_zyx.bvh"}) {
+        const std::string out = skeltest::tmpPath(std::string("converted-") + name);
+        const CliRun r = cli("convert " + shared(name) + " -o " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.out, out + "\n");
+        for (const char* frame : {"0", "17", "60"}) {
+            EXPECT_EQ(cli("dump " + out + " --frame " + frame).out,
+                      cli("dump " + shared(name) + " --frame " + frame).out)
+                << name << " frame " << frame;
+        }
+    }
+    const std::string skel = skeltest::dataPath("hand.skel");
+    const std::string pose = skeltest::dataPath("poses/hand-fist.pose");
+    const std::string out = skeltest::tmpPath("hand.bvh");
+    ASSERT_EQ(cli("convert " + skel + " --pose " + pose + " -o " + out).status, 0);
+    EXPECT_EQ(cli("check " + out).out.find(out + ": "), 0u);
+    const auto converted = jointsByName(cli("dump " + out).out);
+    const auto original = jointsByName(cli("dump " + skel + " --pose " + pose).out);
+    EXPECT_EQ(converted, original);
+
+    // A failed convert keeps the old file.
+    ASSERT_EQ(cli("convert " + skel + " -o " + out).status, 0);
+    const std::string before = skeltest::readAll(out);
+    EXPECT_EQ(cli("convert " + skeltest::writeTmp("bad.skel", "0 0 0 7\n") + " -o " + out).status,
+              1);
+    EXPECT_EQ(skeltest::readAll(out), before);
+    EXPECT_TRUE(isUsageError(cli("convert -o " + out)));
+}
+
+TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
+    namespace fs = std::filesystem;
+    const std::string dir = skeltest::tmpPath("frames");
+    fs::remove_all(dir);
+    const CliRun r = cli("render " + shared("walk01_zxy.bvh") +
+                         " --frames 10:20:5 --size 160x120 -o " + dir + "/");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, dir + "/: 3 frames\n");
+    for (const char* f : {"frame_00010.png", "frame_00015.png", "frame_00020.png"}) {
+        skel::Image image;
+        skel::Diagnostic d;
+        ASSERT_TRUE(skel::readPng(dir + "/" + f, image, d)) << d.str();
+        EXPECT_EQ(image.width, 160);
+        EXPECT_EQ(image.height, 120);
+    }
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 3);
+    // Each frame is what render --frame N draws.
+    const std::string single = skeltest::tmpPath("frame15.png");
+    ASSERT_EQ(cli("render " + shared("walk01_zxy.bvh") + " --frame 15 --size 160x120 -o " + single)
+                  .status,
+              0);
+    EXPECT_EQ(skeltest::readAll(single), skeltest::readAll(dir + "/frame_00015.png"));
+
+    const CliRun past = cli("render " + shared("walk01_zxy.bvh") + " --frames 90:101 -o " + dir);
+    EXPECT_EQ(past.status, 1);
+    EXPECT_NE(past.err.find("the clip has 101 frames (0..100)"), std::string::npos) << past.err;
+    const CliRun notDir = cli("render " + shared("walk01_zxy.bvh") + " --frames 0:1 -o " + single);
+    EXPECT_EQ(notDir.status, 1);
+    EXPECT_NE(notDir.err.find("not a folder"), std::string::npos) << notDir.err;
+    EXPECT_TRUE(
+        isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --frames 5:2 -o " + dir)));
+    EXPECT_TRUE(isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --up x -o " + single)));
+}
