@@ -3,7 +3,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <cctype>
 #include <cstdio>
+#include <string>
 
 namespace skel::app {
 
@@ -34,6 +36,17 @@ void Panel::trace(const char* name) {
     }
 }
 
+namespace {
+
+// "joint 3" for a .skel joint, "3 LeftArm" for a named (BVH) one.
+std::string jointLabel(const SkeletalModel& m, int joint) {
+    return m.format() == SkeletalModel::Format::kBvh
+               ? std::to_string(joint) + " " + m.jointName(joint)
+               : "joint " + std::to_string(joint);
+}
+
+}  // namespace
+
 void Panel::jointTree(Session& session, const Joint* joint, int depth) {
     const int index = joint->index;
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow |
@@ -49,7 +62,7 @@ void Panel::jointTree(Session& session, const Joint* joint, int depth) {
         ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     }
     const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)),
-                                        flags, "joint %d", index);
+                                        flags, "%s", jointLabel(session.model(), index).c_str());
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) {
         session.select(index);
     }
@@ -77,12 +90,26 @@ void Panel::jointEditor(Session& session) {
         ImGui::TextDisabled("Click a joint (in the view or the tree) to pose it.");
         return;
     }
-    ImGui::Text("Joint %d", joint);
-    glm::vec3 angles = session.model().jointAngles(joint);
+    const SkeletalModel& m = session.model();
+    const Joint& j = *m.joints()[static_cast<std::size_t>(joint)];
+    std::string title = jointLabel(m, joint);
+    title[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(title[0])));
+    ImGui::Text("%s", title.c_str());
+    if (!j.channels.hasRotation()) {
+        ImGui::TextDisabled(j.endSite ? "An End Site: it ends a bone and cannot turn."
+                                      : "It has no rotation channels.");
+        return;
+    }
+    glm::vec3 angles = m.jointAngles(joint);
     static const char* const kAxes[] = {"X", "Y", "Z"};
     static const char* const kTraceNames[] = {"slider-x", "slider-y", "slider-z"};
+    static const Channel kRotations[] = {Channel::kXrotation, Channel::kYrotation,
+                                         Channel::kZrotation};
     for (int k = 0; k < 3; ++k) {
+        // An axis the joint has no channel for stays at 0.
+        ImGui::BeginDisabled(!j.channels.has(kRotations[k]));
         const bool changed = ImGui::SliderFloat(kAxes[k], &angles[k], -180.0f, 180.0f, "%.1f deg");
+        ImGui::EndDisabled();
         trace(kTraceNames[k]);
         if (ImGui::IsItemActivated()) {
             session.beginEdit();
@@ -203,7 +230,8 @@ void Panel::drawOverlay(const Session& session, const PickInput& view, float sca
     }
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
-        ImGui::SetTooltip("joint %d\nangles %.1f %.1f %.1f deg", hovered, a.x, a.y, a.z);
+        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg", jointLabel(m, hovered).c_str(), a.x, a.y,
+                          a.z);
     }
 }
 

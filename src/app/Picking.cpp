@@ -16,7 +16,7 @@ struct ViewFrame {
 
 ViewFrame viewFrame(const PickInput& in) {
     ViewFrame f;
-    f.modelView = render::Camera::view() * render::modelMatrix(in.view, in.pivot);
+    f.modelView = render::Camera::view() * render::modelMatrix(in.view, in.pivot) * in.fit.matrix;
     f.focal =
         0.5f * in.framebufferSize.y / std::tan(glm::radians(render::Camera::kFovYDegrees) * 0.5f);
     f.centre = in.framebufferSize * 0.5f;

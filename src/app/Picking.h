@@ -19,6 +19,7 @@ struct PickInput {
     const glm::mat4* joints = nullptr;  // jointMatList
     std::size_t jointCount = 0;
     render::ViewState view;
+    render::Fit fit;  // The model's fit (render::fitFor); pivot is after it.
     glm::vec3 pivot{0.0f};
     glm::vec2 framebufferSize{800.0f, 600.0f};
     float jointRadius = 0.02f;

@@ -67,7 +67,21 @@ struct App {
     int hovered = -1;
     bool dirty = true;  // The window needs drawing again.
     bool wantScreenshot = false;
+    // How the open model is framed (render::fitFor), made when it is opened,
+    // so that posing it never moves the view.
+    skel::render::Fit fit;
+    std::string fitFor;  // The source and joint count the fit was made for.
 };
+
+// Frames a newly opened model; a model already framed keeps its fit.
+void refit(App& app) {
+    const SkeletalModel& m = app.session.model();
+    const std::string key = m.sourceName() + '\n' + std::to_string(m.jointCount());
+    if (key != app.fitFor) {
+        app.fit = skel::render::fitFor(m, skel::render::UpAxis::kY);
+        app.fitFor = key;
+    }
+}
 
 // A press and release closer than this (window pixels) is a click, not a drag.
 constexpr float kClickSlop = 4.0f;
@@ -127,19 +141,25 @@ bool promptForSkeleton(skel::app::Session& session) {
     }
 }
 
-glm::vec3 pivotOf(const SkeletalModel& m) {
+// The root in model units, and where the view turns: the root after the
+// model's fit (a BVH figure is framed to the assignment's size).
+glm::vec3 rootOf(const SkeletalModel& m) {
     return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
+}
+glm::vec3 pivotOf(const SkeletalModel& m, const skel::render::Fit& fit) {
+    return glm::vec3(fit.matrix * glm::vec4(rootOf(m), 1.0f));
 }
 
 void updateControlsWindow(GLFWwindow* window, App& app) {
+    refit(app);
     int w = 0, h = 0, fw = 0, fh = 0;
     glfwGetWindowSize(window, &w, &h);
     glfwGetFramebufferSize(window, &fw, &fh);
     skel::render::ViewState unzoomed;
-    app.controls.setWindow(
-        glm::vec2(w, h),
-        skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(app.session.model()), fh),
-        w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f);
+    const SkeletalModel& m = app.session.model();
+    app.controls.setWindow(glm::vec2(w, h),
+                           skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(m, app.fit), fh),
+                           w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f);
 }
 
 float framebufferScale(GLFWwindow* window) {
@@ -157,7 +177,8 @@ skel::app::PickInput pickInput(GLFWwindow* window, const App& app) {
     in.joints = m.jointMatList.data();
     in.jointCount = m.jointMatList.size();
     in.view = app.controls.view();
-    in.pivot = pivotOf(m);
+    in.fit = app.fit;
+    in.pivot = pivotOf(m, app.fit);
     in.framebufferSize = glm::vec2(fw, fh);
     return in;
 }
@@ -400,14 +421,16 @@ skel::render::LineList guideLines(const App& app) {
         for (const glm::mat4& j : m.jointMatList) {
             lowest = std::min(lowest, j[3].y);
         }
-        const glm::vec3 root = pivotOf(m);
-        skel::render::appendGrid(lines, root, lowest - 0.02f, 20, 0.1f);
+        // In model units: the fit draws them the assignment's size.
+        const float unit = 1.0f / app.fit.scale;
+        skel::render::appendGrid(lines, rootOf(m), lowest - 0.02f * unit, 20, 0.1f * unit);
     }
     if (app.options.worldAxes) {
-        skel::render::appendAxes(lines, 0.25f);
+        skel::render::appendAxes(lines, 0.25f / app.fit.scale);
     }
     if (app.options.localAxes) {
-        skel::render::appendJointAxes(lines, m.jointMatList.data(), m.jointMatList.size(), 0.05f);
+        skel::render::appendJointAxes(lines, m.jointMatList.data(), m.jointMatList.size(),
+                                      0.05f / app.fit.scale);
     }
     return lines;
 }
@@ -418,6 +441,7 @@ void drawFrame(GLFWwindow* window, App& app) {
     if (fw <= 0 || fh <= 0) {
         return;  // Minimised.
     }
+    refit(app);
     // The UI first: it may change the pose this frame.
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -435,6 +459,7 @@ void drawFrame(GLFWwindow* window, App& app) {
         std::cerr << "skeleton: " << error << '\n';
         return;
     }
+    refit(app);  // The panel may have opened another model.
     const SkeletalModel& m = app.session.model();
     const skel::render::LineList lines = guideLines(app);
     skel::render::Frame frame;
@@ -443,7 +468,8 @@ void drawFrame(GLFWwindow* window, App& app) {
     frame.bones = m.boneMatList.data();
     frame.boneCount = m.boneMatList.size();
     frame.view = app.controls.view();
-    frame.pivot = pivotOf(m);
+    frame.fit = app.fit;
+    frame.pivot = pivotOf(m, app.fit);
     frame.width = fw;
     frame.height = fh;
     frame.highlightJoint = app.session.selected();
