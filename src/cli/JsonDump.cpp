@@ -77,8 +77,8 @@ bool dumpJson(const SkeletalModel& model, std::FILE* out) {
         w.integer(static_cast<long long>(i));
         w.text(",\"name\":");
         // nlohmann escapes the name; bytes that are not UTF-8 become U+FFFD.
-        w.text(nlohmann::json(joint.name).dump(-1, ' ', false,
-                                                nlohmann::json::error_handler_t::replace));
+        w.text(nlohmann::json(joint.name)
+                   .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
         w.text(",\"parent\":");
         w.integer(model.parent(static_cast<int>(i)));
         w.text(joint.endSite ? ",\"end_site\":true" : ",\"end_site\":false");

@@ -1,8 +1,8 @@
 #include "cli/Options.h"
 
 #include <charconv>
-#include <string_view>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include "headless/OffscreenRender.h"
@@ -99,12 +99,11 @@ std::string parseMoment(const MomentText& text, Moment& out) {
         const auto colon = s.find(':');
         const auto second = colon == std::string::npos ? colon : s.find(':', colon + 1);
         const std::string_view view(s);
-        bool ok = colon != std::string::npos &&
-                  parseIndex(view.substr(0, colon), out.frame) &&
-                  parseIndex(view.substr(colon + 1, second == std::string::npos
-                                                        ? std::string::npos
-                                                        : second - colon - 1),
-                             out.last);
+        bool ok =
+            colon != std::string::npos && parseIndex(view.substr(0, colon), out.frame) &&
+            parseIndex(view.substr(colon + 1, second == std::string::npos ? std::string::npos
+                                                                          : second - colon - 1),
+                       out.last);
         out.step = 1;
         if (ok && second != std::string::npos) {
             ok = parseIndex(view.substr(second + 1), out.step) && out.step >= 1;

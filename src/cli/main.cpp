@@ -97,9 +97,9 @@ bool applyMoment(const skel::cli::Moment& moment, SkeletalModel& model) {
             std::snprintf(lasts, sizeof lasts, "%g", clip.duration());
             std::cerr << model.sourceName() << ": error: time " << moment.time
                       << " s is out of range: "
-                      << (clip.empty() ? std::string("the model has no motion (only time 0)")
-                                       : "the clip lasts " + std::string(lasts) + " s (0.." +
-                                             lasts + ")")
+                      << (clip.empty()
+                              ? std::string("the model has no motion (only time 0)")
+                              : "the clip lasts " + std::string(lasts) + " s (0.." + lasts + ")")
                       << '\n';
             return false;
         }
@@ -156,10 +156,11 @@ int runCheck(const Inputs& in) {
         }
         const skel::Clip& clip = model.clip();
         std::cout << " (" << model.jointName(model.rootIndex()) << "); "
-                  << counted(ends, "End Site") << ", " << counted(static_cast<std::size_t>(clip.channelCount), "channel")
-                  << ", " << counted(static_cast<std::size_t>(clip.frameCount), "frame")
-                  << " of " << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime)
-                  << " fps), " << g(clip.duration()) << " s";
+                  << counted(ends, "End Site") << ", "
+                  << counted(static_cast<std::size_t>(clip.channelCount), "channel") << ", "
+                  << counted(static_cast<std::size_t>(clip.frameCount), "frame") << " of "
+                  << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime) << " fps), "
+                  << g(clip.duration()) << " s";
     }
     std::cout << '\n';
     return 0;
@@ -235,10 +236,9 @@ int runRenderSequence(const Inputs& in, const skel::cli::Moment& moment, const s
     if (moment.last >= frames) {
         std::cerr << model.sourceName() << ": error: --frames " << moment.frame << ":"
                   << moment.last << " is out of range: "
-                  << (model.clip().empty()
-                          ? std::string("the model has no motion (only frame 0)")
-                          : "the clip has " + std::to_string(frames) + " frames (0.." +
-                                std::to_string(frames - 1) + ")")
+                  << (model.clip().empty() ? std::string("the model has no motion (only frame 0)")
+                                           : "the clip has " + std::to_string(frames) +
+                                                 " frames (0.." + std::to_string(frames - 1) + ")")
                   << '\n';
         return kExitInput;
     }
@@ -289,7 +289,8 @@ int runConvert(const Inputs& in, const skel::cli::Moment& moment, const std::str
         return kExitInput;
     }
     // A BVH goes out as read, unless a pose or a moment picks one frame.
-    const bool oneFrame = !in.posePath.empty() || moment.kind != skel::cli::Moment::Kind::kFirstFrame;
+    const bool oneFrame =
+        !in.posePath.empty() || moment.kind != skel::cli::Moment::Kind::kFirstFrame;
     skel::SkelData data;
     skel::Clip clip;
     skel::exportRecords(model,
@@ -315,7 +316,8 @@ std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
     }
     if (what.rfind("A subcommand is required", 0) == 0) {
         if (argc > 1 && argv[1][0] != '-') {
-            return std::string("unknown command '") + argv[1] + "': expected check, dump, render or convert";
+            return std::string("unknown command '") + argv[1] +
+                   "': expected check, dump, render or convert";
         }
         return "a command is required: check, dump, render or convert";
     }

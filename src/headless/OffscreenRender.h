@@ -39,8 +39,8 @@ class OffscreenRenderer {
     // Renders `model` as seen through `view` into a width x height image,
     // each side 1..maxImageSize().
     bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
-                const render::Style& style, Image& out, std::string* error,
-                int highlightJoint = -1, render::UpAxis up = render::UpAxis::kY);
+                const render::Style& style, Image& out, std::string* error, int highlightJoint = -1,
+                render::UpAxis up = render::UpAxis::kY);
 
     const render::Renderer::Stats& lastStats() const;
 

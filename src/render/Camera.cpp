@@ -23,9 +23,9 @@ Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up) {
         return Fit{};
     }
     // Z-up to Y-up: a quarter turn about x takes +z to +y and +y to -z.
-    const glm::mat4 turn = up == UpAxis::kZ ? glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f),
-                                                          glm::vec3(1, 0, 0))
-                                            : glm::mat4(1.0f);
+    const glm::mat4 turn =
+        up == UpAxis::kZ ? glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0))
+                         : glm::mat4(1.0f);
     Fit fit;
     fit.scale = kHeight / size;
     fit.matrix = glm::translate(glm::mat4(1.0f), kCentre) *

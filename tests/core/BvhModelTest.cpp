@@ -16,9 +16,9 @@ using skel::Diagnostic;
 namespace {
 
 const char* const kRealFiles[] = {
-    "bandai_bow_6ch_zxy.bvh",  "bandai_dance_6ch_large.bvh", "cmu_01_01_zyx.bvh",
-    "mixamo_colon_names_zyx.bvh", "mocapbank_crlf_zxy.bvh",  "pfnn_rest_crlf_zyx.bvh",
-    "pymo_walk_xyz_rootoffset.bvh", "sinusoidal_tiny_xyz.bvh", "walk01_zxy.bvh"};
+    "bandai_bow_6ch_zxy.bvh",       "bandai_dance_6ch_large.bvh", "cmu_01_01_zyx.bvh",
+    "mixamo_colon_names_zyx.bvh",   "mocapbank_crlf_zxy.bvh",     "pfnn_rest_crlf_zyx.bvh",
+    "pymo_walk_xyz_rootoffset.bvh", "sinusoidal_tiny_xyz.bvh",    "walk01_zxy.bvh"};
 
 std::string shared(const std::string& name) {
     return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
