@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
-#include <regex>
 #include <string>
 
 #include "cli/FrameWriter.h"
@@ -307,6 +306,10 @@ int runConvert(const Inputs& in, const skel::cli::Moment& moment, const std::str
     return 0;
 }
 
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 // CLI11's message on one line, in this program's words where they differ.
 std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
     std::string what = e.what();
@@ -322,16 +325,19 @@ std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
         return "a command is required: check, dump, render or convert";
     }
     // "--pose: 1 required TEXT missing"
-    static const std::regex missing("^(\\S+): [0-9]+ required \\S+ missing$");
-    std::smatch m;
-    if (std::regex_match(what, m, missing)) {
-        return m[1].str() + " needs a value";
+    const auto colon = what.find(": ");
+    if (colon != std::string::npos && what.find(' ') == colon + 1 &&
+        what.find(" required ", colon) != std::string::npos && endsWith(what, " missing")) {
+        return what.substr(0, colon) + " needs a value";
     }
     // "The following argument(s) was (were) not expected: --bogus"
-    static const std::regex unexpected("^The following arguments? (was|were) not expected: (.*)$");
-    if (std::regex_match(what, m, unexpected)) {
-        return "unexpected argument" + std::string(m[1] == "were" ? "s" : "") + " '" + m[2].str() +
-               "'";
+    for (const std::string form : {"was", "were"}) {
+        const std::string prefix = std::string("The following argument") +
+                                   (form == "were" ? "s " : " ") + form + " not expected: ";
+        if (what.rfind(prefix, 0) == 0) {
+            return "unexpected argument" + std::string(form == "were" ? "s" : "") + " '" +
+                   what.substr(prefix.size()) + "'";
+        }
     }
     if (!what.empty()) {
         what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
