@@ -24,7 +24,10 @@ ctest --preset ci -j"$jobs"
 echo "== build and test with sanitizers (preset asan)"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
-ctest --preset asan -j"$jobs"
+# ASan's stack frames are about three times a release build's: the deepest
+# skeleton allowed (16,384 levels, about 4.5 MB of the 8 MB main-thread stack
+# in a release build) needs more than 8 MB there, so this run gets 64 MB.
+(ulimit -s 65536 && ctest --preset asan -j"$jobs")
 
 echo "== benchmarks build (run them with bench/run.sh)"
 # Warnings are errors here as in the ci preset. The bench preset itself

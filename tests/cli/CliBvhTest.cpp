@@ -17,7 +17,8 @@ std::string shared(const std::string& name) {
 // The joints of a dump, by name: name -> its world matrix as 16 numbers.
 std::map<std::string, std::vector<double>> jointsByName(const std::string& json) {
     std::map<std::string, std::vector<double>> out;
-    for (const auto& j : nlohmann::json::parse(json)["joints"]) {
+    const nlohmann::json dump = nlohmann::json::parse(json);
+    for (const auto& j : dump["joints"]) {
         out[j["name"].get<std::string>()] = j["world"].get<std::vector<double>>();
     }
     return out;
