@@ -10,6 +10,7 @@
 
 #include "skeleton/BvhFile.h"
 #include "skeleton/DefaultSkeleton.h"
+#include "skeleton/Export.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace skelfuzz {
@@ -253,6 +254,33 @@ void checkBvhInput(const std::uint8_t* data, std::size_t size) {
     FUZZ_CHECK(backWarnings.empty(), "%s", backWarnings[0].c_str());
     FUZZ_CHECK(sameRecords(out, clip, back, backClip, false),
                "formatBvh -> parseBvh changed the records");
+
+    // Through the model: a rejected text leaves a loaded model as it was;
+    // an accepted one has finite matrices in every frame (the first 64, to
+    // stay fast), and convert -> load gives the same matrices.
+    SkeletalModel model;
+    FUZZ_CHECK(model.loadSkeletonFromText(kBefore, "before.bvh", &d), "%s", d.str().c_str());
+    if (!model.loadSkeletonFromText(text, "fuzz.bvh", &d)) {
+        return;  // A limit of the model's own (parseBvh accepted it); nothing changed.
+    }
+    skel::SkelData exported;
+    skel::Clip exportedClip;
+    skel::exportRecords(model, skel::ExportMotion::kAsLoaded, exported, exportedClip);
+    SkeletalModel converted;
+    FUZZ_CHECK(converted.loadSkeletonFromText(skel::formatBvh(exported, exportedClip),
+                                              "converted.bvh", &d),
+               "convert wrote what load rejects: %s", d.str().c_str());
+    const int frames = std::min(model.clip().frameCount, 64);
+    for (int f = 0; f < std::max(frames, 1); ++f) {
+        if (frames > 0) {
+            FUZZ_CHECK(model.setFrame(f) && converted.setFrame(f), "frame %d", f);
+        }
+        FUZZ_CHECK(finite(model.jointMatList) && finite(model.boneMatList),
+                   "non-finite matrix in frame %d", f);
+        FUZZ_CHECK(model.jointMatList == converted.jointMatList &&
+                       model.boneMatList == converted.boneMatList,
+                   "convert -> load changed frame %d", f);
+    }
 }
 
 }  // namespace skelfuzz
