@@ -25,8 +25,9 @@ Bounds restBounds(const SkeletalModel& model);
 // The joints' world positions now (jointMatList).
 Bounds currentBounds(const SkeletalModel& model);
 
-// The joints' world positions in frame `frame` of the clip, or over every
-// frame (frame -1); without a clip, the rest pose. The model is not changed.
+// The joints' world positions in frame `frame` of the clip (0 <= frame <
+// frameCount), or over every frame (frame -1); without a clip, the rest
+// pose. The model is not changed.
 Bounds clipBounds(const SkeletalModel& model, int frame = -1);
 
 }  // namespace skel

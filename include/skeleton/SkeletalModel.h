@@ -88,8 +88,9 @@ class SkeletalModel {
     // (degrees) composed in the joint's own order (skel::rotationDegrees): for
     // a .skel joint R = Rz(angleZ) * Ry(angleY) * Rx(angleX). Keeps the
     // joint's translation; never accumulates. Then recomputes transforms. A
-    // bad index, a non-finite angle, or a joint without rotation channels (an
-    // End Site) changes nothing.
+    // bad index, a non-finite angle, a joint without rotation channels (an
+    // End Site), or a nonzero angle for an axis the joint has no channel of
+    // changes nothing.
     bool setJointTransform(int jointIndex, float angleX, float angleY, float angleZ,
                            skel::Diagnostic* diag = nullptr);
 

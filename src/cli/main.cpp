@@ -23,6 +23,7 @@
 #include "cli/Options.h"
 #include "headless/OffscreenRender.h"
 #include "image/Image.h"
+#include "skeleton/Bounds.h"
 #include "skeleton/BvhFile.h"
 #include "skeleton/DefaultSkeleton.h"
 #include "skeleton/Export.h"
@@ -91,7 +92,9 @@ bool applyMoment(const skel::cli::Moment& moment, SkeletalModel& model) {
         return false;
     }
     if (moment.kind == Kind::kTime) {
-        if (!(moment.time <= clip.duration())) {
+        // Half a frame past the end still rounds to the last frame: the
+        // duration check prints, rounded, is always accepted.
+        if (!(moment.time <= clip.duration() + (clip.empty() ? 0.0 : clip.frameTime / 2))) {
             char lasts[64];
             std::snprintf(lasts, sizeof lasts, "%g", clip.duration());
             std::cerr << model.sourceName() << ": error: time " << moment.time
@@ -205,8 +208,9 @@ int runRender(const Inputs& in, const skel::cli::Moment& moment, const std::stri
     }
     std::string error;
     skel::Image image;
+    const skel::render::Fit fit = skel::render::fitFor(model, moment.up);
     if (!renderer.render(model, settings.view, settings.width, settings.height,
-                         skel::render::Style{}, image, &error, -1, moment.up)) {
+                         skel::render::Style{}, image, &error, -1, &fit)) {
         std::cerr << "skeleton-cli: error: " << error << '\n';
         return kExitInput;
     }
@@ -251,18 +255,20 @@ int runRenderSequence(const Inputs& in, const skel::cli::Moment& moment, const s
         return status;
     }
     skel::cli::FrameWriter writer;
+    const skel::Bounds clip = skel::clipBounds(model);  // Measured once for every frame's fit.
     std::string error;
     int written = 0;
-    for (int f = moment.frame; f <= moment.last; f += moment.step) {
+    for (int f = moment.frame;; f += moment.step) {
         if (!model.clip().empty()) {
-            model.setFrame(f);
+            model.setFrame(f);  // In range: checked above.
             if (!in.posePath.empty()) {
                 model.applyPose(pose);
             }
         }
         skel::Image image;
+        const skel::render::Fit fit = skel::render::fitFor(model, moment.up, clip);
         if (!renderer.render(model, settings.view, settings.width, settings.height,
-                             skel::render::Style{}, image, &error, -1, moment.up)) {
+                             skel::render::Style{}, image, &error, -1, &fit)) {
             std::cerr << "skeleton-cli: error: " << error << '\n';
             return kExitInput;
         }
@@ -272,6 +278,9 @@ int runRenderSequence(const Inputs& in, const skel::cli::Moment& moment, const s
             break;
         }
         ++written;
+        if (moment.last - f < moment.step) {
+            break;  // The last frame asked for (and no int overflow past it).
+        }
     }
     if (!writer.finish(diag)) {
         std::cerr << diag.str() << '\n';
@@ -409,13 +418,13 @@ int main(int argc, char** argv) {
 
     CLI::App* convert = app.add_subcommand(
         "convert",
-        "Write the skeleton and its motion as BVH: a .bvh as read, a .skel (or a --pose, "
-        "--frame or --time) as one frame");
+        "Write the skeleton and its motion as BVH: a .bvh as read, a .skel (or a --pose or "
+        "--frame) as one frame");
     convert->add_option("FILE", inputs.skelPath, fileHelp)->required();
     convert->add_option("-o,--output", output, "BVH file to write, or - for standard output")
         ->required();
     convert->add_option("--pose", inputs.posePath, poseHelp);
-    addMoment(convert);
+    convert->add_option("--frame", momentText.frame, frameHelp);
 
     try {
         app.parse(argc, argv);
@@ -446,6 +455,12 @@ int main(int argc, char** argv) {
         return usageError("--output is empty: give a file name, or - for standard output", name);
     }
     if (command == convert) {
+        if (moment.kind == skel::cli::Moment::Kind::kTime) {
+            return usageError(
+                "--time picks a moment between frames, which a BVH frame cannot hold: give "
+                "--frame",
+                name);
+        }
         return runConvert(inputs, moment, output);
     }
     skel::cli::RenderSettings settings;

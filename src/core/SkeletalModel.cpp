@@ -1,6 +1,7 @@
 #include "skeleton/SkeletalModel.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <utility>
@@ -132,11 +133,17 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
     for (std::size_t i = 0; i < n; ++i) {
         const int p = data.parents[i];
         if (static_cast<int>(i) != data.root &&
-            (p < 0 || static_cast<std::size_t>(p) >= n || data.depths[i] != data.depths[p] + 1)) {
+            (p < 0 || static_cast<std::size_t>(p) >= n || data.depths[p] < 0 ||
+             data.depths[p] >= skel::kMaxDepth || data.depths[i] != data.depths[p] + 1)) {
             return skel::fail(&diag, name, data.lines[i],
                               "joint " + std::to_string(i) + " is not in the root's tree");
         }
         maxDepth = std::max(maxDepth, data.depths[i]);
+        if (data.depths[i] > skel::kMaxDepth) {
+            return skel::fail(&diag, name, data.lines[i],
+                              "joint " + std::to_string(i) + " is deeper than the limit of " +
+                                  std::to_string(skel::kMaxDepth));
+        }
         const glm::vec3& o = data.offsets[i];
         if (!(std::abs(o.x) <= skel::kMaxCoordinate && std::abs(o.y) <= skel::kMaxCoordinate &&
               std::abs(o.z) <= skel::kMaxCoordinate)) {
@@ -144,7 +151,17 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
                               "joint " + std::to_string(i) + "'s offset is not within +-1e6");
         }
         if (named) {
-            channels += data.channels[i].count;
+            const skel::ChannelList& c = data.channels[i];
+            bool repeated = false;
+            for (int a = 0; a < c.count && c.count <= skel::kMaxChannels; ++a) {
+                repeated = repeated || std::count(c.begin(), c.end(), c.list[a]) > 1;
+            }
+            if (c.count > skel::kMaxChannels || repeated) {
+                return skel::fail(
+                    &diag, name, data.lines[i],
+                    "joint " + std::to_string(i) + " lists more than six channels, or one twice");
+            }
+            channels += c.count;
             if (data.endSites[i] && data.channels[i].count > 0) {
                 return skel::fail(&diag, name, data.lines[i],
                                   "End Site " + std::to_string(i) + " has channels");
@@ -161,7 +178,7 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
     if (clip.empty()) {
         return true;
     }
-    if (!named || static_cast<std::size_t>(clip.channelCount) != channels ||
+    if (!named || clip.frameCount < 0 || static_cast<std::size_t>(clip.channelCount) != channels ||
         clip.frameCount > skel::kMaxFrames ||
         clip.values.size() != static_cast<std::size_t>(clip.frameCount) * channels) {
         return skel::fail(&diag, name, 0,
@@ -173,9 +190,21 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
     if (!(clip.frameTime > 0.0 && std::isfinite(clip.frameTime))) {
         return skel::fail(&diag, name, 0, "the motion's frame time must be positive");
     }
-    for (const float v : clip.values) {
-        if (!std::isfinite(v)) {
-            return skel::fail(&diag, name, 0, "the motion has a value that is not finite");
+    // Every value finite, and positions within the offsets' bound, so that
+    // every matrix is finite.
+    const float* v = clip.values.data();
+    for (int f = 0; f < clip.frameCount; ++f) {
+        for (const skel::ChannelList& joint : data.channels) {
+            for (const skel::Channel c : joint) {
+                const float limit = skel::isRotation(c) ? FLT_MAX : skel::kMaxCoordinate;
+                if (!(std::abs(*v++) <= limit)) {
+                    return skel::fail(&diag, name, 0,
+                                      "frame " + std::to_string(f) + " has a " +
+                                          skel::channelName(c) +
+                                          " value that is not a finite number" +
+                                          (skel::isRotation(c) ? "" : " within +-1e6"));
+                }
+            }
         }
     }
     return true;

@@ -48,14 +48,14 @@ int OffscreenRenderer::maxImageSize() const {
 }
 
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
-                       int height, render::UpAxis up) {
+                       int height, const render::Fit* fit) {
     render::Frame f;
     f.joints = model.jointMatList.data();
     f.jointCount = model.jointMatList.size();
     f.bones = model.boneMatList.data();
     f.boneCount = model.boneMatList.size();
     f.view = view;
-    f.fit = render::fitFor(model, up);
+    f.fit = fit ? *fit : render::fitFor(model, render::UpAxis::kY);
     f.pivot = model.empty() ? glm::vec3(0.0f)
                             : glm::vec3(f.fit.matrix * model.jointMatList[model.rootIndex()][3]);
     f.width = width;
@@ -65,7 +65,7 @@ render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view
 
 bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewState& view, int width,
                                int height, const render::Style& style, Image& out,
-                               std::string* error, int highlightJoint, render::UpAxis up) {
+                               std::string* error, int highlightJoint, const render::Fit* fit) {
     const int maxSide = m_impl->maxImageSize;
     if (width < 1 || height < 1 || width > maxSide || height > maxSide) {
         if (error) {
@@ -87,7 +87,7 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
         }
         return false;
     }
-    render::Frame frame = frameFor(model, view, width, height, up);
+    render::Frame frame = frameFor(model, view, width, height, fit);
     frame.highlightJoint = highlightJoint;
     render::RenderTarget& target = *m_impl->target;
     const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

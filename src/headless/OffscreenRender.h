@@ -37,10 +37,11 @@ class OffscreenRenderer {
     int maxImageSize() const;
 
     // Renders `model` as seen through `view` into a width x height image,
-    // each side 1..maxImageSize().
+    // each side 1..maxImageSize(), framed by `fit` (null: render::fitFor the
+    // model with +y up).
     bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
                 const render::Style& style, Image& out, std::string* error, int highlightJoint = -1,
-                render::UpAxis up = render::UpAxis::kY);
+                const render::Fit* fit = nullptr);
 
     const render::Renderer::Stats& lastStats() const;
 
@@ -49,9 +50,9 @@ class OffscreenRenderer {
     std::unique_ptr<Impl> m_impl;
 };
 
-// The frame for a model: its matrix lists, its fit (render::fitFor), and its
-// root as the pivot.
+// The frame for a model: its matrix lists, its fit (`fit`, or when null
+// render::fitFor with +y up), and its root as the pivot.
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
-                       int height, render::UpAxis up = render::UpAxis::kY);
+                       int height, const render::Fit* fit = nullptr);
 
 }  // namespace skel::headless

@@ -35,13 +35,19 @@ Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up) {
 }
 
 Fit fitFor(const SkeletalModel& model, UpAxis up) {
+    return model.format() == SkeletalModel::Format::kSkel
+               ? Fit{}
+               : fitFor(model, up, skel::clipBounds(model));
+}
+
+Fit fitFor(const SkeletalModel& model, UpAxis up, const skel::Bounds& clip) {
     if (model.format() == SkeletalModel::Format::kSkel || model.empty()) {
         return Fit{};
     }
     const glm::vec3 first = skel::clipBounds(model, 0).size();
     const int vertical = up == UpAxis::kZ ? 2 : 1;
     glm::vec3 centre = skel::currentBounds(model).center();
-    centre[vertical] = skel::clipBounds(model).center()[vertical];
+    centre[vertical] = clip.center()[vertical];
     return fitToAssignmentFigure(std::max({first.x, first.y, first.z}), centre, up);
 }
 

@@ -70,6 +70,9 @@ Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up);
 // its current pose across the up axis and on its whole clip's box along it,
 // so that a sequence of frames follows the figure and keeps the ground still.
 Fit fitFor(const SkeletalModel& model, UpAxis up);
+// The same with the clip's box (skel::clipBounds) already known: a sequence
+// of frames measures it once.
+Fit fitFor(const SkeletalModel& model, UpAxis up, const skel::Bounds& clip);
 
 // The model matrix: T(pan) * T(pivot) * R * S(zoom) * T(-pivot).
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot);

@@ -70,6 +70,9 @@ TEST(CliBvh, DumpTakesAFrameOrATimeAndNamesTheRangeOtherwise) {
     const CliRun late = cli("dump " + tiny + " --time 1.5");
     EXPECT_EQ(late.status, 1);
     EXPECT_EQ(late.err, tiny + ": error: time 1.5 s is out of range: the clip lasts 1 s (0..1)\n");
+    // The duration as check prints it (rounded) is accepted: it rounds to
+    // the last frame.
+    EXPECT_EQ(cli("dump " + shared("walk01_zxy.bvh") + " --time 4.16667").status, 0);
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame 1 --time 0")));
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame -1")));
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --time nan")));
@@ -145,6 +148,7 @@ TEST(CliBvh, ConvertRoundTripsBvhAndWritesSkelPoses) {
               1);
     EXPECT_EQ(skeltest::readAll(out), before);
     EXPECT_TRUE(isUsageError(cli("convert -o " + out)));
+    EXPECT_TRUE(isUsageError(cli("convert " + skel + " --time 0.5 -o " + out)));
 }
 
 TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
@@ -179,4 +183,10 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     EXPECT_TRUE(
         isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --frames 5:2 -o " + dir)));
     EXPECT_TRUE(isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --up x -o " + single)));
+    // A step past the last frame ends the sequence (and cannot overflow).
+    fs::remove_all(dir);
+    const CliRun big = cli("render " + shared("walk01_zxy.bvh") +
+                           " --frames 1:2:2147483647 --size 32x24 -o " + dir);
+    ASSERT_EQ(big.status, 0) << big.err;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }

@@ -23,29 +23,8 @@ struct CliRun {
     std::string err;  // stderr
 };
 
-// Runs skeleton-cli with `args` (already shell-quoted where needed), with
-// `env` (NAME=value ...) set for it.
-inline CliRun cli(const std::string& args, const std::string& env = "") {
-    const std::string errPath = cliStderrPath();
-    const std::string cmd =
-        (env.empty() ? "" : "env " + env + " ") + SKELETON_CLI + " " + args + " 2>" + errPath;
-    CliRun r;
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) {
-        return r;
-    }
-    std::array<char, 4096> buf;
-    std::size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) {
-        r.out.append(buf.data(), n);
-    }
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.err = skeltest::readAll(errPath);
-    return r;
-}
-
-// Runs `before` SKELETON_CLI `args` in the shell: "cat f |" pipes into it.
+// Runs `before` SKELETON_CLI `args` in the shell ("cat f |" pipes into it,
+// "env A=1" sets a variable), with stdout and stderr captured.
 inline CliRun piped(const std::string& before, const std::string& args) {
     const std::string errPath = cliStderrPath();
     const std::string cmd = before + " " + SKELETON_CLI + " " + args + " 2>" + errPath;
@@ -63,6 +42,12 @@ inline CliRun piped(const std::string& before, const std::string& args) {
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r.err = skeltest::readAll(errPath);
     return r;
+}
+
+// Runs skeleton-cli with `args` (already shell-quoted where needed), with
+// `env` (NAME=value ...) set for it.
+inline CliRun cli(const std::string& args, const std::string& env = "") {
+    return piped(env.empty() ? "" : "env " + env, args);
 }
 
 // A usage error: exit 2, nothing on stdout, one line on stderr in the

@@ -300,6 +300,20 @@ TEST(Joints, BadRecordsAreRefusedAndChangeNothing) {
     endWithKids.channels = {ChannelList{}, rz};
     EXPECT_FALSE(m.loadSkeletonData(endWithKids, Clip{}, "end.bvh", &diag));
 
+    Clip negative = clipOf(2, {1, 2});
+    negative.frameCount = -1;
+    EXPECT_FALSE(m.loadSkeletonData(good, negative, "negative.bvh", &diag));
+    SkelData twice = good;
+    twice.channels[1] = channels({Channel::kZrotation, Channel::kZrotation});
+    EXPECT_FALSE(m.loadSkeletonData(twice, Clip{}, "twice.bvh", &diag));
+    EXPECT_NE(diag.message.find("one twice"), std::string::npos) << diag.str();
+    Clip far = clipOf(2, {1, 2});
+    SkelData moving = good;
+    moving.channels[1] = channels({Channel::kXposition});
+    far.values = {0, 2e6f};
+    EXPECT_FALSE(m.loadSkeletonData(moving, far, "far.bvh", &diag));
+    EXPECT_NE(diag.message.find("Xposition"), std::string::npos) << diag.str();
+
     EXPECT_EQ(m.jointMatList, before);
     EXPECT_EQ(m.sourceName(), "two.skel");
     EXPECT_EQ(m.jointAngles(1), glm::vec3(0, 0, 30));

@@ -81,33 +81,38 @@ bool updating() {
 
 }  // namespace
 
-TEST_P(Golden, MatchesTheCommittedImage) {
-    const GoldenCase& c = GetParam();
-    const Image actual = renderCase(*renderer, c, loadCase(c));
+// Writes `actual` as the golden when updating; otherwise compares it with
+// the committed image and, when they differ, writes the actual image and the
+// difference into the build tree and names them.
+void expectMatchesGolden(const char* name, const Image& actual) {
     Diagnostic d;
     if (updating()) {
-        ASSERT_TRUE(writePng(goldenPath(c.name), actual, d)) << d.str();
-        std::cout << "updated " << goldenPath(c.name) << "\n";
+        ASSERT_TRUE(writePng(goldenPath(name), actual, d)) << d.str();
+        std::cout << "updated " << goldenPath(name) << "\n";
         return;
     }
     Image expected;
-    ASSERT_TRUE(readPng(goldenPath(c.name), expected, d))
+    ASSERT_TRUE(readPng(goldenPath(name), expected, d))
         << d.str() << "\n(regenerate with scripts/update-goldens.sh)";
     const skeltest::Comparison cmp = skeltest::compareImages(expected, actual);
     if (!cmp.matches()) {
-        const std::string actualPath = skeltest::tmpPath(std::string(c.name) + "-actual.png");
-        const std::string diffPath = skeltest::tmpPath(std::string(c.name) + "-diff.png");
+        const std::string actualPath = skeltest::tmpPath(std::string(name) + "-actual.png");
+        const std::string diffPath = skeltest::tmpPath(std::string(name) + "-diff.png");
         writePng(actualPath, actual, d);
         if (cmp.sameSize) {
             writePng(diffPath, cmp.diff, d);
         }
-        ADD_FAILURE() << c.name << ": " << cmp.differing << " of " << cmp.total
+        ADD_FAILURE() << name << ": " << cmp.differing << " of " << cmp.total
                       << " pixels differ (at most " << skeltest::kMaxDifferingFraction * 100
-                      << "% may)\n  expected: " << goldenPath(c.name)
+                      << "% may)\n  expected: " << goldenPath(name)
                       << "\n  actual:   " << actualPath << "\n  diff:     " << diffPath;
     }
 }
 
+TEST_P(Golden, MatchesTheCommittedImage) {
+    const GoldenCase& c = GetParam();
+    expectMatchesGolden(c.name, renderCase(*renderer, c, loadCase(c)));
+}
 INSTANTIATE_TEST_SUITE_P(DataModels, Golden, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<GoldenCase>& param) {
                              std::string n = param.param.name;
@@ -165,23 +170,7 @@ TEST_P(MotionGolden, MatchesTheCommittedImage) {
     ASSERT_TRUE(skeltest::sharedRenderer().render(m, render::viewFromEuler(c.rotate, 1.0f), kWidth,
                                                   kHeight, render::Style{}, actual, &error))
         << error;
-    Diagnostic d;
-    if (updating()) {
-        ASSERT_TRUE(writePng(goldenPath(c.name), actual, d)) << d.str();
-        std::cout << "updated " << goldenPath(c.name) << "\n";
-        return;
-    }
-    Image expected;
-    ASSERT_TRUE(readPng(goldenPath(c.name), expected, d))
-        << d.str() << "\n(regenerate with scripts/update-goldens.sh)";
-    const skeltest::Comparison cmp = skeltest::compareImages(expected, actual);
-    if (!cmp.matches()) {
-        const std::string actualPath = skeltest::tmpPath(std::string(c.name) + "-actual.png");
-        writePng(actualPath, actual, d);
-        ADD_FAILURE() << c.name << ": " << cmp.differing << " of " << cmp.total
-                      << " pixels differ\n  expected: " << goldenPath(c.name)
-                      << "\n  actual:   " << actualPath;
-    }
+    expectMatchesGolden(c.name, actual);
 }
 
 INSTANTIATE_TEST_SUITE_P(Motion, MotionGolden, ::testing::ValuesIn(kMotionCases),
