@@ -62,13 +62,13 @@ bool Session::openPose(const std::string& path) {
 }
 
 bool Session::openFile(const std::string& path) {
-    if (endsWith(path, ".skel")) {
+    if (endsWith(path, ".skel") || endsWith(path, ".bvh") || endsWith(path, ".BVH")) {
         return openSkeleton(path);
     }
     if (endsWith(path, ".pose")) {
         return openPose(path);
     }
-    tell(path + ": error: not a .skel or .pose file; nothing was loaded", true);
+    tell(path + ": error: not a .skel, .bvh or .pose file; nothing was loaded", true);
     return false;
 }
 

@@ -22,7 +22,7 @@ class Session {
     bool openSkeletonText(std::string_view text, std::string_view name);
     // Apply a .pose file as one undo step.
     bool openPose(const std::string& path);
-    // .skel or .pose, by the file's extension (a dropped file, say).
+    // .skel, .bvh or .pose, by the file's extension (a dropped file, say).
     bool openFile(const std::string& path);
     // Write the current pose (atomically).
     bool savePose(const std::string& path);

@@ -181,7 +181,9 @@ std::string shortestFloat(float value) {
 }
 
 std::string formatPose(const Pose& pose) {
-    std::string s = "# joint angleX angleY angleZ (degrees, R = Rz * Ry * Rx)\n";
+    std::string s =
+        "# joint angleX angleY angleZ (degrees, composed in each joint's channel order; "
+        ".skel joints: R = Rz * Ry * Rx)\n";
     for (std::size_t i = 0; i < pose.angles.size(); ++i) {
         const glm::vec3& a = pose.angles[i];
         s += std::to_string(i) + ' ' + shortestFloat(a.x) + ' ' + shortestFloat(a.y) + ' ' +

@@ -32,7 +32,7 @@ TEST(Session, DroppedOrLoadedBadFilesChangeNothing) {
     EXPECT_FALSE(s.openFile(badPose));
     EXPECT_NE(s.message().find(badPose + ":2: error: joint index 99"), std::string::npos);
     EXPECT_FALSE(s.openFile(other));
-    EXPECT_NE(s.message().find("not a .skel or .pose file"), std::string::npos);
+    EXPECT_NE(s.message().find("not a .skel, .bvh or .pose file"), std::string::npos);
     EXPECT_FALSE(s.openFile(skeltest::tmpPath("missing.skel")));
     EXPECT_EQ(s.model().jointMatList, joints);
     EXPECT_EQ(s.model().pose(), pose);
