@@ -9,6 +9,11 @@ packages=(
     libglfw3-dev libosmesa6-dev libstb-dev zlib1g-dev libimgui-dev python3-glad
     xvfb xdotool imagemagick clang-format clang libclang-rt-14-dev
 )
+# node and npm, for three.js in the tests: the machine's own when it has
+# them, Debian's otherwise.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

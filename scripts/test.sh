@@ -13,16 +13,24 @@ cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 jobs=$(nproc)
 
+# three.js from npm, outside the source tree: its BVHLoader reads what
+# convert writes (test_cli_bvh). The version is pinned.
+three_dir=${SKELETON_THREE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/skeleton-three}
+if [ ! -f "$three_dir/node_modules/three/examples/jsm/loaders/BVHLoader.js" ]; then
+    echo "== installing three.js 0.160.0 from npm into $three_dir"
+    npm install --prefix "$three_dir" --no-audit --no-fund --silent three@0.160.0
+fi
+
 echo "== format check (clang-format --dry-run --Werror)"
 git ls-files -- '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
 echo "== build and test (preset ci)"
-cmake --preset ci
+cmake --preset ci -DSKELETON_THREE_DIR="$three_dir"
 cmake --build --preset ci -j"$jobs"
 ctest --preset ci -j"$jobs"
 
 echo "== build and test with sanitizers (preset asan)"
-cmake --preset asan
+cmake --preset asan -DSKELETON_THREE_DIR="$three_dir"
 cmake --build --preset asan -j"$jobs"
 # ASan's stack frames are about three times a release build's: the deepest
 # skeleton allowed (16,384 levels, about 4.5 MB of the 8 MB main-thread stack

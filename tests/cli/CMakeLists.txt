@@ -6,3 +6,12 @@ skeleton_test(test_cli_bvh CliBvhTest.cpp LIBS skeleton_image nlohmann_json::nlo
 target_compile_definitions(test_cli_bvh PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
     SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 add_dependencies(test_cli_bvh skeleton-cli)
+# three.js's BVHLoader, installed from npm outside the source tree by
+# scripts/test.sh (SKELETON_THREE_DIR), reads what convert writes.
+set(SKELETON_THREE_DIR "" CACHE PATH "Folder with node_modules/three, for the three.js test")
+if(SKELETON_THREE_DIR)
+    find_program(SKELETON_NODE node REQUIRED)
+    target_compile_definitions(test_cli_bvh PRIVATE SKELETON_THREE_DIR="${SKELETON_THREE_DIR}"
+        SKELETON_NODE="${SKELETON_NODE}"
+        SKELETON_THREE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/three_positions.mjs")
+endif()

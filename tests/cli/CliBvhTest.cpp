@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <vector>
 
 #include "CliRun.h"
@@ -190,3 +191,38 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     ASSERT_EQ(big.status, 0) << big.err;
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }
+
+#ifdef SKELETON_THREE_DIR
+// A converted .skel reads the same in three.js's BVHLoader, which adds
+// position channels to OFFSET rather than replacing them: convert writes
+// OFFSETs on which both readings agree, so every joint lands in the same
+// place. (scripts/test.sh installs three from npm outside the source tree.)
+TEST(CliBvh, AConvertedSkelReadsTheSameInThreeJs) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"human.skel", "poses/human-wave.pose"},
+        {"hand.skel", "poses/hand-fist.pose"},
+        {"quadruped.skel", "poses/quadruped-sit.pose"},
+        {"snake.skel", "poses/snake-coil.pose"}};
+    for (const auto& [skel, pose] : cases) {
+        const std::string out = skeltest::tmpPath(std::string(skel) + ".bvh");
+        ASSERT_EQ(cli("convert " + skeltest::dataPath(skel) + " --pose " +
+                      skeltest::dataPath(pose) + " -o " + out)
+                      .status,
+                  0);
+        const CliRun three = shell(std::string(SKELETON_NODE) + " " + SKELETON_THREE_SCRIPT + " " +
+                                   SKELETON_THREE_DIR + " " + out);
+        ASSERT_EQ(three.status, 0) << three.err;
+        const auto ours = nlohmann::json::parse(cli("dump " + out).out)["joints"];
+        std::istringstream lines(three.out);
+        std::size_t joints = 0;
+        for (double x, y, z; lines >> x >> y >> z; ++joints) {
+            ASSERT_LT(joints, ours.size()) << skel;
+            const auto& w = ours[joints]["world"];
+            EXPECT_NEAR(x, w[12].get<double>(), 1e-5) << skel << " joint " << joints;
+            EXPECT_NEAR(y, w[13].get<double>(), 1e-5) << skel << " joint " << joints;
+            EXPECT_NEAR(z, w[14].get<double>(), 1e-5) << skel << " joint " << joints;
+        }
+        EXPECT_EQ(joints, ours.size()) << skel << ": " << three.err;
+    }
+}
+#endif

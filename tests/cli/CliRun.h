@@ -23,11 +23,10 @@ struct CliRun {
     std::string err;  // stderr
 };
 
-// Runs `before` SKELETON_CLI `args` in the shell ("cat f |" pipes into it,
-// "env A=1" sets a variable), with stdout and stderr captured.
-inline CliRun piped(const std::string& before, const std::string& args) {
+// Runs `command` in the shell, with stdout and stderr captured.
+inline CliRun shell(const std::string& command) {
     const std::string errPath = cliStderrPath();
-    const std::string cmd = before + " " + SKELETON_CLI + " " + args + " 2>" + errPath;
+    const std::string cmd = command + " 2>" + errPath;
     CliRun r;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) {
@@ -42,6 +41,12 @@ inline CliRun piped(const std::string& before, const std::string& args) {
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     r.err = skeltest::readAll(errPath);
     return r;
+}
+
+// Runs `before` SKELETON_CLI `args` in the shell ("cat f |" pipes into it,
+// "env A=1" sets a variable).
+inline CliRun piped(const std::string& before, const std::string& args) {
+    return shell(before + " " + SKELETON_CLI + " " + args);
 }
 
 // Runs skeleton-cli with `args` (already shell-quoted where needed), with

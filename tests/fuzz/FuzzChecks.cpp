@@ -99,6 +99,11 @@ void checkPoseRoundTrip(const SkeletalModel& m) {
 
 void checkSkelInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    if (skel::isBvhText(text)) {
+        // The loaders read it as BVH (it starts with HIERARCHY): BVH's properties.
+        checkBvhInput(data, size);
+        return;
+    }
     SkeletalModel model;
     FUZZ_CHECK(model.loadSkeletonFromText(skel::defaultSkeletonText(), "before.skel"), "default");
     model.setJointTransform(4, 10, 20, 30);
