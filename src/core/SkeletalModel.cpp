@@ -104,10 +104,10 @@ bool checkAngles(const Joint& joint, const glm::vec3& degrees, const std::string
     return true;
 }
 
-// Checks that `data` and `clip` describe one tree and its motion, as the
-// loaders promise: every later step trusts them.
-bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::string& name,
-              Diagnostic& diag) {
+// Checks that `data` is one tree within the limits, as the loaders promise
+// (every later step trusts it), and counts its channels.
+bool validateTree(const skel::SkelData& data, const std::string& name, std::size_t& channels,
+                  Diagnostic& diag) {
     const std::size_t n = data.size();
     if (n == 0) {
         return skel::fail(&diag, name, 0, "the skeleton has no joints");
@@ -129,7 +129,7 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
     }
     // A depth one more than the parent's, everywhere, makes the parents a tree.
     int maxDepth = 0;
-    std::size_t channels = 0;
+    channels = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const int p = data.parents[i];
         if (static_cast<int>(i) != data.root &&
@@ -175,10 +175,14 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
     if (maxDepth != data.maxDepth || maxDepth > skel::kMaxDepth) {
         return skel::fail(&diag, name, 0, "the skeleton's depth is wrong or over the limit");
     }
-    if (clip.empty()) {
-        return true;
-    }
-    if (!named || clip.frameCount < 0 || static_cast<std::size_t>(clip.channelCount) != channels ||
+    return true;
+}
+
+// Checks that `clip` (not empty) is a motion of `data`'s `channels`.
+bool validateClip(const skel::SkelData& data, const skel::Clip& clip, std::size_t channels,
+                  const std::string& name, Diagnostic& diag) {
+    if (data.names.empty() || clip.frameCount < 0 ||
+        static_cast<std::size_t>(clip.channelCount) != channels ||
         clip.frameCount > skel::kMaxFrames ||
         clip.values.size() != static_cast<std::size_t>(clip.frameCount) * channels) {
         return skel::fail(&diag, name, 0,
@@ -208,6 +212,14 @@ bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::str
         }
     }
     return true;
+}
+
+// Checks that `data` and `clip` describe one tree and its motion.
+bool validate(const skel::SkelData& data, const skel::Clip& clip, const std::string& name,
+              Diagnostic& diag) {
+    std::size_t channels = 0;
+    return validateTree(data, name, channels, diag) &&
+           (clip.empty() || validateClip(data, clip, channels, name, diag));
 }
 
 }  // namespace
