@@ -269,3 +269,33 @@ TEST(WriteOutput, DashAndDevStdoutAreStandardOutput) {
     EXPECT_FALSE(skel::isStandardOutput(skeltest::tmpPath("x")));
     EXPECT_FALSE(skel::isStandardOutput(""));
 }
+
+// Missing, oversized and unreachable inputs, as a .skel loader meets them.
+TEST(ReadTextFile, RejectsMissingFilesDirectoriesAndOversizedFiles) {
+    std::string text = "unchanged";
+    Diagnostic diag;
+    EXPECT_FALSE(skel::readTextFile(skeltest::tmpPath("no-such.skel"), 100, text, diag));
+    EXPECT_EQ(diag.str(),
+              skeltest::tmpPath("no-such.skel") + ": error: cannot open file: no such file");
+    EXPECT_FALSE(skel::readTextFile(skeltest::tmpDir(), 100, text, diag));
+    EXPECT_NE(diag.message.find("is a directory"), std::string::npos);
+    const std::string big = skeltest::writeTmp("big.skel", std::string(101, '0'));
+    EXPECT_FALSE(skel::readTextFile(big, 100, text, diag));
+    EXPECT_NE(diag.message.find("over the limit of 100"), std::string::npos);
+    EXPECT_FALSE(skel::readTextFile("/dev/null", 100, text, diag));
+    EXPECT_NE(diag.message.find("not a regular file"), std::string::npos);
+    EXPECT_EQ(text, "unchanged");
+}
+
+TEST(ReadTextFile, RejectsDanglingLinksAndPathsThroughFiles) {
+    const std::string link = skeltest::tmpPath("dangling.skel");
+    fs::remove(link);
+    fs::create_symlink(skeltest::tmpPath("nothing-here"), link);
+    std::string text;
+    Diagnostic diag;
+    EXPECT_FALSE(skel::readTextFile(link, 100, text, diag));
+    EXPECT_NE(diag.message.find("no such file"), std::string::npos) << diag.str();
+    const std::string file = skeltest::writeTmp("plain.skel", "0 0 0 -1\n");
+    EXPECT_FALSE(skel::readTextFile(file + "/inner.skel", 100, text, diag));
+    EXPECT_EQ(diag.file, file + "/inner.skel");
+}

@@ -4,12 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <numeric>
 #include <random>
 
 #include "TestUtil.h"
-#include "skeleton/Files.h"
 
 using skel::Diagnostic;
 using skel::SkelData;
@@ -208,42 +206,4 @@ TEST(SkelFile, DiagnosticFormat) {
     EXPECT_EQ(d.str(), "m.skel:12: error: bad thing");
     d.line = 0;
     EXPECT_EQ(d.str(), "m.skel: error: bad thing");
-}
-
-TEST(ReadTextFile, ReadsAFile) {
-    const std::string path = skeltest::writeTmp("read.skel", "0 0 0 -1\n");
-    std::string text;
-    Diagnostic diag;
-    ASSERT_TRUE(skel::readTextFile(path, 100, text, diag)) << diag.str();
-    EXPECT_EQ(text, "0 0 0 -1\n");
-}
-
-TEST(ReadTextFile, RejectsMissingFilesDirectoriesAndOversizedFiles) {
-    std::string text = "unchanged";
-    Diagnostic diag;
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpPath("no-such.skel"), 100, text, diag));
-    EXPECT_EQ(diag.str(),
-              skeltest::tmpPath("no-such.skel") + ": error: cannot open file: no such file");
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpDir(), 100, text, diag));
-    EXPECT_NE(diag.message.find("is a directory"), std::string::npos);
-    const std::string big = skeltest::writeTmp("big.skel", std::string(101, '0'));
-    EXPECT_FALSE(skel::readTextFile(big, 100, text, diag));
-    EXPECT_NE(diag.message.find("over the limit of 100"), std::string::npos);
-    EXPECT_FALSE(skel::readTextFile("/dev/null", 100, text, diag));
-    EXPECT_NE(diag.message.find("not a regular file"), std::string::npos);
-    EXPECT_EQ(text, "unchanged");
-}
-
-TEST(ReadTextFile, RejectsDanglingLinksAndPathsThroughFiles) {
-    namespace fs = std::filesystem;
-    const std::string link = skeltest::tmpPath("dangling.skel");
-    fs::remove(link);
-    fs::create_symlink(skeltest::tmpPath("nothing-here"), link);
-    std::string text;
-    Diagnostic diag;
-    EXPECT_FALSE(skel::readTextFile(link, 100, text, diag));
-    EXPECT_NE(diag.message.find("no such file"), std::string::npos) << diag.str();
-    const std::string file = skeltest::writeTmp("plain.skel", "0 0 0 -1\n");
-    EXPECT_FALSE(skel::readTextFile(file + "/inner.skel", 100, text, diag));
-    EXPECT_EQ(diag.file, file + "/inner.skel");
 }
