@@ -35,3 +35,7 @@ skeleton_test(test_joint_drag JointDragTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_picking PickingTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_pose_history PoseHistoryTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_session SessionTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_player PlayerTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_layout LayoutTest.cpp LIBS skeleton_app_logic)
+target_compile_definitions(test_session PRIVATE
+    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
