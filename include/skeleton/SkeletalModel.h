@@ -122,6 +122,13 @@ class SkeletalModel {
     // without a clip or for a non-finite time.
     void setTime(double seconds);
 
+    // Writes the current rotation values (pose()) into frame `frame` of the
+    // clip, so that sampling the frame again gives this pose: each joint's
+    // rotation channels get its angles, position channels keep their values.
+    // An edit made on a frame becomes part of the motion that playback shows
+    // and export writes. Out of range changes nothing.
+    bool storePose(int frame, skel::Diagnostic* diag = nullptr);
+
     std::size_t jointCount() const { return m_joints.size(); }
     std::size_t boneCount() const { return m_joints.empty() ? 0 : m_joints.size() - 1; }
     bool empty() const { return m_joints.empty(); }

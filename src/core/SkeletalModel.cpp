@@ -78,6 +78,15 @@ void readChannels(const Joint& joint, const float* row, glm::vec3& translation,
     skel::readChannelValues(joint.channels, row + joint.firstChannel, translation, degrees);
 }
 
+bool failFrameRange(const skel::Clip& clip, int frame, const std::string& name, Diagnostic* diag) {
+    return skel::fail(
+        diag, name, 0,
+        "frame " + std::to_string(frame) + " is out of range: " +
+            (clip.empty() ? std::string("the model has no motion")
+                          : "the clip has " + std::to_string(clip.frameCount) + " frames (0.." +
+                                std::to_string(clip.frameCount - 1) + ")"));
+}
+
 std::string jointLabel(const Joint& joint) {
     return "joint " + std::to_string(joint.index) + " (" + joint.name + ")";
 }
@@ -547,13 +556,7 @@ bool SkeletalModel::savePose(const char* filename, skel::Diagnostic* diag) const
 
 bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {
     if (frame < 0 || frame >= m_clip.frameCount) {
-        return skel::fail(
-            diag, m_source, 0,
-            "frame " + std::to_string(frame) + " is out of range: " +
-                (m_clip.empty()
-                     ? std::string("the model has no motion")
-                     : "the clip has " + std::to_string(m_clip.frameCount) + " frames (0.." +
-                           std::to_string(m_clip.frameCount - 1) + ")"));
+        return failFrameRange(m_clip, frame, m_source, diag);
     }
     const float* row = m_clip.frame(frame);
     for (Joint& joint : m_storage) {
@@ -567,6 +570,23 @@ bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {
         }
     }
     computeTransforms();
+    return true;
+}
+
+bool SkeletalModel::storePose(int frame, skel::Diagnostic* diag) {
+    if (frame < 0 || frame >= m_clip.frameCount) {
+        return failFrameRange(m_clip, frame, m_source, diag);
+    }
+    float* row = m_clip.frame(frame);
+    for (const Joint& joint : m_storage) {
+        float* values = row + joint.firstChannel;
+        for (const Channel c : joint.channels) {
+            if (skel::isRotation(c)) {
+                *values = m_angles[joint.index][skel::channelAxis(c)];
+            }
+            ++values;
+        }
+    }
     return true;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "TestUtil.h"
@@ -181,5 +182,54 @@ TEST(BvhModel, ASkelModelExportsAsOneFrameWithTheSameMatrices) {
             EXPECT_EQ(back.jointMatList[j], m.jointMatList[i]) << file << " joint " << i;
             EXPECT_EQ(back.jointAngles(j), m.jointAngles(static_cast<int>(i)));
         }
+    }
+}
+
+// An edit stored into a frame is what sampling that frame gives from then on,
+// for any joint and channel order; every other value of the clip is kept.
+TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
+    std::mt19937 rng(27);
+    for (const char* file : kRealFiles) {
+        SCOPED_TRACE(file);
+        SkeletalModel m;
+        load(m, shared(file));
+        const int frames = m.clip().frameCount;
+        ASSERT_GT(frames, 0);
+        const int frame = std::uniform_int_distribution<int>(0, frames - 1)(rng);
+        ASSERT_TRUE(m.setFrame(frame));
+        std::vector<float> before = m.clip().values;
+        std::uniform_real_distribution<float> angle(-179.0f, 179.0f);
+        skel::Pose pose = m.pose();
+        for (std::size_t j = 0; j < m.jointCount(); ++j) {
+            const Joint& joint = *m.joints()[j];
+            for (const skel::Channel c : joint.channels) {
+                if (skel::isRotation(c)) {
+                    pose.angles[j][skel::channelAxis(c)] = angle(rng);
+                }
+            }
+        }
+        ASSERT_TRUE(m.applyPose(pose));
+        const std::vector<glm::mat4> edited = m.jointMatList;
+        ASSERT_TRUE(m.storePose(frame));
+        EXPECT_FALSE(m.storePose(frames));
+        EXPECT_FALSE(m.storePose(-1));
+        ASSERT_TRUE(m.setFrame(frame == 0 ? frames - 1 : 0));
+        ASSERT_TRUE(m.setFrame(frame));
+        EXPECT_EQ(m.pose(), pose);
+        EXPECT_EQ(m.jointMatList, edited);
+        // Only this frame's rotation values differ from before.
+        const std::size_t width = static_cast<std::size_t>(m.clip().channelCount);
+        for (std::size_t j = 0; j < m.jointCount(); ++j) {
+            const Joint& joint = *m.joints()[j];
+            for (int k = 0; k < joint.channels.count; ++k) {
+                const std::size_t at = static_cast<std::size_t>(frame) * width +
+                                       static_cast<std::size_t>(joint.firstChannel + k);
+                if (!skel::isRotation(joint.channels.list[k])) {
+                    EXPECT_EQ(m.clip().values[at], before[at]);
+                }
+                before[at] = m.clip().values[at];
+            }
+        }
+        EXPECT_EQ(m.clip().values, before);
     }
 }
