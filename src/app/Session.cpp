@@ -1,6 +1,11 @@
 #include "app/Session.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "skeleton/BvhFile.h"
+#include "skeleton/Export.h"
+#include "skeleton/Files.h"
 
 namespace skel::app {
 
@@ -24,23 +29,36 @@ void Session::tell(std::string text, bool error) {
 
 bool Session::openSkeletonText(std::string_view text, std::string_view name) {
     Diagnostic d;
-    return m_model.loadSkeletonFromText(text, name, &d) ? adoptSkeleton() : failWith(d);
+    return m_model.loadSkeletonFromText(text, name, &d) ? adoptSkeleton("") : failWith(d);
 }
 
 bool Session::openSkeleton(const std::string& path) {
     Diagnostic d;
-    return m_model.loadSkeleton(path.c_str(), &d) ? adoptSkeleton() : failWith(d);
+    return m_model.loadSkeleton(path.c_str(), &d) ? adoptSkeleton(path) : failWith(d);
 }
 
-// After a new skeleton is in (with its matrices): a new history, nothing
-// selected.
-bool Session::adoptSkeleton() {
+// After a new skeleton is in (with its matrices, on frame 0): a new history
+// and player, nothing selected.
+bool Session::adoptSkeleton(const std::string& path) {
     m_history.clear();
     m_selected = -1;
+    m_player.setClip(m_model.clip().frameCount, m_model.clip().frameTime);
+    m_shownTime = 0.0;
+    m_unsaved = false;
     ++m_version;
-    tell("Loaded " + m_model.sourceName() + " (" + std::to_string(m_model.jointCount()) +
-             " joints).",
-         false);
+    if (!path.empty()) {
+        m_recent.erase(std::remove(m_recent.begin(), m_recent.end(), path), m_recent.end());
+        m_recent.insert(m_recent.begin(), path);
+        m_recent.resize(std::min(m_recent.size(), kRecent));
+    }
+    std::string text =
+        "Loaded " + m_model.sourceName() + " (" + std::to_string(m_model.jointCount()) + " joints";
+    if (m_player.hasClip()) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.2f", m_model.clip().duration());
+        text += ", " + std::to_string(m_model.clip().frameCount) + " frames, " + seconds + " s";
+    }
+    tell(text + ").", false);
     return true;
 }
 
@@ -49,15 +67,57 @@ bool Session::failWith(const Diagnostic& d) {
     return false;
 }
 
+void Session::showFrame() {
+    if (!m_player.hasClip()) {
+        return;
+    }
+    const bool between = m_player.playing() && !m_exactFrames;
+    const double t = between ? m_player.time() : m_player.frame() * m_player.frameTime();
+    if (t == m_shownTime) {
+        return;
+    }
+    if (between) {
+        m_model.setTime(t);
+    } else {
+        m_model.setFrame(m_player.frame());
+    }
+    m_shownTime = t;
+    ++m_version;
+}
+
+void Session::tick(double wallSeconds) {
+    m_player.advance(wallSeconds);
+    showFrame();
+}
+
+void Session::prepareEdit() {
+    if (m_player.playing()) {
+        m_player.pause();
+    }
+    showFrame();
+}
+
+void Session::changed() {
+    if (m_player.hasClip()) {
+        m_model.storePose(m_player.frame());
+    }
+    m_unsaved = true;
+    ++m_version;
+}
+
 bool Session::openPose(const std::string& path) {
+    prepareEdit();
     const Pose before = m_model.pose();
     Diagnostic d;
     if (!m_model.loadPose(path.c_str(), &d)) {
         return failWith(d);
     }
-    m_history.record(before, m_model.pose());
-    ++m_version;
-    tell("Applied pose " + path + ".", false);
+    m_history.record(before, m_model.pose(), editFrame());
+    changed();
+    tell("Applied pose " + path +
+             (m_player.hasClip() ? " to frame " + std::to_string(m_player.frame()) + "."
+                                 : std::string(".")),
+         false);
     return true;
 }
 
@@ -81,24 +141,40 @@ bool Session::savePose(const std::string& path) {
     return true;
 }
 
+bool Session::saveMotion(const std::string& path) {
+    SkelData data;
+    Clip clip;
+    exportRecords(m_model, ExportMotion::kAsLoaded, data, clip);
+    Diagnostic d;
+    if (!writeFileAtomically(path, formatBvh(data, clip), d)) {
+        return failWith(d);
+    }
+    m_unsaved = false;
+    tell("Saved the motion (" + std::to_string(clip.frameCount) +
+             (clip.frameCount == 1 ? " frame" : " frames") + ") to " + path + ".",
+         false);
+    return true;
+}
+
 bool Session::applyPose(const Pose& pose) {
     Diagnostic d;
     if (!m_model.applyPose(pose, &d)) {
         return failWith(d);
     }
-    ++m_version;
+    changed();
     return true;
 }
 
 bool Session::setJoint(int joint, const glm::vec3& degrees) {
+    prepareEdit();
     const Pose before = m_model.pose();
     Diagnostic d;
     if (!m_model.setJointTransform(joint, degrees.x, degrees.y, degrees.z, &d)) {
         tell(d.message, true);
         return false;
     }
-    m_history.record(before, m_model.pose());
-    ++m_version;
+    m_history.record(before, m_model.pose(), editFrame());
+    changed();
     return true;
 }
 
@@ -109,20 +185,25 @@ void Session::resetJoint(int joint) {
 }
 
 void Session::resetAll() {
+    prepareEdit();
     const Pose before = m_model.pose();
     if (applyPose(restPose(m_model.jointCount()))) {
-        m_history.record(before, m_model.pose());
-        tell("Every joint at rest.", false);
+        m_history.record(before, m_model.pose(), editFrame());
+        tell(m_player.hasClip()
+                 ? "Every joint at rest in frame " + std::to_string(m_player.frame()) + "."
+                 : std::string("Every joint at rest."),
+             false);
     }
 }
 
 void Session::beginEdit() {
-    m_history.begin(m_model.pose());
+    prepareEdit();
+    m_history.begin(m_model.pose(), editFrame());
 }
 
 void Session::editJoint(int joint, const glm::vec3& degrees) {
     if (m_model.setJointTransform(joint, degrees.x, degrees.y, degrees.z)) {
-        ++m_version;
+        changed();
     }
 }
 
@@ -130,26 +211,32 @@ void Session::endEdit() {
     m_history.end(m_model.pose());
 }
 
-bool Session::undo() {
-    Pose pose = m_model.pose();
-    if (!m_history.undo(pose)) {
-        tell("Nothing to undo.", false);
+// Undo and redo go back to the frame the step changed, then swap poses.
+bool Session::step(bool undo) {
+    const int frame = undo ? m_history.undoFrame() : m_history.redoFrame();
+    const bool any = undo ? m_history.undoSteps() > 0 : m_history.redoSteps() > 0;
+    if (!any) {
+        tell(undo ? "Nothing to undo." : "Nothing to redo.", false);
         return false;
     }
+    if (frame >= 0 && m_player.hasClip()) {
+        m_player.seek(frame);
+    }
+    prepareEdit();
+    Pose pose = m_model.pose();
+    undo ? m_history.undo(pose) : m_history.redo(pose);
     applyPose(pose);
-    tell("Undone.", false);
+    const std::string where = frame >= 0 ? " (frame " + std::to_string(frame) + ")" : "";
+    tell((undo ? "Undone" : "Redone") + where + ".", false);
     return true;
 }
 
+bool Session::undo() {
+    return step(true);
+}
+
 bool Session::redo() {
-    Pose pose = m_model.pose();
-    if (!m_history.redo(pose)) {
-        tell("Nothing to redo.", false);
-        return false;
-    }
-    applyPose(pose);
-    tell("Redone.", false);
-    return true;
+    return step(false);
 }
 
 void Session::select(int joint) {

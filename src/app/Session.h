@@ -3,11 +3,18 @@
 // GL in it. Every way the window changes the model goes through here (the
 // panel, the 'c' prompt, drags, dropped files), so each one is undoable, and
 // a failure anywhere leaves the model and pose exactly as they were.
+//
+// A model with a clip is played by the session's Player. Paused, the model
+// shows the player's frame exactly and every pose change is stored into that
+// frame (SkeletalModel::storePose), so playback and "Save motion" show and
+// write the edited clip; an edit while playing pauses first.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "app/Player.h"
 #include "app/PoseHistory.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -26,6 +33,27 @@ class Session {
     bool openFile(const std::string& path);
     // Write the current pose (atomically).
     bool savePose(const std::string& path);
+    // Write the model and its motion, edits included, as BVH (atomically): a
+    // model without a clip as one frame of its current pose.
+    bool saveMotion(const std::string& path);
+    // Skeleton and motion files opened, the latest first (at most kRecent).
+    static constexpr std::size_t kRecent = 8;
+    const std::vector<std::string>& recentFiles() const { return m_recent; }
+    // Whether the pose or motion changed since it was loaded or last saved.
+    bool unsaved() const { return m_unsaved; }
+
+    // Playback. The player may be changed directly (play, seek, speed, loop);
+    // showFrame() then makes the model show its time: interpolated while
+    // playing (unless exactFrames), its frame when paused.
+    Player& player() { return m_player; }
+    const Player& player() const { return m_player; }
+    void setExactFrames(bool exact) { m_exactFrames = exact; }
+    bool exactFrames() const { return m_exactFrames; }
+    // Moves playback on by `wallSeconds` of the wall clock and shows it.
+    void tick(double wallSeconds);
+    void showFrame();
+    // The clip frame that edits change: the player's; -1 without a clip.
+    int editFrame() const { return m_player.hasClip() ? m_player.frame() : -1; }
 
     // One joint's angles as one undo step.
     bool setJoint(int joint, const glm::vec3& degrees);
@@ -54,12 +82,21 @@ class Session {
 
   private:
     bool applyPose(const Pose& pose);
-    bool adoptSkeleton();
+    bool adoptSkeleton(const std::string& path);
     bool failWith(const Diagnostic& d);
     void tell(std::string text, bool error);
+    // Before a pose change: pause on a frame. After: keep it in that frame.
+    void prepareEdit();
+    void changed();
+    bool step(bool undo);
 
     SkeletalModel m_model;
     PoseHistory m_history;
+    Player m_player;
+    bool m_exactFrames = false;
+    double m_shownTime = 0.0;  // The clip time the model shows.
+    bool m_unsaved = false;
+    std::vector<std::string> m_recent;
     int m_selected = -1;
     std::string m_message;
     bool m_error = false;

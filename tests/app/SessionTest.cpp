@@ -93,3 +93,122 @@ TEST(Session, BadJointChangesNothing) {
     s.select(99);
     EXPECT_EQ(s.selected(), -1);
 }
+
+namespace {
+
+Session cmuSession() {
+    Session s;
+    EXPECT_TRUE(s.openSkeleton(std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh"));
+    return s;
+}
+
+// A joint of the CMU figure with rotation channels (not the root).
+constexpr int kArm = 20;
+
+}  // namespace
+
+TEST(SessionMotion, PlaybackMovesTheFigureAndPausingLandsOnAFrame) {
+    Session s = cmuSession();
+    ASSERT_TRUE(s.player().hasClip());
+    EXPECT_EQ(s.player().frames(), s.model().clip().frameCount);
+    EXPECT_NE(s.message().find("2752 frames"), std::string::npos) << s.message();
+    const auto first = s.model().jointMatList;
+    s.player().play();
+    s.tick(1.0);
+    EXPECT_NE(s.model().jointMatList, first);
+    s.player().pause();
+    s.showFrame();
+    SkeletalModel reference;
+    ASSERT_TRUE(reference.loadSkeleton(s.model().sourceName().c_str()));
+    ASSERT_TRUE(reference.setFrame(s.player().frame()));
+    EXPECT_EQ(s.model().jointMatList, reference.jointMatList);
+    EXPECT_EQ(s.model().pose(), reference.pose());
+}
+
+TEST(SessionMotion, EditsGoIntoTheCurrentFrameAndUndoGoesBackToIt) {
+    Session s = cmuSession();
+    s.player().seek(100);
+    s.showFrame();
+    const glm::vec3 original = s.model().jointAngles(kArm);
+    ASSERT_TRUE(s.setJoint(kArm, {10, 20, 30}));
+    // Another frame, then back: the edit is part of the clip now.
+    s.player().seek(500);
+    s.showFrame();
+    EXPECT_NE(s.model().jointAngles(kArm), glm::vec3(10, 20, 30));
+    s.player().seek(100);
+    s.showFrame();
+    EXPECT_EQ(s.model().jointAngles(kArm), glm::vec3(10, 20, 30));
+    // Undo from elsewhere goes back to frame 100 and restores it.
+    s.player().seek(7);
+    s.showFrame();
+    ASSERT_TRUE(s.undo());
+    EXPECT_EQ(s.player().frame(), 100);
+    EXPECT_EQ(s.model().jointAngles(kArm), original);
+    s.player().seek(0);
+    s.showFrame();
+    ASSERT_TRUE(s.redo());
+    EXPECT_EQ(s.player().frame(), 100);
+    EXPECT_EQ(s.model().jointAngles(kArm), glm::vec3(10, 20, 30));
+}
+
+TEST(SessionMotion, AnEditWhilePlayingPausesOnAFrameFirst) {
+    Session s = cmuSession();
+    s.player().play();
+    s.tick(0.517);
+    s.beginEdit();
+    EXPECT_FALSE(s.player().playing());
+    const int frame = s.player().frame();
+    s.editJoint(kArm, {1, 2, 3});
+    s.editJoint(kArm, {4, 5, 6});
+    s.endEdit();
+    EXPECT_EQ(s.history().undoSteps(), 1u);
+    s.player().seek(frame + 1);
+    s.showFrame();
+    s.player().seek(frame);
+    s.showFrame();
+    EXPECT_EQ(s.model().jointAngles(kArm), glm::vec3(4, 5, 6));
+}
+
+TEST(SessionMotion, SavedMotionHoldsTheEditsAndLoadsBack) {
+    Session s = cmuSession();
+    s.player().seek(42);
+    s.showFrame();
+    ASSERT_TRUE(s.setJoint(kArm, {11, -22, 33}));
+    EXPECT_TRUE(s.unsaved());
+    const std::string out = skeltest::tmpPath("session-edited.bvh");
+    ASSERT_TRUE(s.saveMotion(out)) << s.message();
+    EXPECT_FALSE(s.unsaved());
+    SkeletalModel saved;
+    skel::Diagnostic d;
+    ASSERT_TRUE(saved.loadSkeleton(out.c_str(), &d)) << d.str();
+    ASSERT_EQ(saved.clip().frameCount, s.model().clip().frameCount);
+    EXPECT_EQ(saved.clip().values, s.model().clip().values);
+    ASSERT_TRUE(saved.setFrame(42));
+    EXPECT_EQ(saved.jointAngles(kArm), glm::vec3(11, -22, 33));
+    // A .skel model saves its pose as one frame.
+    Session h = humanSession();
+    ASSERT_TRUE(h.setJoint(3, {0, 0, 45}));
+    ASSERT_TRUE(h.saveMotion(skeltest::tmpPath("session-human.bvh")));
+    SkeletalModel one;
+    ASSERT_TRUE(one.loadSkeleton(skeltest::tmpPath("session-human.bvh").c_str()));
+    EXPECT_EQ(one.clip().frameCount, 1);
+    for (std::size_t j = 0; j < one.jointCount(); ++j) {
+        EXPECT_TRUE(skeltest::near(one.jointMatList[j], h.model().jointMatList[j], 1e-5f));
+    }
+    EXPECT_FALSE(h.saveMotion(skeltest::tmpPath("no-such-dir/x.bvh")));
+    EXPECT_TRUE(h.messageIsError());
+}
+
+TEST(SessionMotion, RecentFilesListTheLatestFirstWithoutRepeats) {
+    Session s;
+    const std::string human = skeltest::dataPath("human.skel");
+    const std::string cmu = std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh";
+    ASSERT_TRUE(s.openSkeleton(human));
+    ASSERT_TRUE(s.openSkeleton(cmu));
+    ASSERT_TRUE(s.openSkeleton(human));
+    EXPECT_FALSE(s.openSkeleton(skeltest::tmpPath("missing.skel")));
+    ASSERT_EQ(s.recentFiles().size(), 2u);
+    EXPECT_EQ(s.recentFiles()[0], human);
+    EXPECT_EQ(s.recentFiles()[1], cmu);
+    EXPECT_FALSE(s.player().hasClip());
+}
