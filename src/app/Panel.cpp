@@ -3,9 +3,12 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <string>
+
+#include "app/Help.h"
 
 namespace skel::app {
 
@@ -15,8 +18,38 @@ namespace {
 constexpr std::size_t kMaxListedChildren = 500;
 // Labels drawn at most (a label per joint of a huge model helps nobody).
 constexpr std::size_t kMaxLabels = 2000;
+// Longest joint name shown in full in a row; longer ones end in "...".
+constexpr std::size_t kMaxRowName = 32;
 
 const ImVec4 kErrorColor(0.85f, 0.15f, 0.1f, 1.0f);
+const ImVec4 kWaitingColor(0.1f, 0.35f, 0.8f, 1.0f);
+
+// "joint 3" for a .skel joint, "3 LeftArm" for a named (BVH) one.
+std::string jointLabel(const SkeletalModel& m, int joint) {
+    return m.format() == SkeletalModel::Format::kBvh
+               ? std::to_string(joint) + " " + m.jointName(joint)
+               : "joint " + std::to_string(joint);
+}
+
+std::string shortened(std::string s, std::size_t max) {
+    if (s.size() > max) {
+        s.resize(max - 3);
+        s += "...";
+    }
+    return s;
+}
+
+// The file name without its folders and extension.
+std::string stem(const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::size_t dot = name.find_last_of('.');
+    return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+const char* plural(std::size_t n, const char* one, const char* many) {
+    return n == 1 ? one : many;
+}
 
 }  // namespace
 
@@ -36,52 +69,104 @@ void Panel::trace(const char* name) {
     }
 }
 
-namespace {
+void Panel::fileSection(Session& session) {
+    ImGui::SetNextItemWidth(-60.0f);
+    const bool enter = ImGui::InputTextWithHint("##open-path", ".skel or .bvh file", &m_openPath,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+    trace("open-path");
+    ImGui::SameLine();
+    if (ImGui::Button("Open") || enter) {
+        session.openFile(m_openPath);
+    }
+    trace("open");
+    ImGui::BeginDisabled(session.recentFiles().empty());
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::BeginCombo("##recent", "Recent files")) {
+        for (const std::string& path : session.recentFiles()) {
+            if (ImGui::Selectable(path.c_str())) {
+                m_openPath = path;
+                session.openSkeleton(path);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::EndDisabled();
 
-// "joint 3" for a .skel joint, "3 LeftArm" for a named (BVH) one.
-std::string jointLabel(const SkeletalModel& m, int joint) {
-    return m.format() == SkeletalModel::Format::kBvh
-               ? std::to_string(joint) + " " + m.jointName(joint)
-               : "joint " + std::to_string(joint);
+    ImGui::SetNextItemWidth(-120.0f);
+    ImGui::InputText("##motion-path", &m_motionPath);
+    trace("motion-path");
+    ImGui::SameLine();
+    if (ImGui::Button("Save motion as")) {
+        session.saveMotion(m_motionPath);
+    }
+    trace("save-motion");
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Writes the skeleton and its motion, edits included, as BVH");
+    }
 }
 
-}  // namespace
-
-void Panel::jointTree(Session& session, const Joint* joint, int depth) {
-    const int index = joint->index;
-    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow |
-                               ImGuiTreeNodeFlags_OpenOnDoubleClick |
-                               ImGuiTreeNodeFlags_SpanAvailWidth;
-    if (joint->children.empty()) {
-        flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+void Panel::motionSection(Session& session, ViewOptions& options) {
+    Player& player = session.player();
+    const int last = player.frames() - 1;
+    if (ImGui::Button("|<")) {
+        player.seek(0);
     }
-    if (session.selected() == index) {
-        flags |= ImGuiTreeNodeFlags_Selected;
+    trace("first-frame");
+    ImGui::SameLine();
+    if (ImGui::Button("<")) {
+        player.step(-1);
     }
-    if (depth < 3) {
-        ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    trace("previous-frame");
+    ImGui::SameLine();
+    if (ImGui::Button(player.playing() ? "Pause" : "Play", ImVec2(60.0f, 0.0f))) {
+        player.toggle();
     }
-    const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)),
-                                        flags, "%s", jointLabel(session.model(), index).c_str());
-    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) {
-        session.select(index);
+    trace("play");
+    ImGui::SameLine();
+    if (ImGui::Button(">")) {
+        player.step(1);
     }
-    if (index < 16) {
-        const std::string name = "tree-joint-" + std::to_string(index);
-        trace(name.c_str());
+    trace("next-frame");
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) {
+        player.seek(last);
+    }
+    trace("last-frame");
+    ImGui::SameLine();
+    bool loop = player.loop();
+    if (ImGui::Checkbox("Loop", &loop)) {
+        player.setLoop(loop);
+    }
+    int frame = player.frame();
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d")) {
+        player.seek(frame);
+    }
+    trace("frame-slider");
+    ImGui::Text("frame %d / %d   %.2f / %.2f s", player.frame(), last, player.time(),
+                last * player.frameTime());
+    trace("frame-counter");
+    float speed = player.speed();
+    ImGui::SetNextItemWidth(120.0f);
+    if (ImGui::SliderFloat("speed", &speed, Player::kMinSpeed, Player::kMaxSpeed, "%.2fx",
+                           ImGuiSliderFlags_Logarithmic)) {
+        player.setSpeed(speed);
     }
     ImGui::SameLine();
-    ImGui::TextDisabled("depth %d, %zu children", depth, joint->children.size());
-    if (open && !joint->children.empty()) {
-        const std::size_t n = joint->children.size();
-        for (std::size_t i = 0; i < n && i < kMaxListedChildren; ++i) {
-            jointTree(session, joint->children[i], depth + 1);
-        }
-        if (n > kMaxListedChildren) {
-            ImGui::TextDisabled("... and %zu more", n - kMaxListedChildren);
-        }
-        ImGui::TreePop();
+    if (ImGui::SmallButton("1x")) {
+        player.setSpeed(1.0f);
     }
+    bool exact = session.exactFrames();
+    if (ImGui::Checkbox("Exact frames", &exact)) {
+        session.setExactFrames(exact);
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Off: poses between frames are interpolated (slerp)");
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("Follow root", &options.follow);
+    trace("follow");
+    session.showFrame();
 }
 
 void Panel::jointEditor(Session& session) {
@@ -94,13 +179,26 @@ void Panel::jointEditor(Session& session) {
     const Joint& j = *m.joints()[static_cast<std::size_t>(joint)];
     std::string title = jointLabel(m, joint);
     title[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(title[0])));
-    ImGui::Text("%s", title.c_str());
+    ImGui::TextWrapped("%s", title.c_str());
     if (!j.channels.hasRotation()) {
         ImGui::TextDisabled(j.endSite ? "An End Site: it ends a bone and cannot turn."
                                       : "It has no rotation channels.");
         return;
     }
+    if (session.player().hasClip()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("(frame %d)", session.editFrame());
+    }
+    // Shown in (-180, 180]: a value typed or read from a file outside it is
+    // the same rotation, and a slider cannot show it.
     glm::vec3 angles = m.jointAngles(joint);
+    glm::vec3 shown = angles;
+    for (int k = 0; k < 3; ++k) {
+        shown[k] = std::remainder(angles[k], 360.0f);
+        if (shown[k] == -180.0f) {
+            shown[k] = 180.0f;
+        }
+    }
     static const char* const kAxes[] = {"X", "Y", "Z"};
     static const char* const kTraceNames[] = {"slider-x", "slider-y", "slider-z"};
     static const Channel kRotations[] = {Channel::kXrotation, Channel::kYrotation,
@@ -108,13 +206,14 @@ void Panel::jointEditor(Session& session) {
     for (int k = 0; k < 3; ++k) {
         // An axis the joint has no channel for stays at 0.
         ImGui::BeginDisabled(!j.channels.has(kRotations[k]));
-        const bool changed = ImGui::SliderFloat(kAxes[k], &angles[k], -180.0f, 180.0f, "%.1f deg");
+        const bool changed = ImGui::SliderFloat(kAxes[k], &shown[k], -180.0f, 180.0f, "%.1f deg");
         ImGui::EndDisabled();
         trace(kTraceNames[k]);
         if (ImGui::IsItemActivated()) {
             session.beginEdit();
         }
         if (changed) {
+            angles[k] = shown[k];
             session.editJoint(joint, angles);
         }
         if (ImGui::IsItemDeactivated()) {
@@ -128,54 +227,130 @@ void Panel::jointEditor(Session& session) {
     trace("reset-joint");
 }
 
-void Panel::build(Session& session, ViewOptions& options) {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(vp->WorkPos, ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(kWidth, vp->WorkSize.y), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.92f);
+void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasClip) {
+    ImGui::Checkbox("Joints", &options.joints);
+    ImGui::SameLine();
+    ImGui::Checkbox("Bones", &options.bones);
+    ImGui::SameLine();
+    ImGui::Checkbox("Labels", &options.labels);
+    trace("labels");
+    ImGui::Checkbox("Ground", &options.ground);
+    trace("ground");
+    ImGui::SameLine();
+    ImGui::Checkbox("World axes", &options.worldAxes);
+    ImGui::SameLine();
+    ImGui::Checkbox("Local axes", &options.localAxes);
+    ImGui::TextUnformatted("Up:");
+    ImGui::SameLine();
+    int up = options.zUp ? 1 : 0;
+    actions.refit |= ImGui::RadioButton("Y", &up, 0);
+    ImGui::SameLine();
+    actions.refit |= ImGui::RadioButton("Z", &up, 1);
+    options.zUp = up == 1;
+    ImGui::SameLine();
+    actions.frame |= ImGui::Button("Frame (f)");
+    trace("frame");
+    if (hasClip) {
+        ImGui::SameLine();
+        ImGui::Checkbox("whole path", &options.fitPath);
+    }
+    ImGui::Checkbox("Labels in screenshots ('s')", &options.labelsInScreenshots);
+}
+
+void Panel::jointTree(Session& session, const Joint* joint, int depth) {
+    const SkeletalModel& m = session.model();
+    const int index = joint->index;
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow |
+                               ImGuiTreeNodeFlags_OpenOnDoubleClick |
+                               ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (joint->children.empty()) {
+        flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+    }
+    const bool selected = session.selected() == index;
+    if (selected) {
+        flags |= ImGuiTreeNodeFlags_Selected;
+    }
+    if (depth < 3) {
+        ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    }
+    if (std::binary_search(m_reveal.begin(), m_reveal.end(), index)) {
+        ImGui::SetNextItemOpen(true);
+    }
+    std::string label = shortened(jointLabel(m, index), kMaxRowName);
+    if (joint->endSite) {
+        label += "  (end)";
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(joint->channels.hasRotation()
+                                                                      ? ImGuiCol_Text
+                                                                      : ImGuiCol_TextDisabled));
+    const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)),
+                                        flags, "%s", label.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen() && joint->channels.hasRotation()) {
+        session.select(index);
+        m_revealed = index;  // Chosen here: already in sight.
+    }
+    if (ImGui::IsItemHovered()) {
+        const std::size_t n = joint->children.size();
+        ImGui::SetTooltip("%s\ndepth %d, %zu %s%s", jointLabel(m, index).c_str(), depth, n,
+                          plural(n, "child", "children"),
+                          joint->endSite ? "\nEnd Site: cannot turn" : "");
+    }
+    if (selected && m_revealed != index) {
+        ImGui::SetScrollHereY(0.5f);
+        ImGui::SetScrollHereX(0.0f);
+        m_revealed = index;
+    }
+    if (index < 16) {
+        const std::string name = "tree-joint-" + std::to_string(index);
+        trace(name.c_str());
+    }
+    if (open && !joint->children.empty()) {
+        const std::size_t n = joint->children.size();
+        for (std::size_t i = 0; i < n && i < kMaxListedChildren; ++i) {
+            jointTree(session, joint->children[i], depth + 1);
+        }
+        if (n > kMaxListedChildren) {
+            ImGui::TextDisabled("... and %zu more", n - kMaxListedChildren);
+        }
+        ImGui::TreePop();
+    }
+}
+
+PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& area,
+                          const std::string& waiting) {
+    PanelActions actions;
+    const SkeletalModel& m = session.model();
+    if (session.loads() != m_loads) {
+        m_loads = session.loads();
+        m_motionPath = stem(m.sourceName()) + "-edited.bvh";
+        m_revealed = -1;
+    }
+    // Open the selection's ancestors when it changed outside the tree.
+    m_reveal.clear();
+    if (session.selected() >= 0 && session.selected() != m_revealed) {
+        for (int j = m.parent(session.selected()); j >= 0; j = m.parent(j)) {
+            m_reveal.push_back(j);
+        }
+        std::sort(m_reveal.begin(), m_reveal.end());
+    }
+
+    ImGui::SetNextWindowPos(ImVec2(area.origin.x, area.origin.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(area.size.x, area.size.y), ImGuiCond_Always);
     ImGui::Begin("Skeleton", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoSavedSettings);
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
 
-    const SkeletalModel& m = session.model();
     ImGui::TextWrapped("%s", m.sourceName().c_str());
     ImGui::TextDisabled("%zu joints, %zu bones, depth %d", m.jointCount(), m.boneCount(),
                         m.maxDepth());
-    ImGui::Separator();
-
-    jointEditor(session);
-    if (ImGui::Button("Reset all (rest pose)")) {
-        session.resetAll();
+    if (!waiting.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kWaitingColor);
+        ImGui::TextWrapped("Terminal: %s", waiting.c_str());
+        ImGui::PopStyleColor();
+        trace("waiting");
     }
-    trace("reset-all");
-    ImGui::BeginDisabled(session.history().undoSteps() == 0);
-    if (ImGui::Button("Undo")) {
-        session.undo();
-    }
-    trace("undo");
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    ImGui::BeginDisabled(session.history().redoSteps() == 0);
-    if (ImGui::Button("Redo")) {
-        session.redo();
-    }
-    trace("redo");
-    ImGui::EndDisabled();
-    ImGui::Separator();
-
-    ImGui::Text("Pose file");
-    ImGui::SetNextItemWidth(-1.0f);
-    ImGui::InputText("##pose-path", &m_posePath);
-    trace("pose-path");
-    if (ImGui::Button("Load pose")) {
-        session.openPose(m_posePath);
-    }
-    trace("load-pose");
-    ImGui::SameLine();
-    if (ImGui::Button("Save pose")) {
-        session.savePose(m_posePath);
-    }
-    trace("save-pose");
     if (!session.message().empty()) {
         if (session.messageIsError()) {
             ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
@@ -184,55 +359,126 @@ void Panel::build(Session& session, ViewOptions& options) {
         if (session.messageIsError()) {
             ImGui::PopStyleColor();
         }
+        trace("message");
     }
-    ImGui::Separator();
-
-    ImGui::Checkbox("Joints", &options.joints);
-    ImGui::SameLine();
-    ImGui::Checkbox("Bones", &options.bones);
-    ImGui::SameLine();
-    ImGui::Checkbox("Labels", &options.labels);
-    trace("labels");
-    ImGui::Checkbox("Grid", &options.grid);
-    ImGui::SameLine();
-    ImGui::Checkbox("World axes", &options.worldAxes);
-    ImGui::SameLine();
-    ImGui::Checkbox("Local axes", &options.localAxes);
-    ImGui::Separator();
-
-    ImGui::TextDisabled("Joints");
-    if (ImGui::BeginChild("tree", ImVec2(0, -ImGui::GetTextLineHeightWithSpacing() * 3))) {
-        if (m.rootJoint()) {
-            jointTree(session, m.rootJoint(), 0);
+    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
+        fileSection(session);
+    }
+    if (session.player().hasClip() &&
+        ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
+        motionSection(session, options);
+    }
+    if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
+        jointEditor(session);
+        if (ImGui::Button("Reset all")) {
+            session.resetAll();
         }
+        trace("reset-all");
+        ImGui::SameLine();
+        ImGui::BeginDisabled(session.history().undoSteps() == 0);
+        if (ImGui::Button("Undo")) {
+            session.undo();
+        }
+        trace("undo");
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        ImGui::BeginDisabled(session.history().redoSteps() == 0);
+        if (ImGui::Button("Redo")) {
+            session.redo();
+        }
+        trace("redo");
+        ImGui::EndDisabled();
+        ImGui::SetNextItemWidth(-1.0f);
+        ImGui::InputText("##pose-path", &m_posePath);
+        trace("pose-path");
+        if (ImGui::Button("Load pose")) {
+            session.openPose(m_posePath);
+        }
+        trace("load-pose");
+        ImGui::SameLine();
+        if (ImGui::Button("Save pose")) {
+            session.savePose(m_posePath);
+        }
+        trace("save-pose");
     }
-    ImGui::EndChild();
-    ImGui::TextDisabled(
-        "Click: select   Ctrl+drag: turn joint\nCtrl+Z / Ctrl+Shift+Z: undo / redo"
-        "\nShift+H: hide this panel");
+    if (ImGui::CollapsingHeader("View")) {
+        viewSection(options, actions, session.player().hasClip());
+    }
+    if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) {
+        // At least a few rows, however full the panel above is; deep trees
+        // scroll sideways instead of leaving the panel.
+        const float rows = ImGui::GetTextLineHeightWithSpacing();
+        const float height = std::max(ImGui::GetContentRegionAvail().y - rows * 2.5f, rows * 8.0f);
+        ImGui::PushStyleVar(ImGuiStyleVar_IndentSpacing, 12.0f);
+        if (ImGui::BeginChild("tree", ImVec2(0, height), true,
+                              ImGuiWindowFlags_HorizontalScrollbar)) {
+            if (m.rootJoint()) {
+                jointTree(session, m.rootJoint(), 0);
+            }
+        }
+        ImGui::EndChild();
+        ImGui::PopStyleVar();
+    }
+    ImGui::TextDisabled("h: help   Shift+H: hide this panel");
     ImGui::End();
+    session.showFrame();  // The timeline or an undo may have moved the clip.
+    return actions;
 }
 
-void Panel::drawOverlay(const Session& session, const PickInput& view, float scale, int hovered,
-                        const ViewOptions& options) {
-    ImDrawList* draw = ImGui::GetForegroundDrawList();
+PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
+                                float scale, int hovered, ViewOptions& options, bool askQuit) {
+    PanelActions actions;
+    // Behind the panel's windows and clipped to the view: never over the panel.
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImVec2 lo(area.origin.x, area.origin.y);
+    const ImVec2 hi(area.origin.x + area.size.x, area.origin.y + area.size.y);
+    draw->PushClipRect(lo, hi, false);
     const SkeletalModel& m = session.model();
     if (options.labels) {
         for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
             const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
             if (p.z > 0.0f) {
-                char text[16];
-                std::snprintf(text, sizeof text, "%zu", i);
-                draw->AddText(ImVec2(p.x / scale + 6.0f, p.y / scale - 14.0f),
-                              IM_COL32(40, 40, 40, 255), text);
+                const std::string text =
+                    m.format() == SkeletalModel::Format::kBvh
+                        ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
+                        : std::to_string(i);
+                draw->AddText(ImVec2(lo.x + p.x / scale + 6.0f, lo.y + p.y / scale - 14.0f),
+                              IM_COL32(40, 40, 40, 255), text.c_str());
             }
         }
     }
+    draw->PopClipRect();
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
-        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg", jointLabel(m, hovered).c_str(), a.x, a.y,
-                          a.z);
+        const Joint& j = *m.joints()[static_cast<std::size_t>(hovered)];
+        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(), a.x,
+                          a.y, a.z, j.channels.hasRotation() ? "" : "\ncannot turn");
     }
+    const ImVec2 middle(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
+    if (options.help) {
+        ImGui::SetNextWindowPos(middle, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::SetNextWindowBgAlpha(0.95f);
+        if (ImGui::Begin("Controls (h to close)", &options.help,
+                         ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                             ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
+            ImGui::TextUnformatted(kControlsHelp);
+        }
+        trace("help");
+        ImGui::End();
+    }
+    if (askQuit) {
+        ImGui::SetNextWindowPos(middle, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::Begin("Quit?", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove);
+        ImGui::TextUnformatted("The pose or motion has unsaved changes.");
+        actions.quit = ImGui::Button("Quit without saving (Enter)");
+        trace("quit");
+        ImGui::SameLine();
+        ImGui::TextDisabled("Esc: stay");
+        ImGui::End();
+    }
+    return actions;
 }
 
 }  // namespace skel::app

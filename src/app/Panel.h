@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "app/Layout.h"
 #include "app/Picking.h"
 #include "app/Session.h"
 
@@ -14,38 +15,61 @@ namespace skel::app {
 struct ViewOptions {
     bool joints = true;
     bool bones = true;
-    bool grid = false;
+    bool ground = false;  // On when a BVH figure is opened.
     bool worldAxes = false;
     bool localAxes = false;
     bool labels = false;
-    bool panel = true;  // Shift+H hides it, for clean screenshots
+    bool labelsInScreenshots = false;  // 's' saves the view with its labels.
+    bool follow = false;               // On when an opened clip moves its root.
+    bool fitPath = false;              // 'f' frames the whole clip, not the figure.
+    bool zUp = false;                  // The figure's up axis is +z (--up z).
+    bool panel = true;                 // Shift+H hides it.
+    bool help = false;                 // 'h' shows the controls in the window.
+};
+
+// What the panel asks the window to do this frame.
+struct PanelActions {
+    bool frame = false;  // Frame the figure, as 'f' does.
+    bool refit = false;  // The up axis changed: frame anew.
+    bool quit = false;   // Confirmed in the quit dialog.
 };
 
 class Panel {
   public:
-    static constexpr float kWidth = 290.0f;
+    static constexpr float kWidth = 300.0f;
 
     // With traceLayout, the screen rectangle of each named widget is printed
     // ("ui: NAME x y w h") whenever it changes: the end-to-end tests use it
     // to find the widgets. Off unless SKELETON_TRACE_UI is set.
     explicit Panel(bool traceLayout) : m_trace(traceLayout) {}
 
-    // Builds the panel inside the current ImGui frame.
-    void build(Session& session, ViewOptions& options);
+    // Builds the panel in `area` inside the current ImGui frame. `waiting`
+    // is what the terminal prompt waits for ("" when it does not).
+    PanelActions build(Session& session, ViewOptions& options, const Rect& area,
+                       const std::string& waiting);
 
-    // Joint index labels, and a tooltip for the joint under the cursor
-    // (`hovered`, -1 for none). `scale` is framebuffer pixels per window pixel.
-    void drawOverlay(const Session& session, const PickInput& view, float scale, int hovered,
-                     const ViewOptions& options);
+    // In the view's rectangle: joint labels, a tooltip for the joint under
+    // the cursor (`hovered`, -1 for none), the help and the quit question.
+    // `scale` is framebuffer pixels per window pixel.
+    PanelActions drawOverlay(const Session& session, const PickInput& view, const Rect& area,
+                             float scale, int hovered, ViewOptions& options, bool askQuit);
 
   private:
-    void jointTree(Session& session, const Joint* joint, int depth);
+    void fileSection(Session& session);
+    void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);
+    void viewSection(ViewOptions& options, PanelActions& actions, bool hasClip);
+    void jointTree(Session& session, const Joint* joint, int depth);
     void trace(const char* name);
 
     bool m_trace;
     std::map<std::string, std::string> m_traced;
+    std::string m_openPath;
     std::string m_posePath = "pose.pose";
+    std::string m_motionPath;
+    std::uint64_t m_loads = ~std::uint64_t{0};
+    int m_revealed = -1;        // The selection the tree last scrolled to.
+    std::vector<int> m_reveal;  // Ancestors to open to show the selection.
 };
 
 }  // namespace skel::app

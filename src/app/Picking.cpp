@@ -44,6 +44,9 @@ int pickJoint(const PickInput& in, glm::vec2 cursor) {
     int best = -1;
     float bestT = std::numeric_limits<float>::infinity();
     for (std::size_t i = 0; i < in.jointCount; ++i) {
+        if (in.skip && in.skip[i]) {
+            continue;
+        }
         const glm::vec3 c(f.modelView * in.joints[i][3]);
         const float depth = -c.z;
         if (depth <= render::Camera::kNear) {

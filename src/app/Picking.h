@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
@@ -23,6 +24,8 @@ struct PickInput {
     glm::vec3 pivot{0.0f};
     glm::vec2 framebufferSize{800.0f, 600.0f};
     float jointRadius = 0.02f;
+    // Joints never hit when nonzero (End Sites, which cannot turn); may be null.
+    const std::uint8_t* skip = nullptr;
 };
 
 // The joint hit at `cursor` (framebuffer pixels, y down), or -1.

@@ -46,6 +46,7 @@ bool Session::adoptSkeleton(const std::string& path) {
     m_shownTime = 0.0;
     m_unsaved = false;
     ++m_version;
+    ++m_loads;
     if (!path.empty()) {
         m_recent.erase(std::remove(m_recent.begin(), m_recent.end(), path), m_recent.end());
         m_recent.insert(m_recent.begin(), path);

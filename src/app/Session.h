@@ -79,6 +79,8 @@ class Session {
 
     // Increases whenever the skeleton or its pose changes (the window redraws).
     std::uint64_t version() const { return m_version; }
+    // Increases with every skeleton opened (the window frames it anew).
+    std::uint64_t loads() const { return m_loads; }
 
   private:
     bool applyPose(const Pose& pose);
@@ -101,6 +103,7 @@ class Session {
     std::string m_message;
     bool m_error = false;
     std::uint64_t m_version = 0;
+    std::uint64_t m_loads = 0;
 };
 
 }  // namespace skel::app

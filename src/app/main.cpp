@@ -10,11 +10,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <iostream>
 #include <string>
+#include <vector>
 
 // clang-format off
 #include "render/Gl.h"  // glad before GLFW, which then includes no GL header
@@ -25,8 +28,10 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "app/Framing.h"
 #include "app/Help.h"
 #include "app/JointDrag.h"
+#include "app/Layout.h"
 #include "app/Panel.h"
 #include "app/Picking.h"
 #include "app/PosePrompt.h"
@@ -45,8 +50,12 @@ namespace {
 using skel::app::PosePrompt;
 using skel::app::ViewControls;
 
-constexpr int kWindowWidth = 800;
+// The panel beside an 800 x 600 view: the view is the size skeleton-cli
+// renders by default.
+constexpr int kWindowWidth = 800 + static_cast<int>(skel::app::Panel::kWidth);
 constexpr int kWindowHeight = 600;
+// While playing, frames are drawn at most this often.
+constexpr double kPlaybackFrameSeconds = 1.0 / 60.0;
 
 // Everything the callbacks and the loop share; one per window.
 struct App {
@@ -67,20 +76,62 @@ struct App {
     int hovered = -1;
     bool dirty = true;  // The window needs drawing again.
     bool wantScreenshot = false;
-    // How the open model is framed (render::fitFor), made when it is opened,
-    // so that posing it never moves the view.
-    skel::render::Fit fit;
-    std::string fitFor;  // The source and joint count the fit was made for.
+    bool askQuit = false;  // Esc with unsaved changes: the window asks first.
+    // How the open model is framed, made when it is opened (or 'f' is
+    // pressed), so that posing it never moves the view.
+    skel::app::Framing framing;
+    std::uint64_t framedLoad = ~std::uint64_t{0};
+    std::vector<std::uint8_t> endSites;  // Per joint: not pickable.
+    skel::app::Layout layout;
+    glm::vec2 windowSize{0.0f};
+    float framebufferScale = 1.0f;
+    std::vector<double> frameSeconds;  // --frame-stats: each drawn frame's time.
 };
 
-// Frames a newly opened model; a model already framed keeps its fit.
-void refit(App& app) {
+skel::render::UpAxis upOf(const App& app) {
+    return app.options.zUp ? skel::render::UpAxis::kZ : skel::render::UpAxis::kY;
+}
+
+// The root in model units.
+glm::vec3 rootOf(const SkeletalModel& m) {
+    return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
+}
+
+// The fit the figure is drawn with now: the framing's, moved with the root
+// when following it.
+skel::render::Fit fitOf(const App& app) {
     const SkeletalModel& m = app.session.model();
-    const std::string key = m.sourceName() + '\n' + std::to_string(m.jointCount());
-    if (key != app.fitFor) {
-        app.fit = skel::render::fitFor(m, skel::render::UpAxis::kY);
-        app.fitFor = key;
+    return app.options.follow ? skel::app::followRoot(app.framing, rootOf(m)) : app.framing.fit;
+}
+
+// What the view turns about: the root after the fit.
+glm::vec3 pivotOf(const App& app) {
+    return glm::vec3(fitOf(app).matrix * glm::vec4(rootOf(app.session.model()), 1.0f));
+}
+
+void reframe(App& app, skel::app::FitTo what) {
+    app.framing = skel::app::frameModel(app.session.model(), upOf(app), what);
+    app.controls.reset();
+    app.dirty = true;
+}
+
+// A newly opened model is framed, and gets the ground and the follow camera
+// when it moves.
+void adoptOpenModel(App& app) {
+    if (app.session.loads() == app.framedLoad) {
+        return;
     }
+    app.framedLoad = app.session.loads();
+    const SkeletalModel& m = app.session.model();
+    const bool bvh = m.format() == SkeletalModel::Format::kBvh;
+    app.options.ground = bvh;
+    app.options.follow = bvh && skel::app::hasRootMotion(m, upOf(app));
+    app.endSites.assign(m.jointCount(), 0);
+    for (std::size_t j = 0; j < m.jointCount(); ++j) {
+        app.endSites[j] = !m.joints()[j]->channels.hasRotation();
+    }
+    app.hovered = -1;
+    reframe(app, skel::app::FitTo::kOnLoad);
 }
 
 // A press and release closer than this (window pixels) is a click, not a drag.
@@ -141,62 +192,58 @@ bool promptForSkeleton(skel::app::Session& session) {
     }
 }
 
-// The root in model units, and where the view turns: the root after the
-// model's fit (a BVH figure is framed to the assignment's size).
-glm::vec3 rootOf(const SkeletalModel& m) {
-    return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
-}
-glm::vec3 pivotOf(const SkeletalModel& m, const skel::render::Fit& fit) {
-    return glm::vec3(fit.matrix * glm::vec4(rootOf(m), 1.0f));
-}
-
-void updateControlsWindow(GLFWwindow* window, App& app) {
-    refit(app);
+// The panel and the view, for the window's size now.
+void updateLayout(GLFWwindow* window, App& app) {
     int w = 0, h = 0, fw = 0, fh = 0;
     glfwGetWindowSize(window, &w, &h);
     glfwGetFramebufferSize(window, &fw, &fh);
+    app.windowSize = glm::vec2(w, h);
+    app.framebufferScale = w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f;
+    app.layout =
+        skel::app::layoutWindow(app.windowSize, app.options.panel, skel::app::Panel::kWidth);
+}
+
+skel::app::PixelRect viewPixels(const App& app) {
+    return skel::app::toFramebuffer(app.layout.view, app.windowSize, app.framebufferScale);
+}
+
+void updateControlsWindow(App& app) {
     skel::render::ViewState unzoomed;
-    const SkeletalModel& m = app.session.model();
-    app.controls.setWindow(glm::vec2(w, h),
-                           skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(m, app.fit), fh),
-                           w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f);
+    const skel::app::PixelRect view = viewPixels(app);
+    app.controls.setWindow(app.layout.view.size,
+                           skel::render::pixelsPerUnitAtPivot(unzoomed, pivotOf(app), view.height),
+                           app.framebufferScale);
 }
 
-float framebufferScale(GLFWwindow* window) {
-    int w = 0, fw = 0, h = 0, fh = 0;
-    glfwGetWindowSize(window, &w, &h);
-    glfwGetFramebufferSize(window, &fw, &fh);
-    return w > 0 ? static_cast<float>(fw) / static_cast<float>(w) : 1.0f;
-}
-
-skel::app::PickInput pickInput(GLFWwindow* window, const App& app) {
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(window, &fw, &fh);
+skel::app::PickInput pickInput(const App& app) {
     const SkeletalModel& m = app.session.model();
+    const skel::app::PixelRect view = viewPixels(app);
     skel::app::PickInput in;
     in.joints = m.jointMatList.data();
     in.jointCount = m.jointMatList.size();
     in.view = app.controls.view();
-    in.fit = app.fit;
-    in.pivot = pivotOf(m, app.fit);
-    in.framebufferSize = glm::vec2(fw, fh);
+    in.fit = fitOf(app);
+    in.pivot = pivotOf(app);
+    in.framebufferSize = glm::vec2(view.width, view.height);
+    in.skip = app.endSites.size() == m.jointCount() ? app.endSites.data() : nullptr;
     return in;
 }
 
-// Whether the mouse belongs to the panel. ImGui's WantCaptureMouse is only
-// updated when a frame is built, and frames are built on events, so it can be
-// a motion behind: the panel's own rectangle is checked as well.
+// Whether the mouse belongs to the panel (or a window over the view). ImGui's
+// WantCaptureMouse is only updated when a frame is built, and frames are
+// built on events, so it can be a motion behind: the view's rectangle is
+// checked as well.
 bool mouseOverUi(const App& app) {
-    return ImGui::GetIO().WantCaptureMouse ||
-           (app.options.panel && app.cursor.x < skel::app::Panel::kWidth);
+    return ImGui::GetIO().WantCaptureMouse || !app.layout.view.contains(app.cursor);
 }
 
-int jointUnder(GLFWwindow* window, const App& app, glm::vec2 cursor) {
-    return skel::app::pickJoint(pickInput(window, app), cursor * framebufferScale(window));
+// The joint under a window position, -1 for none.
+int jointUnder(const App& app, glm::vec2 cursor) {
+    return skel::app::pickJoint(pickInput(app),
+                                (cursor - app.layout.view.origin) * app.framebufferScale);
 }
 
-void saveScreenshot(App& app) {
-    skel::Image image{app.target->width(), app.target->height(), app.target->readPixels()};
+void writeScreenshot(App& app, const skel::Image& image) {
     char stamp[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
@@ -210,6 +257,23 @@ void saveScreenshot(App& app) {
     }
 }
 
+// The view's pixels as the window shows them (labels included), from the
+// back buffer: RGBA8, rows top to bottom.
+skel::Image readView(const skel::app::PixelRect& v) {
+    skel::Image image{v.width, v.height, {}};
+    const std::size_t row = static_cast<std::size_t>(v.width) * 4;
+    std::vector<std::uint8_t> pixels(row * static_cast<std::size_t>(v.height));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(v.x, v.y, v.width, v.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    image.rgba.resize(pixels.size());
+    for (int y = 0; y < v.height; ++y) {
+        std::memcpy(image.rgba.data() + row * static_cast<std::size_t>(y),
+                    pixels.data() + row * static_cast<std::size_t>(v.height - 1 - y), row);
+    }
+    return image;
+}
+
 // --- GLFW callbacks: they only record what happened --------------------------
 
 void error_callback(int code, const char* description) {
@@ -220,58 +284,127 @@ App& appOf(GLFWwindow* window) {
     return *static_cast<App*>(glfwGetWindowUserPointer(window));
 }
 
+// Esc or the window's close button: quit, or ask first when the pose or
+// motion has changes that were not saved.
+void requestQuit(GLFWwindow* window, App& app) {
+    if (!app.session.unsaved() || app.askQuit) {
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        return;
+    }
+    glfwSetWindowShouldClose(window, GLFW_FALSE);
+    app.askQuit = true;
+    say("Unsaved changes: press Enter in the window to quit without saving, Esc to stay.\n");
+}
+
+void window_close_callback(GLFWwindow* window) {
+    requestQuit(window, appOf(window));
+}
+
+// Keys for the clip's timeline; false for any other key.
+bool timelineKey(App& app, int key, bool shift) {
+    skel::app::Player& player = app.session.player();
+    if (!player.hasClip()) {
+        return false;
+    }
+    switch (key) {
+        case GLFW_KEY_SPACE:
+            player.toggle();
+            break;
+        case GLFW_KEY_LEFT:
+            player.step(shift ? -10 : -1);
+            break;
+        case GLFW_KEY_RIGHT:
+            player.step(shift ? 10 : 1);
+            break;
+        case GLFW_KEY_HOME:
+            player.seek(0);
+            break;
+        case GLFW_KEY_END:
+            player.seek(player.frames() - 1);
+            break;
+        default:
+            return false;
+    }
+    app.session.showFrame();
+    return true;
+}
+
 void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
     App& app = appOf(window);
     app.dirty = true;  // Dear ImGui sees keys only in a frame built after them.
-    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) {
+    const bool repeat = action == GLFW_REPEAT &&
+                        (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT);  // Held: keep stepping.
+    if ((action != GLFW_PRESS && !repeat) || ImGui::GetIO().WantCaptureKeyboard) {
         return;
     }
     const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    if (app.askQuit) {
+        if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) {
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
+        } else if (key == GLFW_KEY_ESCAPE) {
+            app.askQuit = false;
+            say("Not quitting.\n");
+        }
+        return;
+    }
     if (ctrl) {
         if (key == GLFW_KEY_Z && !shift) {
             app.session.undo();
         } else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y) {
             app.session.redo();
         }
-        app.dirty = true;
+        return;
+    }
+    if (timelineKey(app, key, shift)) {
         return;
     }
     switch (key) {
         case GLFW_KEY_ESCAPE:
-            glfwSetWindowShouldClose(window, GLFW_TRUE);
+            if (app.options.help) {
+                app.options.help = false;
+            } else {
+                requestQuit(window, app);
+            }
             break;
         case GLFW_KEY_C:
             if (app.terminal->ended()) {
                 say("Standard input is closed: the 'c' prompt cannot read an answer.\n");
+            } else if (app.prompt.active()) {
+                say("\n(The terminal is already waiting for an answer.)\n");
             } else {
                 say("\n" + app.prompt.start(app.session.model().jointCount()));
             }
             break;
         case GLFW_KEY_P:
-            say(skel::formatPose(app.session.model().pose()));
+            say(std::string(app.prompt.active() ? "\n" : "") +
+                skel::formatPose(app.session.model().pose()));
             break;
         case GLFW_KEY_S:
             app.wantScreenshot = true;
             break;
         case GLFW_KEY_R:
-            app.controls.reset();
+            reframe(app, skel::app::FitTo::kOnLoad);
+            break;
+        case GLFW_KEY_F:
+            reframe(app, app.options.fitPath ? skel::app::FitTo::kPath : skel::app::FitTo::kFigure);
             break;
         case GLFW_KEY_0:
-            app.session.resetAll();
-            say("Pose reset: every joint at rest.\n");
+            app.session.resetAll();  // The loop says the session's message.
             break;
         case GLFW_KEY_H:
             if (shift) {
                 app.options.panel = !app.options.panel;
             } else {
-                say(skel::app::kControlsHelp);
+                app.options.help = !app.options.help;
+                if (app.options.help) {
+                    say(skel::app::kControlsHelp);
+                }
             }
             break;
         default:
             break;
     }
-    app.dirty = true;
 }
 
 void mouse_button_callback(GLFWwindow* window, int button, int action, int mods) {
@@ -281,12 +414,13 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
     App& app = appOf(window);
     app.dirty = true;
     if (action == GLFW_PRESS) {
-        if (mouseOverUi(app)) {
+        if (mouseOverUi(app) || app.askQuit) {
             return;
         }
         // The position of the last motion event, not glfwGetCursorPos: on X11
         // that asks the server, where the pointer may already have moved on.
-        updateControlsWindow(window, app);
+        updateLayout(window, app);
+        updateControlsWindow(app);
         app.pressedAt = app.cursor;
         app.clickCandidate = true;
         if ((mods & GLFW_MOD_CONTROL) && app.session.selected() >= 0) {
@@ -302,10 +436,13 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
             app.session.endEdit();
         } else if (app.clickCandidate && app.controls.dragging() == ViewControls::Drag::kRotate) {
             // A click: select the joint under the cursor, or deselect.
-            const int joint = jointUnder(window, app, app.cursor);
+            const int joint = jointUnder(app, app.cursor);
             app.session.select(joint);
-            say(joint >= 0 ? "selected joint " + std::to_string(joint) + "\n"
-                           : std::string("selection cleared\n"));
+            const SkeletalModel& m = app.session.model();
+            say(joint < 0 ? std::string("selection cleared\n")
+                : m.format() == SkeletalModel::Format::kBvh
+                    ? "selected joint " + std::to_string(joint) + " " + m.jointName(joint) + "\n"
+                    : "selected joint " + std::to_string(joint) + "\n");
         }
         app.clickCandidate = false;
         app.controls.release();
@@ -314,16 +451,18 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
 
 // Ctrl drag: turn the selected joint about the view axis by the angle the
 // cursor sweeps around the joint's projected centre.
-void turnSelectedJoint(GLFWwindow* window, App& app, glm::vec2 from, glm::vec2 to) {
+void turnSelectedJoint(App& app, glm::vec2 from, glm::vec2 to) {
     const SkeletalModel& m = app.session.model();
     const int joint = app.session.selected();
-    const skel::app::PickInput in = pickInput(window, app);
-    const float scale = framebufferScale(window);
+    const skel::app::PickInput in = pickInput(app);
     const glm::vec3 centre = skel::app::projectToScreen(in, glm::vec3(m.jointMatList[joint][3]));
-    const float angle = skel::app::sweptAngle(glm::vec2(centre) / scale, from, to);
+    const glm::vec2 onWindow = glm::vec2(centre) / app.framebufferScale + app.layout.view.origin;
+    const float angle = skel::app::sweptAngle(onWindow, from, to);
     const int parent = m.parent(joint);
     const glm::mat3 parentWorld = parent >= 0 ? glm::mat3(m.jointMatList[parent]) : glm::mat3(1.0f);
-    const glm::mat3 viewRotation = glm::mat3_cast(app.controls.view().rotation);
+    // The view's rotation composed with the fit's (a Z-up figure is turned).
+    const glm::mat3 fitRotation = glm::mat3(app.framing.fit.matrix) / app.framing.fit.scale;
+    const glm::mat3 viewRotation = glm::mat3_cast(app.controls.view().rotation) * fitRotation;
     app.session.editJoint(
         joint, skel::app::twistJoint(parentWorld, m.jointAngles(joint), viewRotation, angle));
 }
@@ -336,13 +475,14 @@ void cursor_position_callback(GLFWwindow* window, double x, double y) {
         app.clickCandidate = false;
     }
     if (app.turningJoint) {
-        turnSelectedJoint(window, app, previous, app.cursor);
+        turnSelectedJoint(app, previous, app.cursor);
         app.dirty = true;
     } else if (app.controls.dragging() != ViewControls::Drag::kNone) {
         app.controls.move(app.cursor);
         app.dirty = true;
     } else if (!mouseOverUi(app)) {
-        const int hovered = jointUnder(window, app, app.cursor);
+        updateLayout(window, app);
+        const int hovered = jointUnder(app, app.cursor);
         if (hovered != app.hovered) {
             app.hovered = hovered;
             app.dirty = true;
@@ -355,12 +495,10 @@ void cursor_position_callback(GLFWwindow* window, double x, double y) {
 
 void scroll_callback(GLFWwindow* window, double /*dx*/, double dy) {
     App& app = appOf(window);
-    if (mouseOverUi(app)) {
-        app.dirty = true;
-        return;
-    }
-    app.controls.scroll(static_cast<float>(dy));
     app.dirty = true;
+    if (!mouseOverUi(app)) {
+        app.controls.scroll(static_cast<float>(dy));
+    }
 }
 
 void drop_callback(GLFWwindow* window, int count, const char** paths) {
@@ -412,108 +550,186 @@ void applyTerminalInput(App& app) {
     }
 }
 
-// The guide lines the panel's toggles ask for, in world space.
+// The guide lines the panel's toggles ask for, in model units (the fit
+// draws them with the figure).
 skel::render::LineList guideLines(const App& app) {
     skel::render::LineList lines;
     const SkeletalModel& m = app.session.model();
-    if (app.options.grid && !m.empty()) {
-        float lowest = m.jointMatList[0][3].y;
-        for (const glm::mat4& j : m.jointMatList) {
-            lowest = std::min(lowest, j[3].y);
-        }
-        // In model units: the fit draws them the assignment's size.
-        const float unit = 1.0f / app.fit.scale;
-        skel::render::appendGrid(lines, rootOf(m), lowest - 0.02f * unit, 20, 0.1f * unit);
+    const float unit = 1.0f / app.framing.fit.scale;
+    if (app.options.ground && !m.empty()) {
+        skel::app::appendGround(lines, app.framing, rootOf(m));
     }
     if (app.options.worldAxes) {
-        skel::render::appendAxes(lines, 0.25f / app.fit.scale);
+        skel::render::appendAxes(lines, 0.25f * unit);
     }
     if (app.options.localAxes) {
         skel::render::appendJointAxes(lines, m.jointMatList.data(), m.jointMatList.size(),
-                                      0.05f / app.fit.scale);
+                                      0.05f * unit);
     }
     return lines;
 }
 
+// The panel and overlays as one Dear ImGui frame. Built again while a pass
+// changed the pose or the view (a button press shows in the sliders above
+// it only in the next pass), at most three times; only the last is drawn.
+void buildUi(GLFWwindow* window, App& app) {
+    for (int pass = 0; pass < 3; ++pass) {
+        const std::uint64_t version = app.session.version();
+        const std::uint64_t loads = app.session.loads();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DeltaTime = std::max(io.DeltaTime, 1e-6f);  // Passes may follow in one tick.
+        ImGui::NewFrame();
+        skel::app::PanelActions actions;
+        if (app.options.panel) {
+            const std::string waiting = app.prompt.active() ? "waiting for the 'c' answer" : "";
+            actions = app.panel->build(app.session, app.options, app.layout.panel, waiting);
+        }
+        adoptOpenModel(app);  // The panel may have opened another model.
+        const bool busy = app.controls.dragging() != ViewControls::Drag::kNone || app.turningJoint;
+        const skel::app::PanelActions overlay = app.panel->drawOverlay(
+            app.session, pickInput(app), app.layout.view, app.framebufferScale,
+            busy || mouseOverUi(app) ? -1 : app.hovered, app.options, app.askQuit);
+        if (actions.refit) {
+            reframe(app, skel::app::FitTo::kOnLoad);
+        }
+        if (actions.frame) {
+            reframe(app, app.options.fitPath ? skel::app::FitTo::kPath : skel::app::FitTo::kFigure);
+        }
+        if (overlay.quit) {
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
+        const bool settled = pass > 0 && version == app.session.version() &&
+                             loads == app.session.loads() && !actions.refit && !actions.frame;
+        if (settled || pass == 2) {
+            ImGui::Render();
+            return;
+        }
+        ImGui::EndFrame();
+    }
+}
+
 void drawFrame(GLFWwindow* window, App& app) {
+    const double started = glfwGetTime();
+    updateLayout(window, app);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window, &fw, &fh);
     if (fw <= 0 || fh <= 0) {
         return;  // Minimised.
     }
-    refit(app);
-    // The UI first: it may change the pose this frame.
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (app.options.panel) {
-        app.panel->build(app.session, app.options);
-    }
-    const bool busy = app.controls.dragging() != ViewControls::Drag::kNone || app.turningJoint;
-    app.panel->drawOverlay(app.session, pickInput(window, app), framebufferScale(window),
-                           busy || mouseOverUi(app) ? -1 : app.hovered, app.options);
-    ImGui::Render();
+    adoptOpenModel(app);
+    buildUi(window, app);  // It may change the pose, the view or the model.
 
+    const skel::app::PixelRect view = viewPixels(app);
+    const bool drawView = view.width > 0 && view.height > 0;
     std::string error;
-    if (!app.target->resize(fw, fh, &error)) {
+    if (drawView && !app.target->resize(view.width, view.height, &error)) {
         std::cerr << "skeleton: " << error << '\n';
         return;
     }
-    refit(app);  // The panel may have opened another model.
     const SkeletalModel& m = app.session.model();
-    const skel::render::LineList lines = guideLines(app);
-    skel::render::Frame frame;
-    frame.joints = m.jointMatList.data();
-    frame.jointCount = m.jointMatList.size();
-    frame.bones = m.boneMatList.data();
-    frame.boneCount = m.boneMatList.size();
-    frame.view = app.controls.view();
-    frame.fit = app.fit;
-    frame.pivot = pivotOf(m, app.fit);
-    frame.width = fw;
-    frame.height = fh;
-    frame.highlightJoint = app.session.selected();
-    frame.lines = lines.data();
-    frame.lineCount = lines.size();
-    skel::render::Style style;
-    style.showJoints = app.options.joints;
-    style.showBones = app.options.bones;
-    app.target->bind();
-    app.renderer->draw(frame, style);
-    if (app.wantScreenshot) {
-        // The 3-D view alone, without the panel: a clean picture.
-        app.wantScreenshot = false;
-        saveScreenshot(app);
+    const bool screenshot = app.wantScreenshot && drawView;
+    app.wantScreenshot = false;
+    if (drawView) {
+        const skel::render::LineList lines = guideLines(app);
+        skel::render::Frame frame;
+        frame.joints = m.jointMatList.data();
+        frame.jointCount = m.jointMatList.size();
+        frame.bones = m.boneMatList.data();
+        frame.boneCount = m.boneMatList.size();
+        frame.view = app.controls.view();
+        frame.fit = fitOf(app);
+        frame.pivot = pivotOf(app);
+        frame.width = view.width;
+        frame.height = view.height;
+        frame.highlightJoint = app.session.selected();
+        frame.lines = lines.data();
+        frame.lineCount = lines.size();
+        skel::render::Style style;
+        style.showJoints = app.options.joints;
+        style.showBones = app.options.bones;
+        app.target->bind();
+        app.renderer->draw(frame, style);
+        if (screenshot && !app.options.labelsInScreenshots) {
+            // The 3-D view alone: what skeleton-cli render draws.
+            writeScreenshot(app, skel::Image{app.target->width(), app.target->height(),
+                                             app.target->readPixels()});
+        }
     }
-    app.target->resolveTo(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fw, fh);
+    if (drawView) {
+        app.target->resolveTo(0, view.x, view.y);
+    }
+    // What the view does not cover is the panel's: cleared under it.
+    const skel::app::PixelRect panel =
+        skel::app::toFramebuffer(app.layout.panel, app.windowSize, app.framebufferScale);
+    if (!drawView || panel.width > 0) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, drawView ? view.x : fw, fh);
+        glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
     glViewport(0, 0, fw, fh);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot && app.options.labelsInScreenshots) {
+        writeScreenshot(app, readView(view));
+    }
     glfwSwapBuffers(window);
+    if (app.frameSeconds.size() < 100000) {
+        app.frameSeconds.push_back(glfwGetTime() - started);
+    }
+}
+
+void printFrameStats(const std::vector<double>& seconds) {
+    if (seconds.empty()) {
+        return;
+    }
+    std::vector<double> sorted = seconds;
+    std::sort(sorted.begin(), sorted.end());
+    double total = 0.0;
+    for (const double s : sorted) {
+        total += s;
+    }
+    std::printf("frame-stats: %zu frames, mean %.2f ms, median %.2f ms\n", sorted.size(),
+                1e3 * total / static_cast<double>(sorted.size()), 1e3 * sorted[sorted.size() / 2]);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string skelPath, posePath, screenshotDir = ".";
-    bool builtin = false;
-    CLI::App cli{"skeleton: view and pose a hierarchical skeleton (.skel) in a window.\n\n" +
-                 std::string(skel::app::kControlsHelp)};
-    cli.failure_message(CLI::FailureMessage::help);
+    std::string skelPath, posePath, screenshotDir = ".", up = "y";
+    bool builtin = false, frameStats = false;
+    CLI::App cli{
+        "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
+        "window.\n\n" +
+        std::string(skel::app::kControlsHelp)};
     cli.add_option("FILE", skelPath,
-                   "Skeleton file; without it the terminal asks (Enter: the built-in figure)");
+                   "Skeleton (.skel) or motion (.bvh) file; without it the terminal asks "
+                   "(Enter: the built-in figure)");
     cli.add_flag("--builtin", builtin, "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", posePath, "Pose file (.pose) to apply at start");
+    cli.add_option("--up", up, "The figure's up axis: y (default) or z")
+        ->check(CLI::IsMember({"y", "z"}));
     cli.add_option("--screenshot-dir", screenshotDir, "Folder for screenshots ('s')")
         ->capture_default_str();
+    cli.add_flag("--frame-stats", frameStats,
+                 "At exit, print how long the window's frames took to draw (mean, median)");
     try {
         cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
     } catch (const CLI::ParseError& e) {
-        return cli.exit(e) == 0 ? 0 : 2;
+        std::cerr << "skeleton: error: " << e.what() << "\nRun 'skeleton --help' for usage.\n";
+        return 2;
     }
 
     // 1. The model.
     App app;
     app.screenshotDir = screenshotDir;
+    app.options.zUp = up == "z";
     const bool interactive = ::isatty(STDIN_FILENO);
     if (builtin) {
         loadDefault(app.session);
@@ -587,6 +803,7 @@ int main(int argc, char** argv) {
             glfwSetDropCallback(window, drop_callback);
             glfwSetCharCallback(window, char_callback);
             glfwSetCursorEnterCallback(window, cursor_enter_callback);
+            glfwSetWindowCloseCallback(window, window_close_callback);
 
             // Dear ImGui after our callbacks: its GLFW backend chains to them.
             IMGUI_CHECKVERSION();
@@ -600,28 +817,40 @@ int main(int argc, char** argv) {
             app.cursor = glm::vec2(cx, cy);
 
             drawFrame(window, app);
-            drawFrame(window, app);  // ImGui lays out on its first frame.
             say("skeleton: showing " + model.sourceName() + " (" +
                 std::to_string(model.jointCount()) + " joints); press h in the window for help\n");
 
-            // 3. The loop. It sleeps until something happens: an input event,
-            // a terminal line (the reader posts an empty event), or a timeout.
+            // 3. The loop. Paused, it sleeps until something happens: an
+            // input event, a terminal line (the reader posts an empty event),
+            // or a timeout. Playing, it draws as often as frames are due, and
+            // the clip moves with the wall clock however long a frame takes.
             std::string toldMessage = app.session.message();
+            double lastTick = glfwGetTime();
+            double nextFrame = lastTick;
+            bool wasPlaying = false;
             while (!glfwWindowShouldClose(window)) {
-                glfwWaitEventsTimeout(0.5);
+                if (app.session.player().playing()) {
+                    glfwWaitEventsTimeout(std::max(0.0, nextFrame - glfwGetTime()));
+                } else {
+                    glfwWaitEventsTimeout(0.5);
+                }
+                const double now = glfwGetTime();
+                const bool playing = app.session.player().playing();
+                // Time runs from the moment play was pressed.
+                app.session.tick(wasPlaying && playing ? now - lastTick : 0.0);
+                lastTick = now;
+                wasPlaying = playing;
                 applyTerminalInput(app);
-                if (app.dirty) {
-                    // Twice: an ImGui widget shows the effect of an input on
-                    // the frame after the one that received it.
+                if (app.dirty || playing) {
                     app.dirty = false;
                     drawFrame(window, app);
-                    drawFrame(window, app);
+                    nextFrame = now + kPlaybackFrameSeconds;
                 }
                 // A dropped or loaded skeleton renames the window, and what
                 // the panel says is said on the terminal too.
-                const std::string now = "Hierarchical Skeleton - " + model.sourceName();
-                if (now != title) {
-                    title = now;
+                const std::string shownTitle = "Hierarchical Skeleton - " + model.sourceName();
+                if (shownTitle != title) {
+                    title = shownTitle;
                     glfwSetWindowTitle(window, title.c_str());
                 }
                 if (app.session.message() != toldMessage) {
@@ -629,6 +858,9 @@ int main(int argc, char** argv) {
                     std::ostream& out = app.session.messageIsError() ? std::cerr : std::cout;
                     out << toldMessage << std::endl;
                 }
+            }
+            if (frameStats) {
+                printFrameStats(app.frameSeconds);
             }
             ImGui_ImplOpenGL3_Shutdown();
             ImGui_ImplGlfw_Shutdown();

@@ -7,14 +7,23 @@ const glm::vec3 kRed(0.85f, 0.2f, 0.2f), kGreen(0.2f, 0.7f, 0.2f), kBlue(0.25f, 
 const glm::vec3 kGridColor(0.78f, 0.78f, 0.78f);
 }  // namespace
 
-void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing) {
+void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing, int up) {
+    // The two axes across the ground: x and z under y, x and y under z.
+    const int a = 0, b = up == 2 ? 1 : 2;
     const float half = 0.5f * static_cast<float>(cells) * spacing;
+    const auto point = [&](float u, float v) {
+        glm::vec3 p(0.0f);
+        p[a] = centre[a] + u;
+        p[b] = centre[b] + v;
+        p[up == 2 ? 2 : 1] = height;
+        return LineVertex{p, kGridColor};
+    };
     for (int i = 0; i <= cells; ++i) {
         const float o = -half + static_cast<float>(i) * spacing;
-        out.push_back({{centre.x + o, height, centre.z - half}, kGridColor});
-        out.push_back({{centre.x + o, height, centre.z + half}, kGridColor});
-        out.push_back({{centre.x - half, height, centre.z + o}, kGridColor});
-        out.push_back({{centre.x + half, height, centre.z + o}, kGridColor});
+        out.push_back(point(o, -half));
+        out.push_back(point(o, half));
+        out.push_back(point(-half, o));
+        out.push_back(point(half, o));
     }
 }
 

@@ -17,9 +17,11 @@ struct LineVertex {
 // Pairs of vertices, one segment each.
 using LineList = std::vector<LineVertex>;
 
-// A square grid on the plane y = height, centred under `centre` (x, z),
-// `cells` cells of `spacing` a side: 2 * (cells + 1) segments.
-void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing);
+// A square grid on the ground plane: the plane where coordinate `up` (1: y,
+// 2: z) equals `height`, centred under `centre`, `cells` cells of `spacing`
+// a side: 2 * (cells + 1) segments.
+void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing,
+                int up = 1);
 
 // The world axes at the origin, x red, y green, z blue: 3 segments.
 void appendAxes(LineList& out, float length);

@@ -119,9 +119,9 @@ void RenderTarget::bind() const {
 // glBlitFramebuffer: the same mean of the samples, but llvmpipe builds its
 // blit's shaders afresh in every process (about 55 ms of a 13-joint
 // skeleton-cli render), while this program's come from Mesa's shader cache.
-void RenderTarget::resolveTo(GLuint target) const {
+void RenderTarget::resolveTo(GLuint target, int x, int y) const {
     glBindFramebuffer(GL_FRAMEBUFFER, target);
-    glViewport(0, 0, m_width, m_height);
+    glViewport(x, y, m_width, m_height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -129,6 +129,7 @@ void RenderTarget::resolveTo(GLuint target) const {
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glUseProgram(m_resolveProgram.id());
+    glUniform2i(m_resolveProgram.uniform("u_origin"), x, y);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m_msaaColor);
     glBindVertexArray(m_resolveVao);

@@ -30,9 +30,10 @@ class RenderTarget {
     void bind() const;
 
     // Resolves the frame into framebuffer `target` (0: the window's back
-    // buffer), which is left bound, with a viewport of the frame's size and
-    // depth test, face culling and blending off.
-    void resolveTo(GLuint target) const;
+    // buffer) with its bottom left corner at pixel (x, y). The target is left
+    // bound, with a viewport of the frame's size there and depth test, face
+    // culling and blending off.
+    void resolveTo(GLuint target, int x = 0, int y = 0) const;
 
     // Resolves and reads the frame back: RGBA8, rows top to bottom.
     std::vector<std::uint8_t> readPixels() const;

@@ -39,3 +39,6 @@ skeleton_test(test_player PlayerTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_layout LayoutTest.cpp LIBS skeleton_app_logic)
 target_compile_definitions(test_session PRIVATE
     SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+skeleton_test(test_framing FramingTest.cpp LIBS skeleton_app_logic)
+target_compile_definitions(test_framing PRIVATE
+    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")

@@ -9,6 +9,7 @@
 #include "ImageCompare.h"
 #include "TestUtil.h"
 #include "XSession.h"
+#include "app/Panel.h"
 #include "app/Picking.h"
 #include "headless/OffscreenRender.h"
 
@@ -32,6 +33,17 @@ namespace {
 
 const std::string kReady = "press h in the window for help\n";
 
+// The window's layout: the panel is a column at the left, the 800 x 600 view
+// beside it (app/Layout.h).
+constexpr int kPanel = static_cast<int>(skel::app::Panel::kWidth);
+constexpr int kViewWidth = 800, kViewHeight = 600;
+
+// A point of the view (its pixels, as a headless render has them) in the
+// window.
+glm::ivec2 inWindow(glm::ivec2 viewPoint) {
+    return viewPoint + glm::ivec2(kPanel, 0);
+}
+
 // DISPLAY, plus what the sanitizer build asks to preload (see CMakeLists).
 std::vector<std::string> viewerEnv(const std::string& display = "") {
     // SKELETON_TRACE_UI: the viewer prints where its panel's widgets are.
@@ -48,14 +60,23 @@ class ViewerE2E : public ::testing::Test {
         ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: the window tests need it";
     }
 
-    // Every session ends as a person ends it, with Esc, and must exit 0: in
-    // the sanitizer build that is also the leak check.
+    // Every session ends as a person ends it, with Esc (which first closes
+    // the help, and asks before unsaved changes are lost: Enter quits), and
+    // must exit 0: in the sanitizer build that is also the leak check.
     void TearDown() override {
         if (viewer && viewer->running()) {
-            key("Escape");
-            EXPECT_EQ(viewer->waitForExit(20s), 0)
-                << "stderr:\n"
-                << skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
+            int status = -1;
+            for (int attempt = 0; attempt < 3 && status < 0; ++attempt) {
+                const std::size_t mark = viewer->output().size();
+                key("Escape");
+                viewer->drain(300);
+                if (viewer->output().find("Unsaved changes", mark) != std::string::npos) {
+                    key("Return");
+                }
+                status = viewer->waitForExit(attempt == 2 ? 20s : 3s);
+            }
+            EXPECT_EQ(status, 0) << "stderr:\n"
+                                 << skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
         }
     }
 
@@ -71,7 +92,7 @@ class ViewerE2E : public ::testing::Test {
         window = window.substr(0, window.find('\n'));
         ASSERT_FALSE(window.empty());
         // Without a window manager, keys go to the window under the pointer.
-        xdo("mousemove --window " + window + " 400 300");
+        xdo("mousemove --window " + window + " " + std::to_string(kPanel + 400) + " 300");
     }
 
     std::string xdo(const std::string& args) {
@@ -97,10 +118,15 @@ class ViewerE2E : public ::testing::Test {
         return image;
     }
 
-    // Captures the window as the X server shows it (ImageMagick import).
-    skel::Image importWindow() {
+    // Captures the window as the X server shows it (ImageMagick import), or
+    // its view alone (the window less the panel's column).
+    skel::Image importWindow(bool viewOnly = false) {
         const std::string path = skeltest::tmpPath("import.png");
-        skeltest::runWithDisplay(xvfb.display(), "import -window " + window + " " + path);
+        const std::string crop = viewOnly ? " -crop " + std::to_string(kViewWidth) + "x" +
+                                                std::to_string(kViewHeight) + "+" +
+                                                std::to_string(kPanel) + "+0 +repage"
+                                          : "";
+        skeltest::runWithDisplay(xvfb.display(), "import -window " + window + crop + " " + path);
         skel::Image image;
         skel::Diagnostic d;
         EXPECT_TRUE(skel::readPng(path, image, d)) << d.str();
@@ -181,7 +207,7 @@ class ViewerE2E : public ::testing::Test {
         return pose;
     }
 
-    static skel::Image headless(const skel::Pose& pose) {
+    static skel::Image headless(const skel::Pose& pose, int width = kViewWidth) {
         SkeletalModel m;
         EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
         EXPECT_TRUE(m.applyPose(pose));
@@ -189,7 +215,8 @@ class ViewerE2E : public ::testing::Test {
         std::string error;
         EXPECT_TRUE(r.init(&error)) << error;
         skel::Image image;
-        EXPECT_TRUE(r.render(m, {}, 800, 600, skel::render::Style{}, image, &error)) << error;
+        EXPECT_TRUE(r.render(m, {}, width, kViewHeight, skel::render::Style{}, image, &error))
+            << error;
         return image;
     }
 
@@ -213,10 +240,16 @@ const std::string kHuman = skeltest::dataPath("human.skel");
 TEST_F(ViewerE2E, WindowMatchesTheHeadlessGolden) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
     expectMatches(golden("human-rest"), screenshot(), "the app's screenshot");
-    expectDiffers(golden("human-rest"), importWindow(), "the window shows the panel");
-    key("shift+h");  // hide it
+    // The panel is beside the view, not over it: the view is the golden.
+    expectMatches(golden("human-rest"), importWindow(true), "the X server's picture of the view");
+    EXPECT_EQ(importWindow().width, kPanel + kViewWidth);
+    key("shift+h");  // Hidden, it gives the view the whole window.
     viewer->drain(300);
-    expectMatches(golden("human-rest"), importWindow(), "the X server's picture of the window");
+    const skel::Image wide = screenshot();
+    EXPECT_EQ(wide.width, kPanel + kViewWidth);
+    expectMatches(headless(skel::Pose{std::vector<glm::vec3>(13, glm::vec3(0.0f))}, wide.width),
+                  wide, "the whole window's view");
+    expectMatches(wide, importWindow(), "the X server's picture of the window");
     EXPECT_NE(xdo("getwindowname " + window).find("human.skel"), std::string::npos)
         << "the title names the file";
 }
@@ -250,16 +283,16 @@ TEST_F(ViewerE2E, StartPoseMatchesTheGolden) {
 TEST_F(ViewerE2E, DragScrollAndPanChangeTheViewAndResetRestoresIt) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
     const skel::Image first = screenshot();
-    xdo("mousemove --window " + window + " 400 300 mousedown 1 mousemove --window " + window +
-        " 430 310 mousemove --window " + window + " 480 330 mouseup 1");
+    xdo("mousemove --window " + window + " 700 300 mousedown 1 mousemove --window " + window +
+        " 730 310 mousemove --window " + window + " 780 330 mouseup 1");
     const skel::Image dragged = screenshot();
     expectDiffers(first, dragged, "a drag rotates");
     xdo("click 4 click 4 click 4");
     const skel::Image zoomed = screenshot();
     expectDiffers(dragged, zoomed, "scrolling scales");
     xdo("keydown Shift_L mousemove --window " + window +
-        " 400 300 mousedown 1 mousemove --window " + window + " 380 280 mousemove --window " +
-        window + " 350 260 mouseup 1 keyup Shift_L");
+        " 700 300 mousedown 1 mousemove --window " + window + " 680 280 mousemove --window " +
+        window + " 650 260 mouseup 1 keyup Shift_L");
     const skel::Image panned = screenshot();
     expectDiffers(zoomed, panned, "Shift + drag moves");
     key("r");
@@ -268,12 +301,12 @@ TEST_F(ViewerE2E, DragScrollAndPanChangeTheViewAndResetRestoresIt) {
 
 TEST_F(ViewerE2E, PanFollowsTheCursor) {
     // One joint at the origin: after a Shift-drag of (+60, +40) pixels its
-    // sphere is centred 60 px right of and 40 px below the window centre.
+    // sphere is centred 60 px right of and 40 px below the view's centre.
     const std::string dot = skeltest::writeTmp("dot.skel", "0 0 0 -1\n");
     start({dot, "--screenshot-dir", skeltest::tmpDir()});
     xdo("keydown Shift_L mousemove --window " + window +
-        " 400 300 mousedown 1 mousemove --window " + window + " 430 320 mousemove --window " +
-        window + " 460 340 mouseup 1 keyup Shift_L");
+        " 700 300 mousedown 1 mousemove --window " + window + " 730 320 mousemove --window " +
+        window + " 760 340 mouseup 1 keyup Shift_L");
     const skel::Image image = screenshot();
     double sx = 0, sy = 0, n = 0;
     for (int y = 0; y < image.height; ++y) {
@@ -326,8 +359,8 @@ TEST_F(ViewerE2E, ClosedStdinKeepsTheWindowAliveWithoutSpinning) {
     key("c");
     ASSERT_NE(viewer->waitFor("Standard input is closed"), std::string::npos);
     // Still drawing and answering the mouse.
-    xdo("mousemove --window " + window + " 400 300 mousedown 1 mousemove --window " + window +
-        " 400 360 mouseup 1");
+    xdo("mousemove --window " + window + " 700 300 mousedown 1 mousemove --window " + window +
+        " 700 360 mouseup 1");
     expectDiffers(first, screenshot(), "a drag after stdin closed");
     // And idle: well under a tenth of a core over a second.
     const auto cpuTicks = [&] {
@@ -350,7 +383,7 @@ TEST_F(ViewerE2E, ClosedStdinKeepsTheWindowAliveWithoutSpinning) {
 
 TEST_F(ViewerE2E, ResizedWindowIsNotStretched) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
-    xdo("windowsize --sync " + window + " 400 600");
+    xdo("windowsize --sync " + window + " " + std::to_string(kPanel + 400) + " 600");
     viewer->drain(300);
     const skel::Image image = screenshot();
     ASSERT_EQ(image.width, 400);
@@ -373,12 +406,20 @@ TEST_F(ViewerE2E, HelpKeyPrintsTheControls) {
     key("h");
     EXPECT_NE(viewer->waitFor("Shift + left drag    move the model in screen space", mark),
               std::string::npos);
+    // And in the window, over the view.
+    viewer->drain(300);
+    const skel::Image shown = importWindow(true);
+    expectDiffers(golden("human-rest"), shown, "the help is shown in the view");
+    key("h");
+    viewer->drain(300);
+    expectMatches(golden("human-rest"), importWindow(true), "h again hides it");
 }
 
 namespace {
 
-// Joint 9 (right shoulder) of the human at rest, in the default view.
-glm::ivec2 shoulderOnScreen() {
+// Joint 9 (right shoulder) of the human at rest, in the default view: in
+// the view's pixels (view) or the window's.
+glm::ivec2 shoulderInView() {
     SkeletalModel m;
     EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
     m.computeTransforms();
@@ -389,20 +430,23 @@ glm::ivec2 shoulderOnScreen() {
     const glm::vec3 p = skel::app::projectToScreen(in, glm::vec3(m.jointMatList[9][3]));
     return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
 }
+glm::ivec2 shoulderOnScreen() {
+    return inWindow(shoulderInView());
+}
 
 }  // namespace
 
 TEST_F(ViewerE2E, ClickingAJointSelectsItAndEmptySpaceDeselects) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
-    const glm::ivec2 shoulder = shoulderOnScreen();
+    const glm::ivec2 shoulder = shoulderInView();
     std::size_t mark = viewer->output().size();
-    click(shoulder);
+    click(inWindow(shoulder));
     ASSERT_NE(viewer->waitFor("selected joint 9\n", mark), std::string::npos) << viewer->output();
     skel::Image image = screenshot();
     const std::uint8_t* p = image.pixel(shoulder.x, shoulder.y);
     EXPECT_GT(p[0], p[2] + 60) << "the selected joint is drawn in the highlight colour";
     mark = viewer->output().size();
-    click({700, 80});
+    click(inWindow({700, 80}));
     ASSERT_NE(viewer->waitFor("selection cleared\n", mark), std::string::npos);
     image = screenshot();
     p = image.pixel(shoulder.x, shoulder.y);

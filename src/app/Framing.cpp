@@ -1,0 +1,105 @@
+#include "app/Framing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "skeleton/Bounds.h"
+
+namespace skel::app {
+
+namespace {
+
+float largestSide(const skel::Bounds& b) {
+    const glm::vec3 s = b.size();
+    return std::max({s.x, s.y, s.z});
+}
+
+glm::vec3 rootOf(const SkeletalModel& m) {
+    return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
+}
+
+// A .skel figure is left in the assignment's view when it is between a
+// quarter and four units large and its middle within a unit of the origin.
+bool fitsTheAssignmentView(const skel::Bounds& b) {
+    const float size = largestSide(b);
+    return !b.empty() && size >= 0.25f && size <= 4.0f && glm::length(b.center()) <= 1.0f;
+}
+
+}  // namespace
+
+Framing frameModel(const SkeletalModel& model, render::UpAxis up, FitTo what) {
+    Framing f;
+    f.up = up;
+    if (model.empty()) {
+        return f;
+    }
+    const int vertical = upIndex(up);
+    const skel::Bounds clip = skel::clipBounds(model);
+    const skel::Bounds now = skel::currentBounds(model);
+    if (what == FitTo::kOnLoad) {
+        if (model.format() == SkeletalModel::Format::kBvh) {
+            f.fit = render::fitFor(model, up, clip);
+        } else if (!fitsTheAssignmentView(now)) {
+            f.fit = render::fitToAssignmentFigure(largestSide(now), now.center(), up);
+        }
+    } else {
+        const skel::Bounds& box = what == FitTo::kPath ? clip : now;
+        glm::vec3 centre = box.center();
+        centre[vertical] = clip.center()[vertical];  // The ground stays where it is.
+        f.fit = render::fitToAssignmentFigure(largestSide(box), centre, up);
+    }
+    f.rootAtFit = rootOf(model);
+    f.ground = std::min(clip.empty() ? 0.0f : clip.min[vertical], now.min[vertical]);
+    f.extent = std::max(largestSide(clip), largestSide(now));
+    return f;
+}
+
+render::Fit followRoot(const Framing& framing, const glm::vec3& root) {
+    glm::vec3 moved = root - framing.rootAtFit;
+    moved[upIndex(framing.up)] = 0.0f;
+    render::Fit fit = framing.fit;
+    fit.matrix = fit.matrix * glm::translate(glm::mat4(1.0f), -moved);
+    return fit;
+}
+
+bool hasRootMotion(const SkeletalModel& model, render::UpAxis up) {
+    if (model.clip().frameCount < 2) {
+        return false;
+    }
+    // The root's own path: the box of its positions over the clip.
+    const Joint& root = *model.rootJoint();
+    if (!root.channels.hasPosition()) {
+        return false;
+    }
+    skel::Bounds path;
+    const int vertical = upIndex(up);
+    for (int f = 0; f < model.clip().frameCount; ++f) {
+        glm::vec3 t = root.offset, unused(0.0f);
+        skel::readChannelValues(root.channels, model.clip().frame(f) + root.firstChannel, t,
+                                unused);
+        t[vertical] = 0.0f;
+        path.add(t);
+    }
+    const float figure = largestSide(skel::clipBounds(model, 0));
+    return largestSide(path) > 0.1f * figure;
+}
+
+void appendGround(render::LineList& out, const Framing& framing, const glm::vec3& root) {
+    const float spacing = 0.1f / framing.fit.scale;
+    if (!(spacing > 0.0f) || !std::isfinite(spacing)) {
+        return;
+    }
+    const int vertical = upIndex(framing.up);
+    // Enough cells to cover the clip's path from wherever the root is.
+    const int cells =
+        std::clamp(2 * static_cast<int>(std::ceil(framing.extent / spacing)) + 4, 20, 400);
+    glm::vec3 centre = root;
+    for (int k = 0; k < 3; ++k) {
+        centre[k] = std::round(centre[k] / spacing) * spacing;
+    }
+    const float lift = 0.02f * spacing;  // Just under the feet, never through them.
+    render::appendGrid(out, centre, framing.ground - lift, cells - cells % 2, spacing, vertical);
+}
+
+}  // namespace skel::app

@@ -1,0 +1,50 @@
+// Framing: how the window shows the open figure - its fit into the
+// assignment's view, the ground it stands on, and the camera that follows
+// its root as a clip moves it. Pure math on the model: tested without GL.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "render/Camera.h"
+#include "render/Lines.h"
+#include "skeleton/SkeletalModel.h"
+
+namespace skel::app {
+
+enum class FitTo {
+    kOnLoad,  // BVH: render::fitFor, as skeleton-cli frames it. .skel: the
+              // assignment's camera, unless the figure would not be seen in
+              // it (far larger or smaller than a unit, or off to one side).
+    kFigure,  // The figure as it stands now (the 'f' key).
+    kPath,    // Every frame of the clip: the whole path it moves along.
+};
+
+struct Framing {
+    render::Fit fit;
+    render::UpAxis up = render::UpAxis::kY;
+    glm::vec3 rootAtFit{0.0f};  // The root (model units) when the fit was made.
+    float ground = 0.0f;        // Height of the ground along `up`, model units.
+    float extent = 1.0f;        // Largest side of the clip's box, model units.
+};
+
+Framing frameModel(const SkeletalModel& model, render::UpAxis up, FitTo what);
+
+// The fit that keeps the root where it was when framed, across the ground
+// (the camera follows it; up and down it moves freely).
+render::Fit followRoot(const Framing& framing, const glm::vec3& root);
+
+// Whether the clip moves its root across the ground by more than a tenth of
+// the figure's size: such clips are followed by default.
+bool hasRootMotion(const SkeletalModel& model, render::UpAxis up);
+
+// The ground grid under `root`, sized to the figure: cells a tenth of the
+// assignment's unit after the fit, covering the clip's path, on whole cells
+// so that the lines stay still in the world as the root moves.
+void appendGround(render::LineList& out, const Framing& framing, const glm::vec3& root);
+
+// 1 for y, 2 for z.
+inline int upIndex(render::UpAxis up) {
+    return up == render::UpAxis::kZ ? 2 : 1;
+}
+
+}  // namespace skel::app
