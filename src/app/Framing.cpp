@@ -15,10 +15,6 @@ float largestSide(const skel::Bounds& b) {
     return std::max({s.x, s.y, s.z});
 }
 
-glm::vec3 rootOf(const SkeletalModel& m) {
-    return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
-}
-
 // A .skel figure is left in the assignment's view when it is between a
 // quarter and four units large and its middle within a unit of the origin.
 bool fitsTheAssignmentView(const skel::Bounds& b) {
@@ -37,29 +33,40 @@ Framing frameModel(const SkeletalModel& model, render::UpAxis up, FitTo what) {
     const int vertical = upIndex(up);
     const skel::Bounds clip = skel::clipBounds(model);
     const skel::Bounds now = skel::currentBounds(model);
+    f.centre = now.center();
     if (what == FitTo::kOnLoad) {
+        // As render::fitFor: sized by the first frame, centred on the pose now
+        // across the ground and on the clip along the up axis.
         if (model.format() == SkeletalModel::Format::kBvh) {
-            f.fit = render::fitFor(model, up, clip);
+            f.size = largestSide(skel::clipBounds(model, 0));
+            f.centre[vertical] = clip.center()[vertical];
         } else if (!fitsTheAssignmentView(now)) {
-            f.fit = render::fitToAssignmentFigure(largestSide(now), now.center(), up);
+            f.size = largestSide(now);
         }
     } else {
         const skel::Bounds& box = what == FitTo::kPath ? clip : now;
-        glm::vec3 centre = box.center();
-        centre[vertical] = clip.center()[vertical];  // The ground stays where it is.
-        f.fit = render::fitToAssignmentFigure(largestSide(box), centre, up);
+        f.size = largestSide(box);
+        f.centre = box.center();
+        f.centre[vertical] = clip.center()[vertical];  // The ground stays where it is.
     }
-    f.rootAtFit = rootOf(model);
+    f.fit = render::fitToAssignmentFigure(f.size, f.centre, up);
     f.ground = std::min(clip.empty() ? 0.0f : clip.min[vertical], now.min[vertical]);
     f.extent = std::max(largestSide(clip), largestSide(now));
     return f;
 }
 
-render::Fit followRoot(const Framing& framing, const glm::vec3& root) {
-    glm::vec3 moved = root - framing.rootAtFit;
-    moved[upIndex(framing.up)] = 0.0f;
-    render::Fit fit = framing.fit;
-    fit.matrix = fit.matrix * glm::translate(glm::mat4(1.0f), -moved);
+render::Fit followFigure(const Framing& framing, const SkeletalModel& model) {
+    if (model.empty()) {
+        return framing.fit;
+    }
+    const int vertical = upIndex(framing.up);
+    glm::vec3 centre = skel::currentBounds(model).center();
+    centre[vertical] = framing.centre[vertical];
+    if (framing.size > 0.0f) {
+        return render::fitToAssignmentFigure(framing.size, centre, framing.up);
+    }
+    render::Fit fit = framing.fit;  // The assignment's camera, moved along.
+    fit.matrix = glm::translate(fit.matrix, framing.centre - centre);
     return fit;
 }
 

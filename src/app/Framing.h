@@ -22,16 +22,21 @@ enum class FitTo {
 struct Framing {
     render::Fit fit;
     render::UpAxis up = render::UpAxis::kY;
-    glm::vec3 rootAtFit{0.0f};  // The root (model units) when the fit was made.
-    float ground = 0.0f;        // Height of the ground along `up`, model units.
-    float extent = 1.0f;        // Largest side of the clip's box, model units.
+    // What the fit was made from: the figure's size (0: the assignment's
+    // camera, no fit) and the centre it put in the middle, model units.
+    float size = 0.0f;
+    glm::vec3 centre{0.0f};
+    float ground = 0.0f;  // Height of the ground along `up`, model units.
+    float extent = 1.0f;  // Largest side of the clip's box, model units.
 };
 
 Framing frameModel(const SkeletalModel& model, render::UpAxis up, FitTo what);
 
-// The fit that keeps the root where it was when framed, across the ground
-// (the camera follows it; up and down it moves freely).
-render::Fit followRoot(const Framing& framing, const glm::vec3& root);
+// The fit that follows the figure as it moves: centred on its pose now
+// across the ground, as when it was framed along the up axis (the ground
+// stays still). For a figure framed on load this is exactly the fit
+// `skeleton-cli render --frame N` draws frame N with (render::fitFor).
+render::Fit followFigure(const Framing& framing, const SkeletalModel& model);
 
 // Whether the clip moves its root across the ground by more than a tenth of
 // the figure's size: such clips are followed by default.

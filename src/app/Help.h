@@ -16,6 +16,7 @@ inline constexpr const char* kControlsHelp =
     "  Left / Right   one frame back / on (with Shift: ten); Home / End: first / last\n"
     "  f      frame the figure (or its whole path: panel, View)\n"
     "  r      reset the view (a .skel figure: the assignment's camera)\n"
+    "  g      show or hide the ground grid\n"
     "  c      change a joint's angles: the terminal asks for a joint (index or\n"
     "         name) and angles X Y Z in degrees (R = Rz*Ry*Rx for .skel)\n"
     "  p      print the current pose to stdout in .pose format\n"

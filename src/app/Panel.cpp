@@ -146,6 +146,11 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
     ImGui::Text("frame %d / %d   %.2f / %.2f s", player.frame(), last, player.time(),
                 last * player.frameTime());
     trace("frame-counter");
+    if (m_trace && m_tracedFrame != player.frame()) {
+        m_tracedFrame = player.frame();
+        std::printf("state: frame %d\n", m_tracedFrame);
+        std::fflush(stdout);
+    }
     float speed = player.speed();
     ImGui::SetNextItemWidth(120.0f);
     if (ImGui::SliderFloat("speed", &speed, Player::kMinSpeed, Player::kMaxSpeed, "%.2fx",

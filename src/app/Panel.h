@@ -40,7 +40,8 @@ class Panel {
 
     // With traceLayout, the screen rectangle of each named widget is printed
     // ("ui: NAME x y w h") whenever it changes: the end-to-end tests use it
-    // to find the widgets. Off unless SKELETON_TRACE_UI is set.
+    // to find the widgets, and the clip's frame ("state: frame N") whenever
+    // it changes. Off unless SKELETON_TRACE_UI is set.
     explicit Panel(bool traceLayout) : m_trace(traceLayout) {}
 
     // Builds the panel in `area` inside the current ImGui frame. `waiting`
@@ -64,6 +65,7 @@ class Panel {
 
     bool m_trace;
     std::map<std::string, std::string> m_traced;
+    int m_tracedFrame = -1;
     std::string m_openPath;
     std::string m_posePath = "pose.pose";
     std::string m_motionPath;

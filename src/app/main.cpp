@@ -97,11 +97,11 @@ glm::vec3 rootOf(const SkeletalModel& m) {
     return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
 }
 
-// The fit the figure is drawn with now: the framing's, moved with the root
-// when following it.
+// The fit the figure is drawn with now: the framing's, or one that follows
+// the figure as it moves.
 skel::render::Fit fitOf(const App& app) {
-    const SkeletalModel& m = app.session.model();
-    return app.options.follow ? skel::app::followRoot(app.framing, rootOf(m)) : app.framing.fit;
+    return app.options.follow ? skel::app::followFigure(app.framing, app.session.model())
+                              : app.framing.fit;
 }
 
 // What the view turns about: the root after the fit.
@@ -309,6 +309,8 @@ bool timelineKey(App& app, int key, bool shift) {
     switch (key) {
         case GLFW_KEY_SPACE:
             player.toggle();
+            say(player.playing() ? "playing from frame " + std::to_string(player.frame()) + "\n"
+                                 : "paused at frame " + std::to_string(player.frame()) + "\n");
             break;
         case GLFW_KEY_LEFT:
             player.step(shift ? -10 : -1);
@@ -385,6 +387,9 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
             break;
         case GLFW_KEY_R:
             reframe(app, skel::app::FitTo::kOnLoad);
+            break;
+        case GLFW_KEY_G:
+            app.options.ground = !app.options.ground;
             break;
         case GLFW_KEY_F:
             reframe(app, app.options.fitPath ? skel::app::FitTo::kPath : skel::app::FitTo::kFigure);

@@ -13,8 +13,10 @@ target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     SKELETON_TEST_TMP="${SKELETON_TESTS_TMP}"
     SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-    SKELETON_VIEWER="$<TARGET_FILE:skeleton>")
-add_dependencies(test_viewer_e2e skeleton)
+    SKELETON_VIEWER="$<TARGET_FILE:skeleton>"
+    SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
+    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+add_dependencies(test_viewer_e2e skeleton skeleton-cli)
 skeleton_warnings(test_viewer_e2e)
 # Under AddressSanitizer: Mesa's GLX driver is dlopen'ed and dlclose'd by
 # libGL, and once it is unloaded LeakSanitizer sees the driver's own global

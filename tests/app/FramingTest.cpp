@@ -61,20 +61,34 @@ TEST(Framing, ABvhFigureIsFramedAsTheCliFramesIt) {
     EXPECT_FALSE(skel::app::hasRootMotion(human, UpAxis::kY));
 }
 
-// Followed, the root stays where it was framed across the ground, in every
-// frame; along the up axis it moves as the clip moves it.
-TEST(Framing, TheFollowCameraKeepsTheRootInPlaceAcrossTheGround) {
-    SkeletalModel m = loaded(cmu());
-    const Framing f = skel::app::frameModel(m, UpAxis::kY, FitTo::kOnLoad);
-    const glm::vec3 framed = apply(f.fit, f.rootAtFit);
-    for (int frame : {0, 500, 1500, 2751}) {
-        ASSERT_TRUE(m.setFrame(frame));
-        const glm::vec3 root(m.jointMatList[m.rootIndex()][3]);
-        const glm::vec3 shown = apply(skel::app::followRoot(f, root), root);
-        EXPECT_NEAR(shown.x, framed.x, 1e-4f) << frame;
-        EXPECT_NEAR(shown.z, framed.z, 1e-4f) << frame;
-        EXPECT_NEAR(shown.y, apply(f.fit, root).y, 1e-4f) << frame;
+// Followed, a clip is framed in every frame exactly as skeleton-cli renders
+// that frame: the window's view of frame N is its picture of frame N.
+TEST(Framing, TheFollowCameraFramesEveryFrameAsTheCliDoes) {
+    for (UpAxis up : {UpAxis::kY, UpAxis::kZ}) {
+        SkeletalModel m = loaded(cmu());
+        const Framing f = skel::app::frameModel(m, up, FitTo::kOnLoad);
+        const skel::Bounds clip = skel::clipBounds(m);
+        for (int frame : {0, 500, 1500, 2751}) {
+            ASSERT_TRUE(m.setFrame(frame));
+            const skel::render::Fit followed = skel::app::followFigure(f, m);
+            const skel::render::Fit cli = skel::render::fitFor(m, up, clip);
+            EXPECT_EQ(followed.matrix, cli.matrix) << frame;
+            EXPECT_EQ(followed.scale, cli.scale) << frame;
+        }
     }
+}
+
+// A .skel figure in the assignment's camera is followed by moving it back
+// to where it was across the ground.
+TEST(Framing, AFollowedSkelFigureStaysWhereItWasAcrossTheGround) {
+    SkeletalModel m = loaded(skeltest::dataPath("human.skel"));
+    const Framing f = skel::app::frameModel(m, UpAxis::kY, FitTo::kOnLoad);
+    ASSERT_TRUE(m.setJointTransform(0, 0, 0, 90));  // Its root turns: the box moves.
+    const skel::Bounds now = skel::currentBounds(m);
+    const glm::vec3 shown = apply(skel::app::followFigure(f, m), now.center());
+    EXPECT_NEAR(shown.x, f.centre.x, 1e-5f);
+    EXPECT_NEAR(shown.z, f.centre.z, 1e-5f);
+    EXPECT_NEAR(shown.y, now.center().y, 1e-5f);
 }
 
 TEST(Framing, TheFKeyFitsTheFigureOrItsWholePath) {

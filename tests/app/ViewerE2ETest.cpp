@@ -544,3 +544,103 @@ TEST(ViewerInput, HelpOption) {
     EXPECT_EQ(viewer.waitForExit(20s), 0);
     EXPECT_NE(viewer.output().find("left drag"), std::string::npos) << viewer.output();
 }
+
+// --- Motion ----------------------------------------------------------------
+
+namespace {
+
+const std::string kCmu = std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh";
+
+// What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
+skel::Image cliFrame(const std::string& file, int frame) {
+    const std::string out = skeltest::tmpPath("cli-frame.png");
+    const std::string command = std::string(SKELETON_CLI) + " render '" + file + "' --frame " +
+                                std::to_string(frame) + " -o '" + out + "' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    skel::Image image;
+    skel::Diagnostic d;
+    EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
+    return image;
+}
+
+}  // namespace
+
+// A clip plays with Space, pauses on a frame, steps with the arrow keys,
+// and each frame in the view is what skeleton-cli renders for it (the
+// camera follows the walking figure as the CLI frames each frame).
+TEST_F(ViewerE2E, APlayedClipPausesAndStepsToTheFramesTheCliRenders) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos) << viewer->output();
+    key("g");  // The ground grid off: the CLI draws none.
+    viewer->drain(200);
+    expectMatches(cliFrame(kCmu, 0), screenshot(), "frame 0 as loaded");
+    const skel::Image start = screenshot();
+    std::size_t mark = viewer->output().size();
+    key("space");
+    ASSERT_NE(viewer->waitFor("playing from frame 0\n", mark), std::string::npos);
+    // The counter moves with the wall clock: 120 frames a second.
+    ASSERT_NE(viewer->waitFor("state: frame 1", mark), std::string::npos);
+    std::this_thread::sleep_for(1s);
+    mark = viewer->output().size();
+    key("space");
+    const std::size_t at = viewer->waitFor("paused at frame ", mark);
+    ASSERT_NE(at, std::string::npos) << viewer->output().substr(mark);
+    const int paused = std::stoi(viewer->output().substr(at));
+    EXPECT_GT(paused, 60) << "a second of a 120 frames/s clip";
+    EXPECT_LT(paused, 2 * 120 + 60);
+    expectDiffers(start, screenshot(), "the figure moved");
+    expectMatches(cliFrame(kCmu, paused), screenshot(), "the paused frame");
+    key("Right");
+    ASSERT_NE(viewer->waitFor("state: frame " + std::to_string(paused + 1) + "\n", mark),
+              std::string::npos);
+    expectMatches(cliFrame(kCmu, paused + 1), screenshot(), "one frame on");
+    key("shift+Left");
+    ASSERT_NE(viewer->waitFor("state: frame " + std::to_string(paused - 9) + "\n", mark),
+              std::string::npos);
+    key("End");
+    ASSERT_NE(viewer->waitFor("state: frame 2751\n", mark), std::string::npos);
+    expectMatches(cliFrame(kCmu, 2751), screenshot(), "the last frame");
+    key("Home");
+    ASSERT_NE(viewer->waitFor("state: frame 0\n", mark), std::string::npos);
+}
+
+// Dragging the timeline's slider scrubs: the figure follows while dragging.
+TEST_F(ViewerE2E, TheFrameSliderScrubsTheClip) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    key("g");
+    const glm::ivec2 slider = widget("frame-slider");
+    const std::size_t mark = viewer->output().size();
+    const glm::ivec2 from = slider - glm::ivec2(100, 0);
+    xdo("mousemove --window " + window + " " + std::to_string(from.x) + " " +
+        std::to_string(from.y) + " sleep 0.1 mousedown 1 sleep 0.1 mousemove --window " + window +
+        " " + std::to_string(slider.x) + " " + std::to_string(slider.y) + " sleep 0.3");
+    // Still held: the frame is already the one under the cursor.
+    const std::size_t at = viewer->waitFor("state: frame ", mark);
+    ASSERT_NE(at, std::string::npos);
+    viewer->drain(300);
+    const std::size_t last = viewer->output().rfind("state: frame ") + 13;
+    const int frame = std::stoi(viewer->output().substr(last));
+    EXPECT_GT(frame, 1000);
+    EXPECT_LT(frame, 1800);
+    xdo("mouseup 1");
+    viewer->drain(200);
+    expectMatches(cliFrame(kCmu, frame), screenshot(), "the scrubbed-to frame");
+}
+
+// The view begins where the panel ends: a joint moved to the view's left
+// edge is drawn there and picked there.
+TEST_F(ViewerE2E, ThePanelNeverCoversTheView) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const glm::ivec2 shoulder = shoulderInView();
+    // Pan so that the shoulder lands 6 px inside the view's left edge.
+    const glm::ivec2 from = inWindow({400, 300});
+    const glm::ivec2 to = from - glm::ivec2(shoulder.x - 6, 0);
+    drag(from, to, "Shift_L");
+    const skel::Image image = screenshot();
+    const std::uint8_t* p = image.pixel(6, shoulder.y);
+    EXPECT_GT(p[1], p[0] + 40) << "the shoulder's green sphere at the view's edge";
+    const std::size_t mark = viewer->output().size();
+    click(inWindow({6, shoulder.y}));
+    EXPECT_NE(viewer->waitFor("selected joint 9\n", mark), std::string::npos)
+        << viewer->output().substr(mark);
+}
