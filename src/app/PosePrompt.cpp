@@ -1,100 +1,286 @@
 #include "app/PosePrompt.h"
 
+#include <cmath>
+
 #include "skeleton/Pose.h"
+#include "skeleton/SkeletalModel.h"
 #include "skeleton/TextScan.h"
 
 namespace skel::app {
 
 namespace {
 
-// Splits a typed line into fields with the same scanner the files use.
-struct Fields {
-    std::size_t count = 0;
-    std::string_view field[4];
-};
+const char* const kAxisNames[] = {"X", "Y", "Z"};
+const char* const kChannelNames[] = {"Xrotation", "Yrotation", "Zrotation"};
 
-Fields split(std::string_view line) {
-    Fields f;
-    Diagnostic unused;
-    text::LineScanner scan(line, "input", 4096);
-    if (scan.next(unused)) {
-        f.count = scan.fieldCount();
-        for (std::size_t i = 0; i < f.count && i < 4; ++i) {
-            f.field[i] = scan.field(i);
+// Whitespace as `std::cin >>` skips it.
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+std::vector<std::string_view> tokens(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && isSpace(line[i])) {
+            ++i;
+        }
+        const std::size_t begin = i;
+        while (i < line.size() && !isSpace(line[i])) {
+            ++i;
+        }
+        if (i > begin) {
+            out.push_back(line.substr(begin, i - begin));
         }
     }
-    return f;
+    return out;
+}
+
+// "1 value", "5 values".
+std::string counted(std::size_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string range(std::size_t jointCount) {
+    return "0.." + std::to_string(jointCount - 1);
 }
 
 }  // namespace
 
-std::string PosePrompt::start(std::size_t jointCount) {
-    m_jointCount = jointCount;
+float wrapDegrees(float degrees) {
+    float r = std::fmod(degrees, 360.0f);  // (-360, 360), exact
+    if (r > 180.0f) {
+        r -= 360.0f;
+    } else if (r <= -180.0f) {
+        r += 360.0f;
+    }
+    return r == 0.0f ? 0.0f : r;  // No -0.
+}
+
+std::vector<PosePrompt::Joint> promptJoints(const SkeletalModel& model) {
+    static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
+    std::vector<PosePrompt::Joint> joints(model.jointCount());
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        const ::Joint& j = *model.joints()[i];
+        joints[i].name = j.name;
+        for (int k = 0; k < 3; ++k) {
+            joints[i].axes[k] = j.channels.has(kAxes[k]);
+        }
+        joints[i].endSite = j.endSite;
+        joints[i].angles = model.jointAngles(static_cast<int>(i));
+    }
+    return joints;
+}
+
+std::string PosePrompt::start(std::vector<Joint> joints) {
+    if (active()) {
+        if (m_reminded) {
+            return "";
+        }
+        m_reminded = true;
+        return "Still waiting for the terminal (an empty line cancels). " + question();
+    }
+    m_joints = std::move(joints);
     m_joint = -1;
-    if (jointCount == 0) {
-        m_step = Step::kIdle;
+    m_angleCount = 0;
+    m_tokens = 0;
+    m_reminded = false;
+    if (m_joints.empty()) {
         return "No skeleton is loaded.\n";
     }
     m_step = Step::kJoint;
-    return "Enter a joint index (0.." + std::to_string(jointCount - 1) +
-           "), optionally followed by angles X Y Z in degrees: ";
+    return question();
 }
 
-std::string PosePrompt::anglesQuestion(const glm::vec3& current) const {
-    return "Enter angles X Y Z in degrees for joint " + std::to_string(m_joint) + " (now " +
-           shortestFloat(current.x) + " " + shortestFloat(current.y) + " " +
-           shortestFloat(current.z) + "): ";
+std::string PosePrompt::start(std::size_t jointCount) {
+    std::vector<Joint> joints(jointCount);
+    for (std::size_t i = 0; i < jointCount; ++i) {
+        joints[i].name = "joint" + std::to_string(i);
+    }
+    return start(std::move(joints));
+}
+
+void PosePrompt::cancel() {
+    m_step = Step::kIdle;
+    m_joint = -1;
+}
+
+std::string PosePrompt::label(int joint) const {
+    const std::string& name = m_joints[static_cast<std::size_t>(joint)].name;
+    const std::string index = std::to_string(joint);
+    return "joint " + index + (name == "joint" + index ? "" : " (" + name + ")");
+}
+
+// What the current question asks for: "angles Y Z", "angle Z".
+std::string PosePrompt::wanted() const {
+    std::string axes;
+    for (int k = m_angleCount; k < 3; ++k) {
+        axes += std::string(" ") + kAxisNames[k];
+    }
+    return (m_angleCount == 2 ? "angle" : "angles") + axes;
+}
+
+std::string PosePrompt::question() const {
+    if (m_step == Step::kJoint) {
+        return "Enter a joint index (" + range(m_joints.size()) +
+               ") or name, optionally followed by angles X Y Z in degrees: ";
+    }
+    const Joint& j = m_joints[static_cast<std::size_t>(m_joint)];
+    const std::string name = j.name == "joint" + std::to_string(m_joint) ? "" : j.name + "; ";
+    return "Enter " + wanted() + " in degrees for joint " + std::to_string(m_joint) + " (" + name +
+           "now " + shortestFloat(j.angles.x) + " " + shortestFloat(j.angles.y) + " " +
+           shortestFloat(j.angles.z) + "): ";
+}
+
+std::string PosePrompt::status() const {
+    switch (m_step) {
+        case Step::kJoint:
+            return "waiting for the terminal: joint index or name";
+        case Step::kAngles:
+            return "waiting for the terminal: " + wanted() + " for " + label(m_joint);
+        case Step::kIdle:
+            break;
+    }
+    return "";
 }
 
 PosePrompt::Reply PosePrompt::fail(const std::string& why) {
-    m_step = Step::kIdle;
+    cancel();
     return {why + "; nothing changed. Press 'c' in the window to try again.\n", std::nullopt};
 }
 
-PosePrompt::Reply PosePrompt::answer(std::string_view line, const glm::vec3& currentAngles) {
-    const Fields f = split(line);
-    std::size_t next = 0;
-    if (m_step == Step::kJoint) {
-        if (f.count != 1 && f.count != 4) {
-            return fail("expected a joint index, or an index and three angles; got " +
-                        std::to_string(f.count) + " values");
-        }
-        int joint = 0;
-        const text::NumberError e = text::parseInt(f.field[0], joint);
-        if (e != text::NumberError::kNone) {
-            return fail("joint index " + text::quoteField(f.field[0]) + " " + text::describe(e));
-        }
-        if (joint < 0 || static_cast<std::size_t>(joint) >= m_jointCount) {
-            return fail("joint index " + std::to_string(joint) + " is out of range (0.." +
-                        std::to_string(m_jointCount - 1) + ")");
-        }
-        m_joint = joint;
-        if (f.count == 1) {
-            m_step = Step::kAngles;
-            return {anglesQuestion(currentAngles), std::nullopt};
-        }
-        next = 1;
-    } else if (m_step == Step::kAngles) {
-        if (f.count != 3) {
-            return fail("expected three angles X Y Z; got " + std::to_string(f.count) + " values");
+// Resolves the joint token (an index, or else a name); false with `why`.
+bool PosePrompt::setJoint(std::string_view token, std::string& why) {
+    const std::size_t n = m_joints.size();
+    int joint = -1;
+    const text::NumberError e = text::parseInt(token, joint);
+    if (e == text::NumberError::kIntOutOfRange || e == text::NumberError::kNotAnInteger) {
+        why = "joint index " + text::quoteField(token) + " " + text::describe(e);
+        return false;
+    }
+    if (e == text::NumberError::kNone) {
+        if (joint < 0 || static_cast<std::size_t>(joint) >= n) {
+            why = "joint index " + std::to_string(joint) + " is out of range (" + range(n) + ")";
+            return false;
         }
     } else {
-        return {"Press 'c' in the window to change a joint's angles.\n", std::nullopt};
-    }
-    static const char* const kNames[] = {"X", "Y", "Z"};
-    glm::vec3 angles;
-    for (int k = 0; k < 3; ++k) {
-        const std::string_view field = f.field[next + static_cast<std::size_t>(k)];
-        const text::NumberError e = text::parseFloat(field, angles[k]);
-        if (e != text::NumberError::kNone) {
-            return fail(std::string("angle ") + kNames[k] + " " + text::quoteField(field) + " " +
-                        text::describe(e));
+        int second = -1;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (m_joints[i].name == token) {
+                (joint < 0 ? joint : second) = static_cast<int>(i);
+                if (second >= 0) {
+                    break;
+                }
+            }
+        }
+        if (second >= 0) {
+            why = "joint name " + text::quoteField(token) + " is not unique: joints " +
+                  std::to_string(joint) + " and " + std::to_string(second) +
+                  " have it; give the index";
+            return false;
+        }
+        if (joint < 0) {
+            why = "no joint is named " + text::quoteField(token) + " (give an index " + range(n) +
+                  " or a name, e.g. " + text::quoteField(m_joints[0].name);
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::string& name = m_joints[i].name;
+                if (name.size() > token.size() && name.compare(0, token.size(), token) == 0 &&
+                    name[token.size()] == ' ') {
+                    why += "; a name with spaces, such as " + text::quoteField(name) +
+                           ", is given by its index " + std::to_string(i);
+                    break;
+                }
+            }
+            why += ")";
+            return false;
         }
     }
-    m_step = Step::kIdle;
-    return {"Joint " + std::to_string(m_joint) + " set to " + shortestFloat(angles.x) + " " +
-                shortestFloat(angles.y) + " " + shortestFloat(angles.z) + ".\n",
-            Command{m_joint, angles}};
+    const Joint& j = m_joints[static_cast<std::size_t>(joint)];
+    if (!j.axes[0] && !j.axes[1] && !j.axes[2]) {
+        why = label(joint) +
+              (j.endSite ? " is an End Site, which cannot turn" : " has no rotation channels");
+        return false;
+    }
+    m_joint = joint;
+    return true;
+}
+
+std::optional<PosePrompt::Reply> PosePrompt::take(std::string_view token) {
+    ++m_tokens;
+    if (m_step == Step::kJoint) {
+        std::string why;
+        if (!setJoint(token, why)) {
+            return fail(why);
+        }
+        m_step = Step::kAngles;
+        m_angleCount = 0;
+        m_angles = glm::vec3(0.0f);
+        return std::nullopt;
+    }
+    const text::NumberError e = text::parseFloat(token, m_angles[m_angleCount]);
+    if (e != text::NumberError::kNone) {
+        return fail(std::string("angle ") + kAxisNames[m_angleCount] + " " +
+                    text::quoteField(token) + " " + text::describe(e));
+    }
+    ++m_angleCount;
+    return std::nullopt;
+}
+
+PosePrompt::Reply PosePrompt::finish() {
+    const Joint& j = m_joints[static_cast<std::size_t>(m_joint)];
+    glm::vec3 angles(0.0f);
+    std::string wraps;
+    for (int k = 0; k < 3; ++k) {
+        angles[k] = wrapDegrees(m_angles[k]);
+        if (angles[k] != 0.0f && !j.axes[k]) {
+            return fail(label(m_joint) + " has no " + kChannelNames[k] + " channel, so angle " +
+                        kAxisNames[k] + " must be 0");
+        }
+        if (angles[k] != m_angles[k]) {
+            wraps += std::string(wraps.empty() ? "" : ", ") + kAxisNames[k] + " " +
+                     shortestFloat(m_angles[k]) + " -> " + shortestFloat(angles[k]);
+        }
+    }
+    const Command command{m_joint, angles};
+    std::string text = "J" + label(m_joint).substr(1) + " set to " + shortestFloat(angles.x) + " " +
+                       shortestFloat(angles.y) + " " + shortestFloat(angles.z);
+    if (!wraps.empty()) {
+        text += " (wrapped into (-180, 180]: " + wraps + ")";
+    }
+    cancel();
+    return {text + ".\n", command};
+}
+
+PosePrompt::Reply PosePrompt::answer(std::string_view line) {
+    if (!active()) {
+        return {"Press 'c' in the window to change a joint's angles.\n", std::nullopt};
+    }
+    m_reminded = false;
+    const std::vector<std::string_view> words = tokens(line);
+    if (words.empty()) {
+        if (m_step == Step::kJoint || m_angleCount == 0) {
+            cancel();
+            return {"Cancelled; nothing changed.\n", std::nullopt};
+        }
+        return {question(), std::nullopt};
+    }
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (m_step == Step::kAngles && m_angleCount == 3) {
+            return fail("expected a joint and three angles X Y Z; got " +
+                        counted(m_tokens + words.size() - i, "value"));
+        }
+        if (std::optional<Reply> ended = take(words[i])) {
+            return *ended;
+        }
+    }
+    if (m_step == Step::kAngles && m_angleCount == 3) {
+        return finish();
+    }
+    return {question(), std::nullopt};
+}
+
+PosePrompt::Reply PosePrompt::answer(std::string_view line, const glm::vec3&) {
+    return answer(line);
 }
 
 }  // namespace skel::app

@@ -223,10 +223,12 @@ TEST_F(ViewerE2E, WindowMatchesTheHeadlessGolden) {
 
 TEST_F(ViewerE2E, PosePromptChangesThePicture) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
-    // The two-question form, then the one-line form.
+    // One number per line, as `cin >>` reads them, then the one-line form.
     key("c");
     answer("Enter a joint index (0..12)", "3");
-    answer("Enter angles X Y Z in degrees for joint 3 (now 0 0 0): ", "-20 0 -55");
+    answer("Enter angles X Y Z in degrees for joint 3 (now 0 0 0): ", "-20");
+    answer("Enter angles Y Z in degrees for joint 3", "0");
+    answer("Enter angle Z in degrees for joint 3", "-55");
     ASSERT_NE(viewer->waitFor("Joint 3 set to -20 0 -55."), std::string::npos) << viewer->output();
     key("c");
     answer("Enter a joint index", "4 50 0 0");
@@ -294,11 +296,12 @@ TEST_F(ViewerE2E, GarbageAtThePromptChangesNothing) {
     const struct {
         std::string first, second, message;
     } cases[] = {
-        {"abc", "", "joint index 'abc' is not a number; nothing changed"},
+        {"abc", "", "no joint is named 'abc' (give an index 0..12 or a name"},
         {"99", "", "joint index 99 is out of range (0..12); nothing changed"},
         {"3", "1 x 2", "angle Y 'x' is not a number; nothing changed"},
         {"3", "0 inf 0", "angle Y 'inf' is not a finite number; nothing changed"},
-        {"3 1 2", "", "expected a joint index, or an index and three angles; got 3 values"},
+        {"3 1 2 3 4", "", "expected a joint and three angles X Y Z; got 5 values"},
+        {"", "", "Cancelled; nothing changed."},
     };
     for (const auto& c : cases) {
         const std::size_t mark = viewer->output().size();
