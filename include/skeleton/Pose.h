@@ -6,7 +6,8 @@
 //   the joint's own order; for a .skel joint R = Rz(angleZ) * Ry(angleY) *
 //   Rx(angleX) (Blender's "XYZ Euler"). `#` comments and blank lines are
 //   allowed; when a joint appears twice the later line wins; joints not
-//   listed are at rest.
+//   listed are at rest. A saved pose starts with a header comment naming its
+//   skeleton (PoseOrigin below).
 // Parsing validates the whole file before anything is applied.
 #pragma once
 
@@ -59,8 +60,30 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
                Diagnostic& diag);
 
 // .pose text for `pose`, one line per joint, numbers in the shortest form that
-// reads back to the same float. parsePose(formatPose(p)) == p.
-std::string formatPose(const Pose& pose);
+// reads back to the same float. parsePose(formatPose(p)) == p. Given the name
+// of the skeleton the pose is of, the text starts with its header,
+// poseHeader(skeleton, pose.angles.size()).
+std::string formatPose(const Pose& pose, std::string_view skeleton = {});
+
+// The skeleton a saved pose records in its header, the comment line
+//   # pose for NAME (N joints)
+// which readers that do not know it skip like any comment.
+struct PoseOrigin {
+    std::string skeleton;        // NAME, as poseSkeletonName gave it.
+    std::size_t jointCount = 0;  // N.
+    int line = 0;                // The header's line; 0 when the text has none.
+};
+
+// The name a pose records for a skeleton loaded as `source` (a path or a
+// name): the file name without its folders, control characters as '?'.
+std::string poseSkeletonName(std::string_view source);
+
+// The header line, with its newline, for a skeleton loaded as `source`.
+std::string poseHeader(std::string_view source, std::size_t jointCount);
+
+// The header among the comment and blank lines before the first joint line;
+// line 0 when there is none (or it is malformed: then it is a comment).
+PoseOrigin findPoseOrigin(std::string_view text);
 
 // The shortest decimal text that reads back to exactly `value`.
 std::string shortestFloat(float value);

@@ -101,10 +101,17 @@ class SkeletalModel {
     bool applyPose(const skel::Pose& pose, skel::Diagnostic* diag = nullptr);
 
     // .pose files, whose lines name a joint by index or by name: validated
-    // whole before any joint changes; saving is atomic.
-    bool loadPose(const char* filename, skel::Diagnostic* diag = nullptr);
+    // whole before any joint changes; saving is atomic and starts the file
+    // with the header "# pose for NAME (N joints)" (skel::poseHeader of
+    // sourceName()). A pose whose header names another skeleton, or another
+    // joint count, still loads when it fits, and *warnings (replaced) gets
+    // one "FILE:LINE: warning: ..." line for it; when it does not fit, the
+    // error names the skeleton the header records.
+    bool loadPose(const char* filename, skel::Diagnostic* diag = nullptr,
+                  std::vector<std::string>* warnings = nullptr);
     bool loadPoseFromText(std::string_view text, std::string_view name,
-                          skel::Diagnostic* diag = nullptr);
+                          skel::Diagnostic* diag = nullptr,
+                          std::vector<std::string>* warnings = nullptr);
     bool savePose(const char* filename, skel::Diagnostic* diag = nullptr) const;
 
     // The motion loaded with the skeleton; empty for a .skel model.

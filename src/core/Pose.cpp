@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <glm/gtc/constants.hpp>
+#include <system_error>
 
 #include "skeleton/Files.h"
 #include "skeleton/TextScan.h"
@@ -44,6 +45,11 @@ glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
 
 namespace {
 
+// "1 joint", "3 joints".
+std::string counted(std::size_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 // The joint a .pose line names in fields [0, count - 3): an index, or a name.
 // Returns the joint's index, or -1 after filling diag.
 int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joints,
@@ -69,7 +75,7 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
         if (index < 0 || static_cast<std::size_t>(index) >= joints.size()) {
             fail(&diag, file, line,
                  "joint index " + std::to_string(index) + " is out of range: the skeleton has " +
-                     std::to_string(joints.size()) + " joints (0.." +
+                     counted(joints.size(), "joint") + " (0.." +
                      std::to_string(static_cast<long>(joints.size()) - 1) + ")");
             return -1;
         }
@@ -98,7 +104,7 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
     if (hit == byName.end() || hit->first != name) {
         fail(&diag, file, line,
              "joint " + text::quoteField(name) + " is not a joint of the skeleton (" +
-                 std::to_string(joints.size()) + " joints; a line may also name one by index)");
+                 counted(joints.size(), "joint") + "; a line may also name one by index)");
         return -1;
     }
     if (hit + 1 != byName.end() && (hit + 1)->first == name) {
@@ -180,10 +186,86 @@ std::string shortestFloat(float value) {
     return std::string(buf, res.ptr);
 }
 
-std::string formatPose(const Pose& pose) {
-    std::string s =
-        "# joint angleX angleY angleZ (degrees, composed in each joint's channel order; "
-        ".skel joints: R = Rz * Ry * Rx)\n";
+std::string poseSkeletonName(std::string_view source) {
+    const std::size_t slash = source.find_last_of('/');
+    std::string name(slash == std::string_view::npos ? source : source.substr(slash + 1));
+    for (char& c : name) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            c = '?';  // A newline would end the comment.
+        }
+    }
+    return name;
+}
+
+std::string poseHeader(std::string_view source, std::size_t jointCount) {
+    return "# pose for " + poseSkeletonName(source) + " (" + counted(jointCount, "joint") + ")\n";
+}
+
+namespace {
+
+// "# pose for NAME (N joints)" (or "1 joint"), trailing blanks trimmed.
+bool readHeader(std::string_view line, PoseOrigin& out) {
+    const std::string_view kStart = "# pose for ";
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) {
+        line.remove_suffix(1);
+    }
+    if (line.substr(0, kStart.size()) != kStart || line.empty() || line.back() != ')') {
+        return false;
+    }
+    const std::size_t open = line.rfind(" (");
+    if (open == std::string_view::npos || open < kStart.size()) {
+        return false;
+    }
+    std::string_view count = line.substr(open + 2, line.size() - open - 3);
+    const std::size_t space = count.find(' ');
+    if (space == std::string_view::npos) {
+        return false;
+    }
+    const std::string_view noun = count.substr(space + 1);
+    count = count.substr(0, space);
+    std::size_t n = 0;
+    const auto res = std::from_chars(count.data(), count.data() + count.size(), n);
+    if (res.ec != std::errc() || res.ptr != count.data() + count.size() ||
+        noun != (n == 1 ? "joint" : "joints")) {
+        return false;
+    }
+    out.skeleton = std::string(line.substr(kStart.size(), open - kStart.size()));
+    out.jointCount = n;
+    return true;
+}
+
+}  // namespace
+
+PoseOrigin findPoseOrigin(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+        text.remove_prefix(3);
+    }
+    int number = 0;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        std::string_view line = text.substr(0, end);
+        text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+        ++number;
+        const std::size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string_view::npos) {
+            continue;
+        }
+        if (line[first] != '#') {
+            break;  // A joint line: the header comes before them.
+        }
+        PoseOrigin origin;
+        if (readHeader(line.substr(first), origin)) {
+            origin.line = number;
+            return origin;
+        }
+    }
+    return {};
+}
+
+std::string formatPose(const Pose& pose, std::string_view skeleton) {
+    std::string s = skeleton.empty() ? std::string() : poseHeader(skeleton, pose.angles.size());
+    s += "# joint angleX angleY angleZ (degrees, composed in each joint's channel order; "
+         ".skel joints: R = Rz * Ry * Rx)\n";
     for (std::size_t i = 0; i < pose.angles.size(); ++i) {
         const glm::vec3& a = pose.angles[i];
         s += std::to_string(i) + ' ' + shortestFloat(a.x) + ' ' + shortestFloat(a.y) + ' ' +

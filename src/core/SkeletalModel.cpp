@@ -511,9 +511,13 @@ bool SkeletalModel::applyPose(const skel::Pose& pose, skel::Diagnostic* diag) {
     return true;
 }
 
-bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag) {
+bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag,
+                             std::vector<std::string>* warnings) {
     skel::Diagnostic local;
     skel::Diagnostic& d = diag ? *diag : local;
+    if (warnings) {
+        warnings->clear();
+    }
     if (!filename) {
         return skel::fail(&d, "(null)", 0, "no file name given");
     }
@@ -521,28 +525,51 @@ bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag) {
     if (!skel::readTextFile(filename, skel::kMaxPoseFileBytes, text, d)) {
         return false;
     }
-    return loadPoseFromText(text, filename, &d);
+    return loadPoseFromText(text, filename, &d, warnings);
 }
 
 bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view name,
-                                     skel::Diagnostic* diag) {
+                                     skel::Diagnostic* diag, std::vector<std::string>* warnings) {
     skel::Diagnostic local;
     skel::Diagnostic& d = diag ? *diag : local;
+    if (warnings) {
+        warnings->clear();
+    }
     std::vector<skel::PoseJoint> joints;
     joints.reserve(m_joints.size());
     for (const Joint* j : m_joints) {
         joints.push_back({j->name, j->channels, j->endSite});
     }
+    const auto counted = [](std::size_t n, const char* noun) {
+        return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+    };
+    const skel::PoseOrigin origin = skel::findPoseOrigin(text);
+    const std::string ours = skel::poseSkeletonName(m_source);
+    const std::string recorded = "the pose was saved for " + origin.skeleton + " (" +
+                                 counted(origin.jointCount, "joint") + ")";
     skel::Pose pose;
     if (!skel::parsePose(text, name, joints, pose, d)) {
+        if (origin.line > 0 && (origin.jointCount != m_joints.size() || origin.skeleton != ours)) {
+            d.message += "; " + recorded;
+        }
         return false;
     }
-    return applyPose(pose, &d);
+    if (!applyPose(pose, &d)) {
+        return false;
+    }
+    if (warnings && origin.line > 0 &&
+        (origin.jointCount != m_joints.size() || origin.skeleton != ours)) {
+        warnings->push_back(std::string(name) + ":" + std::to_string(origin.line) +
+                            ": warning: " + recorded + ", not for this skeleton, " + ours + " (" +
+                            counted(m_joints.size(), "joint") + ")");
+    }
+    return true;
 }
 
 bool SkeletalModel::savePose(const char* filename, skel::Diagnostic* diag) const {
     skel::Diagnostic local;
-    return skel::writeFileAtomically(filename, skel::formatPose(pose()), diag ? *diag : local);
+    return skel::writeFileAtomically(filename, skel::formatPose(pose(), m_source),
+                                     diag ? *diag : local);
 }
 
 bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {

@@ -6,6 +6,7 @@
 
 #include "TestUtil.h"
 #include "skeleton/Files.h"
+#include "skeleton/SkeletalModel.h"
 
 using skel::Diagnostic;
 using skel::Pose;
@@ -117,6 +118,113 @@ TEST(PoseFile, FormatReadsBackExactly) {
             << d.str();
         ASSERT_EQ(p, q);
     }
+}
+
+TEST(PoseHeader, RecordsTheSkeletonAndReadersSkipIt) {
+    const Pose p{{glm::vec3(1, 2, 3), glm::vec3(0), glm::vec3(-4, 0, 5)}};
+    const std::string text = skel::formatPose(p, "data/models/human.skel");
+    EXPECT_EQ(text.substr(0, text.find('\n') + 1), "# pose for human.skel (3 joints)\n");
+    Pose q;
+    Diagnostic d;
+    ASSERT_TRUE(skel::parsePose(text, "f.pose", 3, q, d)) << d.str();
+    EXPECT_EQ(p, q);
+    const skel::PoseOrigin o = skel::findPoseOrigin(text);
+    EXPECT_EQ(o.skeleton, "human.skel");
+    EXPECT_EQ(o.jointCount, 3u);
+    EXPECT_EQ(o.line, 1);
+    EXPECT_EQ(skel::formatPose(p).find("# pose for"), std::string::npos) << "no name, no header";
+
+    EXPECT_EQ(skel::poseHeader("one.skel", 1), "# pose for one.skel (1 joint)\n");
+    EXPECT_EQ(skel::poseHeader("/tmp/a b\nc.bvh", 0), "# pose for a b?c.bvh (0 joints)\n");
+    EXPECT_EQ(skel::findPoseOrigin(skel::poseHeader("one.skel", 1)).jointCount, 1u);
+    const skel::PoseOrigin spaced = skel::findPoseOrigin(
+        "\xEF\xBB\xBF\n  # other\r\n"
+        "# pose for My (Big) Rig.bvh (40 joints) \r\n"
+        "0 0 0 0\n");
+    EXPECT_EQ(spaced.skeleton, "My (Big) Rig.bvh");
+    EXPECT_EQ(spaced.jointCount, 40u);
+    EXPECT_EQ(spaced.line, 3);
+}
+
+TEST(PoseHeader, AnythingElseIsAPlainComment) {
+    for (const char* text : {
+             "0 0 0 0\n# pose for late.skel (3 joints)\n",  // after a joint line
+             "# pose for x.skel\n",
+             "# pose for x.skel (3 bones)\n",
+             "# pose for x.skel (1 joints)\n",
+             "# pose for x.skel (-3 joints)\n",
+             "# pose for x.skel (3joints)\n",
+             "# pose for  (3 joints)x\n",
+             "#pose for x.skel (3 joints)\n",
+             "",
+         }) {
+        EXPECT_EQ(skel::findPoseOrigin(text).line, 0) << text;
+    }
+}
+
+namespace {
+
+// A chain of n .skel joints, loaded under `name`.
+void chain(SkeletalModel& m, std::size_t n, const std::string& name) {
+    std::string text = "0 0 0 -1\n";
+    for (std::size_t i = 1; i < n; ++i) {
+        text += "0 1 0 " + std::to_string(i - 1) + "\n";
+    }
+    Diagnostic d;
+    ASSERT_TRUE(m.loadSkeletonFromText(text, name, &d)) << d.str();
+}
+
+}  // namespace
+
+TEST(PoseHeader, ALoadWarnsWhenThePoseWasSavedForAnotherSkeleton) {
+    SkeletalModel saved;
+    chain(saved, 3, "models/arm.skel");
+    ASSERT_TRUE(saved.setJointTransform(1, 10, 0, 0));
+    const std::string path = skeltest::tmpPath("arm.pose");
+    Diagnostic d;
+    ASSERT_TRUE(saved.savePose(path.c_str(), &d)) << d.str();
+    EXPECT_EQ(skeltest::readAll(path).rfind("# pose for arm.skel (3 joints)\n", 0), 0u);
+
+    // The same skeleton, from another folder: no warning.
+    std::vector<std::string> warnings{"stale"};
+    SkeletalModel same;
+    chain(same, 3, "/elsewhere/arm.skel");
+    ASSERT_TRUE(same.loadPose(path.c_str(), &d, &warnings)) << d.str();
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_EQ(same.jointAngles(1), glm::vec3(10, 0, 0));
+
+    // Another name, the same count: it loads, with a warning at the header.
+    SkeletalModel renamed;
+    chain(renamed, 3, "leg.skel");
+    ASSERT_TRUE(renamed.loadPose(path.c_str(), &d, &warnings)) << d.str();
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], path +
+                               ":1: warning: the pose was saved for arm.skel (3 joints), not for "
+                               "this skeleton, leg.skel (3 joints)");
+    EXPECT_EQ(renamed.jointAngles(1), glm::vec3(10, 0, 0));
+
+    // More joints: it still fits, so it loads and warns.
+    SkeletalModel bigger;
+    chain(bigger, 5, "arm.skel");
+    ASSERT_TRUE(bigger.loadPose(path.c_str(), &d, &warnings)) << d.str();
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("saved for arm.skel (3 joints), not for this skeleton, arm.skel "
+                               "(5 joints)"),
+              std::string::npos)
+        << warnings[0];
+
+    // Fewer: the error it always gave, and which skeleton the pose is of.
+    SkeletalModel smaller;
+    chain(smaller, 1, "arm.skel");
+    EXPECT_FALSE(smaller.loadPose(path.c_str(), &d, &warnings));
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_EQ(d.str(), path +
+                           ":4: error: joint index 1 is out of range: the skeleton has 1 joint "
+                           "(0..0); the pose was saved for arm.skel (3 joints)");
+
+    // A pose without a header (an older file) loads without a word.
+    ASSERT_TRUE(renamed.loadPoseFromText("1 0 0 5\n", "old.pose", &d, &warnings)) << d.str();
+    EXPECT_TRUE(warnings.empty());
 }
 
 TEST(PoseFile, ShortestFloatIsShort) {
