@@ -110,18 +110,22 @@ bool applyMoment(const skel::cli::Moment& moment, SkeletalModel& model) {
     return true;
 }
 
-// Applies the pose file, if any. Prints the error and returns false when it
-// fails.
+// Applies the pose file, if any, printing its warnings (a pose saved for
+// another skeleton). Prints the error and returns false when it fails.
 bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
     if (in.posePath.empty()) {
         return true;
     }
     skel::Diagnostic diag;
     std::string text;
+    std::vector<std::string> warnings;
     if (!skel::readTextFile(in.posePath, skel::kMaxPoseFileBytes, text, diag) ||
-        !model.loadPoseFromText(text, skel::inputName(in.posePath), &diag)) {
+        !model.loadPoseFromText(text, skel::inputName(in.posePath), &diag, &warnings)) {
         std::cerr << diag.str() << '\n';
         return false;
+    }
+    for (const std::string& warning : warnings) {
+        std::cerr << warning << '\n';
     }
     return true;
 }

@@ -154,6 +154,29 @@ TEST(CliDump, BadPoseIsExitOneAndNoOutput) {
                          "(0..12)\n");
 }
 
+TEST(CliDump, APoseSavedForAnotherSkeletonWarnsOrSaysWhich) {
+    const std::string human = skeltest::dataPath("human.skel");
+    const std::string other =
+        skeltest::writeTmp("cli-other.pose", "# pose for robot.skel (13 joints)\n4 30 0 0\n");
+    CliRun r = cli("dump " + human + " --pose " + other);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, other +
+                         ":1: warning: the pose was saved for robot.skel (13 joints), not for this "
+                         "skeleton, human.skel (13 joints)\n");
+    const std::string snake =
+        skeltest::writeTmp("cli-snake.pose", "# pose for snake.skel (40 joints)\n39 0 0 5\n");
+    r = cli("dump " + human + " --pose " + snake);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, snake +
+                         ":2: error: joint index 39 is out of range: the skeleton has 13 joints "
+                         "(0..12); the pose was saved for snake.skel (40 joints)\n");
+    const std::string own =
+        skeltest::writeTmp("cli-own.pose", "# pose for human.skel (13 joints)\n4 30 0 0\n");
+    r = cli("dump " + human + " --pose " + own);
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.err, "");
+}
+
 TEST(CliRender, WritesThePngOfTheGoldenView) {
     const std::string out = skeltest::tmpPath("human.png");
     const CliRun r = cli("render " + skeltest::dataPath("human.skel") + " -o " + out);
