@@ -166,12 +166,14 @@ bool PosePrompt::setJoint(std::string_view token, std::string& why) {
     } else {
         int second = -1;
         for (std::size_t i = 0; i < n; ++i) {
-            if (m_joints[i].name == token) {
-                (joint < 0 ? joint : second) = static_cast<int>(i);
-                if (second >= 0) {
-                    break;
-                }
+            if (m_joints[i].name != token) {
+                continue;
             }
+            if (joint >= 0) {
+                second = static_cast<int>(i);
+                break;
+            }
+            joint = static_cast<int>(i);
         }
         if (second >= 0) {
             why = "joint name " + text::quoteField(token) + " is not unique: joints " +
