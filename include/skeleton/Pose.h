@@ -62,8 +62,10 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
 // .pose text for `pose`, one line per joint, numbers in the shortest form that
 // reads back to the same float. parsePose(formatPose(p)) == p. Given the name
 // of the skeleton the pose is of, the text starts with its header,
-// poseHeader(skeleton, pose.angles.size()).
-std::string formatPose(const Pose& pose, std::string_view skeleton = {});
+// poseHeader(skeleton, pose.angles.size()). Given the joints' names (one
+// per joint), each line ends with its joint's name as a comment.
+std::string formatPose(const Pose& pose, std::string_view skeleton = {},
+                       const std::vector<std::string>* names = nullptr);
 
 // The skeleton a saved pose records in its header, the comment line
 //   # pose for NAME (N joints)

@@ -113,6 +113,9 @@ class SkeletalModel {
                           skel::Diagnostic* diag = nullptr,
                           std::vector<std::string>* warnings = nullptr);
     bool savePose(const char* filename, skel::Diagnostic* diag = nullptr) const;
+    // The .pose text savePose writes: the header, then one line per joint,
+    // a named (BVH) joint's name after it as a comment.
+    std::string poseText() const;
 
     // The motion loaded with the skeleton; empty for a .skel model.
     const skel::Clip& clip() const { return m_clip; }

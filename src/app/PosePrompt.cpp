@@ -281,8 +281,4 @@ PosePrompt::Reply PosePrompt::answer(std::string_view line) {
     return {question(), std::nullopt};
 }
 
-PosePrompt::Reply PosePrompt::answer(std::string_view line, const glm::vec3&) {
-    return answer(line);
-}
-
 }  // namespace skel::app

@@ -63,10 +63,6 @@ class PosePrompt {
     // The same for joint0..joint(n-1), each with three axes, at rest.
     std::string start(std::size_t jointCount);
     Reply answer(std::string_view line);
-    // Transitional, for today's window: the same as answer(line), ignoring
-    // `currentAngles` (the joints given to start() carry the angles). Goes
-    // when the window calls answer(line).
-    Reply answer(std::string_view line, const glm::vec3& currentAngles);
     void cancel();
 
     bool active() const { return m_step != Step::kIdle; }

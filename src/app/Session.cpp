@@ -110,15 +110,19 @@ bool Session::openPose(const std::string& path) {
     prepareEdit();
     const Pose before = m_model.pose();
     Diagnostic d;
-    if (!m_model.loadPose(path.c_str(), &d)) {
+    std::vector<std::string> warnings;
+    if (!m_model.loadPose(path.c_str(), &d, &warnings)) {
         return failWith(d);
     }
     m_history.record(before, m_model.pose(), editFrame());
     changed();
-    tell("Applied pose " + path +
-             (m_player.hasClip() ? " to frame " + std::to_string(m_player.frame()) + "."
-                                 : std::string(".")),
-         false);
+    std::string text = "Applied pose " + path +
+                       (m_player.hasClip() ? " to frame " + std::to_string(m_player.frame()) + "."
+                                           : std::string("."));
+    for (const std::string& w : warnings) {
+        text += "\n" + w;
+    }
+    tell(text, false);
     return true;
 }
 

@@ -88,6 +88,11 @@ struct App {
     std::vector<double> frameSeconds;  // --frame-stats: each drawn frame's time.
 };
 
+void say(const std::string& text) {
+    std::fputs(text.c_str(), stdout);
+    std::fflush(stdout);
+}
+
 skel::render::UpAxis upOf(const App& app) {
     return app.options.zUp ? skel::render::UpAxis::kZ : skel::render::UpAxis::kY;
 }
@@ -131,16 +136,15 @@ void adoptOpenModel(App& app) {
         app.endSites[j] = !m.joints()[j]->channels.hasRotation();
     }
     app.hovered = -1;
+    if (app.prompt.active()) {
+        app.prompt.cancel();  // It asked about the joints of another model.
+        say("\nAnother skeleton was opened: the 'c' prompt is cancelled.\n");
+    }
     reframe(app, skel::app::FitTo::kOnLoad);
 }
 
 // A press and release closer than this (window pixels) is a click, not a drag.
 constexpr float kClickSlop = 4.0f;
-
-void say(const std::string& text) {
-    std::fputs(text.c_str(), stdout);
-    std::fflush(stdout);
-}
 
 // One line from standard input, read byte by byte so that nothing past the
 // newline is buffered away from the terminal thread that reads on later.
@@ -372,15 +376,17 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
         case GLFW_KEY_C:
             if (app.terminal->ended()) {
                 say("Standard input is closed: the 'c' prompt cannot read an answer.\n");
-            } else if (app.prompt.active()) {
-                say("\n(The terminal is already waiting for an answer.)\n");
-            } else {
-                say("\n" + app.prompt.start(app.session.model().jointCount()));
+            } else if (const std::string text =
+                           app.prompt.start(skel::app::promptJoints(app.session.model()));
+                       !text.empty()) {
+                say("\n" + text);
             }
             break;
         case GLFW_KEY_P:
-            say(std::string(app.prompt.active() ? "\n" : "") +
-                skel::formatPose(app.session.model().pose()));
+            // Not onto the line where the prompt waits; then it is reminded.
+            say(std::string(app.prompt.active() ? "\n" : "") + app.session.model().poseText() +
+                (app.prompt.active() ? "(The terminal still waits: " + app.prompt.status() + ") "
+                                     : ""));
             break;
         case GLFW_KEY_S:
             app.wantScreenshot = true;
@@ -535,13 +541,8 @@ void framebuffer_size_callback(GLFWwindow* window, int, int) {
 
 // Lines typed on the terminal, applied on this (the main) thread.
 void applyTerminalInput(App& app) {
-    const SkeletalModel& m = app.session.model();
     while (std::optional<std::string> line = app.terminal->poll()) {
-        const int joint = app.prompt.pendingJoint();
-        const glm::vec3 current = joint >= 0 && static_cast<std::size_t>(joint) < m.jointCount()
-                                      ? m.jointAngles(joint)
-                                      : glm::vec3(0.0f);
-        const PosePrompt::Reply reply = app.prompt.answer(*line, current);
+        const PosePrompt::Reply reply = app.prompt.answer(*line);
         if (reply.command && !app.session.setJoint(reply.command->joint, reply.command->angles)) {
             say(app.session.message() + "; nothing changed.\n");
             continue;
@@ -588,7 +589,7 @@ void buildUi(GLFWwindow* window, App& app) {
         ImGui::NewFrame();
         skel::app::PanelActions actions;
         if (app.options.panel) {
-            const std::string waiting = app.prompt.active() ? "waiting for the 'c' answer" : "";
+            const std::string waiting = app.prompt.active() ? app.prompt.status() : "";
             actions = app.panel->build(app.session, app.options, app.layout.panel, waiting);
         }
         adoptOpenModel(app);  // The panel may have opened another model.

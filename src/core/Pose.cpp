@@ -262,14 +262,19 @@ PoseOrigin findPoseOrigin(std::string_view text) {
     return {};
 }
 
-std::string formatPose(const Pose& pose, std::string_view skeleton) {
+std::string formatPose(const Pose& pose, std::string_view skeleton,
+                       const std::vector<std::string>* names) {
     std::string s = skeleton.empty() ? std::string() : poseHeader(skeleton, pose.angles.size());
     s += "# joint angleX angleY angleZ (degrees, composed in each joint's channel order; "
          ".skel joints: R = Rz * Ry * Rx)\n";
     for (std::size_t i = 0; i < pose.angles.size(); ++i) {
         const glm::vec3& a = pose.angles[i];
         s += std::to_string(i) + ' ' + shortestFloat(a.x) + ' ' + shortestFloat(a.y) + ' ' +
-             shortestFloat(a.z) + '\n';
+             shortestFloat(a.z);
+        if (names && i < names->size() && !(*names)[i].empty()) {
+            s += "  # " + (*names)[i];
+        }
+        s += '\n';
     }
     return s;
 }

@@ -577,8 +577,19 @@ bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view nam
 
 bool SkeletalModel::savePose(const char* filename, skel::Diagnostic* diag) const {
     skel::Diagnostic local;
-    return skel::writeFileAtomically(filename, skel::formatPose(pose(), m_source),
-                                     diag ? *diag : local);
+    return skel::writeFileAtomically(filename, poseText(), diag ? *diag : local);
+}
+
+std::string SkeletalModel::poseText() const {
+    if (m_format == Format::kSkel) {
+        return skel::formatPose(pose(), m_source);
+    }
+    std::vector<std::string> names;
+    names.reserve(m_joints.size());
+    for (const Joint* j : m_joints) {
+        names.push_back(j->name);
+    }
+    return skel::formatPose(pose(), m_source, &names);
 }
 
 bool SkeletalModel::setFrame(int frame, skel::Diagnostic* diag) {
