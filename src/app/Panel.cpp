@@ -197,6 +197,12 @@ void Panel::jointEditor(Session& session) {
     // Shown in (-180, 180]: a value typed or read from a file outside it is
     // the same rotation, and a slider cannot show it.
     glm::vec3 angles = m.jointAngles(joint);
+    if (m_trace && (m_tracedJoint != joint || m_tracedAngles != angles)) {
+        m_tracedJoint = joint;
+        m_tracedAngles = angles;
+        std::printf("state: joint %d angles %g %g %g\n", joint, angles.x, angles.y, angles.z);
+        std::fflush(stdout);
+    }
     glm::vec3 shown = angles;
     for (int k = 0; k < 3; ++k) {
         shown[k] = std::remainder(angles[k], 360.0f);

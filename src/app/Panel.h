@@ -40,8 +40,9 @@ class Panel {
 
     // With traceLayout, the screen rectangle of each named widget is printed
     // ("ui: NAME x y w h") whenever it changes: the end-to-end tests use it
-    // to find the widgets, and the clip's frame ("state: frame N") whenever
-    // it changes. Off unless SKELETON_TRACE_UI is set.
+    // to find the widgets, and the clip's frame ("state: frame N") and the
+    // sliders' values ("state: joint J angles X Y Z") whenever they change. Off unless
+    // SKELETON_TRACE_UI is set.
     explicit Panel(bool traceLayout) : m_trace(traceLayout) {}
 
     // Builds the panel in `area` inside the current ImGui frame. `waiting`
@@ -66,6 +67,8 @@ class Panel {
     bool m_trace;
     std::map<std::string, std::string> m_traced;
     int m_tracedFrame = -1;
+    int m_tracedJoint = -1;  // And the sliders' joint and angles.
+    glm::vec3 m_tracedAngles{0.0f};
     std::string m_openPath;
     std::string m_posePath = "pose.pose";
     std::string m_motionPath;

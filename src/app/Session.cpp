@@ -142,6 +142,8 @@ bool Session::savePose(const std::string& path) {
     if (!m_model.savePose(path.c_str(), &d)) {
         return failWith(d);
     }
+    // A clip's edits are saved only by saveMotion.
+    m_unsaved = m_unsaved && m_player.hasClip();
     tell("Saved the pose to " + path + ".", false);
     return true;
 }

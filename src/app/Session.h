@@ -39,7 +39,8 @@ class Session {
     // Skeleton and motion files opened, the latest first (at most kRecent).
     static constexpr std::size_t kRecent = 8;
     const std::vector<std::string>& recentFiles() const { return m_recent; }
-    // Whether the pose or motion changed since it was loaded or last saved.
+    // Whether the pose or motion changed since it was loaded or last saved
+    // (a clip's edits by saveMotion, a pose without a clip by either).
     bool unsaved() const { return m_unsaved; }
 
     // Playback. The player may be changed directly (play, seek, speed, loop);
@@ -74,7 +75,9 @@ class Session {
     void select(int joint);  // -1 deselects; out of range is ignored
 
     // The last thing worth telling the user, and whether it is an error.
+    // note() sets it for what happened elsewhere (the terminal's prompt).
     const std::string& message() const { return m_message; }
+    void note(std::string text) { tell(std::move(text), false); }
     bool messageIsError() const { return m_error; }
 
     // Increases whenever the skeleton or its pose changes (the window redraws).

@@ -86,6 +86,7 @@ struct App {
     glm::vec2 windowSize{0.0f};
     float framebufferScale = 1.0f;
     std::vector<double> frameSeconds;  // --frame-stats: each drawn frame's time.
+    std::string toldMessage;           // The session's message last said on the terminal.
 };
 
 void say(const std::string& text) {
@@ -548,6 +549,13 @@ void applyTerminalInput(App& app) {
             continue;
         }
         say(reply.text);
+        if (reply.command) {
+            // The panel says it too; the terminal has just been told.
+            std::string text = reply.text;
+            text.erase(text.find_last_not_of('\n') + 1);
+            app.session.note(text);
+            app.toldMessage = text;
+        }
         app.dirty = true;
     }
     if (app.prompt.active() && app.terminal->ended()) {
@@ -830,7 +838,7 @@ int main(int argc, char** argv) {
             // input event, a terminal line (the reader posts an empty event),
             // or a timeout. Playing, it draws as often as frames are due, and
             // the clip moves with the wall clock however long a frame takes.
-            std::string toldMessage = app.session.message();
+            app.toldMessage = app.session.message();
             double lastTick = glfwGetTime();
             double nextFrame = lastTick;
             bool wasPlaying = false;
@@ -859,10 +867,10 @@ int main(int argc, char** argv) {
                     title = shownTitle;
                     glfwSetWindowTitle(window, title.c_str());
                 }
-                if (app.session.message() != toldMessage) {
-                    toldMessage = app.session.message();
+                if (app.session.message() != app.toldMessage) {
+                    app.toldMessage = app.session.message();
                     std::ostream& out = app.session.messageIsError() ? std::cerr : std::cout;
-                    out << toldMessage << std::endl;
+                    out << app.toldMessage << std::endl;
                 }
             }
             if (frameStats) {

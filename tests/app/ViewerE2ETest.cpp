@@ -257,7 +257,10 @@ TEST_F(ViewerE2E, WindowMatchesTheHeadlessGolden) {
 TEST_F(ViewerE2E, PosePromptChangesThePicture) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
     // One number per line, as `cin >>` reads them, then the one-line form.
+    // While the terminal waits, the panel says so.
+    std::size_t waiting = viewer->output().size();
     key("c");
+    ASSERT_NE(viewer->waitFor("ui: waiting ", waiting), std::string::npos);
     answer("Enter a joint index (0..12)", "3");
     answer("Enter angles X Y Z in degrees for joint 3 (now 0 0 0): ", "-20");
     answer("Enter angles Y Z in degrees for joint 3", "0");
@@ -646,4 +649,52 @@ TEST_F(ViewerE2E, ThePanelNeverCoversTheView) {
     click(inWindow({6, shoulder.y}));
     EXPECT_NE(viewer->waitFor("selected joint 9\n", mark), std::string::npos)
         << viewer->output().substr(mark);
+}
+
+// A button's effect shows in the sliders at once, with no further input.
+TEST_F(ViewerE2E, TheSlidersShowWhatAButtonDidAtOnce) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    click(shoulderOnScreen());
+    const glm::ivec2 slider = widget("slider-z");
+    drag(slider, slider + glm::ivec2(-50, 0));
+    const skel::Pose posed = printedPose();
+    ASSERT_LT(posed.angles[9].z, -10.0f);
+    const glm::ivec2 undo = widget("undo");
+    std::size_t mark = viewer->output().size();
+    click(undo);  // The pointer stays on the button: no event follows.
+    EXPECT_NE(viewer->waitFor("state: joint 9 angles 0 0 0\n", mark, 2s), std::string::npos)
+        << viewer->output().substr(mark);
+    mark = viewer->output().size();
+    click(widget("redo"));
+    EXPECT_NE(viewer->waitFor("state: joint 9 angles 0 0 " + skel::shortestFloat(posed.angles[9].z),
+                              mark, 2s),
+              std::string::npos)
+        << viewer->output().substr(mark);
+}
+
+// Esc with unsaved changes asks in the window: Esc again stays, Enter quits.
+TEST_F(ViewerE2E, EscAsksBeforeUnsavedChangesAreLost) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    key("c");
+    answer("Enter a joint index", "3 0 0 45");
+    ASSERT_NE(viewer->waitFor("Joint 3 set to 0 0 45."), std::string::npos);
+    std::size_t mark = viewer->output().size();
+    key("Escape");
+    ASSERT_NE(viewer->waitFor("Unsaved changes", mark), std::string::npos);
+    EXPECT_NE(viewer->waitFor("ui: quit ", mark), std::string::npos) << "asked in the window";
+    EXPECT_EQ(viewer->waitForExit(1s), -1) << "still open";
+    mark = viewer->output().size();
+    key("Escape");
+    ASSERT_NE(viewer->waitFor("Not quitting.", mark), std::string::npos);
+    EXPECT_EQ(viewer->waitForExit(1s), -1);
+    // Saved, it quits at once.
+    const std::string saved = skeltest::tmpPath("esc-saved.pose");
+    click(widget("pose-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + saved + "'");
+    hold("Return");
+    click(widget("save-pose"));
+    ASSERT_NE(viewer->waitFor("Saved the pose to " + saved), std::string::npos);
+    key("Escape");
+    EXPECT_EQ(viewer->waitForExit(10s), 0);
 }
