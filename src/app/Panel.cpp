@@ -177,7 +177,9 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
 void Panel::jointEditor(Session& session) {
     const int joint = session.selected();
     if (joint < 0) {
-        ImGui::TextDisabled("Click a joint (in the view or the tree) to pose it.");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("Click a joint (in the view or the tree) to pose it.");
+        ImGui::PopStyleColor();
         return;
     }
     const SkeletalModel& m = session.model();
@@ -354,7 +356,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
 
     ImGui::TextWrapped("%s", m.sourceName().c_str());
-    ImGui::TextDisabled("%zu joints, %zu bones, depth %d", m.jointCount(), m.boneCount(),
+    ImGui::TextDisabled("%zu joints, %zu bones, depth %d   h: help", m.jointCount(), m.boneCount(),
                         m.maxDepth());
     if (!waiting.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, kWaitingColor);
@@ -371,9 +373,6 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
             ImGui::PopStyleColor();
         }
         trace("message");
-    }
-    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
-        fileSection(session);
     }
     if (session.player().hasClip() &&
         ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -412,6 +411,9 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         }
         trace("save-pose");
     }
+    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
+        fileSection(session);
+    }
     if (ImGui::CollapsingHeader("View")) {
         viewSection(options, actions, session.player().hasClip());
     }
@@ -419,7 +421,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         // At least a few rows, however full the panel above is; deep trees
         // scroll sideways instead of leaving the panel.
         const float rows = ImGui::GetTextLineHeightWithSpacing();
-        const float height = std::max(ImGui::GetContentRegionAvail().y - rows * 2.5f, rows * 8.0f);
+        const float height = std::max(ImGui::GetContentRegionAvail().y - rows * 0.5f, rows * 8.0f);
         ImGui::PushStyleVar(ImGuiStyleVar_IndentSpacing, 12.0f);
         if (ImGui::BeginChild("tree", ImVec2(0, height), true,
                               ImGuiWindowFlags_HorizontalScrollbar)) {
@@ -430,7 +432,6 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         ImGui::EndChild();
         ImGui::PopStyleVar();
     }
-    ImGui::TextDisabled("h: help   Shift+H: hide this panel");
     ImGui::End();
     session.showFrame();  // The timeline or an undo may have moved the clip.
     return actions;
