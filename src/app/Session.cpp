@@ -116,6 +116,7 @@ bool Session::openPose(const std::string& path) {
     }
     m_history.record(before, m_model.pose(), editFrame());
     changed();
+    m_unsaved = m_player.hasClip();  // Without a clip the pose is the file's now.
     std::string text = "Applied pose " + path +
                        (m_player.hasClip() ? " to frame " + std::to_string(m_player.frame()) + "."
                                            : std::string("."));

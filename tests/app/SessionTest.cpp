@@ -212,3 +212,24 @@ TEST(SessionMotion, RecentFilesListTheLatestFirstWithoutRepeats) {
     EXPECT_EQ(s.recentFiles()[1], cmu);
     EXPECT_FALSE(s.player().hasClip());
 }
+
+// What Esc asks about: changes not in any file. A pose file applied to a
+// figure without a clip is in one; applied to a clip's frame it edits the
+// motion, which only Save motion saves.
+TEST(SessionMotion, UnsavedMeansChangesThatNoFileHolds) {
+    Session h = humanSession();
+    EXPECT_FALSE(h.unsaved());
+    ASSERT_TRUE(h.setJoint(3, {0, 0, 45}));
+    EXPECT_TRUE(h.unsaved());
+    ASSERT_TRUE(h.savePose(skeltest::tmpPath("unsaved.pose")));
+    EXPECT_FALSE(h.unsaved());
+    ASSERT_TRUE(h.setJoint(3, {0, 0, 40}));
+    ASSERT_TRUE(h.openPose(skeltest::tmpPath("unsaved.pose")));
+    EXPECT_FALSE(h.unsaved());
+    Session c = cmuSession();
+    ASSERT_TRUE(c.setJoint(kArm, {1, 2, 3}));
+    ASSERT_TRUE(c.savePose(skeltest::tmpPath("unsaved-cmu.pose")));
+    EXPECT_TRUE(c.unsaved()) << "the clip's edit is not in the pose file";
+    ASSERT_TRUE(c.saveMotion(skeltest::tmpPath("unsaved-cmu.bvh")));
+    EXPECT_FALSE(c.unsaved());
+}
