@@ -1,7 +1,10 @@
 # Benchmarks (Google Benchmark): the project against the textbook baseline
-# in the same run. Built by the bench preset; reported by bench/run.sh. They
-# report, never assert: no timing is a test.
+# and real peers in the same run. Built by the bench preset; reported by
+# bench/run.sh. They report, never assert: no timing is a test.
 find_package(benchmark REQUIRED)
+# assimp (Debian's libassimp-dev, which scripts/deps.sh installs): the BVH
+# load's peer. Only bench_bvh links it.
+find_package(assimp REQUIRED)
 add_library(skeleton_bench_models STATIC BenchModels.cpp Textbook.cpp)
 target_link_libraries(skeleton_bench_models PUBLIC skeleton::core)
 skeleton_warnings(skeleton_bench_models)
@@ -16,3 +19,6 @@ target_compile_definitions(bench_transforms PRIVATE
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE skeleton_bench_models skeleton_headless benchmark::benchmark)
 skeleton_warnings(bench_render)
+add_executable(bench_bvh bench_bvh.cpp)
+target_link_libraries(bench_bvh PRIVATE skeleton::core assimp::assimp benchmark::benchmark)
+skeleton_warnings(bench_bvh)
