@@ -1,12 +1,14 @@
 // Rendering, headless (OSMesa llvmpipe) at 800x600: one frame including the
 // read-back (glReadPixels, which waits for the GPU work like glFinish), as a
-// playback frame draws it, for a 13-joint figure and a crowd of 10^4 joints.
+// playback frame draws it, for a 13-joint figure, the CMU motion-capture
+// figure of ../shared/bvh/cmu_01_01_zyx.bvh (38 joints, at frame 1000 of its
+// walk, framed to fit as skeleton-cli renders it) and a crowd of 10^4 joints.
 //   (a) the project's Renderer: two instanced draws, detail by on-screen size,
 //       back faces culled
 //   (b) textbook: 50x50-segment spheres and 36-slice cylinders, one draw call
 //       per joint and per bone with per-draw uniforms, no face culling
-// The 13-joint case also reports whether the project's image passes the
-// golden comparison against the baseline's high-detail image.
+// The 13- and 38-joint cases also report whether the project's image passes
+// the golden comparison against the baseline's high-detail image.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -29,6 +31,7 @@ namespace {
 using namespace skel;
 
 constexpr int kW = 800, kH = 600;
+constexpr int kCmuJoints = 38;
 
 headless::OffscreenRenderer& offscreen() {
     static headless::OffscreenRenderer* r = [] {
@@ -50,6 +53,12 @@ const SkeletalModel& model(int joints) {
         slot = std::make_unique<SkeletalModel>();
         if (joints == 13) {
             slot->loadSkeletonFromText(defaultSkeletonText(), "human.skel");
+        } else if (joints == kCmuJoints) {
+            if (!slot->loadSkeleton(SKELETON_CMU_BVH)) {
+                std::fprintf(stderr, "bench_render: cannot load %s\n", SKELETON_CMU_BVH);
+                std::exit(1);
+            }
+            slot->setFrame(1000);
         } else {
             slot->loadSkeletonFromText(skelbench::humanCrowd((joints - 1) / 13), "crowd.skel");
         }
@@ -122,7 +131,9 @@ struct NaiveRenderer {
         cylinder = std::make_unique<NaiveMesh>(render::makeCylinder(36));
         target.resize(kW, kH, &error);
     }
-    Image draw(const SkeletalModel& m) {
+    // Joints and bones as the project's renderer sizes them: in model units
+    // after the fit, as thick on screen as the assignment's figure's.
+    Image draw(const SkeletalModel& m, const render::Fit& fit) {
         target.bind();
         glClearColor(0.95f, 0.95f, 0.95f, 1.0f);
         glEnable(GL_DEPTH_TEST);
@@ -140,11 +151,12 @@ struct NaiveRenderer {
             glBindVertexArray(mesh.vao);
             glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
         };
+        const float thin = 1.0f / fit.scale;
         for (const glm::mat4& j : m.jointMatList) {
-            one(glm::scale(j, glm::vec3(0.02f)), *sphere);
+            one(fit.matrix * glm::scale(j, glm::vec3(0.02f * thin)), *sphere);
         }
         for (const glm::mat4& b : m.boneMatList) {
-            one(b, *cylinder);
+            one(fit.matrix * glm::scale(b, glm::vec3(thin, thin, 1.0f)), *cylinder);
         }
         return Image{kW, kH, target.readPixels()};
     }
@@ -163,31 +175,34 @@ void perFrame(benchmark::State& state) {
 
 void Project(benchmark::State& state) {
     const SkeletalModel& m = model(int(state.range(0)));
+    const render::Fit fit = render::fitFor(m, render::UpAxis::kY);
     Image image;
     std::string error;
     for (auto _ : state) {
-        offscreen().render(m, {}, kW, kH, render::Style{}, image, &error);
+        offscreen().render(m, {}, kW, kH, render::Style{}, image, &error, -1, &fit);
         benchmark::DoNotOptimize(image.rgba.data());
     }
     perFrame(state);
-    if (state.range(0) == 13) {
-        const Image reference = naive().draw(m);
+    if (state.range(0) <= kCmuJoints) {
+        const Image reference = naive().draw(m, fit);
         const skeltest::Comparison c = skeltest::compareImages(reference, image);
         state.counters["matches_reference"] = c.matches() ? 1 : 0;
         state.counters["differing_pixels"] = double(c.differing);
-        // SKELETON_BENCH_IMAGES=DIR keeps both 13-joint images for a look.
+        // SKELETON_BENCH_IMAGES=DIR keeps both images for a look.
         if (const char* dir = std::getenv("SKELETON_BENCH_IMAGES")) {
+            const std::string n = std::to_string(state.range(0));
             skel::Diagnostic d;
-            writePng(std::string(dir) + "/project-13.png", image, d);
-            writePng(std::string(dir) + "/reference-13.png", reference, d);
+            writePng(std::string(dir) + "/project-" + n + ".png", image, d);
+            writePng(std::string(dir) + "/reference-" + n + ".png", reference, d);
         }
     }
 }
 
 void Baseline(benchmark::State& state) {
     const SkeletalModel& m = model(int(state.range(0)));
+    const render::Fit fit = render::fitFor(m, render::UpAxis::kY);
     for (auto _ : state) {
-        Image image = naive().draw(m);
+        Image image = naive().draw(m, fit);
         benchmark::DoNotOptimize(image.rgba.data());
     }
     perFrame(state);
@@ -195,8 +210,19 @@ void Baseline(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(Project)->Arg(13)->Arg(10011)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
-BENCHMARK(Baseline)->Arg(13)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(Project)
+    ->Arg(13)
+    ->Arg(kCmuJoints)
+    ->Arg(10011)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5)
+    ->UseRealTime();
+BENCHMARK(Baseline)
+    ->Arg(13)
+    ->Arg(kCmuJoints)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 // A baseline frame of 10^4 joints takes about 20-30 s here: one.
 BENCHMARK(Baseline)->Arg(10011)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_MAIN();
