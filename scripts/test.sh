@@ -15,11 +15,7 @@ jobs=$(nproc)
 
 # three.js from npm, outside the source tree: its BVHLoader reads what
 # convert writes (test_cli_bvh). The version is pinned.
-three_dir=${SKELETON_THREE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/skeleton-three}
-if [ ! -f "$three_dir/node_modules/three/examples/jsm/loaders/BVHLoader.js" ]; then
-    echo "== installing three.js 0.160.0 from npm into $three_dir"
-    npm install --prefix "$three_dir" --no-audit --no-fund --silent three@0.160.0
-fi
+three_dir=$(bash scripts/three.sh)
 
 echo "== format check (clang-format --dry-run --Werror)"
 git ls-files -- '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
