@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # Runs every benchmark (the bench preset, Release) and prints one table: each
-# figure, the textbook baseline's from the same run, the ratio, and whether
-# issue 27's targets are met. A few minutes in all.
+# figure, the peer's or textbook baseline's and the floor's from the same
+# run, the ratio, and whether issues 27's and 31's targets are met. Installs
+# what it needs first: Debian packages (assimp among them) by
+# scripts/deps.sh, three.js from npm into a cache folder by scripts/three.sh.
+# A few minutes in all.
 #   bench/run.sh            # writes build/bench/results/*.json, prints the table
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh >/dev/null
+three_dir=$(bash scripts/three.sh)
 cmake --preset bench >/dev/null
 cmake --build --preset bench -j"$(nproc)" >/dev/null
 out=build/bench/results
@@ -23,7 +27,23 @@ reps=(--benchmark_report_aggregates_only=true --benchmark_enable_random_interlea
 cli=build/bench/src/cli/skeleton-cli
 big=$(mktemp --suffix=.skel)
 png=$(mktemp --suffix=.png)
-trap 'rm -f "$big" "$png"' EXIT
+tmp=$(mktemp -d)
+trap 'rm -rf "$big" "$png" "$tmp"' EXIT
+
+# BVH load: two real files and a 20,000-frame clip of the CMU rig (15 MB),
+# by the project, assimp and the floor (bench_bvh), and three.js (node).
+cmu=../shared/bvh/cmu_01_01_zyx.bvh
+clip=$tmp/cmu_20000_frames.bvh
+"$b/bench_bvh" --write-clip "$cmu" "$clip"
+bvh=("$cmu" ../shared/bvh/bandai_dance_6ch_large.bvh "$clip")
+"$b/bench_bvh" --benchmark_repetitions=8 "${reps[@]}" --benchmark_format=json "${bvh[@]}" \
+    >"$out/bvh.json"
+node bench/three_bvh.mjs "$three_dir" 5 "${bvh[@]}" >"$out/three.json"
+# The clip's memory, in a fresh process.
+"$b/bench_bvh" --memory "$clip" >"$out/clip_memory.json"
+# Frame sequences against a process per frame.
+/usr/bin/python3 bench/sequence.py "$cli" "$cmu" "$tmp/frames" >"$out/sequence.json"
+
 "$b/bench_load" --write "$big"
 # Peak resident memory, each in a fresh process.
 {

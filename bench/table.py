@@ -1,5 +1,7 @@
 """Prints the benchmark table from bench/run.sh's JSON results (argv[1]):
-figure, project, textbook baseline, ratio, target, and whether it is met."""
+figure, project, peer (assimp, three.js, a process per frame) or textbook
+baseline, floor, ratio, target, and whether it is met. Figures of the three
+BVH files are given in one cell, "CMU / Bandai / 20,000-frame clip"."""
 import json
 import os
 import sys
@@ -34,7 +36,16 @@ def row(what, value, unit, baseline=None, target="", met=None, digits=2, ratio=T
     ratio = f"{baseline / value:.1f}x" if baseline and ratio else ""
     verdict = "" if met is None else ("met" if met else "NOT met")
     base = f"{baseline:.{digits}f}" if baseline else ""
-    rows.append((what, f"{value:.{digits}f} {unit}", base, ratio, target, verdict))
+    rows.append((what, f"{value:.{digits}f} {unit}", base, "", ratio, target, verdict))
+
+
+def cells(values, digits, unit=""):
+    """Several figures in one cell: "5.8 / 6.9 / 45 ms"."""
+    return " / ".join(f"{v:.{digits}f}" for v in values) + unit
+
+
+def digits_for(values):
+    return 0 if min(values) >= 100 else 1
 
 
 t = by_name(load("transforms.json"))
@@ -80,7 +91,7 @@ share_p = p["fault_MB"] * ms_per_mb / p["real_time"] * 100
 share_b = b["fault_MB"] * ms_per_mb / b["real_time"] * 100
 rows.append((f"  of which first touch of fresh memory ({ms_per_mb:.2f} ms/MB)",
              f"{share_p:.0f}% ({p['fault_MB']:.0f} MB)",
-             f"{share_b:.0f}% ({b['fault_MB']:.0f} MB)", "", "", ""))
+             f"{share_b:.0f}% ({b['fault_MB']:.0f} MB)", "", "", "", ""))
 mem = load("memory.json")
 mp, mb = mem["project"]["peak_rss_bytes_per_joint"], mem["baseline"]["peak_rss_bytes_per_joint"]
 row("load + compute, 10^6: peak RSS added", mp, "B/joint", mb, "<= 450", mp <= 450, digits=0,
@@ -97,10 +108,62 @@ proc = load("process.json")
 for cmd in ("dump", "render"):
     rss = proc[cmd]["peak_rss_bytes"]
     rows.append((f"skeleton-cli {cmd}, 10^6 joints: peak RSS of the process",
-                 f"{rss / 1e6:.0f} MB ({rss / proc['joints']:.0f} B/joint)", "", "",
+                 f"{rss / 1e6:.0f} MB ({rss / proc['joints']:.0f} B/joint)", "", "", "",
                  f"({proc[cmd]['seconds']:.1f} s)", ""))
 
-header = ("figure", "project", "baseline", "ratio", "target", "")
+# --- issue 31: BVH against real peers ----------------------------------------
+bvh = by_name(load("bvh.json"))
+# In run.sh's order, which three.json keeps.
+three = {os.path.basename(k): v for k, v in load("three.json")["files"].items()}
+files = list(three)
+ms = {peer: [bvh[f"{peer}/{f}"]["real_time"] for f in files] for peer in ("Project", "Assimp", "Floor")}
+parse = [min(three[f]["parse_ms"]) for f in files]
+read_parse = [min(three[f]["read_and_parse_ms"]) for f in files]
+project = ms["Project"]
+pd = digits_for(project)
+
+
+def versus(what, peer, target="", factor=None):
+    ratios = [q / p for p, q in zip(project, peer)]
+    verdict = "" if factor is None else ("met" if min(ratios) >= factor else "NOT met")
+    rows.append((what, cells(project, pd, " ms"), cells(peer, digits_for(peer)), "",
+                 cells(ratios, 1, "x"), target, verdict))
+
+
+rows.append((f"BVH load: {' / '.join(files)} ({cells([bvh['Project/' + f]['MB'] for f in files], 1, ' MB')})",
+             "", "", "", "", "", ""))
+versus("  project loadSkeleton vs assimp ReadFile", ms["Assimp"], ">= 8x assimp", 8)
+versus("  vs three.js BVHLoader.parse, text in memory", parse, ">= 20x three.js", 20)
+versus("  vs three.js, file read + parse", read_parse)
+over = [p / f for p, f in zip(project, ms["Floor"])]
+rows.append(("  vs the floor: read + from_chars every number", cells(project, pd, " ms"), "",
+             cells(ms["Floor"], 1), cells(over, 2, "x floor"), "<= 1.5x floor",
+             "met" if max(over) <= 1.5 else "NOT met"))
+
+cm = load("clip_memory.json")
+budget = cm["values_bytes"] + cm["skeleton_bytes"]
+peak, kept = cm["peak_rss_added_bytes"] / budget, cm["resident_added_bytes"] / budget
+rows.append((f"clip memory, {cm['frames']} frames x {cm['joints']} joints: peak RSS of the load "
+             "/ (values as floats + skeleton)",
+             f"{cm['peak_rss_added_bytes'] / 1e6:.1f} MB", "", f"{budget / 1e6:.2f} MB",
+             f"{peak:.2f}x", "<= 1.25x", "met" if peak <= 1.25 else "NOT met"))
+rows.append(("  resident after the load (the text freed)", f"{cm['resident_added_bytes'] / 1e6:.1f} MB",
+             "", f"{budget / 1e6:.2f} MB", f"{kept:.2f}x", "", ""))
+
+seq = load("sequence.json")
+rows.append((f"render --frames 0:299 of the CMU clip, 800x600, vs a process per frame",
+             f"{seq['sequence_fps']:.0f} frames/s ({seq['sequence_cores']:.1f} cores)",
+             f"{seq['per_process_fps']:.1f}", "",
+             f"{seq['sequence_fps'] / seq['per_process_fps']:.0f}x", ">= 4x",
+             "met" if seq["sequence_fps"] >= 4 * seq["per_process_fps"] else "NOT met"))
+p38, b38 = r["Project/38"], r["Baseline/38"]
+rows.append(("playback frame, CMU figure (38 joints), 800x600 llvmpipe, vs textbook",
+             f"{p38['real_time']:.2f} ms", f"{b38['real_time']:.1f}", "",
+             f"{b38['real_time'] / p38['real_time']:.1f}x", ">= 3x, golden match",
+             "met" if b38["real_time"] >= 3 * p38["real_time"] and p38.get("matches_reference") == 1
+             else "NOT met"))
+
+header = ("figure", "project", "peer / baseline", "floor", "ratio", "target", "")
 widths = [max(len(str(x[i])) for x in rows + [header]) for i in range(len(header))]
 for line in [header] + rows:
     print(" | ".join(str(c).ljust(w) for c, w in zip(line, widths)).rstrip())
