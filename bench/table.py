@@ -151,7 +151,7 @@ rows.append(("  resident after the load (the text freed)", f"{cm['resident_added
              "", f"{budget / 1e6:.2f} MB", f"{kept:.2f}x", "", ""))
 
 seq = load("sequence.json")
-rows.append((f"render --frames 0:299 of the CMU clip, 800x600, vs a process per frame",
+rows.append(("render --frames 0:299 of the CMU clip, 800x600, vs a process per frame",
              f"{seq['sequence_fps']:.0f} frames/s ({seq['sequence_cores']:.1f} cores)",
              f"{seq['per_process_fps']:.1f}", "",
              f"{seq['sequence_fps'] / seq['per_process_fps']:.0f}x", ">= 4x",
