@@ -4,8 +4,9 @@
 //                 the tree and compute the first frame's matrices
 //   Assimp/NAME   Assimp::Importer::ReadFile(FILE, 0), as its users call it
 //                 (no post-processing): read, parse, and build an aiScene, a
-//                 node per joint and an animation with a quaternion key and a
-//                 position key per joint and frame. A new Importer each
+//                 node per joint and an animation with, per joint with
+//                 channels and frame, a quaternion key, and a position key
+//                 where the joint has position channels. A new Importer each
 //                 time (about 0.1 ms of the figure): assimp 5.2's BVH reader
 //                 keeps the joints of the last file it read, so a second
 //                 ReadFile on one Importer fails.
