@@ -178,6 +178,9 @@ void Project(benchmark::State& state) {
     const render::Fit fit = render::fitFor(m, render::UpAxis::kY);
     Image image;
     std::string error;
+    // Untimed: the context, the shaders' compilation and the first draw's
+    // JIT (200-500 ms), which a run of one iteration would otherwise report.
+    offscreen().render(m, {}, kW, kH, render::Style{}, image, &error, -1, &fit);
     for (auto _ : state) {
         offscreen().render(m, {}, kW, kH, render::Style{}, image, &error, -1, &fit);
         benchmark::DoNotOptimize(image.rgba.data());
@@ -201,6 +204,7 @@ void Project(benchmark::State& state) {
 void Baseline(benchmark::State& state) {
     const SkeletalModel& m = model(int(state.range(0)));
     const render::Fit fit = render::fitFor(m, render::UpAxis::kY);
+    naive().draw(model(13), render::Fit{});  // Untimed, as the project's set-up.
     for (auto _ : state) {
         Image image = naive().draw(m, fit);
         benchmark::DoNotOptimize(image.rgba.data());

@@ -3,7 +3,8 @@
 // parse. bench/run.sh runs it with Debian's node and three@0.160.0 from
 // scripts/three.sh's cache. Prints JSON: per file, every run's milliseconds
 // of each, in run order (the first is the cold one, before the JIT has
-// warmed up).
+// warmed up), and the parse's CPU milliseconds (process.cpuUsage: every
+// thread of the process, V8's compiler and garbage collector threads too).
 //   node three_bvh.mjs THREE_DIR RUNS FILE...
 import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
@@ -22,12 +23,15 @@ const result = { version: (await import(
     pathToFileURL(join(three, 'build', 'three.module.js')).href)).REVISION, files: {} };
 for (const file of files) {
     const text = readFileSync(file, 'utf8');
-    const parse = [], readAndParse = [];
+    const parse = [], parseCpu = [], readAndParse = [];
     // Alternated, so that a slow spell of the machine falls on both.
     for (let i = 0; i < runs; ++i) {
         let t = performance.now();
+        const cpu = process.cpuUsage();
         kept = new BVHLoader().parse(text);
         parse.push(performance.now() - t);
+        const used = process.cpuUsage(cpu);
+        parseCpu.push((used.user + used.system) / 1000);
         t = performance.now();
         kept = new BVHLoader().parse(readFileSync(file, 'utf8'));
         readAndParse.push(performance.now() - t);
@@ -35,6 +39,6 @@ for (const file of files) {
     if (kept.clip.tracks.length === 0) {
         throw new Error(`${file}: no tracks`);
     }
-    result.files[file] = { parse_ms: parse, read_and_parse_ms: readAndParse };
+    result.files[file] = { parse_ms: parse, parse_cpu_ms: parseCpu, read_and_parse_ms: readAndParse };
 }
 console.log(JSON.stringify(result));
