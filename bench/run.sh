@@ -43,6 +43,8 @@ node bench/three_bvh.mjs "$three_dir" 5 "${bvh[@]}" >"$out/three.json"
 "$b/bench_bvh" --memory "$clip" >"$out/clip_memory.json"
 # Frame sequences against a process per frame.
 /usr/bin/python3 bench/sequence.py "$cli" "$cmu" "$tmp/frames" >"$out/sequence.json"
+# The window's own frame, playing the CMU clip with the panel shown.
+bash bench/viewer_frame.sh build/bench/src/app/skeleton "$cmu" >"$out/viewer.json"
 
 "$b/bench_load" --write "$big"
 # Peak resident memory, each in a fresh process.

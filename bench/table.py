@@ -163,6 +163,12 @@ rows.append(("playback frame, CMU figure (38 joints), 800x600 llvmpipe, vs textb
              "met" if b38["real_time"] >= 3 * p38["real_time"] and p38.get("matches_reference") == 1
              else "NOT met"))
 
+viewer = load("viewer.json")
+rows.append(("  the viewer's own frame, panel shown, playing it (median), vs that headless frame",
+             f"{viewer['median_ms']:.2f} ms", f"{p38['real_time']:.2f}", "",
+             f"{viewer['median_ms'] / p38['real_time']:.2f}", "<= 2",
+             "met" if viewer["median_ms"] <= 2 * p38["real_time"] else "NOT met"))
+
 header = ("figure", "project", "peer / baseline", "floor", "ratio", "target", "")
 widths = [max(len(str(x[i])) for x in rows + [header]) for i in range(len(header))]
 for line in [header] + rows:

@@ -583,10 +583,11 @@ skel::render::LineList guideLines(const App& app) {
     return lines;
 }
 
-// The panel and overlays as one Dear ImGui frame. Built again while a pass
-// changed the pose or the view (a button press shows in the sliders above
-// it only in the next pass), at most three times; only the last is drawn.
-void buildUi(GLFWwindow* window, App& app) {
+// The panel and overlays as one Dear ImGui frame. After input it is built
+// again while a pass changed the pose or the view (a button press shows in
+// the sliders above it only in the next pass), at most three times; only
+// the last is drawn. A frame of playback alone needs one pass.
+void buildUi(GLFWwindow* window, App& app, bool afterInput) {
     for (int pass = 0; pass < 3; ++pass) {
         const std::uint64_t version = app.session.version();
         const std::uint64_t loads = app.session.loads();
@@ -614,7 +615,7 @@ void buildUi(GLFWwindow* window, App& app) {
         if (overlay.quit) {
             glfwSetWindowShouldClose(window, GLFW_TRUE);
         }
-        const bool settled = pass > 0 && version == app.session.version() &&
+        const bool settled = (pass > 0 || !afterInput) && version == app.session.version() &&
                              loads == app.session.loads() && !actions.refit && !actions.frame;
         if (settled || pass == 2) {
             ImGui::Render();
@@ -624,7 +625,7 @@ void buildUi(GLFWwindow* window, App& app) {
     }
 }
 
-void drawFrame(GLFWwindow* window, App& app) {
+void drawFrame(GLFWwindow* window, App& app, bool afterInput) {
     const double started = glfwGetTime();
     updateLayout(window, app);
     int fw = 0, fh = 0;
@@ -633,7 +634,7 @@ void drawFrame(GLFWwindow* window, App& app) {
         return;  // Minimised.
     }
     adoptOpenModel(app);
-    buildUi(window, app);  // It may change the pose, the view or the model.
+    buildUi(window, app, afterInput);  // It may change the pose, the view or the model.
 
     const skel::app::PixelRect view = viewPixels(app);
     const bool drawView = view.width > 0 && view.height > 0;
@@ -830,7 +831,7 @@ int main(int argc, char** argv) {
             glfwGetCursorPos(window, &cx, &cy);
             app.cursor = glm::vec2(cx, cy);
 
-            drawFrame(window, app);
+            drawFrame(window, app, true);
             say("skeleton: showing " + model.sourceName() + " (" +
                 std::to_string(model.jointCount()) + " joints); press h in the window for help\n");
 
@@ -856,8 +857,9 @@ int main(int argc, char** argv) {
                 wasPlaying = playing;
                 applyTerminalInput(app);
                 if (app.dirty || playing) {
+                    const bool afterInput = app.dirty;
                     app.dirty = false;
-                    drawFrame(window, app);
+                    drawFrame(window, app, afterInput);
                     nextFrame = now + kPlaybackFrameSeconds;
                 }
                 // A dropped or loaded skeleton renames the window, and what
