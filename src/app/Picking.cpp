@@ -1,7 +1,9 @@
 #include "app/Picking.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <limits>
 
 namespace skel::app {
@@ -33,6 +35,14 @@ glm::vec3 projectToScreen(const PickInput& in, const glm::vec3& world) {
         return glm::vec3(0.0f, 0.0f, depth);
     }
     return glm::vec3(f.centre.x + f.focal * v.x / depth, f.centre.y - f.focal * v.y / depth, depth);
+}
+
+glm::vec3 pointUnderCursor(const PickInput& in, glm::vec2 cursor, const glm::vec3& world) {
+    const ViewFrame f = viewFrame(in);
+    const float depth = std::max(-(f.modelView * glm::vec4(world, 1.0f)).z, render::Camera::kNear);
+    const glm::vec3 v((cursor.x - f.centre.x) / f.focal * depth,
+                      (f.centre.y - cursor.y) / f.focal * depth, -depth);
+    return glm::vec3(glm::inverse(f.modelView) * glm::vec4(v, 1.0f));
 }
 
 int pickJoint(const PickInput& in, glm::vec2 cursor) {

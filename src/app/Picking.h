@@ -35,4 +35,9 @@ int pickJoint(const PickInput& in, glm::vec2 cursor);
 // distance in front of the eye (negative: behind it).
 glm::vec3 projectToScreen(const PickInput& in, const glm::vec3& world);
 
+// The world point under `cursor` (framebuffer pixels, y down) on the plane
+// facing the camera through `world`: where a point dragged from `world`
+// follows the cursor. projectToScreen of it is the cursor.
+glm::vec3 pointUnderCursor(const PickInput& in, glm::vec2 cursor, const glm::vec3& world);
+
 }  // namespace skel::app

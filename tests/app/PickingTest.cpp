@@ -3,6 +3,8 @@
 // hit radius.
 #include "app/Picking.h"
 
+#include <random>
+
 #include "TestUtil.h"
 #include "skeleton/SkeletalModel.h"
 
@@ -83,4 +85,28 @@ TEST(Picking, ProjectionMatchesTheCamera) {
     EXPECT_NEAR(p.x, 400.0f, 1e-3f);
     EXPECT_NEAR(p.y, 300.0f - 0.24f / (2.0f * std::tan(glm::radians(22.5f))) * 300.0f, 1e-2f);
     EXPECT_NEAR(p.z, 2.0f, 1e-5f);
+}
+
+// A point dragged on the plane facing the camera lands under the cursor, at
+// the depth it started from, for any view and fit.
+TEST(Picking, APointUnderTheCursorProjectsBackToItAtTheSameDepth) {
+    std::mt19937 rng(32);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int trial = 0; trial < 200; ++trial) {
+        skel::app::PickInput in;
+        in.view = skel::render::viewFromEuler({u(rng) * 180, u(rng) * 180, u(rng) * 180},
+                                              1.0f + 0.5f * u(rng));
+        in.fit = skel::render::fitToAssignmentFigure(2.0f + u(rng), glm::vec3(u(rng)),
+                                                     skel::render::UpAxis::kZ);
+        in.pivot = glm::vec3(u(rng), u(rng), u(rng)) * 0.2f;
+        const glm::vec3 world(u(rng), u(rng), u(rng));
+        const glm::vec3 start = skel::app::projectToScreen(in, world);
+        ASSERT_GT(start.z, 0.0f);
+        const glm::vec2 cursor(400.0f + 300.0f * u(rng), 300.0f + 250.0f * u(rng));
+        const glm::vec3 moved = skel::app::pointUnderCursor(in, cursor, world);
+        const glm::vec3 back = skel::app::projectToScreen(in, moved);
+        EXPECT_NEAR(back.x, cursor.x, 1e-2f);
+        EXPECT_NEAR(back.y, cursor.y, 1e-2f);
+        EXPECT_NEAR(back.z, start.z, 1e-4f * start.z);
+    }
 }
