@@ -147,15 +147,46 @@ void Renderer::upload(Batch& batch, const glm::mat4* matrices, std::size_t count
                  GL_STREAM_DRAW);
 }
 
-void Renderer::drawBatch(Batch& batch, const Mesh& mesh, GLsizei indexCount,
-                         const glm::mat4* matrices, std::size_t count) {
-    upload(batch, matrices, count);
-    glDrawElementsInstancedBaseVertex(
-        GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
-        reinterpret_cast<void*>(mesh.firstIndex * sizeof(std::uint32_t)),
-        static_cast<GLsizei>(count), mesh.baseVertex);
-    ++m_stats.drawCalls;
-    m_stats.vertices += count * static_cast<std::size_t>(indexCount);
+void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices,
+                             std::size_t count, GLint highlightLocation, int highlight) {
+    const GLsizei perInstance = mesh ? mesh->indexCount : 4;
+    // A driver may take draws faster than it carries them out, and keep each
+    // waiting one's work (llvmpipe: its binned triangles, about 75 MB a run
+    // of spheres). So each run waits until the one before it is drawn: one
+    // is drawn while the next is queued.
+    GLsync previous = nullptr;
+    for (std::size_t first = 0; first < count; first += kInstancesPerDraw) {
+        const std::size_t n = std::min(kInstancesPerDraw, count - first);
+        upload(batch, matrices + first, n);
+        if (highlightLocation >= 0) {
+            // The shaders compare it with gl_InstanceID, which counts from 0 in each draw.
+            const bool inRun = highlight >= 0 && static_cast<std::size_t>(highlight) >= first &&
+                               static_cast<std::size_t>(highlight) < first + n;
+            glUniform1i(highlightLocation,
+                        inRun ? static_cast<int>(static_cast<std::size_t>(highlight) - first) : -1);
+        }
+        if (mesh) {
+            glDrawElementsInstancedBaseVertex(
+                GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT,
+                reinterpret_cast<void*>(mesh->firstIndex * sizeof(std::uint32_t)),
+                static_cast<GLsizei>(n), mesh->baseVertex);
+        } else {
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+        }
+        ++m_stats.drawCalls;
+        m_stats.vertices += n * static_cast<std::size_t>(perInstance);
+        if (first + n < count || previous) {  // Not for a model drawn in one run.
+            const GLsync drawn = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+            if (previous) {
+                glClientWaitSync(previous, GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
+                glDeleteSync(previous);
+            }
+            previous = drawn;
+        }
+    }
+    if (previous) {
+        glDeleteSync(previous);
+    }
 }
 
 void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
@@ -165,9 +196,7 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
     glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius / frame.fit.scale);
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
-    glUniform1i(m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
     setSamplePositions(m_sphereProgram);
-    upload(m_spheres, frame.joints, frame.jointCount);
     // Each quad faces the eye. The fragment's alpha is the share of the
     // pixel's samples inside the outline: alpha-to-coverage covers that many
     // samples, as a mesh's edge would, and the alpha itself is not stored
@@ -175,12 +204,11 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
     glDisable(GL_CULL_FACE);
     glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.jointCount));
+    drawInstances(m_spheres, nullptr, frame.joints, frame.jointCount,
+                  m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glEnable(GL_CULL_FACE);
-    ++m_stats.drawCalls;
-    m_stats.vertices += 4 * frame.jointCount;
 }
 
 void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
@@ -188,13 +216,10 @@ void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4
     glUseProgram(m_tubeProgram.id());
     setCommonUniforms(m_tubeProgram, style, modelView, projection);
     glUniform1f(m_tubeProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
-    upload(m_tubes, frame.bones, frame.boneCount);
     // Each quad faces the eye whichever way round its corners go.
     glDisable(GL_CULL_FACE);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.boneCount));
+    drawInstances(m_tubes, nullptr, frame.bones, frame.boneCount, -1, -1);
     glEnable(GL_CULL_FACE);
-    ++m_stats.drawCalls;
-    m_stats.vertices += 4 * frame.boneCount;
 }
 
 // The offsets from the pixel centre of the bound framebuffer's samples, for
@@ -244,7 +269,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
         Camera::view() * modelMatrix(frame.view, frame.pivot) * frame.fit.matrix;
     const glm::mat4 projection = Camera::projection(aspect);
     // Bone detail from the on-screen radius at the pivot's depth: one level
-    // per draw call, so the call count stays two.
+    // for all the bones.
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
     m_stats.cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
@@ -265,7 +290,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
             setCommonUniforms(m_boneProgram, style, modelView, projection);
             glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
             const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
-            drawBatch(m_cylinders, mesh, mesh.indexCount, frame.bones, frame.boneCount);
+            drawInstances(m_cylinders, &mesh, frame.bones, frame.boneCount, -1, -1);
         }
     }
     if (frame.lineCount > 0) {

@@ -8,8 +8,10 @@
 // their spheres and only its side shows: that open tube is ray-cast on one
 // quad whose edges are its outline (shaders/tube.vert). With joints hidden,
 // the closed cylinder is a mesh whose detail follows the on-screen size of a
-// bone: more segments when zoomed in, fewer when it is a few pixels wide. All
-// joints go in one instanced draw call and all bones in another.
+// bone: more segments when zoomed in, fewer when it is a few pixels wide.
+// Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call:
+// one call each for a figure, and for a large model a driver's memory for a
+// draw (llvmpipe's grows with its instance count) stays bounded.
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
@@ -59,6 +61,9 @@ struct Frame {
     std::size_t lineCount = 0;
 };
 
+// The most instances one draw call draws; their matrices are uploaded before it.
+inline constexpr std::size_t kInstancesPerDraw = 65536;
+
 class Renderer {
   public:
     Renderer() = default;
@@ -96,8 +101,11 @@ class Renderer {
     void setUp(Batch& batch, GLuint vbo, GLuint ibo);
     void setUpInstances(Batch& batch);
     void upload(Batch& batch, const glm::mat4* matrices, std::size_t count);
-    void drawBatch(Batch& batch, const Mesh& mesh, GLsizei indexCount, const glm::mat4* matrices,
-                   std::size_t count);
+    // Draws `count` instances of `batch` (the quad, or `mesh` of its levels)
+    // in runs of kInstancesPerDraw; `highlight` is an instance index, passed
+    // to the uniform at `highlightLocation` (unless -1) relative to each run.
+    void drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices, std::size_t count,
+                       GLint highlightLocation, int highlight);
     void drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
                      const glm::mat4& projection);
     void drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,

@@ -118,6 +118,44 @@ TEST_F(RendererTest, TwoDrawCallsWhateverTheJointCount) {
     }
 }
 
+TEST_F(RendererTest, LargeModelsAreDrawnInRunsAndTheHighlightFollows) {
+    // The root at x = 0.3 with a pile of joints on it; the last joint, in
+    // the second run of kInstancesPerDraw, at the origin (the image's
+    // centre); and the joint with the same place in the first run above it.
+    const std::size_t n = render::kInstancesPerDraw + 4465;
+    const std::size_t last = n - 1;
+    const std::size_t twin = last - render::kInstancesPerDraw;
+    std::string text = "0.3 0 0 -1\n";
+    for (std::size_t i = 1; i < n; ++i) {
+        text += i == last ? "-0.3 0 0 0\n" : i == twin ? "-0.3 0.2 0 0\n" : "0 0 0 0\n";
+    }
+    const SkeletalModel m = load(text);
+    ASSERT_EQ(m.jointCount(), n);
+    const Image plain = draw(m);
+    EXPECT_EQ(renderer->lastStats().drawCalls, 4) << "two runs of joints, two of bones";
+    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + 4 * m.boneCount());
+    const Image lastLit = draw(m, {}, 200, 150, Style{}, static_cast<int>(last));
+    const Image twinLit = draw(m, {}, 200, 150, Style{}, static_cast<int>(twin));
+    const glm::ivec3 orange = rgb(lastLit, 100, 75);
+    EXPECT_GT(orange.r, orange.b + 60) << "the last joint, highlighted";
+    // Each highlight changes its own joint's pixels and no other's.
+    int lastChanged = 0;
+    int twinChanged = 0;
+    int both = 0;
+    for (int y = 0; y < plain.height; ++y) {
+        for (int x = 0; x < plain.width; ++x) {
+            const bool a = rgb(lastLit, x, y) != rgb(plain, x, y);
+            const bool b = rgb(twinLit, x, y) != rgb(plain, x, y);
+            lastChanged += a;
+            twinChanged += b;
+            both += a && b;
+        }
+    }
+    EXPECT_GT(lastChanged, 0);
+    EXPECT_GT(twinChanged, 0);
+    EXPECT_EQ(both, 0);
+}
+
 TEST_F(RendererTest, DetailFollowsOnScreenSize) {
     const SkeletalModel m = load(std::string(skel::defaultSkeletonText()));
     draw(m, ViewState{}, 800, 600);
