@@ -42,6 +42,11 @@ namespace skel {
 // optional UTF-8 byte order mark and any blanks and blank lines.
 bool isBvhText(std::string_view text);
 
+// True when `head`, the start of a text, tells isBvhText's answer for the
+// whole text: it holds the first word and a byte after it, or more of the
+// word than HIERARCHY has.
+bool isBvhTextKnown(std::string_view head);
+
 // Parses BVH text. Every joint of the file (ROOT, JOINT, End Site) becomes one
 // entry of every SkelData vector in the order written (depth-first pre-order,
 // so parents come before children and root == 0); lines are those of the

@@ -32,6 +32,40 @@ inline constexpr const char* kStdoutName = "<stdout>";
 // The name an input path goes by in messages: kStdinName for "-".
 std::string inputName(const std::string& path);
 
+// An input read a chunk at a time by the rules above, for a reader that stops
+// at its first error without reading the rest.
+class InputReader {
+  public:
+    InputReader() = default;
+    InputReader(const InputReader&) = delete;
+    InputReader& operator=(const InputReader&) = delete;
+    ~InputReader();
+
+    // Opens `path` for at most maxBytes. Text has no NUL byte: the chunks stop
+    // at the start of the line holding the first one, which read() then
+    // reports (FILE:LINE: error: NUL byte ...). On failure fills `diag`.
+    bool open(const std::string& path, std::size_t maxBytes, bool isText, Diagnostic& diag);
+
+    // The next chunk (at most 64 KiB) into `chunk`, valid until the next
+    // call; an empty chunk is the end of the input. On failure fills `diag`.
+    bool read(std::string_view& chunk, Diagnostic& diag);
+
+    // A regular file's size (0 for a stream): what the whole input will take.
+    std::size_t sizeHint() const { return m_sizeHint; }
+
+  private:
+    int m_fd = -1;
+    bool m_owned = false;
+    bool m_isText = false;
+    std::string m_name;
+    std::size_t m_maxBytes = 0;
+    std::size_t m_sizeHint = 0;
+    std::size_t m_bytes = 0;  // Read so far.
+    long long m_lines = 0;    // Line ends handed out so far.
+    int m_nulLine = 0;        // The line of a NUL byte found but not yet reported.
+    std::string m_buffer;
+};
+
 // Reads a whole input of at most maxBytes into `out`. Text has no NUL byte:
 // the first one is reported at its line (FILE:LINE: error: NUL byte ...), as
 // soon as the chunk holding it is read. On failure fills `diag` (naming the

@@ -25,10 +25,40 @@
 
 namespace skel {
 
+namespace text {
+class LineScanner;
+}
+
 inline constexpr std::size_t kMaxLineBytes = 4096;
 
 // Parses and validates .skel text. On failure returns false, fills diag
 // (file = fileName) and leaves `out` unspecified.
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag);
+
+// parseSkel on text that arrives in pieces, as a file is read: each line is
+// checked when it is complete, and a line over kMaxLineBytes as soon as it
+// is, so a bad line stops the reading there. The same records and messages
+// as parseSkel on the whole text.
+class SkelParser {
+  public:
+    explicit SkelParser(std::string_view fileName);
+
+    // The next piece of the text, cut anywhere. False on an error (diag
+    // filled); then nothing more is to be fed.
+    bool feed(std::string_view piece, Diagnostic& diag);
+
+    // The end of the text: its last line, then the checks of all the lines
+    // together. On failure fills diag and leaves `out` unspecified.
+    bool finish(SkelData& out, Diagnostic& diag);
+
+  private:
+    bool scanLines(std::string_view lines, Diagnostic& diag);
+    bool addLine(const text::LineScanner& scan, Diagnostic& diag);
+
+    std::string m_file;
+    std::string m_partial;  // The line begun and not yet ended.
+    int m_lines = 0;        // The lines before it.
+    SkelData m_data;
+};
 
 }  // namespace skel

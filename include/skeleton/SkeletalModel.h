@@ -54,7 +54,9 @@ class SkeletalModel {
     // starts with HIERARCHY (after an optional BOM and blank lines), .skel
     // otherwise. The pose is the rest pose, or the clip's frame 0, and the
     // matrices are computed. On failure returns false, fills *diag and leaves
-    // the model exactly as it was.
+    // the model exactly as it was. The file is read as Files.h reads inputs
+    // ("-" is standard input, named <stdin>); a .skel file no further than
+    // its first bad line.
     bool loadSkeleton(const char* filename, skel::Diagnostic* diag = nullptr);
 
     // The same for text already in memory; `name` is used in messages.

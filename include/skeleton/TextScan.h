@@ -17,7 +17,10 @@ class LineScanner {
   public:
     static constexpr std::size_t kMaxFields = 8;
 
-    LineScanner(std::string_view text, std::string_view fileName, std::size_t maxLineBytes);
+    // `text` follows `linesBefore` lines of the same file (numbering goes on
+    // from there); a byte order mark is stripped only at the file's start.
+    LineScanner(std::string_view text, std::string_view fileName, std::size_t maxLineBytes,
+                int linesBefore = 0);
 
     // Advances to the next line with at least one field. Returns false at the
     // end of the text or on an error (then error() is true and diag is filled).

@@ -66,9 +66,7 @@ bool loadSkeletonInput(const Inputs& in, SkeletalModel& model) {
         ok = model.loadSkeletonFromText(skel::defaultSkeletonText(), skel::kDefaultSkeletonName,
                                         &diag);
     } else {
-        std::string text;  // Freed once the model is built.
-        ok = skel::readTextFile(in.skelPath, skel::kMaxFileBytes, text, diag) &&
-             model.loadSkeletonFromText(text, skel::inputName(in.skelPath), &diag);
+        ok = model.loadSkeleton(in.skelPath.c_str(), &diag);
     }
     if (!ok) {
         std::cerr << diag.str() << '\n';

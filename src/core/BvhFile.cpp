@@ -740,6 +740,18 @@ bool isBvhText(std::string_view text) {
     return is(scan.next().text, "hierarchy");
 }
 
+bool isBvhTextKnown(std::string_view head) {
+    if (head.size() < kBom.size() && kBom.substr(0, head.size()) == head) {
+        return false;  // Maybe the start of a byte order mark.
+    }
+    if (head.substr(0, kBom.size()) == kBom) {
+        head.remove_prefix(kBom.size());
+    }
+    Scanner scan(head);
+    const std::string_view word = scan.next().text;
+    return !scan.atEnd() || word.size() > std::string_view("hierarchy").size();
+}
+
 bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, Clip& clip,
               Diagnostic& diag, std::vector<std::string>* warnings) {
     if (text.size() > kMaxFileBytes) {

@@ -86,86 +86,21 @@ class OwnedFd {
     int m_fd;
 };
 
-// Reads `fd` to its end into `text`. For text, stops at the first chunk that
-// holds a NUL byte and reports its line.
-bool readStream(int fd, const std::string& name, std::size_t maxBytes, bool isText,
-                std::string& text, Diagnostic& diag) {
-    char buf[kChunkBytes];
-    for (;;) {
-        const ssize_t got = ::read(fd, buf, sizeof buf);
-        if (got < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            const int e = errno;
-            if (e == EISDIR) {
-                return fail(&diag, name, 0, "cannot read: it is a directory, not a regular file");
-            }
-            return fail(&diag, name, 0, "cannot read file: " + errorText(e));
-        }
-        if (got == 0) {
-            return true;
-        }
-        const std::size_t n = static_cast<std::size_t>(got);
-        if (n > maxBytes - text.size()) {
-            return fail(&diag, name, 0,
-                        "input is over the limit of " + std::to_string(maxBytes) + " bytes");
-        }
-        if (isText) {
-            if (const void* nul = std::memchr(buf, '\0', n)) {
-                const char* at = static_cast<const char*>(nul);
-                const auto lines = std::count(text.begin(), text.end(), '\n') +
-                                   std::count(static_cast<const char*>(buf), at, '\n');
-                return fail(&diag, name, static_cast<int>(lines + 1),
-                            "NUL byte in line: this is not a text file");
-            }
-        }
-        text.append(buf, n);
-    }
-}
-
 bool readInput(const std::string& path, std::size_t maxBytes, bool isText, std::string& out,
                Diagnostic& diag) {
-    const std::string name = inputName(path);
-    if (path.empty()) {
-        return fail(&diag, name, 0, "cannot open file: no file name given");
-    }
-    int fd = STDIN_FILENO;
-    if (path != "-") {
-        struct stat st;
-        if (::stat(path.c_str(), &st) != 0) {
-            const int e = errno;
-            return fail(&diag, name, 0,
-                        e == ENOENT ? std::string("cannot open file: no such file")
-                                    : "cannot open file: " + errorText(e));
-        }
-        // Standard input is read as a stream, whatever it is; so is a pipe.
-        if (!namesStandardInput(path, st)) {
-            if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
-                return fail(&diag, name, 0,
-                            "cannot read: it is " + kindOf(st.st_mode) + ", not a regular file");
-            }
-            fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-            if (fd < 0) {
-                return fail(&diag, name, 0, "cannot open file: " + errorText(errno));
-            }
-        }
-    }
-    OwnedFd owned(fd == STDIN_FILENO ? -1 : fd);
-    std::string text;
-    struct stat st;
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-        const auto size = static_cast<unsigned long long>(st.st_size);
-        if (size > maxBytes) {
-            return fail(&diag, name, 0,
-                        "file is " + std::to_string(size) + " bytes, over the limit of " +
-                            std::to_string(maxBytes));
-        }
-        text.reserve(static_cast<std::size_t>(size));
-    }
-    if (!readStream(fd, name, maxBytes, isText, text, diag)) {
+    InputReader in;
+    if (!in.open(path, maxBytes, isText, diag)) {
         return false;
     }
+    std::string text;
+    text.reserve(in.sizeHint());
+    std::string_view chunk;
+    do {
+        if (!in.read(chunk, diag)) {
+            return false;
+        }
+        text.append(chunk);
+    } while (!chunk.empty());
     out = std::move(text);
     return true;
 }
@@ -272,6 +207,96 @@ bool replaceAtomically(const std::string& path, const std::string& target, bool 
 }
 
 }  // namespace
+
+InputReader::~InputReader() {
+    if (m_owned) {
+        ::close(m_fd);
+    }
+}
+
+bool InputReader::open(const std::string& path, std::size_t maxBytes, bool isText,
+                       Diagnostic& diag) {
+    m_name = inputName(path);
+    m_maxBytes = maxBytes;
+    m_isText = isText;
+    if (path.empty()) {
+        return fail(&diag, m_name, 0, "cannot open file: no file name given");
+    }
+    int fd = STDIN_FILENO;
+    if (path != "-") {
+        struct stat st;
+        if (::stat(path.c_str(), &st) != 0) {
+            const int e = errno;
+            return fail(&diag, m_name, 0,
+                        e == ENOENT ? std::string("cannot open file: no such file")
+                                    : "cannot open file: " + errorText(e));
+        }
+        // Standard input is read as a stream, whatever it is; so is a pipe.
+        if (!namesStandardInput(path, st)) {
+            if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+                return fail(&diag, m_name, 0,
+                            "cannot read: it is " + kindOf(st.st_mode) + ", not a regular file");
+            }
+            fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+            if (fd < 0) {
+                return fail(&diag, m_name, 0, "cannot open file: " + errorText(errno));
+            }
+        }
+    }
+    m_fd = fd;
+    m_owned = fd != STDIN_FILENO;
+    struct stat st;
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const auto size = static_cast<unsigned long long>(st.st_size);
+        if (size > maxBytes) {
+            return fail(&diag, m_name, 0,
+                        "file is " + std::to_string(size) + " bytes, over the limit of " +
+                            std::to_string(maxBytes));
+        }
+        m_sizeHint = static_cast<std::size_t>(size);
+    }
+    m_buffer.resize(kChunkBytes);
+    return true;
+}
+
+bool InputReader::read(std::string_view& chunk, Diagnostic& diag) {
+    chunk = {};
+    if (m_nulLine > 0) {
+        return fail(&diag, m_name, m_nulLine, "NUL byte in line: this is not a text file");
+    }
+    ssize_t got = 0;
+    do {
+        got = ::read(m_fd, m_buffer.data(), m_buffer.size());
+    } while (got < 0 && errno == EINTR);
+    if (got < 0) {
+        const int e = errno;
+        if (e == EISDIR) {
+            return fail(&diag, m_name, 0, "cannot read: it is a directory, not a regular file");
+        }
+        return fail(&diag, m_name, 0, "cannot read file: " + errorText(e));
+    }
+    const std::size_t n = static_cast<std::size_t>(got);
+    if (n > m_maxBytes - m_bytes) {
+        return fail(&diag, m_name, 0,
+                    "input is over the limit of " + std::to_string(m_maxBytes) + " bytes");
+    }
+    m_bytes += n;
+    chunk = std::string_view(m_buffer.data(), n);
+    if (m_isText) {
+        if (const auto nul = chunk.find('\0'); nul != std::string_view::npos) {
+            // The whole lines before the NUL byte's go out first.
+            const std::size_t lineStart = chunk.rfind('\n', nul) + 1;  // 0 when npos.
+            chunk = chunk.substr(0, lineStart);
+            m_nulLine =
+                static_cast<int>(m_lines + std::count(chunk.begin(), chunk.end(), '\n') + 1);
+            if (chunk.empty()) {
+                return read(chunk, diag);
+            }
+        }
+        m_lines += std::count(chunk.begin(), chunk.end(), '\n');
+    }
+    return true;
+}
 
 std::string inputName(const std::string& path) {
     return path == "-" ? kStdinName : path;

@@ -29,70 +29,122 @@ std::string describeCycle(const std::vector<int>& parents, int start) {
 }  // namespace
 
 bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, Diagnostic& diag) {
-    const std::string file(fileName);
-    out = SkelData{};
-    text::LineScanner scan(text, fileName, kMaxLineBytes);
+    SkelParser parser(fileName);
+    return parser.feed(text, diag) && parser.finish(out, diag);
+}
 
-    // Pass 1: every line on its own.
-    while (scan.next(diag)) {
-        const int line = scan.lineNumber();
-        if (scan.fieldCount() != 4) {
-            return fail(
-                &diag, file, line,
-                "expected 4 fields 'tx ty tz parent', found " + std::to_string(scan.fieldCount()));
-        }
-        const int index = static_cast<int>(out.parents.size());
-        if (out.parents.size() == kMaxJoints) {
-            return fail(&diag, file, line,
-                        "too many joints: the limit is " + std::to_string(kMaxJoints));
-        }
-        static const char* const kNames[] = {"tx", "ty", "tz"};
-        glm::vec3 offset;
-        for (int k = 0; k < 3; ++k) {
-            const NumberError e = text::parseFloat(scan.field(k), offset[k]);
-            if (e != NumberError::kNone) {
-                return fail(&diag, file, line,
-                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + text::quoteField(scan.field(k)) + " " + text::describe(e));
+SkelParser::SkelParser(std::string_view fileName) : m_file(fileName) {}
+
+bool SkelParser::feed(std::string_view piece, Diagnostic& diag) {
+    if (const std::size_t end = piece.rfind('\n'); end != std::string_view::npos) {
+        std::string_view lines = piece.substr(0, end + 1);
+        if (!m_partial.empty()) {
+            // The line begun in an earlier piece ends in this one.
+            const std::size_t first = lines.find('\n') + 1;
+            m_partial.append(lines.substr(0, first));
+            lines.remove_prefix(first);
+            if (!scanLines(m_partial, diag)) {
+                return false;
             }
-            if (std::abs(offset[k]) > kMaxCoordinate) {
-                return fail(&diag, file, line,
-                            std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] +
-                                ") " + text::quoteField(scan.field(k)) +
-                                " is outside the allowed range of -1e6..1e6");
-            }
+            m_partial.clear();
         }
-        int parent = 0;
-        const NumberError e = text::parseInt(scan.field(3), parent);
-        if (e != NumberError::kNone) {
-            return fail(
-                &diag, file, line,
-                "field 4 (parent) " + text::quoteField(scan.field(3)) + " " + text::describe(e));
+        if (!scanLines(lines, diag)) {
+            return false;
         }
-        if (parent < -1) {
-            return fail(&diag, file, line,
-                        "parent index " + std::to_string(parent) +
-                            " is invalid: use -1 for the root or the index of another joint");
-        }
-        if (parent == index) {
-            return fail(&diag, file, line,
-                        "joint " + std::to_string(index) + " names itself as its parent");
-        }
-        if (parent == -1) {
-            if (out.root >= 0) {
-                return fail(&diag, file, line,
-                            "a second root (parent -1): " + jointAt(out.root, out.lines[out.root]) +
-                                " is already the root, and a skeleton has exactly one");
-            }
-            out.root = index;
-        }
-        out.offsets.push_back(offset);
-        out.parents.push_back(parent);
-        out.lines.push_back(line);
+        piece.remove_prefix(end + 1);
     }
-    if (scan.error()) {
+    // An unended line is kept up to a few bytes past the limit, enough to
+    // know it is over (a byte order mark aside).
+    constexpr std::size_t kKept = kMaxLineBytes + 4;
+    m_partial.append(piece.substr(0, kKept - std::min(m_partial.size(), kKept)));
+    const bool bom = m_lines == 0 && m_partial.compare(0, 3, "\xEF\xBB\xBF") == 0;
+    if (m_partial.size() - (bom ? 3 : 0) > kMaxLineBytes) {
+        scanLines(m_partial, diag);  // Fails it: the length is the scanner's first check.
         return false;
     }
+    return true;
+}
+
+// Whole lines: each ends in a line feed, but for the text's last.
+bool SkelParser::scanLines(std::string_view lines, Diagnostic& diag) {
+    text::LineScanner scan(lines, m_file, kMaxLineBytes, m_lines);
+    while (scan.next(diag)) {
+        if (!addLine(scan, diag)) {
+            return false;
+        }
+    }
+    m_lines = scan.lineNumber();
+    return !scan.error();
+}
+
+// Pass 1: every line on its own.
+bool SkelParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
+    const std::string& file = m_file;
+    SkelData& out = m_data;
+    const int line = scan.lineNumber();
+    if (scan.fieldCount() != 4) {
+        return fail(
+            &diag, file, line,
+            "expected 4 fields 'tx ty tz parent', found " + std::to_string(scan.fieldCount()));
+    }
+    const int index = static_cast<int>(out.parents.size());
+    if (out.parents.size() == kMaxJoints) {
+        return fail(&diag, file, line,
+                    "too many joints: the limit is " + std::to_string(kMaxJoints));
+    }
+    static const char* const kNames[] = {"tx", "ty", "tz"};
+    glm::vec3 offset;
+    for (int k = 0; k < 3; ++k) {
+        const NumberError e = text::parseFloat(scan.field(k), offset[k]);
+        if (e != NumberError::kNone) {
+            return fail(&diag, file, line,
+                        std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] + ") " +
+                            text::quoteField(scan.field(k)) + " " + text::describe(e));
+        }
+        if (std::abs(offset[k]) > kMaxCoordinate) {
+            return fail(&diag, file, line,
+                        std::string("field ") + std::to_string(k + 1) + " (" + kNames[k] + ") " +
+                            text::quoteField(scan.field(k)) +
+                            " is outside the allowed range of -1e6..1e6");
+        }
+    }
+    int parent = 0;
+    const NumberError e = text::parseInt(scan.field(3), parent);
+    if (e != NumberError::kNone) {
+        return fail(
+            &diag, file, line,
+            "field 4 (parent) " + text::quoteField(scan.field(3)) + " " + text::describe(e));
+    }
+    if (parent < -1) {
+        return fail(&diag, file, line,
+                    "parent index " + std::to_string(parent) +
+                        " is invalid: use -1 for the root or the index of another joint");
+    }
+    if (parent == index) {
+        return fail(&diag, file, line,
+                    "joint " + std::to_string(index) + " names itself as its parent");
+    }
+    if (parent == -1) {
+        if (out.root >= 0) {
+            return fail(&diag, file, line,
+                        "a second root (parent -1): " + jointAt(out.root, out.lines[out.root]) +
+                            " is already the root, and a skeleton has exactly one");
+        }
+        out.root = index;
+    }
+    out.offsets.push_back(offset);
+    out.parents.push_back(parent);
+    out.lines.push_back(line);
+    return true;
+}
+
+bool SkelParser::finish(SkelData& out, Diagnostic& diag) {
+    if (!m_partial.empty() && !scanLines(m_partial, diag)) {
+        return false;
+    }
+    m_partial.clear();
+    out = std::move(m_data);
+    const std::string& file = m_file;
 
     // Pass 2: the lines together.
     const int n = static_cast<int>(out.parents.size());

@@ -70,6 +70,47 @@ bool parseText(std::string_view text, std::string_view name, skel::SkelData& dat
     return skel::parseSkel(text, name, data, diag);
 }
 
+// Reads and parses the input `path` by its format (see loadSkeleton). A .skel
+// file is parsed as it is read, so a bad line stops the reading there; BVH
+// is read whole, then parsed.
+bool readAndParse(const std::string& path, const std::string& name, skel::SkelData& data,
+                  skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
+    skel::InputReader in;
+    if (!in.open(path, skel::kMaxFileBytes, true, diag)) {
+        return false;
+    }
+    // Enough of the start to tell the format.
+    std::string head;
+    std::string_view chunk;
+    do {
+        if (!in.read(chunk, diag)) {
+            return false;
+        }
+        head.append(chunk);
+    } while (!chunk.empty() && !skel::isBvhTextKnown(head));
+    if (skel::isBvhText(head)) {
+        head.reserve(in.sizeHint());
+        while (!chunk.empty()) {
+            if (!in.read(chunk, diag)) {
+                return false;
+            }
+            head.append(chunk);
+        }
+        return skel::parseBvh(head, name, data, clip, diag, &warnings);
+    }
+    clip = skel::Clip{};
+    skel::SkelParser parser(name);
+    if (!parser.feed(head, diag)) {
+        return false;
+    }
+    while (!chunk.empty()) {
+        if (!in.read(chunk, diag) || !parser.feed(chunk, diag)) {
+            return false;
+        }
+    }
+    return parser.finish(data, diag);
+}
+
 // A joint's translation and rotation channel values in one frame's row.
 void readChannels(const Joint& joint, const float* row, glm::vec3& translation,
                   glm::vec3& degrees) {
@@ -262,14 +303,9 @@ bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
     skel::SkelData data;
     skel::Clip clip;
     std::vector<std::string> warnings;
-    {
-        std::string text;  // Freed before the tree is built.
-        if (!skel::readTextFile(filename, skel::kMaxFileBytes, text, d) ||
-            !parseText(text, filename, data, clip, warnings, d)) {
-            return false;
-        }
-    }
-    if (!loadSkeletonData(std::move(data), std::move(clip), filename, &d)) {
+    const std::string name = skel::inputName(filename);
+    if (!readAndParse(filename, name, data, clip, warnings, d) ||
+        !loadSkeletonData(std::move(data), std::move(clip), name, &d)) {
         return false;
     }
     m_warnings = std::move(warnings);

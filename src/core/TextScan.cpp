@@ -28,9 +28,10 @@ std::string_view stripPlus(std::string_view s) {
 
 }  // namespace
 
-LineScanner::LineScanner(std::string_view text, std::string_view fileName, std::size_t maxLineBytes)
-    : m_text(text), m_file(fileName), m_maxLine(maxLineBytes) {
-    if (m_text.substr(0, 3) == "\xEF\xBB\xBF") {
+LineScanner::LineScanner(std::string_view text, std::string_view fileName, std::size_t maxLineBytes,
+                         int linesBefore)
+    : m_text(text), m_file(fileName), m_maxLine(maxLineBytes), m_line(linesBefore) {
+    if (linesBefore == 0 && m_text.substr(0, 3) == "\xEF\xBB\xBF") {
         m_pos = 3;
     }
 }

@@ -327,6 +327,17 @@ TEST(CliInput, BadStreamsNameTheirLine) {
     EXPECT_EQ(nul.err, "<stdin>:3: error: NUL byte in line: this is not a text file\n");
 }
 
+TEST(CliInput, ABadLineStopsAnEndlessStreamThere) {
+    // `yes` writes for ever: reading to the end would mean reading to the
+    // 512 MiB limit, and that error instead of the line's.
+    const CliRun r = piped("{ printf '0 0 garbage -1\\n'; yes '0 0 0 0'; } |", "check -");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "<stdin>:1: error: field 3 (tz) 'garbage' is not a number\n");
+    const CliRun endless = piped("yes 1 | tr -d '\\n' |", "check -");
+    EXPECT_EQ(endless.status, 1);
+    EXPECT_EQ(endless.err, "<stdin>:1: error: line is longer than the limit of 4096 bytes\n");
+}
+
 TEST(CliInput, DevicesAndDirectoriesAreRefusedAtOnce) {
     const CliRun zero = cli("check /dev/zero");
     EXPECT_EQ(zero.status, 1);

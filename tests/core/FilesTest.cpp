@@ -110,6 +110,18 @@ TEST(ReadInput, NulByteIsReportedAtItsLine) {
     EXPECT_EQ(text.size(), 9u);
 }
 
+TEST(ReadInput, ChunksStopAtTheLineOfANulByteThenItIsReported) {
+    const std::string path = skeltest::writeTmp("nul2.skel", std::string("a\nb\nc\0d\n", 8));
+    skel::InputReader in;
+    Diagnostic d;
+    ASSERT_TRUE(in.open(path, 100, true, d)) << d.str();
+    std::string_view chunk;
+    ASSERT_TRUE(in.read(chunk, d)) << d.str();
+    EXPECT_EQ(chunk, "a\nb\n");
+    EXPECT_FALSE(in.read(chunk, d));
+    EXPECT_EQ(d.str(), path + ":3: error: NUL byte in line: this is not a text file");
+}
+
 TEST(ReadInput, AHugeFileOfZerosStopsAtTheFirstChunk) {
     // 400 MB of NUL bytes, sparse: reading it whole would take seconds.
     const std::string path = skeltest::tmpPath("zeros.skel");

@@ -144,6 +144,57 @@ TEST(SkelFile, RejectsAbsurdlyLongLines) {
     parseOk(ok);
 }
 
+TEST(SkelParser, PiecesGiveTheWholeTextsRecordsAndMessages) {
+    const std::string longLine(skel::kMaxLineBytes + 1, '1');
+    const std::string texts[] = {
+        "\xEF\xBB\xBF# a comment line\r\n\r\n  0\t0  0 -1   # root\r\n\t\n1 2 3\t0",
+        "0 0.24 0.5 -1\n0 -0.1 0 0\n0.1 0 0 1\n",
+        "1 0 0 1\n0 0 0 -1\n",
+        "0 0 0 -1\n0 0 x 0\n",
+        "0 0 0 -1\n0 0 0 -1\n",
+        "0 0 0 -1\n0 0 0 5\n",
+        "0 0 0 -1\n0 0 0 2\n0 0 0 1\n",
+        std::string("0 0 0 -1\n0 0\0 0 0\n", 18),
+        "0 0 0 -1\n" + longLine + "\n0 0 0 0\n",
+        "0 0 0 -1\n" + longLine,
+        "\xEF\xBB\xBF" + std::string(skel::kMaxLineBytes - 5, ' ') + "0 0 0 -1",
+        "",
+        "\xEF\xBB",
+    };
+    for (const std::string& text : texts) {
+        SkelData whole;
+        Diagnostic wholeDiag;
+        const bool ok = skel::parseSkel(text, "t.skel", whole, wholeDiag);
+        for (const std::size_t size : {1, 2, 3, 5, 64, 4097}) {
+            skel::SkelParser parser("t.skel");
+            SkelData pieces;
+            Diagnostic diag;
+            bool fed = true;
+            for (std::size_t at = 0; fed && at < text.size(); at += size) {
+                fed = parser.feed(std::string_view(text).substr(at, size), diag);
+            }
+            EXPECT_EQ(fed && parser.finish(pieces, diag), ok) << size << ": " << text.substr(0, 40);
+            EXPECT_EQ(diag.str(), wholeDiag.str()) << size;
+            if (ok) {
+                EXPECT_EQ(pieces.parents, whole.parents);
+                EXPECT_EQ(pieces.offsets, whole.offsets);
+                EXPECT_EQ(pieces.lines, whole.lines);
+                EXPECT_EQ(pieces.depths, whole.depths);
+                EXPECT_EQ(pieces.root, whole.root);
+            }
+        }
+    }
+}
+
+TEST(SkelParser, ALineFailsAsSoonAsItIsOverTheLimit) {
+    skel::SkelParser parser("t.skel");
+    Diagnostic d;
+    ASSERT_TRUE(parser.feed("0 0 0 -1\n", d));
+    ASSERT_TRUE(parser.feed(std::string(skel::kMaxLineBytes, '1'), d)) << d.str();
+    EXPECT_FALSE(parser.feed("1", d));  // Its end not yet seen.
+    EXPECT_EQ(d.str(), "t.skel:2: error: line is longer than the limit of 4096 bytes");
+}
+
 TEST(SkelFile, LongFieldsAreQuotedShortly) {
     const Diagnostic d = parseFail(std::string(200, 'x') + " 0 0 -1\n");
     EXPECT_LT(d.message.size(), 100u) << d.message;

@@ -11,6 +11,7 @@
 #include "skeleton/BvhFile.h"
 #include "skeleton/DefaultSkeleton.h"
 #include "skeleton/Export.h"
+#include "skeleton/SkelFile.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace skelfuzz {
@@ -95,10 +96,33 @@ void checkPoseRoundTrip(const SkeletalModel& m) {
     FUZZ_CHECK(back == m.pose(), "pose did not read back identically");
 }
 
+// SkelParser fed `text` in pieces, as a file is read, says what parseSkel
+// says of the whole text.
+void checkSkelPieces(std::string_view text) {
+    skel::SkelData whole;
+    skel::Diagnostic wholeDiag;
+    const bool ok = skel::parseSkel(text, "fuzz.skel", whole, wholeDiag);
+    const std::size_t size = text.empty() ? 1 : 1 + static_cast<unsigned char>(text.back()) % 64;
+    skel::SkelParser parser("fuzz.skel");
+    skel::SkelData pieces;
+    skel::Diagnostic diag;
+    bool fed = true;
+    for (std::size_t at = 0; fed && at < text.size(); at += size) {
+        fed = parser.feed(text.substr(at, size), diag);
+    }
+    FUZZ_CHECK((fed && parser.finish(pieces, diag)) == ok && diag.str() == wholeDiag.str(),
+               "in pieces of %zu: '%s', whole: '%s'", size, diag.str().c_str(),
+               wholeDiag.str().c_str());
+    FUZZ_CHECK(!ok || (pieces.parents == whole.parents && pieces.offsets == whole.offsets &&
+                       pieces.lines == whole.lines && pieces.depths == whole.depths),
+               "in pieces of %zu: other records", size);
+}
+
 }  // namespace
 
 void checkSkelInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    checkSkelPieces(text);
     if (skel::isBvhText(text)) {
         // The loaders read it as BVH (it starts with HIERARCHY): BVH's properties.
         checkBvhInput(data, size);
