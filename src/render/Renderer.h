@@ -9,9 +9,10 @@
 // quad whose edges are its outline (shaders/tube.vert). With joints hidden,
 // the closed cylinder is a mesh whose detail follows the on-screen size of a
 // bone: more segments when zoomed in, fewer when it is a few pixels wide.
-// Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call:
-// one call each for a figure, and for a large model a driver's memory for a
-// draw (llvmpipe's grows with its instance count) stays bounded.
+// Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call
+// (one call each for a figure), and each call waits until the one before it
+// is drawn: however large the model, the driver holds the work of a few calls
+// (llvmpipe would otherwise queue a whole 10^6-joint frame's, 1.1 GB).
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
