@@ -70,4 +70,23 @@ void readChannelValues(const ChannelList& channels, const float* values, glm::ve
 // gives Rz(z) * Rx(x) * Ry(y). The identity when none is listed.
 glm::mat3 rotationDegrees(const ChannelList& channels, const glm::vec3& degrees);
 
+// The channel values (x, y, z degrees, as SkeletalModel::jointAngles holds
+// them) whose rotationDegrees(channels, .) is `r`, among all the equivalent
+// ones the nearest to `previous` (least sum of squared differences), so that
+// a rotation that moves a little never flips an angle through 360. `r` must
+// be a rotation. By the joint's rotation channels:
+//   three: exact up to rounding; both Euler solutions, each angle +-360k, are
+//     weighed; at gimbal lock (the middle angle +-90) the outer two are split
+//     evenly from `previous` along the line of equivalent ones.
+//   two (R = Ra(a) * Rb(b)): the product of the two nearest `r` in the
+//     Frobenius norm (the least residual rotation), found from the three-axis
+//     solution by alternating the exact one-axis fits.
+//   one: the angle about that axis nearest `r` in the same norm (closed
+//     form); `previous` when every angle is as near (a half turn about a
+//     perpendicular axis).
+//   none: zeros.
+// Axes without a channel get 0.
+glm::vec3 nearestRotationDegrees(const ChannelList& channels, const glm::mat3& r,
+                                 const glm::vec3& previous);
+
 }  // namespace skel

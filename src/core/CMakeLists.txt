@@ -16,6 +16,7 @@ add_library(skeleton_core STATIC
     Diagnostic.cpp
     Export.cpp
     Files.cpp
+    Ik.cpp
     MatrixStack.cpp
     Pose.cpp
     SkelFile.cpp
