@@ -18,6 +18,7 @@ add_library(skeleton_core STATIC
     Files.cpp
     Ik.cpp
     MatrixStack.cpp
+    Mirror.cpp
     Pose.cpp
     SkelFile.cpp
     SkeletalModel.cpp

@@ -13,9 +13,10 @@ skeleton_test(test_bvh_model BvhModelTest.cpp LIBS skeleton::core)
 foreach(t test_bvh_file test_bvh_model)
     target_compile_definitions(${t} PRIVATE SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 endforeach()
-# IK and the Euler choice (issue 32); the captured figure from ../shared/bvh/.
+# IK, the Euler choice and mirroring (issue 32); the captured figure from ../shared/bvh/.
 skeleton_test(test_euler EulerTest.cpp LIBS skeleton::core)
 skeleton_test(test_ik IkTest.cpp LIBS skeleton::core)
-foreach(t test_ik)
+skeleton_test(test_mirror MirrorTest.cpp LIBS skeleton::core)
+foreach(t test_ik test_mirror)
     target_compile_definitions(${t} PRIVATE SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 endforeach()
