@@ -1,4 +1,4 @@
-# skeleton-cli: the command-line front end (check, dump, render, convert).
+# skeleton-cli: the command-line front end (check, dump, render, convert, mirror).
 add_executable(skeleton-cli main.cpp Options.cpp JsonDump.cpp FrameWriter.cpp)
 target_include_directories(skeleton-cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # FrameWriter's thread.

@@ -1,4 +1,4 @@
-// skeleton-cli: check, dump, render and convert skeletons (.skel, BVH) from the shell.
+// skeleton-cli: check, dump, render, convert and mirror skeletons (.skel, BVH) from the shell.
 //
 // Exit status: 0 success; 1 bad input, reported as FILE[:LINE[:COL]]: error:
 // WHAT; 2 bad usage, reported on one line as skeleton-cli: error: WHAT.
@@ -28,6 +28,7 @@
 #include "skeleton/DefaultSkeleton.h"
 #include "skeleton/Export.h"
 #include "skeleton/Files.h"
+#include "skeleton/Mirror.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -168,7 +169,7 @@ int runCheck(const Inputs& in) {
                   << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime) << " fps), "
                   << g(clip.duration()) << " s";
     }
-    std::cout << '\n';
+    std::cout << '\n' << model.sourceName() << ": " << skel::findSymmetry(model).describe() << '\n';
     return 0;
 }
 
@@ -319,6 +320,28 @@ int runConvert(const Inputs& in, const skel::cli::Moment& moment, const std::str
     return 0;
 }
 
+// mirror IN -o OUT.pose: the current pose mirrored across the figure's
+// symmetry plane, written atomically as a .pose file.
+int runMirror(const Inputs& in, const skel::cli::Moment& moment, skel::MirrorMode mode,
+              const std::string& output) {
+    SkeletalModel model;
+    if (!loadInputs(in, moment, model)) {
+        return kExitInput;
+    }
+    skel::Diagnostic diag;
+    skel::Pose pose;
+    if (!skel::mirrorPose(model, skel::findSymmetry(model), mode, pose, &diag) ||
+        !model.applyPose(pose, &diag) ||
+        !skel::writeFileAtomically(output, model.poseText(), diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    if (!skel::isStandardOutput(output)) {
+        std::cout << output << '\n';
+    }
+    return 0;
+}
+
 bool endsWith(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -333,9 +356,9 @@ std::string parseErrorText(const CLI::ParseError& e, int argc, char** argv) {
     if (what.rfind("A subcommand is required", 0) == 0) {
         if (argc > 1 && argv[1][0] != '-') {
             return std::string("unknown command '") + argv[1] +
-                   "': expected check, dump, render or convert";
+                   "': expected check, dump, render, convert or mirror";
         }
-        return "a command is required: check, dump, render or convert";
+        return "a command is required: check, dump, render, convert or mirror";
     }
     // "--pose: 1 required TEXT missing"
     const auto colon = what.find(": ");
@@ -370,8 +393,8 @@ std::string failingCommand(const CLI::App& app) {
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "skeleton-cli: check, dump, render and convert hierarchical skeletons (.skel and BVH "
-        "files)."};
+        "skeleton-cli: check, dump, render, convert and mirror hierarchical skeletons (.skel and "
+        "BVH files)."};
     app.require_subcommand(1);
     const std::string fileHelp =
         "Skeleton file (.skel or .bvh, told apart by content), or - for standard input "
@@ -430,6 +453,22 @@ int main(int argc, char** argv) {
     convert->add_option("--pose", inputs.posePath, poseHelp);
     convert->add_option("--frame", momentText.frame, frameHelp);
 
+    std::string modeText = "flip";
+    CLI::App* mirror = app.add_subcommand(
+        "mirror",
+        "Write the pose mirrored across the figure's symmetry plane (found from its rest "
+        "geometry) as a .pose file");
+    mirror->add_option("FILE", inputs.skelPath, fileHelp)->required();
+    mirror->add_option("-o,--output", output, ".pose file to write, or - for standard output")
+        ->required();
+    mirror->add_option("--pose", inputs.posePath, poseHelp);
+    mirror->add_option("--frame", momentText.frame, frameHelp);
+    mirror
+        ->add_option("--mode", modeText,
+                     "left-to-right (copy the left side onto the right), right-to-left, or flip "
+                     "(swap the sides)")
+        ->capture_default_str();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -466,6 +505,19 @@ int main(int argc, char** argv) {
                 name);
         }
         return runConvert(inputs, moment, output);
+    }
+    if (command == mirror) {
+        skel::MirrorMode mode = skel::MirrorMode::kFlip;
+        if (modeText == "left-to-right") {
+            mode = skel::MirrorMode::kLeftToRight;
+        } else if (modeText == "right-to-left") {
+            mode = skel::MirrorMode::kRightToLeft;
+        } else if (modeText != "flip") {
+            return usageError("--mode '" + modeText +
+                                  "' is not a mode: expected left-to-right, right-to-left or flip",
+                              name);
+        }
+        return runMirror(inputs, moment, mode, output);
     }
     skel::cli::RenderSettings settings;
     if (const std::string why = skel::cli::parseRender(renderText, settings); !why.empty()) {

@@ -15,3 +15,7 @@ if(SKELETON_THREE_DIR)
         SKELETON_NODE="${SKELETON_NODE}"
         SKELETON_THREE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/three_positions.mjs")
 endif()
+skeleton_test(test_cli_mirror CliMirrorTest.cpp)
+target_compile_definitions(test_cli_mirror PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
+    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+add_dependencies(test_cli_mirror skeleton-cli)

@@ -36,9 +36,12 @@ const char* const kTiny =
 TEST(CliBvh, CheckSummarisesTheMotion) {
     const CliRun r = cli("check " + shared("cmu_01_01_zyx.bvh"));
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, shared("cmu_01_01_zyx.bvh") +
-                         ": 38 joints, 37 bones, depth 10, root joint 0 (Hips); 7 End Sites, 96 "
-                         "channels, 2752 frames of 0.0083333 s (120 fps), 22.9249 s\n");
+    EXPECT_EQ(r.out,
+              shared("cmu_01_01_zyx.bvh") +
+                  ": 38 joints, 37 bones, depth 10, root joint 0 (Hips); 7 End Sites, 96 "
+                  "channels, 2752 frames of 0.0083333 s (120 fps), 22.9249 s\n" +
+                  shared("cmu_01_01_zyx.bvh") +
+                  ": plane x = 0 through the root (normal 1 0 0): 15 pairs, 8 on the plane\n");
     EXPECT_EQ(r.err, "");
 }
 

@@ -30,13 +30,18 @@ TEST(CliCheck, PrintsASummaryLine) {
     const std::string path = skeltest::dataPath("human.skel");
     const CliRun r = cli("check " + path);
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, path + ": 13 joints, 12 bones, depth 5, root joint 0\n");
+    EXPECT_EQ(r.out,
+              path + ": 13 joints, 12 bones, depth 5, root joint 0\n" + path +
+                  ": plane x = 0 through the root (normal 1 0 0): 5 pairs, 3 on the plane\n");
 }
 
 TEST(CliCheck, DefaultsToTheBuiltInFigure) {
     const CliRun r = cli("check");
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, "<built-in human.skel>: 13 joints, 12 bones, depth 5, root joint 0\n");
+    EXPECT_EQ(r.out,
+              "<built-in human.skel>: 13 joints, 12 bones, depth 5, root joint 0\n"
+              "<built-in human.skel>: plane x = 0 through the root (normal 1 0 0): 5 pairs, 3 on "
+              "the plane\n");
 }
 
 TEST(CliCheck, CountsInTheSingular) {
@@ -46,8 +51,10 @@ TEST(CliCheck, CountsInTheSingular) {
     const CliRun r2 = cli("check " + two);
     EXPECT_EQ(r1.status, 0) << r1.err;
     EXPECT_EQ(r2.status, 0) << r2.err;
-    EXPECT_EQ(r1.out, one + ": 1 joint, 0 bones, depth 0, root joint 0\n");
-    EXPECT_EQ(r2.out, two + ": 2 joints, 1 bone, depth 1, root joint 0\n");
+    EXPECT_EQ(r1.out, one + ": 1 joint, 0 bones, depth 0, root joint 0\n" + one +
+                          ": no mirror symmetry found\n");
+    EXPECT_EQ(r2.out, two + ": 2 joints, 1 bone, depth 1, root joint 0\n" + two +
+                          ": no mirror symmetry found\n");
 }
 
 // OSMesa (and the libLLVM it brings, ~60 ms of loading) is opened only to
@@ -77,18 +84,19 @@ TEST(CliCheck, BadFileIsExitOneWithFileAndLine) {
 }
 
 TEST(CliUsage, HelpAndUsageErrors) {
-    for (const char* args : {"--help", "check --help", "dump --help", "render --help"}) {
+    for (const char* args :
+         {"--help", "check --help", "dump --help", "render --help", "mirror --help"}) {
         const CliRun r = cli(args);
         EXPECT_EQ(r.status, 0) << args;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
     }
     const std::pair<const char*, const char*> cases[] = {
         {"",
-         "skeleton-cli: error: a command is required: check, dump, render or convert (see "
+         "skeleton-cli: error: a command is required: check, dump, render, convert or mirror (see "
          "'skeleton-cli --help')\n"},
         {"frobnicate",
          "skeleton-cli: error: unknown command 'frobnicate': expected check, dump, "
-         "render or convert (see 'skeleton-cli --help')\n"},
+         "render, convert or mirror (see 'skeleton-cli --help')\n"},
         {"check --bogus",
          "skeleton-cli: error: unexpected argument '--bogus' (see 'skeleton-cli "
          "check --help')\n"},
@@ -309,16 +317,19 @@ TEST(CliRender, MissingOutputIsUsage) {
 TEST(CliInput, DashPipesAndDevStdinAreRead) {
     const std::string path = skeltest::dataPath("human.skel");
     const std::string summary = ": 13 joints, 12 bones, depth 5, root joint 0\n";
+    const std::string symmetry =
+        ": plane x = 0 through the root (normal 1 0 0): 5 pairs, 3 on the plane\n";
     const CliRun dash = piped("cat " + path + " |", "check -");
     EXPECT_EQ(dash.status, 0) << dash.err;
-    EXPECT_EQ(dash.out, "<stdin>" + summary);
+    EXPECT_EQ(dash.out, "<stdin>" + summary + "<stdin>" + symmetry);
     const CliRun redirected = cli("check - < " + path);
-    EXPECT_EQ(redirected.out, "<stdin>" + summary) << redirected.err;
+    EXPECT_EQ(redirected.out, "<stdin>" + summary + "<stdin>" + symmetry) << redirected.err;
     const CliRun devStdin = piped("cat " + path + " |", "check /dev/stdin");
     EXPECT_EQ(devStdin.status, 0) << devStdin.err;
-    EXPECT_EQ(devStdin.out, "/dev/stdin" + summary);
+    EXPECT_EQ(devStdin.out, "/dev/stdin" + summary + "/dev/stdin" + symmetry);
     const CliRun devStdinFile = cli("check /dev/stdin < " + path);
-    EXPECT_EQ(devStdinFile.out, "/dev/stdin" + summary) << devStdinFile.err;
+    EXPECT_EQ(devStdinFile.out, "/dev/stdin" + summary + "/dev/stdin" + symmetry)
+        << devStdinFile.err;
     // Process substitution: a pipe named /dev/fd/N.
     const CliRun substituted = piped("bash -c '", std::string("check <(cat ") + path + ")'");
     EXPECT_EQ(substituted.status, 0) << substituted.err;
