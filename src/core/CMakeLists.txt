@@ -16,7 +16,9 @@ add_library(skeleton_core STATIC
     Diagnostic.cpp
     Export.cpp
     Files.cpp
+    Ik.cpp
     MatrixStack.cpp
+    Mirror.cpp
     Pose.cpp
     SkelFile.cpp
     SkeletalModel.cpp
