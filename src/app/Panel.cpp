@@ -240,6 +240,46 @@ void Panel::jointEditor(Session& session) {
     trace("reset-joint");
 }
 
+// Posing by hand: IK drags and mirroring.
+void Panel::handSection(Session& session, ViewOptions& options) {
+    ImGui::Checkbox("IK drag", &options.ikDrag);
+    trace("ik-drag");
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("A plain left drag on a joint moves it and its limb follows\n"
+                          "(Alt + left drag always does)");
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(80.0f);
+    if (ImGui::InputInt("bones", &options.ikBones)) {
+        options.ikBones = std::clamp(options.ikBones, 0, 64);
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("How many bones an IK drag turns; 0: up to the nearest branch\n"
+                          "(hand -> shoulder). Scroll while dragging to change it.");
+    }
+    const bool symmetric = session.symmetry().found;
+    ImGui::BeginDisabled(!symmetric);
+    if (ImGui::Button("Mirror L->R")) {
+        session.mirror(MirrorMode::kLeftToRight);
+    }
+    trace("mirror-left-to-right");
+    ImGui::SameLine();
+    if (ImGui::Button("R->L")) {
+        session.mirror(MirrorMode::kRightToLeft);
+    }
+    trace("mirror-right-to-left");
+    ImGui::SameLine();
+    if (ImGui::Button("Flip")) {
+        session.mirror(MirrorMode::kFlip);
+    }
+    trace("mirror-flip");
+    ImGui::EndDisabled();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", symmetric ? session.symmetry().describe().c_str()
+                                       : "No mirror symmetry found in the rest pose.");
+    ImGui::PopStyleColor();
+}
+
 void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasClip) {
     ImGui::Checkbox("Joints", &options.joints);
     ImGui::SameLine();
@@ -410,6 +450,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
             session.savePose(m_posePath);
         }
         trace("save-pose");
+        handSection(session, options);
     }
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
         fileSection(session);
@@ -438,7 +479,8 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
 }
 
 PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
-                                float scale, int hovered, ViewOptions& options, bool askQuit) {
+                                float scale, int hovered, ViewOptions& options, bool askQuit,
+                                const std::vector<int>& ikChain) {
     PanelActions actions;
     // Behind the panel's windows and clipped to the view: never over the panel.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
@@ -460,6 +502,19 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
         }
     }
     draw->PopClipRect();
+    // The chain an IK drag turns, over the figure (and still within the view).
+    ImDrawList* front = ImGui::GetForegroundDrawList();
+    front->PushClipRect(lo, hi, false);
+    for (std::size_t k = 0; k + 1 < ikChain.size(); ++k) {
+        const glm::vec3 a = projectToScreen(view, glm::vec3(m.jointMatList[ikChain[k]][3]));
+        const glm::vec3 b = projectToScreen(view, glm::vec3(m.jointMatList[ikChain[k + 1]][3]));
+        if (a.z > 0.0f && b.z > 0.0f) {
+            front->AddLine(ImVec2(lo.x + a.x / scale, lo.y + a.y / scale),
+                           ImVec2(lo.x + b.x / scale, lo.y + b.y / scale),
+                           IM_COL32(235, 120, 20, 200), 4.0f);
+        }
+    }
+    front->PopClipRect();
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
         const Joint& j = *m.joints()[static_cast<std::size_t>(hovered)];

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "app/Layout.h"
 #include "app/Picking.h"
@@ -25,6 +26,8 @@ struct ViewOptions {
     bool zUp = false;                  // The figure's up axis is +z (--up z).
     bool panel = true;                 // Shift+H hides it.
     bool help = false;                 // 'h' shows the controls in the window.
+    bool ikDrag = false;               // A plain left drag on a joint is an IK drag.
+    int ikBones = 0;                   // Bones an IK drag moves; 0: up to the nearest branch.
 };
 
 // What the panel asks the window to do this frame.
@@ -53,14 +56,18 @@ class Panel {
     // In the view's rectangle: joint labels, a tooltip for the joint under
     // the cursor (`hovered`, -1 for none), the help and the quit question.
     // `scale` is framebuffer pixels per window pixel.
+    // `ikChain` is the chain an IK drag moves (empty when none), drawn
+    // highlighted.
     PanelActions drawOverlay(const Session& session, const PickInput& view, const Rect& area,
-                             float scale, int hovered, ViewOptions& options, bool askQuit);
+                             float scale, int hovered, ViewOptions& options, bool askQuit,
+                             const std::vector<int>& ikChain);
 
   private:
     void fileSection(Session& session);
     void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);
     void viewSection(ViewOptions& options, PanelActions& actions, bool hasClip);
+    void handSection(Session& session, ViewOptions& options);
     void jointTree(Session& session, const Joint* joint, int depth);
     void trace(const char* name);
 

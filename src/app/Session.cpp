@@ -44,6 +44,7 @@ bool Session::adoptSkeleton(const std::string& path) {
     m_selected = -1;
     m_player.setClip(m_model.clip().frameCount, m_model.clip().frameTime);
     m_shownTime = 0.0;
+    m_symmetry = findSymmetry(m_model);
     m_unsaved = false;
     ++m_version;
     ++m_loads;
@@ -213,6 +214,32 @@ void Session::editJoint(int joint, const glm::vec3& degrees) {
     if (m_model.setJointTransform(joint, degrees.x, degrees.y, degrees.z)) {
         changed();
     }
+}
+
+void Session::editPose(const Pose& pose) {
+    if (m_model.applyPose(pose)) {
+        changed();
+    }
+}
+
+bool Session::mirror(MirrorMode mode) {
+    prepareEdit();
+    Pose mirrored;
+    Diagnostic d;
+    if (!mirrorPose(m_model, m_symmetry, mode, mirrored, &d)) {
+        tell(d.message + "; nothing changed.", true);
+        return false;
+    }
+    const Pose before = m_model.pose();
+    if (!applyPose(mirrored)) {
+        return false;
+    }
+    m_history.record(before, m_model.pose(), editFrame());
+    static const char* const kNames[] = {"left to right", "right to left", "both sides swapped"};
+    tell(std::string("Mirrored ") + kNames[static_cast<int>(mode)] + ": " + m_symmetry.describe() +
+             ".",
+         false);
+    return true;
 }
 
 void Session::endEdit() {

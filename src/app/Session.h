@@ -16,6 +16,7 @@
 
 #include "app/Player.h"
 #include "app/PoseHistory.h"
+#include "skeleton/Mirror.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace skel::app {
@@ -65,7 +66,14 @@ class Session {
     // edits, end - one undo step in all.
     void beginEdit();
     void editJoint(int joint, const glm::vec3& degrees);
+    void editPose(const Pose& pose);  // The whole pose (an IK drag).
     void endEdit();
+
+    // The figure's mirror symmetry, found from its rest pose when opened.
+    const Symmetry& symmetry() const { return m_symmetry; }
+    // Mirrors the pose (a clip: this frame) as one undo step; without a
+    // symmetry says so and changes nothing.
+    bool mirror(MirrorMode mode);
 
     bool undo();
     bool redo();
@@ -102,6 +110,7 @@ class Session {
     double m_shownTime = 0.0;  // The clip time the model shows.
     bool m_unsaved = false;
     std::vector<std::string> m_recent;
+    Symmetry m_symmetry;
     int m_selected = -1;
     std::string m_message;
     bool m_error = false;

@@ -42,7 +42,9 @@
 #include "render/Lines.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
+#include "skeleton/Bounds.h"
 #include "skeleton/DefaultSkeleton.h"
+#include "skeleton/Ik.h"
 #include "skeleton/SkeletalModel.h"
 
 namespace {
@@ -73,6 +75,13 @@ struct App {
     glm::vec2 pressedAt{0.0f};    // Where the left button went down.
     bool clickCandidate = false;  // Pressed and not yet moved more than kClickSlop.
     bool turningJoint = false;    // A Ctrl drag of the selected joint.
+    // An IK drag (Alt + left drag, or a left drag with the panel's IK drag
+    // on): the joint, the chain that follows it, the point it started from
+    // (its plane faces the camera) and the solver's tolerance.
+    int ikJoint = -1;
+    std::vector<int> ikChain;
+    glm::vec3 ikAnchor{0.0f};
+    float ikTolerance = 1e-4f;
     int hovered = -1;
     bool dirty = true;  // The window needs drawing again.
     bool wantScreenshot = false;
@@ -360,6 +369,8 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
             app.session.undo();
         } else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y) {
             app.session.redo();
+        } else if (key == GLFW_KEY_M) {
+            app.session.mirror(skel::MirrorMode::kFlip);
         }
         return;
     }
@@ -401,6 +412,10 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
         case GLFW_KEY_F:
             reframe(app, app.options.fitPath ? skel::app::FitTo::kPath : skel::app::FitTo::kFigure);
             break;
+        case GLFW_KEY_M:
+            app.session.mirror(shift ? skel::MirrorMode::kRightToLeft
+                                     : skel::MirrorMode::kLeftToRight);
+            break;
         case GLFW_KEY_0:
             app.session.resetAll();  // The loop says the session's message.
             break;
@@ -419,6 +434,43 @@ void key_callback(GLFWwindow* window, int key, int /*scancode*/, int action, int
     }
 }
 
+// Moves the IK drag's joint to the point under the cursor; the chain follows.
+void solveIkDrag(App& app) {
+    const glm::vec2 cursor = (app.cursor - app.layout.view.origin) * app.framebufferScale;
+    const glm::vec3 target = skel::app::pointUnderCursor(pickInput(app), cursor, app.ikAnchor);
+    skel::IkResult result;
+    if (skel::solveIk(app.session.model(), app.ikChain, target, app.ikTolerance, result)) {
+        app.session.editPose(result.pose);
+    }
+}
+
+// The chain an IK drag of `joint` turns: the panel's number of bones, or up
+// to the nearest branch.
+std::vector<int> ikChainFor(const App& app, int joint, int bones) {
+    const SkeletalModel& m = app.session.model();
+    return bones > 0 ? skel::ikChain(m, joint, bones) : skel::defaultIkChain(m, joint);
+}
+
+// Starts an IK drag of the joint under the cursor; false when there is none
+// or it is the root (nothing above it to follow).
+bool startIkDrag(App& app) {
+    const int joint = jointUnder(app, app.cursor);
+    std::vector<int> chain = joint >= 0 ? ikChainFor(app, joint, app.options.ikBones)
+                                        : std::vector<int>();
+    if (chain.size() < 2) {
+        return false;
+    }
+    const SkeletalModel& m = app.session.model();
+    app.ikJoint = joint;
+    app.ikChain = std::move(chain);
+    app.ikAnchor = glm::vec3(m.jointMatList[joint][3]);
+    const glm::vec3 size = skel::currentBounds(m).size();
+    app.ikTolerance = 1e-4f * std::max({size.x, size.y, size.z, 1e-6f});
+    app.session.select(joint);
+    app.session.beginEdit();
+    return true;
+}
+
 void mouse_button_callback(GLFWwindow* window, int button, int action, int mods) {
     if (button != GLFW_MOUSE_BUTTON_LEFT) {
         return;
@@ -435,6 +487,15 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
         updateControlsWindow(app);
         app.pressedAt = app.cursor;
         app.clickCandidate = true;
+        const bool alt = (mods & GLFW_MOD_ALT) != 0;
+        if ((alt || (app.options.ikDrag && !(mods & (GLFW_MOD_CONTROL | GLFW_MOD_SHIFT)))) &&
+            startIkDrag(app)) {
+            app.clickCandidate = false;
+            return;
+        }
+        if (alt) {
+            return;  // Alt on empty space (or the root): nothing to drag.
+        }
         if ((mods & GLFW_MOD_CONTROL) && app.session.selected() >= 0) {
             app.turningJoint = true;
             app.session.beginEdit();
@@ -443,7 +504,11 @@ void mouse_button_callback(GLFWwindow* window, int button, int action, int mods)
         app.controls.press(app.cursor, (mods & GLFW_MOD_SHIFT) ? ViewControls::Drag::kPan
                                                                : ViewControls::Drag::kRotate);
     } else if (action == GLFW_RELEASE) {
-        if (app.turningJoint) {
+        if (app.ikJoint >= 0) {
+            app.ikJoint = -1;
+            app.ikChain.clear();
+            app.session.endEdit();  // The whole drag: one undo step.
+        } else if (app.turningJoint) {
             app.turningJoint = false;
             app.session.endEdit();
         } else if (app.clickCandidate && app.controls.dragging() == ViewControls::Drag::kRotate) {
@@ -486,7 +551,10 @@ void cursor_position_callback(GLFWwindow* window, double x, double y) {
     if (app.clickCandidate && glm::length(app.cursor - app.pressedAt) > kClickSlop) {
         app.clickCandidate = false;
     }
-    if (app.turningJoint) {
+    if (app.ikJoint >= 0) {
+        solveIkDrag(app);
+        app.dirty = true;
+    } else if (app.turningJoint) {
         turnSelectedJoint(app, previous, app.cursor);
         app.dirty = true;
     } else if (app.controls.dragging() != ViewControls::Drag::kNone) {
@@ -508,7 +576,15 @@ void cursor_position_callback(GLFWwindow* window, double x, double y) {
 void scroll_callback(GLFWwindow* window, double /*dx*/, double dy) {
     App& app = appOf(window);
     app.dirty = true;
-    if (!mouseOverUi(app)) {
+    if (app.ikJoint >= 0) {
+        // A longer or shorter chain for this drag.
+        const int bones = static_cast<int>(app.ikChain.size()) - 1 + (dy > 0 ? 1 : dy < 0 ? -1 : 0);
+        std::vector<int> chain = ikChainFor(app, app.ikJoint, std::max(bones, 1));
+        if (chain.size() >= 2) {
+            app.ikChain = std::move(chain);
+            solveIkDrag(app);
+        }
+    } else if (!mouseOverUi(app)) {
         app.controls.scroll(static_cast<float>(dy));
     }
 }
@@ -602,10 +678,11 @@ void buildUi(GLFWwindow* window, App& app, bool afterInput) {
             actions = app.panel->build(app.session, app.options, app.layout.panel, waiting);
         }
         adoptOpenModel(app);  // The panel may have opened another model.
-        const bool busy = app.controls.dragging() != ViewControls::Drag::kNone || app.turningJoint;
+        const bool busy = app.controls.dragging() != ViewControls::Drag::kNone ||
+                          app.turningJoint || app.ikJoint >= 0;
         const skel::app::PanelActions overlay = app.panel->drawOverlay(
             app.session, pickInput(app), app.layout.view, app.framebufferScale,
-            busy || mouseOverUi(app) ? -1 : app.hovered, app.options, app.askQuit);
+            busy || mouseOverUi(app) ? -1 : app.hovered, app.options, app.askQuit, app.ikChain);
         if (actions.refit) {
             reframe(app, skel::app::FitTo::kOnLoad);
         }

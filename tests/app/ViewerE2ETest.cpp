@@ -12,6 +12,7 @@
 #include "app/Panel.h"
 #include "app/Picking.h"
 #include "headless/OffscreenRender.h"
+#include "skeleton/Mirror.h"
 
 using namespace std::chrono_literals;
 using skeltest::Viewer;
@@ -697,4 +698,77 @@ TEST_F(ViewerE2E, EscAsksBeforeUnsavedChangesAreLost) {
     ASSERT_NE(viewer->waitFor("Saved the pose to " + saved), std::string::npos);
     key("Escape");
     EXPECT_EQ(viewer->waitForExit(10s), 0);
+}
+
+// --- Posing by hand ----------------------------------------------------------
+
+namespace {
+
+// Joint j of the human in the default view, posed with `pose`, in the
+// view's pixels.
+glm::vec2 humanJointInView(const skel::Pose& pose, int joint) {
+    SkeletalModel m;
+    EXPECT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+    EXPECT_TRUE(m.applyPose(pose));
+    skel::app::PickInput in;
+    in.joints = m.jointMatList.data();
+    in.jointCount = m.jointCount();
+    in.pivot = glm::vec3(m.jointMatList[0][3]);
+    return glm::vec2(skel::app::projectToScreen(in, glm::vec3(m.jointMatList[joint][3])));
+}
+
+skel::Pose humanRest() {
+    return skel::Pose{std::vector<glm::vec3>(13, glm::vec3(0.0f))};
+}
+
+}  // namespace
+
+// Alt + drag of the right hand (joint 10): the forearm turns so that the
+// hand follows the cursor; the picture is the headless render of the pose
+// the viewer then prints, and one undo takes the whole drag back.
+TEST_F(ViewerE2E, AltDragMovesTheHandToTheCursorAndUndoRestoresIt) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    const glm::vec2 hand = humanJointInView(humanRest(), 10);
+    const glm::vec2 elbow = humanJointInView(humanRest(), 9);
+    // A point the hand can reach: turned 50 degrees about the elbow on screen.
+    const float a = glm::radians(50.0f);
+    const glm::vec2 d = hand - elbow;
+    const glm::vec2 target = elbow + glm::vec2(std::cos(a) * d.x - std::sin(a) * d.y,
+                                               std::sin(a) * d.x + std::cos(a) * d.y);
+    const glm::ivec2 to(static_cast<int>(std::lround(target.x)),
+                        static_cast<int>(std::lround(target.y)));
+    drag(inWindow(glm::ivec2(glm::round(hand))), inWindow(to), "Alt_L");
+    const skel::Pose pose = printedPose();
+    const glm::vec2 moved = humanJointInView(pose, 10);
+    EXPECT_NEAR(moved.x, float(to.x), 1.5f) << "the hand is under the cursor";
+    EXPECT_NEAR(moved.y, float(to.y), 1.5f);
+    for (int j : {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 12}) {
+        EXPECT_EQ(pose.angles[j], glm::vec3(0.0f)) << "joint " << j << " is outside the chain";
+    }
+    expectMatches(headless(pose), screenshot(), "the window after the drag");
+    key("ctrl+z");
+    viewer->drain(200);
+    expectMatches(golden("human-rest"), screenshot(), "one undo takes back the whole drag");
+}
+
+// Flip from the panel: the pose the viewer prints is the core's mirror of
+// the wave, and its picture is that pose's headless render; undo returns.
+TEST_F(ViewerE2E, MirrorFromThePanelFlipsThePoseAndUndoes) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-wave.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    const skel::Image wave = screenshot();
+    click(widget("mirror-flip"));
+    const skel::Pose printed = printedPose();
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(kHuman.c_str()));
+    ASSERT_TRUE(m.loadPose(skeltest::dataPath("poses/human-wave.pose").c_str()));
+    const skel::Symmetry symmetry = skel::findSymmetry(m);
+    ASSERT_TRUE(symmetry.found);
+    skel::Pose expected;
+    ASSERT_TRUE(skel::mirrorPose(m, symmetry, skel::MirrorMode::kFlip, expected));
+    EXPECT_EQ(printed, expected);
+    expectMatches(headless(expected), screenshot(), "the flipped pose");
+    key("ctrl+z");
+    viewer->drain(200);
+    expectMatches(wave, screenshot(), "undo");
 }
