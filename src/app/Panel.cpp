@@ -245,8 +245,9 @@ void Panel::handSection(Session& session, ViewOptions& options) {
     ImGui::Checkbox("IK drag", &options.ikDrag);
     trace("ik-drag");
     if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("A plain left drag on a joint moves it and its limb follows\n"
-                          "(Alt + left drag always does)");
+        ImGui::SetTooltip(
+            "A plain left drag on a joint moves it and its limb follows\n"
+            "(Alt + left drag always does)");
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(80.0f);
@@ -254,8 +255,9 @@ void Panel::handSection(Session& session, ViewOptions& options) {
         options.ikBones = std::clamp(options.ikBones, 0, 64);
     }
     if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("How many bones an IK drag turns; 0: up to the nearest branch\n"
-                          "(hand -> shoulder). Scroll while dragging to change it.");
+        ImGui::SetTooltip(
+            "How many bones an IK drag turns; 0: up to the nearest branch\n"
+            "(hand -> shoulder). Scroll while dragging to change it.");
     }
     const bool symmetric = session.symmetry().found;
     ImGui::BeginDisabled(!symmetric);

@@ -455,8 +455,8 @@ std::vector<int> ikChainFor(const App& app, int joint, int bones) {
 // or it is the root (nothing above it to follow).
 bool startIkDrag(App& app) {
     const int joint = jointUnder(app, app.cursor);
-    std::vector<int> chain = joint >= 0 ? ikChainFor(app, joint, app.options.ikBones)
-                                        : std::vector<int>();
+    std::vector<int> chain =
+        joint >= 0 ? ikChainFor(app, joint, app.options.ikBones) : std::vector<int>();
     if (chain.size() < 2) {
         return false;
     }
@@ -540,8 +540,8 @@ void turnSelectedJoint(App& app, glm::vec2 from, glm::vec2 to) {
     // The view's rotation composed with the fit's (a Z-up figure is turned).
     const glm::mat3 fitRotation = glm::mat3(app.framing.fit.matrix) / app.framing.fit.scale;
     const glm::mat3 viewRotation = glm::mat3_cast(app.controls.view().rotation) * fitRotation;
-    app.session.editJoint(
-        joint, skel::app::twistJoint(parentWorld, m.jointAngles(joint), viewRotation, angle));
+    app.session.editJoint(joint, skel::app::twistJoint(parentWorld, m.joints()[joint]->channels,
+                                                       m.jointAngles(joint), viewRotation, angle));
 }
 
 void cursor_position_callback(GLFWwindow* window, double x, double y) {
