@@ -24,10 +24,15 @@
 //     ROOT per file.
 //   - Limits (SkelData.h, Clip.h): kMaxFileBytes, kMaxJoints (End Sites
 //     count), kMaxDepth, kMaxFrames, kMaxClipValues, each named when hit.
-//     A `Frames:` far larger than the text can hold fails without allocating
-//     for it.
+//     The values are reserved once, at what `Frames:` says; a `Frames:` far
+//     larger than a text of known size can hold fails without reserving
+//     more than the text could fill.
+//   - A NUL byte, or the text passing kMaxFileBytes, is an error where it
+//     is met: an earlier error in the text is reported first.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +42,10 @@
 #include "skeleton/SkelData.h"
 
 namespace skel {
+
+namespace bvh {
+class LineParser;
+}
 
 // True when `text` starts with the word HIERARCHY (any case), after an
 // optional UTF-8 byte order mark and any blanks and blank lines.
@@ -59,6 +68,40 @@ bool isBvhTextKnown(std::string_view head);
 // "FILE:LINE: warning: WHAT".
 bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, Clip& clip,
               Diagnostic& diag, std::vector<std::string>* warnings = nullptr);
+
+// parseBvh on text that arrives in pieces, as a file is read: each statement
+// is parsed as soon as its line is complete, and each MOTION row straight
+// into the clip's values, so that only the unfinished last line is kept
+// besides the records, and a bad line stops the reading there. Pieces cut
+// anywhere give the same records, warnings and messages as parseBvh on the
+// whole text.
+class BvhParser {
+  public:
+    // `textBytes` is the whole text's size when it is known (a file's), or
+    // 0: a `Frames:` count then reserves no more values than the text holds.
+    explicit BvhParser(std::string_view fileName, std::size_t textBytes = 0);
+    BvhParser(const BvhParser&) = delete;
+    BvhParser& operator=(const BvhParser&) = delete;
+    ~BvhParser();
+
+    // The next piece of the text, cut anywhere. False on an error (diag
+    // filled); then nothing more is to be fed.
+    bool feed(std::string_view piece, Diagnostic& diag);
+
+    // The end of the text: its last line, then the end's own checks. On
+    // success moves the records into `out` and `clip` and appends the
+    // warnings to *warnings (when non-null), as parseBvh does; on failure
+    // fills diag and leaves them untouched.
+    bool finish(SkelData& out, Clip& clip, Diagnostic& diag,
+                std::vector<std::string>* warnings = nullptr);
+
+  private:
+    bool parseLines(std::string_view text, Diagnostic& diag);
+
+    std::unique_ptr<bvh::LineParser> m_lines;  // The statements parsed so far.
+    std::string m_kept;                        // The line begun and not yet ended.
+    std::size_t m_bytes = 0;                   // Fed so far.
+};
 
 // Writes `data` and `clip` as BVH text that parseBvh reads back to the same
 // records and bit-identical values (every number is written as the shortest

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -152,11 +151,12 @@ struct Token {
 };
 
 // Walks the text one byte at a time, keeping the line and column; a line
-// ends at LF, CRLF or a lone CR.
+// ends at LF, CRLF or a lone CR. The text may go on from an earlier one: it
+// starts at the start of line `firstLine`.
 class Scanner {
   public:
-    explicit Scanner(std::string_view text)
-        : m_p(text.data()), m_end(text.data() + text.size()), m_lineStart(m_p) {}
+    explicit Scanner(std::string_view text = {}, int firstLine = 1)
+        : m_p(text.data()), m_end(text.data() + text.size()), m_lineStart(m_p), m_line(firstLine) {}
 
     bool atEnd() const { return m_p == m_end; }
     bool atLineEnd() const { return m_p == m_end || isLineEnd(*m_p); }
@@ -189,6 +189,16 @@ class Scanner {
                 return;
             }
             skipLineEnd();
+        }
+    }
+    // To the end of the text, counting its lines.
+    void skipAll() {
+        while (m_p < m_end) {
+            if (isLineEnd(*m_p)) {
+                skipLineEnd();
+            } else {
+                ++m_p;
+            }
         }
     }
     // The word at the current position (empty at a line end).
@@ -224,37 +234,100 @@ class Scanner {
     const char* m_p;
     const char* m_end;
     const char* m_lineStart;
-    int m_line = 1;
+    int m_line;
 };
 
-class Parser {
-  public:
-    Parser(std::string_view text, std::string_view fileName, Diagnostic& diag)
-        : m_scan(text), m_file(fileName), m_diag(diag) {}
+// Where the whole lines of `text` end: after its last line end. A CR at the
+// very end may be the first half of a CRLF, so it waits for the next byte.
+std::size_t wholeLinesEnd(std::string_view text) {
+    if (!text.empty() && text.back() == '\r') {
+        text.remove_suffix(1);
+    }
+    const std::size_t last = text.find_last_of("\r\n");
+    return last == std::string_view::npos ? 0 : last + 1;
+}
 
-    bool run() { return hierarchy() && afterHierarchy(); }
+// The length of the first line of `lines` (which holds a line end), with
+// its LF, CRLF or CR.
+std::size_t firstLineLength(std::string_view lines) {
+    std::size_t end = lines.find_first_of("\r\n") + 1;
+    if (lines[end - 1] == '\r' && end < lines.size() && lines[end] == '\n') {
+        ++end;
+    }
+    return end;
+}
+
+}  // namespace
+
+namespace bvh {
+
+// The statements of a BVH text, parsed from whole lines as they arrive.
+// Every statement is a word and the rest of its line (a joint's '{' on a
+// later line is a statement of its own, and so is each MOTION header line
+// and each row), so a parse of whole lines always ends between statements:
+// nothing of those lines is needed again.
+class LineParser {
+  public:
+    LineParser(std::string_view fileName, std::size_t textBytes)
+        : m_file(fileName), m_textBytes(textBytes) {}
+
+    const std::string& file() const { return m_file; }
+
+    // Parses `lines`, which follow the lines parsed before: whole lines, but
+    // for the text's last when `final`. False on an error (diag filled).
+    bool parse(std::string_view lines, bool final, Diagnostic& diag);
+
+    // Fails with the NUL byte that follows `unparsed` (the text after the
+    // lines parsed so far).
+    bool failNul(std::string_view unparsed, Diagnostic& diag) const;
 
     SkelData data;
     Clip clip;
     std::vector<std::string> warnings;
 
   private:
+    // What the next statement is.
+    enum class Stage {
+        kHierarchy,       // The word HIERARCHY.
+        kRoot,            // ROOT and its name.
+        kBrace,           // The '{' of the joint named on an earlier line.
+        kBody,            // OFFSET, CHANNELS, JOINT, End Site or '}' in an open joint.
+        kAfterHierarchy,  // MOTION, or the end of the text.
+        kFrames,          // Frames: N
+        kFrameTime,       // Frame Time: T
+        kRows,            // A row of values.
+        kAfterRows,       // A line more than Frames: says, or the end of the text.
+        kDone,
+    };
     enum class Kind { kRoot, kJoint, kEndSite };
     struct Open {
         int joint;
         bool hasOffset = false;
         bool hasChannels = false;
     };
+    // A joint whose line has been read, waiting for its '{'.
+    struct Named {
+        Kind kind = Kind::kRoot;
+        int line = 0;  // Of its keyword.
+        int column = 0;
+        std::string name;
+    };
 
+    static const char* keywordText(Kind kind) {
+        return kind == Kind::kRoot ? "ROOT" : kind == Kind::kJoint ? "JOINT" : "End Site";
+    }
+    // The text without a byte order mark, if it is the start of the file.
+    std::string_view withoutBom(std::string_view text) const {
+        return !m_begun && text.substr(0, kBom.size()) == kBom ? text.substr(kBom.size()) : text;
+    }
     bool error(int line, int column, std::string message) {
-        return fail(&m_diag, std::string(m_file), line, column, std::move(message));
+        return fail(m_diag, m_file, line, column, std::move(message));
     }
     bool error(const Token& t, std::string message) {
         return error(t.line, t.column, std::move(message));
     }
     void warn(int line, const std::string& message) {
-        warnings.push_back(std::string(m_file) + ":" + std::to_string(line) +
-                           ": warning: " + message);
+        warnings.push_back(m_file + ":" + std::to_string(line) + ": warning: " + message);
     }
     bool endSite(int j) const { return data.endSites[j] != 0; }
     // "joint 'Hips'" or "End Site 'LeftHand_End'", with its line.
@@ -263,23 +336,92 @@ class Parser {
                std::to_string(data.lines[j]) + ")";
     }
 
+    bool statement();
     bool hierarchy();
-    bool body();
+    bool rootJoint();
     bool openJoint(const Token& keyword, Kind kind);
+    bool brace();
+    bool addJoint();
+    bool body();
     bool offset(const Token& keyword);
     bool channels(const Token& keyword);
     bool afterHierarchy();
-    bool motion();
     bool label(std::string_view first, std::string_view second, const char* shown);
-    bool rows(const Token& framesToken, int frames);
+    bool frames();
+    bool frameTime();
+    bool row();
+    bool afterRows();
 
+    std::string m_file;
+    std::size_t m_textBytes;  // The whole text's size, 0 if not known.
+    Diagnostic* m_diag = nullptr;
     Scanner m_scan;
-    std::string_view m_file;
-    Diagnostic& m_diag;
+    int m_line = 1;        // The first line of the next lines parsed.
+    bool m_begun = false;  // Text has been parsed: a byte order mark is behind.
+    Stage m_stage = Stage::kHierarchy;
     std::vector<Open> m_open;
+    Named m_named;
+    // The motion: what Frames: says and where, the rows read so far, which
+    // channels are positions, and the lines after the last row.
+    int m_frames = 0;
+    int m_framesLine = 0;
+    int m_framesColumn = 0;
+    int m_rows = 0;
+    std::vector<std::uint8_t> m_position;
+    int m_extraLines = 0;
+    int m_firstExtraLine = 0;
 };
 
-bool Parser::hierarchy() {
+bool LineParser::parse(std::string_view lines, bool final, Diagnostic& diag) {
+    m_diag = &diag;
+    m_scan = Scanner(withoutBom(lines), m_line);
+    m_begun = m_begun || !lines.empty();
+    for (;;) {
+        m_scan.skipSpace();
+        if (m_stage == Stage::kDone || (m_scan.atEnd() && !final)) {
+            break;
+        }
+        if (!statement()) {
+            return false;
+        }
+    }
+    m_line = m_scan.line();
+    return true;
+}
+
+bool LineParser::failNul(std::string_view unparsed, Diagnostic& diag) const {
+    Scanner scan(withoutBom(unparsed), m_line);
+    scan.skipAll();
+    return fail(&diag, m_file, scan.line(), scan.column(), "NUL byte: this is not a text file");
+}
+
+bool LineParser::statement() {
+    switch (m_stage) {
+        case Stage::kHierarchy:
+            return hierarchy();
+        case Stage::kRoot:
+            return rootJoint();
+        case Stage::kBrace:
+            return brace();
+        case Stage::kBody:
+            return body();
+        case Stage::kAfterHierarchy:
+            return afterHierarchy();
+        case Stage::kFrames:
+            return frames();
+        case Stage::kFrameTime:
+            return frameTime();
+        case Stage::kRows:
+            return row();
+        case Stage::kAfterRows:
+            return afterRows();
+        case Stage::kDone:
+            break;
+    }
+    return true;
+}
+
+bool LineParser::hierarchy() {
     const Token first = m_scan.next();
     if (first.text.empty()) {
         return error(first, "the file is empty: a BVH file starts with HIERARCHY");
@@ -291,63 +433,67 @@ bool Parser::hierarchy() {
         return error(first,
                      "expected HIERARCHY at the start of a BVH file, found " + quoted(first.text));
     }
+    m_stage = Stage::kRoot;
+    return true;
+}
+
+bool LineParser::rootJoint() {
     const Token root = m_scan.next();
     if (!is(root.text, "root")) {
         return error(
             root, "expected ROOT after HIERARCHY, found " +
                       (root.text.empty() ? std::string("the end of the file") : quoted(root.text)));
     }
-    return openJoint(root, Kind::kRoot) && body();
+    return openJoint(root, Kind::kRoot);
 }
 
-// The statements inside the open joints' braces, until the root closes.
-bool Parser::body() {
-    while (!m_open.empty()) {
-        const Token t = m_scan.next();
-        const int j = m_open.back().joint;
-        if (t.text.empty()) {
-            return error(t, "missing '}': " + what(j) + " is not closed at the end of the file");
-        }
-        if (t.text == "}") {
-            if (!m_open.back().hasOffset) {
-                return error(t, what(j) + " has no OFFSET");
-            }
-            m_open.pop_back();
-        } else if (t.text == "{") {
-            return error(t, "extra '{' in " + what(j) + ": its block is already open");
-        } else if (is(t.text, "offset")) {
-            if (!offset(t)) {
-                return false;
-            }
-        } else if (is(t.text, "channels")) {
-            if (!channels(t)) {
-                return false;
-            }
-        } else if (is(t.text, "joint") || is(t.text, "end")) {
-            if (endSite(j)) {
-                return error(t, "an End Site has no children, but " + what(j) + " has " +
-                                    (is(t.text, "end") ? "an End Site" : "a JOINT"));
-            }
-            if (!openJoint(t, is(t.text, "end") ? Kind::kEndSite : Kind::kJoint)) {
-                return false;
-            }
-        } else if (is(t.text, "root")) {
-            return error(t, "a second ROOT inside " + what(j) +
-                                ": a BVH file holds one skeleton, with one ROOT");
-        } else if (is(t.text, "motion")) {
-            return error(t, "missing '}': " + what(j) + " is not closed before MOTION");
-        } else {
-            return error(t, "unexpected " + quoted(t.text) + " in " + what(j) +
-                                ": expected OFFSET, CHANNELS, JOINT, End Site or '}'");
-        }
+// A statement inside the open joints' braces.
+bool LineParser::body() {
+    const Token t = m_scan.next();
+    const int j = m_open.back().joint;
+    if (t.text.empty()) {
+        return error(t, "missing '}': " + what(j) + " is not closed at the end of the file");
     }
-    return true;
+    if (t.text == "}") {
+        if (!m_open.back().hasOffset) {
+            return error(t, what(j) + " has no OFFSET");
+        }
+        m_open.pop_back();
+        if (m_open.empty()) {
+            m_stage = Stage::kAfterHierarchy;
+        }
+        return true;
+    }
+    if (t.text == "{") {
+        return error(t, "extra '{' in " + what(j) + ": its block is already open");
+    }
+    if (is(t.text, "offset")) {
+        return offset(t);
+    }
+    if (is(t.text, "channels")) {
+        return channels(t);
+    }
+    if (is(t.text, "joint") || is(t.text, "end")) {
+        if (endSite(j)) {
+            return error(t, "an End Site has no children, but " + what(j) + " has " +
+                                (is(t.text, "end") ? "an End Site" : "a JOINT"));
+        }
+        return openJoint(t, is(t.text, "end") ? Kind::kEndSite : Kind::kJoint);
+    }
+    if (is(t.text, "root")) {
+        return error(t, "a second ROOT inside " + what(j) +
+                            ": a BVH file holds one skeleton, with one ROOT");
+    }
+    if (is(t.text, "motion")) {
+        return error(t, "missing '}': " + what(j) + " is not closed before MOTION");
+    }
+    return error(t, "unexpected " + quoted(t.text) + " in " + what(j) +
+                        ": expected OFFSET, CHANNELS, JOINT, End Site or '}'");
 }
 
-bool Parser::openJoint(const Token& keyword, Kind kind) {
-    const char* const keywordText = kind == Kind::kRoot    ? "ROOT"
-                                    : kind == Kind::kJoint ? "JOINT"
-                                                           : "End Site";
+// The line of a ROOT, JOINT or End Site: its name, and its '{' if it is there.
+bool LineParser::openJoint(const Token& keyword, Kind kind) {
+    const char* const keywordText = LineParser::keywordText(kind);
     if (kind == Kind::kEndSite) {
         const Token site = m_scan.nextOnLine();
         if (!is(site.text, "site")) {
@@ -382,47 +528,62 @@ bool Parser::openJoint(const Token& keyword, Kind kind) {
         return error(keyword.line, braceColumn,
                      std::string("extra '{' after ") + keywordText + ": its block is already open");
     }
-    const int parent = m_open.empty() ? -1 : m_open.back().joint;
     if (name.empty()) {
         if (kind != Kind::kEndSite) {
             return error(keyword.line, nameColumn,
                          std::string("expected a name after ") + keywordText);
         }
-        name = data.names[parent] + "_End";
+        name = data.names[m_open.back().joint] + "_End";
     }
-    if (!braceOnLine) {
-        const Token brace = m_scan.next();
-        if (brace.text != "{") {
-            return error(brace, std::string("expected '{' after ") + keywordText + " " +
-                                    text::quoteField(name) + ", found " +
-                                    (brace.text.empty() ? std::string("the end of the file")
-                                                        : quoted(brace.text)));
-        }
+    m_named = {kind, keyword.line, keyword.column, std::move(name)};
+    if (braceOnLine) {
+        return addJoint();
     }
-    if (data.size() == kMaxJoints) {
-        return error(keyword, "too many joints: the limit is " + std::to_string(kMaxJoints) +
-                                  " (End Sites count)");
-    }
-    const int depth = static_cast<int>(m_open.size());
-    if (depth > kMaxDepth) {
-        return error(keyword, std::string(keywordText) + " " + text::quoteField(name) +
-                                  " is nested deeper than the limit of " +
-                                  std::to_string(kMaxDepth) + " levels");
-    }
-    const int index = static_cast<int>(data.size());
-    data.offsets.emplace_back(0.0f);
-    data.parents.push_back(parent);
-    data.lines.push_back(keyword.line);
-    data.depths.push_back(depth);
-    data.maxDepth = std::max(data.maxDepth, depth);
-    data.names.push_back(std::move(name));
-    data.channels.emplace_back();
-    data.endSites.push_back(kind == Kind::kEndSite ? 1 : 0);
-    m_open.push_back({index});
+    m_stage = Stage::kBrace;
     return true;
 }
 
-bool Parser::offset(const Token& keyword) {
+// The '{' of a joint, on a line after its name.
+bool LineParser::brace() {
+    const Token brace = m_scan.next();
+    if (brace.text != "{") {
+        return error(brace, std::string("expected '{' after ") + keywordText(m_named.kind) + " " +
+                                text::quoteField(m_named.name) + ", found " +
+                                (brace.text.empty() ? std::string("the end of the file")
+                                                    : quoted(brace.text)));
+    }
+    return addJoint();
+}
+
+// The joint named in m_named, its block open.
+bool LineParser::addJoint() {
+    if (data.size() == kMaxJoints) {
+        return error(
+            m_named.line, m_named.column,
+            "too many joints: the limit is " + std::to_string(kMaxJoints) + " (End Sites count)");
+    }
+    const int depth = static_cast<int>(m_open.size());
+    if (depth > kMaxDepth) {
+        return error(m_named.line, m_named.column,
+                     std::string(keywordText(m_named.kind)) + " " + text::quoteField(m_named.name) +
+                         " is nested deeper than the limit of " + std::to_string(kMaxDepth) +
+                         " levels");
+    }
+    const int index = static_cast<int>(data.size());
+    data.offsets.emplace_back(0.0f);
+    data.parents.push_back(m_open.empty() ? -1 : m_open.back().joint);
+    data.lines.push_back(m_named.line);
+    data.depths.push_back(depth);
+    data.maxDepth = std::max(data.maxDepth, depth);
+    data.names.push_back(std::move(m_named.name));
+    data.channels.emplace_back();
+    data.endSites.push_back(m_named.kind == Kind::kEndSite ? 1 : 0);
+    m_open.push_back({index});
+    m_stage = Stage::kBody;
+    return true;
+}
+
+bool LineParser::offset(const Token& keyword) {
     Open& open = m_open.back();
     if (open.hasOffset) {
         return error(keyword, "a second OFFSET in " + what(open.joint));
@@ -460,7 +621,7 @@ bool Parser::offset(const Token& keyword) {
     return true;
 }
 
-bool Parser::channels(const Token& keyword) {
+bool LineParser::channels(const Token& keyword) {
     Open& open = m_open.back();
     if (endSite(open.joint)) {
         return error(keyword,
@@ -514,29 +675,9 @@ bool Parser::channels(const Token& keyword) {
     return true;
 }
 
-bool Parser::afterHierarchy() {
-    const Token t = m_scan.next();
-    if (t.text.empty()) {
-        return true;  // A skeleton at rest.
-    }
-    if (is(t.text, "motion")) {
-        return motion();
-    }
-    if (is(t.text, "root")) {
-        return error(t, "a second ROOT: a BVH file holds one skeleton, and ROOT " +
-                            text::quoteField(data.names[0]) + " (line " +
-                            std::to_string(data.lines[0]) + ") is it");
-    }
-    if (t.text == "}") {
-        return error(t, "extra '}': every joint is already closed");
-    }
-    return error(t, "unexpected " + quoted(t.text) +
-                        " after the hierarchy: expected MOTION or the end of the file");
-}
-
 // "Frames:" or "Frame Time:", with any blanks before the colon (and between
 // the two words), in any case; `second` may be empty.
-bool Parser::label(std::string_view first, std::string_view second, const char* shown) {
+bool LineParser::label(std::string_view first, std::string_view second, const char* shown) {
     m_scan.skipSpace();
     const char* const start = m_scan.pos();
     const int line = m_scan.line();
@@ -562,12 +703,34 @@ bool Parser::label(std::string_view first, std::string_view second, const char* 
     return true;
 }
 
-bool Parser::motion() {
-    // The MOTION line holds nothing else.
-    const Token junk = m_scan.nextOnLine();
-    if (!junk.text.empty()) {
-        return error(junk, "unexpected " + quoted(junk.text) + " after MOTION");
+bool LineParser::afterHierarchy() {
+    const Token t = m_scan.next();
+    if (t.text.empty()) {
+        m_stage = Stage::kDone;  // A skeleton at rest.
+        return true;
     }
+    if (is(t.text, "motion")) {
+        // The MOTION line holds nothing else.
+        const Token junk = m_scan.nextOnLine();
+        if (!junk.text.empty()) {
+            return error(junk, "unexpected " + quoted(junk.text) + " after MOTION");
+        }
+        m_stage = Stage::kFrames;
+        return true;
+    }
+    if (is(t.text, "root")) {
+        return error(t, "a second ROOT: a BVH file holds one skeleton, and ROOT " +
+                            text::quoteField(data.names[0]) + " (line " +
+                            std::to_string(data.lines[0]) + ") is it");
+    }
+    if (t.text == "}") {
+        return error(t, "extra '}': every joint is already closed");
+    }
+    return error(t, "unexpected " + quoted(t.text) +
+                        " after the hierarchy: expected MOTION or the end of the file");
+}
+
+bool LineParser::frames() {
     if (!label("frames", "", "Frames:")) {
         return false;
     }
@@ -596,7 +759,14 @@ bool Parser::motion() {
     if (const Token more = m_scan.nextOnLine(); !more.text.empty()) {
         return error(more, "unexpected " + quoted(more.text) + " after the frame count");
     }
+    m_frames = frames;
+    m_framesLine = framesToken.line;
+    m_framesColumn = framesToken.column;
+    m_stage = Stage::kFrameTime;
+    return true;
+}
 
+bool LineParser::frameTime() {
     if (!label("frame", "time", "Frame Time:")) {
         return false;
     }
@@ -626,111 +796,111 @@ bool Parser::motion() {
         return error(more, "unexpected " + quoted(more.text) + " after the frame time");
     }
     clip.frameTime = frameTime;
-    clip.frameCount = frames;
-    return rows(framesToken, frames);
-}
+    clip.frameCount = m_frames;
 
-bool Parser::rows(const Token& framesToken, int frames) {
-    const int channels = clip.channelCount;
     // Position channels are held to the offsets' limit, so world positions
     // stay finite; rotations take any finite angle.
-    std::vector<std::uint8_t> position;
-    position.reserve(static_cast<std::size_t>(channels));
+    const int channels = clip.channelCount;
+    m_position.reserve(static_cast<std::size_t>(channels));
     for (const ChannelList& list : data.channels) {
         for (const Channel c : list) {
-            position.push_back(isRotation(c) ? 0 : 1);
+            m_position.push_back(isRotation(c) ? 0 : 1);
         }
     }
-    // A value takes at least two bytes (a digit and a blank, but for the
-    // last): never reserve more than the rest of the text can hold.
-    const std::size_t claimed =
-        static_cast<std::size_t>(frames) * static_cast<std::size_t>(channels);
-    clip.values.reserve(std::min(claimed, m_scan.remaining() / 2 + 1));
+    // The values are reserved once, at what Frames: says (within
+    // kMaxClipValues), so that they never grow by copying; when the text's
+    // size is known, at no more than it can hold (a value takes at least two
+    // bytes, a digit and a blank).
+    std::size_t values = static_cast<std::size_t>(m_frames) * static_cast<std::size_t>(channels);
+    if (m_textBytes > 0) {
+        values = std::min(values, m_textBytes / 2 + 1);
+    }
+    clip.values.reserve(values);
+    m_stage = channels > 0 && m_frames > 0 ? Stage::kRows : Stage::kAfterRows;
+    return true;
+}
 
-    for (int f = 0; channels > 0 && f < frames; ++f) {
-        m_scan.skipSpace();
-        if (m_scan.atEnd()) {
-            return error(framesToken, "Frames: says " + std::to_string(frames) +
-                                          ", but the file ends after " + std::to_string(f) +
-                                          " row" + (f == 1 ? "" : "s"));
-        }
-        const char* p = m_scan.pos();
-        const char* const end = m_scan.end();
-        for (int c = 0; c < channels; ++c) {
-            while (p < end && isBlank(*p)) {
-                ++p;
-            }
-            if (p == end || isLineEnd(*p)) {
-                m_scan.setPos(p);
-                return error(m_scan.line(), m_scan.column(),
-                             "the row for frame " + std::to_string(f) + " has " +
-                                 std::to_string(c) + " value" + (c == 1 ? "" : "s") +
-                                 "; expected " + std::to_string(channels) + ", one per channel");
-            }
-            float v = 0.0f;
-            const char* const start = p;
-            const NumberError e = readNumber(p, end, v);
-            if (e != NumberError::kNone) {
-                m_scan.setPos(start);
-                const Token w = m_scan.word();
-                return error(w, "value " + quoted(w.text) + " in the row for frame " +
-                                    std::to_string(f) + " " + describe(e));
-            }
-            if (position[c] && std::abs(v) > kMaxCoordinate) {
-                m_scan.setPos(start);
-                const Token w = m_scan.word();
-                return error(w, "position value " + quoted(w.text) + " in the row for frame " +
-                                    std::to_string(f) + " is beyond the limit of " +
-                                    limitText(kMaxCoordinate) + " in absolute value");
-            }
-            clip.values.push_back(v);
-        }
-        m_scan.setPos(p);
-        m_scan.skipBlanks();
-        if (!m_scan.atLineEnd()) {
-            const Token first = m_scan.word();
-            int found = channels + 1;
-            while (!m_scan.nextOnLine().text.empty()) {
-                ++found;
-            }
-            return error(first, "the row for frame " + std::to_string(f) + " has " +
-                                    std::to_string(found) + " values; expected " +
-                                    std::to_string(channels) + ", one per channel");
-        }
+// The row of values for the next frame.
+bool LineParser::row() {
+    const int f = m_rows;
+    const int channels = clip.channelCount;
+    if (m_scan.atEnd()) {
+        return error(m_framesLine, m_framesColumn,
+                     "Frames: says " + std::to_string(m_frames) + ", but the file ends after " +
+                         std::to_string(f) + " row" + (f == 1 ? "" : "s"));
     }
-    // Lines after the last row are ignored, with a warning.
-    m_scan.skipSpace();
-    if (!m_scan.atEnd()) {
-        const int first = m_scan.line();
-        int count = 0;
-        while (!m_scan.atEnd()) {
-            ++count;
-            while (!m_scan.atLineEnd()) {
-                m_scan.setPos(m_scan.pos() + 1);
-            }
-            m_scan.skipSpace();
+    const std::uint8_t* const position = m_position.data();
+    const char* p = m_scan.pos();
+    const char* const end = m_scan.end();
+    for (int c = 0; c < channels; ++c) {
+        while (p < end && isBlank(*p)) {
+            ++p;
         }
-        warn(first, std::to_string(count) + " line" + (count == 1 ? "" : "s") + " after the " +
-                        std::to_string(frames) + " row" + (frames == 1 ? "" : "s") +
-                        " that Frames: says " + (count == 1 ? "is" : "are") + " ignored");
+        if (p == end || isLineEnd(*p)) {
+            m_scan.setPos(p);
+            return error(m_scan.line(), m_scan.column(),
+                         "the row for frame " + std::to_string(f) + " has " + std::to_string(c) +
+                             " value" + (c == 1 ? "" : "s") + "; expected " +
+                             std::to_string(channels) + ", one per channel");
+        }
+        float v = 0.0f;
+        const char* const start = p;
+        const NumberError e = readNumber(p, end, v);
+        if (e != NumberError::kNone) {
+            m_scan.setPos(start);
+            const Token w = m_scan.word();
+            return error(w, "value " + quoted(w.text) + " in the row for frame " +
+                                std::to_string(f) + " " + describe(e));
+        }
+        if (position[c] && std::abs(v) > kMaxCoordinate) {
+            m_scan.setPos(start);
+            const Token w = m_scan.word();
+            return error(w, "position value " + quoted(w.text) + " in the row for frame " +
+                                std::to_string(f) + " is beyond the limit of " +
+                                limitText(kMaxCoordinate) + " in absolute value");
+        }
+        clip.values.push_back(v);
+    }
+    m_scan.setPos(p);
+    m_scan.skipBlanks();
+    if (!m_scan.atLineEnd()) {
+        const Token first = m_scan.word();
+        int found = channels + 1;
+        while (!m_scan.nextOnLine().text.empty()) {
+            ++found;
+        }
+        return error(first, "the row for frame " + std::to_string(f) + " has " +
+                                std::to_string(found) + " values; expected " +
+                                std::to_string(channels) + ", one per channel");
+    }
+    if (++m_rows == m_frames) {
+        m_stage = Stage::kAfterRows;
     }
     return true;
 }
 
-// The line and column of byte `at`, counted as Scanner counts them.
-std::pair<int, int> lineAndColumn(std::string_view text, std::size_t at) {
-    Scanner scan(text.substr(0, at));
-    while (!scan.atEnd()) {
-        if (isLineEnd(*scan.pos())) {
-            scan.skipLineEnd();
-        } else {
-            scan.setPos(scan.pos() + 1);
+// Lines after the last row are ignored, with a warning at the end.
+bool LineParser::afterRows() {
+    if (m_scan.atEnd()) {
+        if (const int count = m_extraLines; count > 0) {
+            warn(m_firstExtraLine, std::to_string(count) + " line" + (count == 1 ? "" : "s") +
+                                       " after the " + std::to_string(m_frames) + " row" +
+                                       (m_frames == 1 ? "" : "s") + " that Frames: says " +
+                                       (count == 1 ? "is" : "are") + " ignored");
         }
+        m_stage = Stage::kDone;
+        return true;
     }
-    return {scan.line(), scan.column()};
+    if (m_extraLines++ == 0) {
+        m_firstExtraLine = m_scan.line();
+    }
+    while (!m_scan.atLineEnd()) {
+        m_scan.setPos(m_scan.pos() + 1);
+    }
+    return true;
 }
 
-}  // namespace
+}  // namespace bvh
 
 bool isBvhText(std::string_view text) {
     if (text.substr(0, kBom.size()) == kBom) {
@@ -754,29 +924,69 @@ bool isBvhTextKnown(std::string_view head) {
 
 bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, Clip& clip,
               Diagnostic& diag, std::vector<std::string>* warnings) {
-    if (text.size() > kMaxFileBytes) {
+    BvhParser parser(fileName, text.size());
+    return parser.feed(text, diag) && parser.finish(out, clip, diag, warnings);
+}
+
+BvhParser::BvhParser(std::string_view fileName, std::size_t textBytes)
+    : m_lines(std::make_unique<bvh::LineParser>(fileName, textBytes)) {}
+
+BvhParser::~BvhParser() = default;
+
+bool BvhParser::feed(std::string_view piece, Diagnostic& diag) {
+    m_bytes += piece.size();
+    if (m_bytes > kMaxFileBytes) {
         return fail(
-            &diag, std::string(fileName), 0,
+            &diag, m_lines->file(), 0,
             "the file is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB");
     }
-    if (text.substr(0, kBom.size()) == kBom) {
-        text.remove_prefix(kBom.size());
-    }
-    if (const void* nul = text.empty() ? nullptr : std::memchr(text.data(), '\0', text.size())) {
-        const auto [line, column] = lineAndColumn(
-            text, static_cast<std::size_t>(static_cast<const char*>(nul) - text.data()));
-        return fail(&diag, std::string(fileName), line, column,
-                    "NUL byte: this is not a text file");
-    }
-    Parser parser(text, fileName, diag);
-    if (!parser.run()) {
+    // Text has no NUL byte: the text before one is parsed, then it is the error.
+    const std::size_t nul = piece.find('\0');
+    if (!parseLines(piece.substr(0, nul), diag)) {
         return false;
     }
-    parser.data.root = 0;
-    out = std::move(parser.data);
-    clip = std::move(parser.clip);
+    if (nul != std::string_view::npos) {
+        return m_lines->failNul(m_kept, diag);
+    }
+    return true;
+}
+
+// Parses the whole lines `text` completes and keeps the rest for later.
+bool BvhParser::parseLines(std::string_view text, Diagnostic& diag) {
+    const std::size_t end = wholeLinesEnd(text);
+    if (end == 0) {
+        m_kept.append(text);
+        return true;
+    }
+    std::string_view lines = text.substr(0, end);
+    if (!m_kept.empty()) {
+        // The line begun in an earlier piece ends in this one.
+        const std::size_t first = firstLineLength(lines);
+        m_kept.append(lines.substr(0, first));
+        if (!m_lines->parse(m_kept, false, diag)) {
+            return false;
+        }
+        lines.remove_prefix(first);
+    }
+    if (!lines.empty() && !m_lines->parse(lines, false, diag)) {
+        return false;
+    }
+    m_kept.assign(text.substr(end));
+    return true;
+}
+
+bool BvhParser::finish(SkelData& out, Clip& clip, Diagnostic& diag,
+                       std::vector<std::string>* warnings) {
+    if (!m_lines->parse(m_kept, true, diag)) {
+        return false;
+    }
+    m_kept.clear();
+    bvh::LineParser& parsed = *m_lines;
+    parsed.data.root = 0;
+    out = std::move(parsed.data);
+    clip = std::move(parsed.clip);
     if (warnings) {
-        warnings->insert(warnings->end(), parser.warnings.begin(), parser.warnings.end());
+        warnings->insert(warnings->end(), parsed.warnings.begin(), parsed.warnings.end());
     }
     return true;
 }

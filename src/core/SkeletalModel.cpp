@@ -70,9 +70,8 @@ bool parseText(std::string_view text, std::string_view name, skel::SkelData& dat
     return skel::parseSkel(text, name, data, diag);
 }
 
-// Reads and parses the input `path` by its format (see loadSkeleton). A .skel
-// file is parsed as it is read, so a bad line stops the reading there; BVH
-// is read whole, then parsed.
+// Reads and parses the input `path` by its format (see loadSkeleton), as it
+// is read: a bad line stops the reading there.
 bool readAndParse(const std::string& path, const std::string& name, skel::SkelData& data,
                   skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
     skel::InputReader in;
@@ -89,14 +88,16 @@ bool readAndParse(const std::string& path, const std::string& name, skel::SkelDa
         head.append(chunk);
     } while (!chunk.empty() && !skel::isBvhTextKnown(head));
     if (skel::isBvhText(head)) {
-        head.reserve(in.sizeHint());
+        skel::BvhParser parser(name, in.sizeHint());
+        if (!parser.feed(head, diag)) {
+            return false;
+        }
         while (!chunk.empty()) {
-            if (!in.read(chunk, diag)) {
+            if (!in.read(chunk, diag) || !parser.feed(chunk, diag)) {
                 return false;
             }
-            head.append(chunk);
         }
-        return skel::parseBvh(head, name, data, clip, diag, &warnings);
+        return parser.finish(data, clip, diag, &warnings);
     }
     clip = skel::Clip{};
     skel::SkelParser parser(name);
