@@ -953,6 +953,13 @@ bool BvhParser::feed(std::string_view piece, Diagnostic& diag) {
 
 // Parses the whole lines `text` completes and keeps the rest for later.
 bool BvhParser::parseLines(std::string_view text, Diagnostic& diag) {
+    if (!text.empty() && !m_kept.empty() && m_kept.back() == '\r' && text[0] != '\n') {
+        // The kept line ended in a lone CR.
+        if (!m_lines->parse(m_kept, false, diag)) {
+            return false;
+        }
+        m_kept.clear();
+    }
     const std::size_t end = wholeLinesEnd(text);
     if (end == 0) {
         m_kept.append(text);

@@ -3,9 +3,12 @@
 // should, and each strict rule rejects with the exact line, column and words.
 #include "skeleton/BvhFile.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -891,4 +894,271 @@ TEST(BvhFile, AHugeFrameCountWithFewRowsFailsFast) {
     EXPECT_EQ(parseError(text),
               "t.bvh:17:9: error: Frames: says 1000000, but the file ends after 1 row");
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+}
+
+// ---------------------------------------------------------------------------
+// Parsed as it is read: a BvhParser fed pieces cut anywhere says what
+// parseBvh says of the whole text.
+
+namespace {
+
+// What a parse made of a text: the records and warnings, or the message.
+struct Outcome {
+    bool ok = false;
+    Parsed parsed;
+    std::string message;
+};
+
+Outcome parseWhole(std::string_view text) {
+    Outcome o;
+    Diagnostic d;
+    o.ok = skel::parseBvh(text, "t.bvh", o.parsed.data, o.parsed.clip, d, &o.parsed.warnings);
+    o.message = o.ok ? "" : d.str();
+    return o;
+}
+
+// The text fed in pieces of `size` bytes (the whole text at once for 0), to
+// a parser told the text's size or not (a stream).
+Outcome parsePieces(std::string_view text, std::size_t size, std::size_t textBytes = 0) {
+    skel::BvhParser parser("t.bvh", textBytes);
+    Outcome o;
+    Diagnostic d;
+    bool fed = true;
+    const std::size_t step = size == 0 ? std::max<std::size_t>(text.size(), 1) : size;
+    for (std::size_t at = 0; fed && at < text.size(); at += step) {
+        fed = parser.feed(text.substr(at, step), d);
+    }
+    o.ok = fed && parser.finish(o.parsed.data, o.parsed.clip, d, &o.parsed.warnings);
+    o.message = o.ok ? "" : d.str();
+    return o;
+}
+
+::testing::AssertionResult same(const Outcome& a, const Outcome& b) {
+    if (a.ok != b.ok || a.message != b.message) {
+        return ::testing::AssertionFailure() << "'" << a.message << "' vs '" << b.message << "'";
+    }
+    const SkelData& x = a.parsed.data;
+    const SkelData& y = b.parsed.data;
+    const Clip& xc = a.parsed.clip;
+    const Clip& yc = b.parsed.clip;
+    if (!sameBits(x.offsets, y.offsets) || x.parents != y.parents || x.lines != y.lines ||
+        x.depths != y.depths || x.root != y.root || x.maxDepth != y.maxDepth ||
+        x.names != y.names || x.channels != y.channels || x.endSites != y.endSites) {
+        return ::testing::AssertionFailure() << "other joints";
+    }
+    if (xc.frameCount != yc.frameCount || xc.channelCount != yc.channelCount ||
+        std::memcmp(&xc.frameTime, &yc.frameTime, sizeof(double)) != 0 ||
+        !sameBits(xc.values, yc.values)) {
+        return ::testing::AssertionFailure() << "another clip";
+    }
+    if (a.parsed.warnings != b.parsed.warnings) {
+        return ::testing::AssertionFailure() << "other warnings";
+    }
+    return ::testing::AssertionSuccess();
+}
+
+constexpr std::size_t kPieceSizes[] = {1, 2, 3, 7, 64, 4096, 65536, 0};
+
+// `text` with every line end made `end`.
+std::string withLineEnds(const std::string& text, const std::string& end) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\r' || text[i] == '\n') {
+            out += end;
+            i += text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n';
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
+// A text like a broken or odd BVH file: `base` with a few random edits of
+// the bytes and words the parser cares about.
+std::string mutate(const std::string& base, std::mt19937& rng) {
+    static const std::string kWords[] = {"\n",
+                                         "\r\n",
+                                         "\r",
+                                         "\n\n\n",
+                                         " ",
+                                         "\t",
+                                         "{",
+                                         "}",
+                                         "\n}\n",
+                                         "OFFSET",
+                                         "0",
+                                         "1 2 3",
+                                         "1e40",
+                                         "nan",
+                                         "-",
+                                         ".",
+                                         "x",
+                                         "JOINT J\n",
+                                         "End",
+                                         "Site",
+                                         "CHANNELS",
+                                         "Xrotation",
+                                         "MOTION",
+                                         "Frames:",
+                                         "Frame Time:",
+                                         "ROOT",
+                                         "\xEF\xBB\xBF",
+                                         std::string(1, '\0')};
+    std::string s = base;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+        const std::size_t at = s.empty() ? 0 : rng() % (s.size() + 1);
+        const std::string& w = kWords[rng() % std::size(kWords)];
+        switch (rng() % 4) {
+            case 0:  // Insert.
+                s.insert(at, w);
+                break;
+            case 1:  // Replace a byte.
+                if (at < s.size()) {
+                    s.replace(at, 1, w);
+                }
+                break;
+            case 2:  // Delete a few bytes.
+                s.erase(std::min(at, s.size()), rng() % 8);
+                break;
+            default:  // Cut the text short.
+                if (rng() % 4 == 0) {
+                    s.resize(at);
+                }
+                break;
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST(BvhParser, EveryRealFileInPiecesIsTheWholeFile) {
+    std::size_t files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(SKELETON_SHARED_BVH_DIR)) {
+        if (entry.path().extension() != ".bvh") {
+            continue;
+        }
+        ++files;
+        const std::string name = entry.path().filename().string();
+        const std::string text = skeltest::readAll(entry.path().string());
+        const Outcome whole = parseWhole(text);
+        ASSERT_TRUE(whole.ok) << name << ": " << whole.message;
+        // Reserved once, at what Frames: says: never grown by doubling.
+        EXPECT_EQ(whole.parsed.clip.values.capacity(), whole.parsed.clip.values.size()) << name;
+        for (const std::size_t size : kPieceSizes) {
+            for (const std::size_t textBytes : {std::size_t{0}, text.size()}) {
+                const Outcome pieces = parsePieces(text, size, textBytes);
+                EXPECT_TRUE(same(whole, pieces)) << name << " in pieces of " << size;
+                EXPECT_EQ(pieces.parsed.clip.values.capacity(), pieces.parsed.clip.values.size())
+                    << name << " in pieces of " << size;
+            }
+        }
+        // The same file with CR-only line ends, cut between every CR and
+        // what follows it.
+        if (text.size() < (std::size_t{1} << 20)) {
+            const std::string cr = withLineEnds(text, "\r");
+            const Outcome crWhole = parseWhole(cr);
+            EXPECT_TRUE(crWhole.ok) << name << ": " << crWhole.message;
+            for (const std::size_t size : {std::size_t{1}, std::size_t{5}, std::size_t{0}}) {
+                EXPECT_TRUE(same(crWhole, parsePieces(cr, size))) << name << " CR, " << size;
+            }
+        }
+    }
+    EXPECT_GE(files, std::size(kRealFiles));
+}
+
+TEST(BvhParser, RandomBrokenTextsInPiecesAreTheWholeText) {
+    std::mt19937 rng(20261220);
+    const std::string bases[] = {
+        small(),
+        withLineEnds(small(), "\r\n"),
+        withLineEnds(small(), "\r"),
+        "\xEF\xBB\xBF" + small("Frames: 2\nFrame Time: 0\n1 2 3 4 5 6 7 8 9\n\n"
+                               "1 2 3 4 5 6 7 8 9\n9 9\nextra\n"),
+        root("OFFSET 0 0 0\nCHANNELS 1 Xrotation\nJOINT A\n{\nOFFSET 1 2 3\nEnd Site\n{\n"
+             "OFFSET 0 0 0\n}\n}\n",
+             "MOTION\nFrames: 3\nFrame Time: 0.1\n1\n2\n3\n"),
+    };
+    int accepted = 0, rejected = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const std::string text = mutate(bases[i % std::size(bases)], rng);
+        const Outcome whole = parseWhole(text);
+        (whole.ok ? accepted : rejected)++;
+        for (const std::size_t size : kPieceSizes) {
+            ASSERT_TRUE(same(whole, parsePieces(text, size))) << "in pieces of " << size << ":\n"
+                                                              << ::testing::PrintToString(text);
+        }
+        // And cut at random places.
+        skel::BvhParser parser("t.bvh");
+        Outcome cut;
+        Diagnostic d;
+        bool fed = true;
+        for (std::size_t at = 0; fed && at < text.size();) {
+            const std::size_t n = 1 + rng() % 40;
+            fed = parser.feed(std::string_view(text).substr(at, n), d);
+            at += n;
+        }
+        cut.ok = fed && parser.finish(cut.parsed.data, cut.parsed.clip, d, &cut.parsed.warnings);
+        cut.message = cut.ok ? "" : d.str();
+        ASSERT_TRUE(same(whole, cut)) << ::testing::PrintToString(text);
+    }
+    // Both kinds were tried.
+    EXPECT_GT(accepted, 30);
+    EXPECT_GT(rejected, 200);
+}
+
+TEST(BvhParser, TheFirstErrorIsReportedAndANulByteEndsTheTextAtItsLine) {
+    // An error on a line before the NUL byte's is the error.
+    EXPECT_EQ(parseError(std::string("HIERARCHY\nJOINT A\n\0", 19)),
+              "t.bvh:2:1: error: expected ROOT after HIERARCHY, found 'JOINT'");
+    // The NUL byte's own line is not read: the NUL byte is the error.
+    EXPECT_EQ(parseError(root(std::string("  OFFSET x\0", 11))),
+              "t.bvh:4:11: error: NUL byte: this is not a text file");
+    // A byte order mark cut in two is still one.
+    for (const std::size_t size : {std::size_t{1}, std::size_t{2}}) {
+        const Outcome o = parsePieces(std::string("\xEF\xBB\xBF  \0", 6), size);
+        EXPECT_EQ(o.message, "t.bvh:1:3: error: NUL byte: this is not a text file") << size;
+        EXPECT_TRUE(same(parseWhole("\xEF\xBB\xBF" + small()),
+                         parsePieces("\xEF\xBB\xBF" + small(), size)));
+    }
+}
+
+TEST(BvhParser, AStreamOfAHugeFrameCountReservesItsValuesAndFailsAtTheEnd) {
+    // Not told the text's size, the parser reserves what Frames: says (within
+    // kMaxClipValues), which costs address space but no memory until filled.
+    const std::string text = small("Frames: 1000000\nFrame Time: 1\n1 2 3 4 5 6 7 8 9\n");
+    for (const std::size_t size : {std::size_t{7}, std::size_t{0}}) {
+        EXPECT_EQ(parsePieces(text, size).message,
+                  "t.bvh:17:9: error: Frames: says 1000000, but the file ends after 1 row");
+    }
+}
+
+TEST(BvhParser, ABadLineStopsTheFeedingWithinALineOfIt) {
+    // A bad OFFSET on line 8, then many good rows: the feed that completes
+    // line 8 fails, whatever ends the lines and however the text is cut.
+    std::string rows;
+    for (int f = 0; f < 20000; ++f) {
+        rows += "1 2 3 4 5 6 7 8 9\n";
+    }
+    std::string lf = small("Frames: 20000\nFrame Time: 0.5\n" + rows);
+    lf.replace(lf.find("OFFSET 0 1 0"), 12, "OFFSET 0 x 0");
+    for (const std::string& end : {std::string("\n"), std::string("\r\n"), std::string("\r")}) {
+        const std::string text = withLineEnds(lf, end);
+        std::size_t line8 = 0;  // Where line 8 ends, its line end included.
+        for (int line = 0; line < 8; ++line) {
+            line8 = text.find(end, line8) + end.size();
+        }
+        for (const std::size_t size : {std::size_t{1}, std::size_t{7}, std::size_t{4096}}) {
+            skel::BvhParser parser("t.bvh");
+            Diagnostic d;
+            std::size_t fed = 0;
+            while (fed < text.size() && parser.feed(std::string_view(text).substr(fed, size), d)) {
+                fed += size;
+            }
+            EXPECT_EQ(d.str(), "t.bvh:8:14: error: OFFSET value 'x' is not a number");
+            // A CR's line ends when the next byte is seen.
+            EXPECT_LE(fed, line8 + (end == "\r" ? 1 : 0)) << size;
+        }
+    }
 }

@@ -1,11 +1,16 @@
 // BVH files through SkeletalModel: the real files in ../shared/bvh/ load,
 // sample to the positions another tool wrote, keep their bone lengths, and
 // convert back to BVH without losing a bit.
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "TestUtil.h"
 #include "skeleton/BvhFile.h"
@@ -232,4 +237,95 @@ TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
         }
         EXPECT_EQ(m.clip().values, before);
     }
+}
+
+namespace {
+
+// Loads from a pipe that a writer fills with `start`, then with `more` for
+// ever (until the reader closes its end). Returns the bytes written before
+// the load returned; `d` gets the message.
+std::size_t loadFromEndlessPipe(const std::string& start, const std::string& more, Diagnostic& d) {
+    int ends[2];
+    EXPECT_EQ(::pipe(ends), 0);
+    const auto oldHandler = std::signal(SIGPIPE, SIG_IGN);
+    std::size_t written = 0;
+    std::thread writer([w = ends[1], &start, &more, &written] {
+        std::string block;
+        while (block.size() < 65536) {
+            block += more;
+        }
+        ssize_t n = ::write(w, start.data(), start.size());
+        for (; n > 0; n = ::write(w, block.data(), block.size())) {
+            written += static_cast<std::size_t>(n);
+        }
+        ::close(w);
+    });
+    const std::string path = "/dev/fd/" + std::to_string(ends[0]);
+    SkeletalModel m;
+    EXPECT_FALSE(m.loadSkeleton(path.c_str(), &d));
+    ::close(ends[0]);  // The writer's next write fails.
+    writer.join();
+    std::signal(SIGPIPE, oldHandler);
+    d.file = "pipe";
+    return written;
+}
+
+const char kHeader[] =
+    "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+    "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 1000000\nFrame Time: 0.01\n";
+
+}  // namespace
+
+// A BVH file is parsed as it is read: an endless input with an early error
+// is refused there. Reading to the end would mean reading to the 512 MiB
+// limit.
+TEST(BvhModel, ABadLineStopsTheReadingThere) {
+    Diagnostic d;
+    // In the hierarchy, before any MOTION.
+    std::size_t written = loadFromEndlessPipe("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 x\n",
+                                              "  JOINT J\n  {\n    OFFSET 0 0 0\n  }\n", d);
+    EXPECT_EQ(d.str(), "pipe:4:14: error: OFFSET value 'x' is not a number");
+    EXPECT_LT(written, std::size_t{1} << 20) << "read on after the bad line";
+    // In a row of the motion.
+    written = loadFromEndlessPipe(std::string(kHeader) + "1 2 3\n1 2 three\n", "1 2 3\n", d);
+    EXPECT_EQ(d.str(), "pipe:15:5: error: value 'three' in the row for frame 1 is not a number");
+    EXPECT_LT(written, std::size_t{1} << 20) << "read on after the bad row";
+    // A row with a value too many, among CR-only lines.
+    written = loadFromEndlessPipe(std::string(kHeader) + "1 2 3 4\r", "1 2 3\r", d);
+    EXPECT_EQ(d.str(),
+              "pipe:14:7: error: the row for frame 0 has 4 values; expected 3, one per channel");
+    EXPECT_LT(written, std::size_t{1} << 20) << "read on after the bad row";
+}
+
+// Read from a stream (no size known beforehand), a file gives what parseBvh
+// makes of its text.
+TEST(BvhModel, AStreamLoadsAsTheWholeText) {
+    const std::string text = skeltest::readAll(shared("cmu_01_01_zyx.bvh"));
+    skel::SkelData data;
+    skel::Clip clip;
+    Diagnostic d;
+    ASSERT_TRUE(skel::parseBvh(text, "cmu.bvh", data, clip, d)) << d.str();
+    int ends[2];
+    ASSERT_EQ(::pipe(ends), 0);
+    std::thread writer([w = ends[1], &text] {
+        for (std::size_t at = 0; at < text.size();) {
+            const ssize_t n =
+                ::write(w, text.data() + at, std::min<std::size_t>(5000, text.size() - at));
+            if (n <= 0) {
+                break;
+            }
+            at += static_cast<std::size_t>(n);
+        }
+        ::close(w);
+    });
+    const std::string path = "/dev/fd/" + std::to_string(ends[0]);
+    SkeletalModel m;
+    EXPECT_TRUE(m.loadSkeleton(path.c_str(), &d)) << d.str();
+    writer.join();
+    ::close(ends[0]);
+    ASSERT_EQ(m.clip().values.size(), clip.values.size());
+    EXPECT_EQ(
+        std::memcmp(m.clip().values.data(), clip.values.data(), clip.values.size() * sizeof(float)),
+        0);
+    EXPECT_EQ(m.jointCount(), data.size());
 }
