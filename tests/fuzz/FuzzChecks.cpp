@@ -241,10 +241,34 @@ void checkBvhRecords(const skel::SkelData& d, const skel::Clip& c) {
         "a non-finite value");
 }
 
+// BvhParser fed `text` in pieces, as a file is read, says what parseBvh
+// says of the whole text: the same records, warnings or message.
+void checkBvhPieces(std::string_view text) {
+    skel::SkelData whole, pieces;
+    skel::Clip wholeClip, piecesClip;
+    std::vector<std::string> wholeWarnings, piecesWarnings;
+    skel::Diagnostic wholeDiag, diag;
+    const bool ok = skel::parseBvh(text, "fuzz.bvh", whole, wholeClip, wholeDiag, &wholeWarnings);
+    const std::size_t size = text.empty() ? 1 : 1 + static_cast<unsigned char>(text.back()) % 64;
+    skel::BvhParser parser("fuzz.bvh", text.size());
+    bool fed = true;
+    for (std::size_t at = 0; fed && at < text.size(); at += size) {
+        fed = parser.feed(text.substr(at, size), diag);
+    }
+    FUZZ_CHECK((fed && parser.finish(pieces, piecesClip, diag, &piecesWarnings)) == ok &&
+                   (ok || diag.str() == wholeDiag.str()),
+               "in pieces of %zu: '%s', whole: '%s'", size, diag.str().c_str(),
+               wholeDiag.str().c_str());
+    FUZZ_CHECK(!ok || (sameRecords(pieces, piecesClip, whole, wholeClip, true) &&
+                       piecesWarnings == wholeWarnings),
+               "in pieces of %zu: other records or warnings", size);
+}
+
 }  // namespace
 
 void checkBvhInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    checkBvhPieces(text);
     // Outputs already holding a model, which a rejection must leave alone.
     static const std::string kBefore =
         "HIERARCHY\nROOT Hips\n{\nOFFSET 1 2 3\nCHANNELS 2 Zrotation Xposition\nEnd Site\n{\n"

@@ -24,7 +24,8 @@ void checkPoseInput(const std::uint8_t* data, std::size_t size);
 // the input, leaving the records and clip passed in exactly as they were, or
 // accepted with consistent records (one entry per joint, parents first, a
 // clip of frameCount * channelCount finite values); then formatBvh and
-// parseBvh give back the same records and bit-identical values.
+// parseBvh give back the same records and bit-identical values. A BvhParser
+// fed the text in pieces says the same as parseBvh of the whole text.
 void checkBvhInput(const std::uint8_t* data, std::size_t size);
 
 }  // namespace skelfuzz
