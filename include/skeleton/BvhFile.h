@@ -27,8 +27,10 @@
 //     The values are reserved once, at what `Frames:` says; a `Frames:` far
 //     larger than a text of known size can hold fails without reserving
 //     more than the text could fill.
-//   - A NUL byte, or the text passing kMaxFileBytes, is an error where it
-//     is met: an earlier error in the text is reported first.
+//   - A NUL byte is an error at its line and column, once the lines before
+//     its own are parsed: an error in them is the one reported. So is a
+//     text longer than kMaxFileBytes, once the pieces before the one that
+//     passes it are parsed.
 #pragma once
 
 #include <cstddef>
@@ -77,8 +79,10 @@ bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, C
 // whole text.
 class BvhParser {
   public:
-    // `textBytes` is the whole text's size when it is known (a file's), or
-    // 0: a `Frames:` count then reserves no more values than the text holds.
+    // `textBytes` is the whole text's size when it is known (a file's): a
+    // `Frames:` count far beyond it then reserves no more values than the
+    // text can hold. 0 for a stream, which reserves the count (within
+    // kMaxClipValues).
     explicit BvhParser(std::string_view fileName, std::size_t textBytes = 0);
     BvhParser(const BvhParser&) = delete;
     BvhParser& operator=(const BvhParser&) = delete;
