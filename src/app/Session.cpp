@@ -235,10 +235,10 @@ bool Session::mirror(MirrorMode mode) {
         return false;
     }
     m_history.record(before, m_model.pose(), editFrame());
-    static const char* const kNames[] = {"left to right", "right to left", "both sides swapped"};
-    tell(std::string("Mirrored ") + kNames[static_cast<int>(mode)] + ": " + m_symmetry.describe() +
-             ".",
-         false);
+    static const char* const kDone[] = {"Mirrored the left side onto the right",
+                                        "Mirrored the right side onto the left",
+                                        "Swapped the two sides"};
+    tell(std::string(kDone[static_cast<int>(mode)]) + " (" + m_symmetry.describe() + ").", false);
     return true;
 }
 
