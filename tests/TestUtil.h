@@ -3,13 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <random>
 #include <string>
+#include <thread>
 
 namespace skeltest {
 
@@ -74,6 +78,35 @@ inline bool allFinite(const glm::mat4& m) {
         }
     }
     return true;
+}
+
+// Calls read(path) on a pipe that a writer fills with `start`, then with
+// `more` for ever, until the reader closes its end; returns the bytes the
+// writer got in by then. A reader that stops at an early error keeps it
+// small; one that reads to the end would read to its size limit.
+template <class Read>
+std::size_t bytesWrittenToEndlessPipe(const std::string& start, const std::string& more,
+                                      Read read) {
+    int ends[2];
+    EXPECT_EQ(::pipe(ends), 0);
+    const auto oldHandler = std::signal(SIGPIPE, SIG_IGN);
+    std::size_t written = 0;
+    std::thread writer([w = ends[1], &start, &more, &written] {
+        std::string block;
+        while (block.size() < 65536) {
+            block += more;
+        }
+        ssize_t n = ::write(w, start.data(), start.size());
+        for (; n > 0; n = ::write(w, block.data(), block.size())) {
+            written += static_cast<std::size_t>(n);
+        }
+        ::close(w);
+    });
+    read("/dev/fd/" + std::to_string(ends[0]));
+    ::close(ends[0]);  // The writer's next write fails.
+    writer.join();
+    std::signal(SIGPIPE, oldHandler);
+    return written;
 }
 
 }  // namespace skeltest

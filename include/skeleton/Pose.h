@@ -15,10 +15,12 @@
 #include <glm/vec3.hpp>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "skeleton/Channels.h"
 #include "skeleton/Diagnostic.h"
+#include "skeleton/TextScan.h"
 
 namespace skel {
 
@@ -58,6 +60,29 @@ bool parsePose(std::string_view text, std::string_view fileName,
 // The same for a .skel skeleton of jointCount joints, named joint0, joint1...
 bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,
                Diagnostic& diag);
+
+// parsePose on text that arrives in pieces, as a file is read: each line is
+// checked when it is complete, so a bad line stops the reading there. The
+// same pose and messages as parsePose on the whole text. `joints` must
+// outlive the parser.
+class PoseParser {
+  public:
+    PoseParser(std::string_view fileName, const std::vector<PoseJoint>& joints);
+
+    // The next piece of the text, cut anywhere; false on an error (diag filled).
+    bool feed(std::string_view piece, Diagnostic& diag);
+    // The end of the text. On failure fills diag and leaves `out` untouched.
+    bool finish(Pose& out, Diagnostic& diag);
+
+  private:
+    bool addLine(const text::LineScanner& scan, Diagnostic& diag);
+
+    std::string m_file;
+    const std::vector<PoseJoint>& m_joints;
+    text::LineFeed m_lines;
+    Pose m_pose;
+    std::vector<std::pair<std::string_view, int>> m_byName;  // Sorted, made at the first name.
+};
 
 // .pose text for `pose`, one line per joint, numbers in the shortest form that
 // reads back to the same float. parsePose(formatPose(p)) == p. Given the name

@@ -22,12 +22,9 @@
 
 #include "skeleton/Diagnostic.h"
 #include "skeleton/SkelData.h"
+#include "skeleton/TextScan.h"
 
 namespace skel {
-
-namespace text {
-class LineScanner;
-}
 
 inline constexpr std::size_t kMaxLineBytes = 4096;
 
@@ -52,12 +49,10 @@ class SkelParser {
     bool finish(SkelData& out, Diagnostic& diag);
 
   private:
-    bool scanLines(std::string_view lines, Diagnostic& diag);
     bool addLine(const text::LineScanner& scan, Diagnostic& diag);
 
     std::string m_file;
-    std::string m_partial;  // The line begun and not yet ended.
-    int m_lines = 0;        // The lines before it.
+    text::LineFeed m_lines;
     SkelData m_data;
 };
 

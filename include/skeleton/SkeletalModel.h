@@ -180,6 +180,10 @@ class SkeletalModel {
     bool buildFrom(skel::SkelData& data, skel::Clip& clip, std::string_view name,
                    skel::Diagnostic& diag);
     void setRotation(Joint& joint, const glm::vec3& degrees);
+    std::vector<skel::PoseJoint> poseJoints() const;
+    bool applyLoadedPose(bool parsed, const skel::Pose& pose, const skel::PoseOrigin& origin,
+                         std::string_view name, skel::Diagnostic& d,
+                         std::vector<std::string>* warnings);
     void updateBoneLocal(const Joint& joint);
     void swap(SkeletalModel& other) noexcept;
 

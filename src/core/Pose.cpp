@@ -121,51 +121,65 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
 
 bool parsePose(std::string_view text, std::string_view fileName,
                const std::vector<PoseJoint>& joints, Pose& out, Diagnostic& diag) {
-    const std::string file(fileName);
-    Pose pose;
-    pose.angles.assign(joints.size(), glm::vec3(0.0f));
-    std::vector<std::pair<std::string_view, int>> byName;
-    text::LineScanner scan(text, fileName, 4096);
-    while (scan.next(diag)) {
-        const int line = scan.lineNumber();
-        if (scan.fieldCount() < 4) {
-            return fail(&diag, file, line,
-                        "expected 4 fields 'joint angleX angleY angleZ', found " +
-                            std::to_string(scan.fieldCount()));
-        }
-        const int joint = poseJoint(scan, joints, byName, file, diag);
-        if (joint < 0) {
-            return false;
-        }
-        static const char* const kNames[] = {"angleX", "angleY", "angleZ"};
-        static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation,
-                                        Channel::kZrotation};
-        const std::size_t first = scan.fieldCount() - 3;
-        glm::vec3 angles;
-        for (int k = 0; k < 3; ++k) {
-            const std::string_view field = scan.field(first + static_cast<std::size_t>(k));
-            const NumberError e = text::parseFloat(field, angles[k]);
-            if (e != NumberError::kNone) {
-                return fail(&diag, file, line,
-                            "field " + std::to_string(first + static_cast<std::size_t>(k) + 1) +
-                                " (" + kNames[k] + ") " + text::quoteField(field) + " " +
-                                text::describe(e));
-            }
-            const PoseJoint& j = joints[joint];
-            if (angles[k] != 0.0f && !j.channels.has(kAxes[k])) {
-                return fail(&diag, file, line,
-                            "joint " + std::to_string(joint) + " (" + std::string(j.name) + ") " +
-                                (j.endSite ? std::string("is an End Site, which cannot turn")
-                                           : std::string("has no ") + channelName(kAxes[k]) +
-                                                 " channel, so " + kNames[k] + " must be 0"));
-            }
-        }
-        pose.angles[joint] = angles;
-    }
-    if (scan.error()) {
+    PoseParser parser(fileName, joints);
+    return parser.feed(text, diag) && parser.finish(out, diag);
+}
+
+PoseParser::PoseParser(std::string_view fileName, const std::vector<PoseJoint>& joints)
+    : m_file(fileName), m_joints(joints), m_lines(fileName, 4096) {
+    m_pose.angles.assign(joints.size(), glm::vec3(0.0f));
+}
+
+bool PoseParser::feed(std::string_view piece, Diagnostic& diag) {
+    return m_lines.feed(
+        piece, [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+        diag);
+}
+
+bool PoseParser::finish(Pose& out, Diagnostic& diag) {
+    if (!m_lines.finish(
+            [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+            diag)) {
         return false;
     }
-    out = std::move(pose);
+    out = std::move(m_pose);
+    return true;
+}
+
+bool PoseParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
+    const std::string& file = m_file;
+    const int line = scan.lineNumber();
+    if (scan.fieldCount() < 4) {
+        return fail(&diag, file, line,
+                    "expected 4 fields 'joint angleX angleY angleZ', found " +
+                        std::to_string(scan.fieldCount()));
+    }
+    const int joint = poseJoint(scan, m_joints, m_byName, file, diag);
+    if (joint < 0) {
+        return false;
+    }
+    static const char* const kNames[] = {"angleX", "angleY", "angleZ"};
+    static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
+    const std::size_t first = scan.fieldCount() - 3;
+    glm::vec3 angles;
+    for (int k = 0; k < 3; ++k) {
+        const std::string_view field = scan.field(first + static_cast<std::size_t>(k));
+        const NumberError e = text::parseFloat(field, angles[k]);
+        if (e != NumberError::kNone) {
+            return fail(&diag, file, line,
+                        "field " + std::to_string(first + static_cast<std::size_t>(k) + 1) + " (" +
+                            kNames[k] + ") " + text::quoteField(field) + " " + text::describe(e));
+        }
+        const PoseJoint& j = m_joints[joint];
+        if (angles[k] != 0.0f && !j.channels.has(kAxes[k])) {
+            return fail(&diag, file, line,
+                        "joint " + std::to_string(joint) + " (" + std::string(j.name) + ") " +
+                            (j.endSite ? std::string("is an End Site, which cannot turn")
+                                       : std::string("has no ") + channelName(kAxes[k]) +
+                                             " channel, so " + kNames[k] + " must be 0"));
+        }
+    }
+    m_pose.angles[joint] = angles;
     return true;
 }
 

@@ -33,48 +33,13 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
     return parser.feed(text, diag) && parser.finish(out, diag);
 }
 
-SkelParser::SkelParser(std::string_view fileName) : m_file(fileName) {}
+SkelParser::SkelParser(std::string_view fileName)
+    : m_file(fileName), m_lines(fileName, kMaxLineBytes) {}
 
 bool SkelParser::feed(std::string_view piece, Diagnostic& diag) {
-    if (const std::size_t end = piece.rfind('\n'); end != std::string_view::npos) {
-        std::string_view lines = piece.substr(0, end + 1);
-        if (!m_partial.empty()) {
-            // The line begun in an earlier piece ends in this one.
-            const std::size_t first = lines.find('\n') + 1;
-            m_partial.append(lines.substr(0, first));
-            lines.remove_prefix(first);
-            if (!scanLines(m_partial, diag)) {
-                return false;
-            }
-            m_partial.clear();
-        }
-        if (!scanLines(lines, diag)) {
-            return false;
-        }
-        piece.remove_prefix(end + 1);
-    }
-    // An unended line is kept up to a few bytes past the limit, enough to
-    // know it is over (a byte order mark aside).
-    constexpr std::size_t kKept = kMaxLineBytes + 4;
-    m_partial.append(piece.substr(0, kKept - std::min(m_partial.size(), kKept)));
-    const bool bom = m_lines == 0 && m_partial.compare(0, 3, "\xEF\xBB\xBF") == 0;
-    if (m_partial.size() - (bom ? 3 : 0) > kMaxLineBytes) {
-        scanLines(m_partial, diag);  // Fails it: the length is the scanner's first check.
-        return false;
-    }
-    return true;
-}
-
-// Whole lines: each ends in a line feed, but for the text's last.
-bool SkelParser::scanLines(std::string_view lines, Diagnostic& diag) {
-    text::LineScanner scan(lines, m_file, kMaxLineBytes, m_lines);
-    while (scan.next(diag)) {
-        if (!addLine(scan, diag)) {
-            return false;
-        }
-    }
-    m_lines = scan.lineNumber();
-    return !scan.error();
+    return m_lines.feed(
+        piece, [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+        diag);
 }
 
 // Pass 1: every line on its own.
@@ -139,10 +104,11 @@ bool SkelParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
 }
 
 bool SkelParser::finish(SkelData& out, Diagnostic& diag) {
-    if (!m_partial.empty() && !scanLines(m_partial, diag)) {
+    if (!m_lines.finish(
+            [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+            diag)) {
         return false;
     }
-    m_partial.clear();
     out = std::move(m_data);
     const std::string& file = m_file;
 

@@ -567,11 +567,27 @@ bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag,
     if (!filename) {
         return skel::fail(&d, "(null)", 0, "no file name given");
     }
-    std::string text;
-    if (!skel::readTextFile(filename, skel::kMaxPoseFileBytes, text, d)) {
-        return false;
+    // Parsed as it is read: a bad line stops the reading there.
+    const std::string name = skel::inputName(filename);
+    const std::vector<skel::PoseJoint> joints = poseJoints();
+    skel::PoseParser parser(name, joints);
+    skel::InputReader in;
+    skel::PoseOrigin origin;
+    bool ok = in.open(filename, skel::kMaxPoseFileBytes, true, d);
+    for (bool first = true; ok; first = false) {
+        std::string_view chunk;
+        ok = in.read(chunk, d);
+        if (ok && first) {
+            origin = skel::findPoseOrigin(chunk);  // The header is among the first lines.
+        }
+        if (!ok || chunk.empty()) {
+            break;
+        }
+        ok = parser.feed(chunk, d);
     }
-    return loadPoseFromText(text, filename, &d, warnings);
+    skel::Pose pose;
+    ok = ok && parser.finish(pose, d);
+    return applyLoadedPose(ok, pose, origin, name, d, warnings);
 }
 
 bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view name,
@@ -581,21 +597,35 @@ bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view nam
     if (warnings) {
         warnings->clear();
     }
+    skel::Pose pose;
+    const bool ok = skel::parsePose(text, name, poseJoints(), pose, d);
+    return applyLoadedPose(ok, pose, skel::findPoseOrigin(text), name, d, warnings);
+}
+
+std::vector<skel::PoseJoint> SkeletalModel::poseJoints() const {
     std::vector<skel::PoseJoint> joints;
     joints.reserve(m_joints.size());
     for (const Joint* j : m_joints) {
         joints.push_back({j->name, j->channels, j->endSite});
     }
+    return joints;
+}
+
+// A pose file parsed (or not): applied, with what its header says of the
+// skeleton it was saved for as a warning, or added to the error.
+bool SkeletalModel::applyLoadedPose(bool parsed, const skel::Pose& pose,
+                                    const skel::PoseOrigin& origin, std::string_view name,
+                                    skel::Diagnostic& d, std::vector<std::string>* warnings) {
     const auto counted = [](std::size_t n, const char* noun) {
         return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
     };
-    const skel::PoseOrigin origin = skel::findPoseOrigin(text);
     const std::string ours = skel::poseSkeletonName(m_source);
     const std::string recorded = "the pose was saved for " + origin.skeleton + " (" +
                                  counted(origin.jointCount, "joint") + ")";
-    skel::Pose pose;
-    if (!skel::parsePose(text, name, joints, pose, d)) {
-        if (origin.line > 0 && (origin.jointCount != m_joints.size() || origin.skeleton != ours)) {
+    const bool other =
+        origin.line > 0 && (origin.jointCount != m_joints.size() || origin.skeleton != ours);
+    if (!parsed) {
+        if (other) {
             d.message += "; " + recorded;
         }
         return false;
@@ -603,8 +633,7 @@ bool SkeletalModel::loadPoseFromText(std::string_view text, std::string_view nam
     if (!applyPose(pose, &d)) {
         return false;
     }
-    if (warnings && origin.line > 0 &&
-        (origin.jointCount != m_joints.size() || origin.skeleton != ours)) {
+    if (warnings && other) {
         warnings->push_back(std::string(name) + ":" + std::to_string(origin.line) +
                             ": warning: " + recorded + ", not for this skeleton, " + ours + " (" +
                             counted(m_joints.size(), "joint") + ")");

@@ -241,31 +241,14 @@ TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
 
 namespace {
 
-// Loads from a pipe that a writer fills with `start`, then with `more` for
-// ever (until the reader closes its end). Returns the bytes written before
-// the load returned; `d` gets the message.
+// Loads from a pipe filled with `start`, then `more` for ever; the bytes
+// written before the load returned. `d` gets the message, from "pipe".
 std::size_t loadFromEndlessPipe(const std::string& start, const std::string& more, Diagnostic& d) {
-    int ends[2];
-    EXPECT_EQ(::pipe(ends), 0);
-    const auto oldHandler = std::signal(SIGPIPE, SIG_IGN);
-    std::size_t written = 0;
-    std::thread writer([w = ends[1], &start, &more, &written] {
-        std::string block;
-        while (block.size() < 65536) {
-            block += more;
-        }
-        ssize_t n = ::write(w, start.data(), start.size());
-        for (; n > 0; n = ::write(w, block.data(), block.size())) {
-            written += static_cast<std::size_t>(n);
-        }
-        ::close(w);
-    });
-    const std::string path = "/dev/fd/" + std::to_string(ends[0]);
-    SkeletalModel m;
-    EXPECT_FALSE(m.loadSkeleton(path.c_str(), &d));
-    ::close(ends[0]);  // The writer's next write fails.
-    writer.join();
-    std::signal(SIGPIPE, oldHandler);
+    const std::size_t written =
+        skeltest::bytesWrittenToEndlessPipe(start, more, [&d](const std::string& path) {
+            SkeletalModel m;
+            EXPECT_FALSE(m.loadSkeleton(path.c_str(), &d));
+        });
     d.file = "pipe";
     return written;
 }

@@ -269,3 +269,66 @@ TEST(AtomicWrite, ReadOnlyPlaceIsAnErrorNamingTheTarget) {
     EXPECT_EQ(d.file, "/proc/version");
     EXPECT_NE(skeltest::readAll("/proc/version"), "x");
 }
+
+// A .pose file is parsed as it is read: an endless input whose first line is
+// bad is refused there (reading to the end would mean reading 64 MiB).
+TEST(PoseFile, ABadLineStopsTheReadingThere) {
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(skeltest::dataPath("human.skel").c_str()));
+    Diagnostic d;
+    const std::size_t written = skeltest::bytesWrittenToEndlessPipe(
+        "# pose\n3 0 zero 45\n", "1 0 0 0\n", [&](const std::string& path) {
+            EXPECT_FALSE(m.loadPose(path.c_str(), &d));
+            d.file = "pipe";
+        });
+    EXPECT_EQ(d.str(), "pipe:2: error: field 3 (angleY) 'zero' is not a number");
+    EXPECT_LT(written, std::size_t{1} << 20) << "read on after the bad line";
+    EXPECT_EQ(m.pose(), Pose{std::vector<glm::vec3>(13, glm::vec3(0.0f))});
+}
+
+// Fed in pieces cut anywhere, a pose text gives the pose and the message the
+// whole text gives: the data poses, and random damage to them.
+TEST(PoseFile, PiecesCutAnywhereParseAsTheWholeText) {
+    std::vector<std::string> texts;
+    for (const auto& entry : std::filesystem::directory_iterator(skeltest::dataPath("poses"))) {
+        texts.push_back(skeltest::readAll(entry.path().string()));
+    }
+    ASSERT_GE(texts.size(), 4u);
+    std::mt19937 rng(28);
+    const std::string junk = "x#-.\n\r \t9e\xEF\xBB\xBF";
+    for (std::size_t i = 0, n = texts.size(); i < n; ++i) {
+        for (int k = 0; k < 50; ++k) {
+            std::string t = texts[i];
+            for (int edits = 0; edits < 3 && !t.empty(); ++edits) {
+                const std::size_t at = rng() % t.size();
+                t[at] = junk[rng() % junk.size()];
+            }
+            texts.push_back(t);
+        }
+    }
+    std::vector<skel::PoseJoint> joints(13);
+    std::vector<std::string> names(13);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        names[j] = "joint" + std::to_string(j);
+        joints[j].name = names[j];
+    }
+    for (const std::string& text : texts) {
+        Pose whole;
+        Diagnostic wd;
+        const bool ok = skel::parsePose(text, "p.pose", joints, whole, wd);
+        for (const std::size_t size : {1, 2, 7, 64, 4096}) {
+            skel::PoseParser parser("p.pose", joints);
+            Diagnostic d;
+            bool fed = true;
+            for (std::size_t at = 0; fed && at < text.size(); at += size) {
+                fed = parser.feed(std::string_view(text).substr(at, size), d);
+            }
+            Pose pieces;
+            ASSERT_EQ(fed && parser.finish(pieces, d), ok) << size << ": " << text;
+            EXPECT_EQ(ok ? "" : d.str(), ok ? "" : wd.str()) << size;
+            if (ok) {
+                EXPECT_EQ(pieces, whole) << size;
+            }
+        }
+    }
+}

@@ -282,29 +282,14 @@ TEST(Loading, ABadLineStopsTheReadingThere) {
     // A writer that would go on for ever: a bad first line, then good lines
     // until the reader closes the pipe. Reading to the end would mean reading
     // to the 512 MiB limit.
-    int ends[2];
-    ASSERT_EQ(::pipe(ends), 0);
-    const auto oldHandler = std::signal(SIGPIPE, SIG_IGN);
-    std::size_t written = 0;
-    std::thread writer([w = ends[1], &written] {
-        const std::string bad = "0 0 garbage -1\n";
-        std::string good;
-        while (good.size() < 65536) {
-            good += "0.125 0.25 0.5 0\n";
-        }
-        ssize_t n = ::write(w, bad.data(), bad.size());
-        for (; n > 0; n = ::write(w, good.data(), good.size())) {
-            written += static_cast<std::size_t>(n);
-        }
-        ::close(w);
-    });
-    const std::string path = "/dev/fd/" + std::to_string(ends[0]);
-    SkeletalModel m;
     Diagnostic d;
-    EXPECT_FALSE(m.loadSkeleton(path.c_str(), &d));
-    ::close(ends[0]);  // The writer's next write fails.
-    writer.join();
-    std::signal(SIGPIPE, oldHandler);
+    std::string path;
+    const std::size_t written = skeltest::bytesWrittenToEndlessPipe(
+        "0 0 garbage -1\n", "0.125 0.25 0.5 0\n", [&](const std::string& p) {
+            path = p;
+            SkeletalModel m;
+            EXPECT_FALSE(m.loadSkeleton(p.c_str(), &d));
+        });
     EXPECT_EQ(d.str(), path + ":1: error: field 3 (tz) 'garbage' is not a number");
     EXPECT_LT(written, std::size_t{1} << 20) << "read on after the bad line";
 }

@@ -118,6 +118,31 @@ void checkSkelPieces(std::string_view text) {
                "in pieces of %zu: other records", size);
 }
 
+// PoseParser fed `text` in pieces says what parsePose says of the whole text.
+void checkPosePieces(std::string_view text) {
+    std::vector<std::string> names(13);
+    std::vector<skel::PoseJoint> joints(13);
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+        names[i] = "joint" + std::to_string(i);
+        joints[i].name = names[i];
+    }
+    skel::Pose whole;
+    skel::Diagnostic wholeDiag;
+    const bool ok = skel::parsePose(text, "fuzz.pose", joints, whole, wholeDiag);
+    const std::size_t size = text.empty() ? 1 : 1 + static_cast<unsigned char>(text.back()) % 64;
+    skel::PoseParser parser("fuzz.pose", joints);
+    skel::Pose pieces;
+    skel::Diagnostic diag;
+    bool fed = true;
+    for (std::size_t at = 0; fed && at < text.size(); at += size) {
+        fed = parser.feed(text.substr(at, size), diag);
+    }
+    FUZZ_CHECK((fed && parser.finish(pieces, diag)) == ok && diag.str() == wholeDiag.str(),
+               "pose in pieces of %zu: '%s', whole: '%s'", size, diag.str().c_str(),
+               wholeDiag.str().c_str());
+    FUZZ_CHECK(!ok || pieces == whole, "pose in pieces of %zu: another pose", size);
+}
+
 }  // namespace
 
 void checkSkelInput(const std::uint8_t* data, std::size_t size) {
@@ -159,6 +184,7 @@ void checkSkelInput(const std::uint8_t* data, std::size_t size) {
 
 void checkPoseInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    checkPosePieces(text);
     SkeletalModel model;
     FUZZ_CHECK(model.loadSkeletonFromText(skel::defaultSkeletonText(), "human.skel"), "default");
     model.setJointTransform(9, 0, 0, -40);
