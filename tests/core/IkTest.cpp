@@ -9,27 +9,18 @@
 #include <random>
 #include <sstream>
 
+#include "ModelLoad.h"
 #include "TestUtil.h"
 #include "skeleton/Bounds.h"
 #include "skeleton/SkeletalModel.h"
 
 using skel::IkResult;
 
+using skeltest::bvhPath;
+using skeltest::loadFile;
+using skeltest::loadText;
+
 namespace {
-
-std::string bvhPath(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
-
-void loadFile(SkeletalModel& model, const std::string& path) {
-    skel::Diagnostic d;
-    ASSERT_TRUE(model.loadSkeleton(path.c_str(), &d)) << d.str();
-}
-
-void loadText(SkeletalModel& model, const std::string& text) {
-    skel::Diagnostic d;
-    ASSERT_TRUE(model.loadSkeletonFromText(text, "test.skel", &d)) << d.str();
-}
 
 // The tolerance the viewer passes: 1e-4 of the figure's size (the rest box's
 // largest side).

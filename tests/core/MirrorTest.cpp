@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "ModelLoad.h"
 #include "TestUtil.h"
 #include "skeleton/Bounds.h"
 #include "skeleton/SkeletalModel.h"
@@ -15,21 +16,11 @@
 using skel::MirrorMode;
 using skel::Symmetry;
 
+using skeltest::bvhPath;
+using skeltest::loadFile;
+using skeltest::loadText;
+
 namespace {
-
-std::string bvhPath(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
-
-void loadFile(SkeletalModel& model, const std::string& path) {
-    skel::Diagnostic d;
-    ASSERT_TRUE(model.loadSkeleton(path.c_str(), &d)) << d.str();
-}
-
-void loadText(SkeletalModel& model, const std::string& text) {
-    skel::Diagnostic d;
-    ASSERT_TRUE(model.loadSkeletonFromText(text, "test.skel", &d)) << d.str();
-}
 
 float sizeOf(const SkeletalModel& model) {
     const glm::vec3 s = skel::restBounds(model).size();
