@@ -135,10 +135,14 @@ class ViewerE2E : public ::testing::Test {
     }
 
     // Waits for the pose prompt's question, then answers it.
+    // (It is looked for in all that was printed since the last answer: the
+    // panel's trace lines may follow it.)
     void answer(const std::string& question, const std::string& line) {
-        const std::size_t mark = viewer->output().size();
-        viewer->waitFor(question, mark > 200 ? mark - 200 : 0);
+        EXPECT_NE(viewer->waitFor(question, answered), std::string::npos)
+            << "no question '" << question << "' in:\n"
+            << viewer->output().substr(answered);
         viewer->write(line + "\n");
+        answered = viewer->output().size();
     }
 
     void expectMatches(const skel::Image& expected, const skel::Image& actual, const char* what) {
@@ -231,6 +235,7 @@ class ViewerE2E : public ::testing::Test {
 
     skeltest::Xvfb xvfb;
     std::unique_ptr<Viewer> viewer;
+    std::size_t answered = 0;  // Where the output was when the last answer was typed.
     std::string window;
 };
 

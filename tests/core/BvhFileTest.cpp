@@ -90,7 +90,7 @@ bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
 
 bool sameBits(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
     return a.size() == b.size() &&
-           std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)) == 0;
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec3)) == 0);
 }
 
 void expectSameRecords(const Parsed& a, const Parsed& b) {
