@@ -12,6 +12,8 @@ bash scripts/deps.sh >/dev/null
 three_dir=$(bash scripts/three.sh)
 cmake --preset bench >/dev/null
 cmake --build --preset bench -j"$(nproc)" >/dev/null
+# The viewer too, for its own frame (viewer_frame.sh); CI builds only the above.
+cmake --build --preset bench -j"$(nproc)" --target skeleton >/dev/null
 out=build/bench/results
 mkdir -p "$out"
 b=build/bench/bench

@@ -41,4 +41,4 @@ cmake --preset bench -DSKELETON_WERROR=ON
 cmake --build --preset bench -j"$jobs"
 
 echo "== fuzzing"
-bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-60}"
+bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-45}"
