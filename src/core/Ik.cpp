@@ -99,8 +99,12 @@ std::vector<int> defaultIkChain(const SkeletalModel& model, int joint) {
     return ikChain(model, joint, bones);
 }
 
-bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
-             float tolerance, IkResult& out, Diagnostic* diag) {
+namespace {
+
+// The chain and target solveIk takes: a path from parent to child of at
+// least two joints of the model, a finite target and tolerance.
+bool validateIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+                float tolerance, Diagnostic* diag) {
     const std::string file = model.sourceName();
     if (chain.size() < 2) {
         return fail(diag, file, 0,
@@ -124,7 +128,91 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     if (!std::isfinite(tolerance) || tolerance < 0.0f) {
         return fail(diag, file, 0, "IK tolerance must be finite and not negative");
     }
+    return true;
+}
 
+// One FABRIK pass over the points q (q[0] stays), the segments between them
+// `length` long: straight at an unreachable target, else from the target back
+// to the base and out again.
+void fabrikPass(std::vector<glm::vec3>& q, const std::vector<float>& length,
+                const glm::vec3& target) {
+    const std::size_t points = q.size();
+    const glm::vec3 base = q[0];
+    float reach = 0.0f;
+    for (const float l : length) {
+        reach += l;
+    }
+    const auto step = [](const glm::vec3& from, const glm::vec3& toward, const glm::vec3& fallback,
+                         float l) {
+        const glm::vec3 d = toward - from;
+        const float dl = glm::length(d);
+        return from + (dl > 0.0f ? d / dl : fallback) * l;
+    };
+    if (glm::length(target - base) >= reach) {
+        const glm::vec3 dir = glm::normalize(target - base);
+        for (std::size_t p = 0; p + 1 < points; ++p) {
+            q[p + 1] = q[p] + dir * length[p];
+        }
+        return;
+    }
+    const std::vector<glm::vec3> old = q;
+    q[points - 1] = target;
+    for (std::size_t p = points - 1; p-- > 0;) {
+        const glm::vec3 was = glm::normalize(old[p] - old[p + 1]);
+        q[p] = step(q[p + 1], q[p], was, length[p]);
+    }
+    q[0] = base;
+    for (std::size_t p = 0; p + 1 < points; ++p) {
+        const glm::vec3 was = glm::normalize(old[p + 1] - old[p]);
+        q[p + 1] = step(q[p], q[p + 1], was, length[p]);
+    }
+}
+
+// One damped least-squares step (the Jacobian of the end's
+// position in every turned joint's world rotation): FABRIK alone
+// crawls when the target is near the chain's full reach (a nearly
+// straight knee); this step's linearisation bends it at once.
+// Kept only when it brings the end nearer.
+void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
+                const std::vector<std::size_t>& turned, const glm::vec3& target) {
+    const std::size_t n = chain.size();
+    const glm::vec3 e = target - s.pos[n - 1];
+    glm::mat3 a(0.0f);
+    for (const std::size_t k : turned) {
+        const glm::vec3 r = s.pos[n - 1] - s.pos[k];
+        a += glm::dot(r, r) * glm::mat3(1.0f) - glm::outerProduct(r, r);
+    }
+    const float damping = glm::dot(e, e) + 1e-6f * (a[0][0] + a[1][1] + a[2][2]);
+    const std::vector<glm::vec3> before = s.angles;
+    const float errorBefore = glm::length(e);
+    const glm::vec3 y = glm::inverse(a + damping * glm::mat3(1.0f)) * e;
+    std::vector<glm::mat3> deltas;
+    for (const std::size_t k : turned) {
+        const glm::vec3 w = glm::cross(s.pos[n - 1] - s.pos[k], y);
+        const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
+        deltas.push_back(glm::transpose(parentRot) * rotationAbout(w) * parentRot);
+    }
+    for (std::size_t p = 0; p < turned.size(); ++p) {
+        const std::size_t k = turned[p];
+        const glm::mat3 local =
+            deltas[p] * rotationDegrees(model.joints()[chain[k]]->channels, s.angles[k]);
+        s.angles[k] =
+            nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
+    }
+    s.forward(model, chain, turned[0]);
+    if (!(glm::length(s.pos[n - 1] - target) < errorBefore)) {
+        s.angles = before;  // The linearisation overshot: keep FABRIK's pass.
+        s.forward(model, chain, turned[0]);
+    }
+}
+
+}  // namespace
+
+bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+             float tolerance, IkResult& out, Diagnostic* diag) {
+    if (!validateIk(model, chain, target, tolerance, diag)) {
+        return false;
+    }
     const std::size_t n = chain.size();
     ChainState s;
     s.angles.resize(n);
@@ -181,35 +269,7 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
         for (std::size_t p = 0; p < points; ++p) {
             q[p] = s.pos[chainIndex(p)];
         }
-        const glm::vec3 base = q[0];
-        float reach = 0.0f;
-        for (const float l : length) {
-            reach += l;
-        }
-        const auto step = [](const glm::vec3& from, const glm::vec3& toward,
-                             const glm::vec3& fallback, float l) {
-            const glm::vec3 d = toward - from;
-            const float dl = glm::length(d);
-            return from + (dl > 0.0f ? d / dl : fallback) * l;
-        };
-        if (glm::length(target - base) >= reach) {
-            const glm::vec3 dir = glm::normalize(target - base);
-            for (std::size_t p = 0; p + 1 < points; ++p) {
-                q[p + 1] = q[p] + dir * length[p];
-            }
-        } else {
-            const std::vector<glm::vec3> old = q;
-            q[points - 1] = target;
-            for (std::size_t p = points - 1; p-- > 0;) {
-                const glm::vec3 was = glm::normalize(old[p] - old[p + 1]);
-                q[p] = step(q[p + 1], q[p], was, length[p]);
-            }
-            q[0] = base;
-            for (std::size_t p = 0; p + 1 < points; ++p) {
-                const glm::vec3 was = glm::normalize(old[p + 1] - old[p]);
-                q[p + 1] = step(q[p], q[p + 1], was, length[p]);
-            }
-        }
+        fabrikPass(q, length, target);
         // Each turned joint, parents first, points at its next position from
         // where it really is now.
         for (std::size_t p = 0; p + 1 < points; ++p) {
@@ -222,40 +282,7 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
             }
             turn(k, turnBetween(now, want));
         }
-        // Then one damped least-squares step (the Jacobian of the end's
-        // position in every turned joint's world rotation): FABRIK alone
-        // crawls when the target is near the chain's full reach (a nearly
-        // straight knee); this step's linearisation bends it at once.
-        {
-            const glm::vec3 e = target - s.pos[n - 1];
-            glm::mat3 a(0.0f);
-            for (const std::size_t k : turned) {
-                const glm::vec3 r = s.pos[n - 1] - s.pos[k];
-                a += glm::dot(r, r) * glm::mat3(1.0f) - glm::outerProduct(r, r);
-            }
-            const float damping = glm::dot(e, e) + 1e-6f * (a[0][0] + a[1][1] + a[2][2]);
-            const std::vector<glm::vec3> before = s.angles;
-            const float errorBefore = glm::length(e);
-            const glm::vec3 y = glm::inverse(a + damping * glm::mat3(1.0f)) * e;
-            std::vector<glm::mat3> deltas;
-            for (const std::size_t k : turned) {
-                const glm::vec3 w = glm::cross(s.pos[n - 1] - s.pos[k], y);
-                const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
-                deltas.push_back(glm::transpose(parentRot) * rotationAbout(w) * parentRot);
-            }
-            for (std::size_t p = 0; p < turned.size(); ++p) {
-                const std::size_t k = turned[p];
-                const glm::mat3 local =
-                    deltas[p] * rotationDegrees(model.joints()[chain[k]]->channels, s.angles[k]);
-                s.angles[k] =
-                    nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
-            }
-            s.forward(model, chain, turned[0]);
-            if (!(glm::length(s.pos[n - 1] - target) < errorBefore)) {
-                s.angles = before;  // The linearisation overshot: keep FABRIK's pass.
-                s.forward(model, chain, turned[0]);
-            }
-        }
+        dampedStep(s, model, chain, turned, target);  // Then one damped least-squares step.
         ++iterations;
         error = glm::length(s.pos[n - 1] - target);
         if (!(error < bestError - tolerance * 1e-3f)) {

@@ -151,9 +151,8 @@ void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* ma
                              std::size_t count, GLint highlightLocation, int highlight) {
     const GLsizei perInstance = mesh ? mesh->indexCount : 4;
     // A driver may take draws faster than it carries them out, and keep each
-    // waiting one's work (llvmpipe: its binned triangles, about 75 MB a run
-    // of spheres). So each run waits until the one before it is drawn: one
-    // is drawn while the next is queued.
+    // waiting one's work (llvmpipe: its binned triangles). So each run waits
+    // until the one before it is drawn: one is drawn while the next is queued.
     GLsync previous = nullptr;
     for (std::size_t first = 0; first < count; first += kInstancesPerDraw) {
         const std::size_t n = std::min(kInstancesPerDraw, count - first);

@@ -12,7 +12,7 @@
 // Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call
 // (one call each for a figure), and each call waits until the one before it
 // is drawn: however large the model, the driver holds the work of a few calls
-// (llvmpipe would otherwise queue a whole 10^6-joint frame's, 1.1 GB).
+// instead of a whole frame's (bench/NOTES.md has the measurements).
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
