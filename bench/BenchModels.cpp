@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <initializer_list>
 
-#include "skeleton/Channels.h"
+#include "skeleton/model/Channels.h"
 
 namespace skelbench {
 

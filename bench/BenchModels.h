@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "skeleton/Clip.h"
-#include "skeleton/SkelData.h"
+#include "skeleton/formats/SkelData.h"
+#include "skeleton/model/Clip.h"
 
 namespace skelbench {
 

@@ -38,9 +38,9 @@
 #include <vector>
 
 #include "Stats.h"
-#include "skeleton/BvhFile.h"
-#include "skeleton/Files.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/Files.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace {
 

@@ -24,7 +24,7 @@
 #include "render/Mesh.h"
 #include "render/RenderTarget.h"
 #include "render/Shader.h"
-#include "skeleton/DefaultSkeleton.h"
+#include "skeleton/formats/DefaultSkeleton.h"
 
 namespace {
 

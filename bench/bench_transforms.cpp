@@ -27,7 +27,7 @@
 #include "BenchModels.h"
 #include "Stats.h"
 #include "Textbook.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "TestUtil.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skeltest {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "skeleton/Bounds.h"
+#include "skeleton/model/Bounds.h"
 
 namespace skel::app {
 

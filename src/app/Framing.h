@@ -7,7 +7,7 @@
 
 #include "render/Camera.h"
 #include "render/Lines.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel::app {
 

@@ -9,7 +9,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "skeleton/Channels.h"
+#include "skeleton/model/Channels.h"
 
 namespace skel::app {
 

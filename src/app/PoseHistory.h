@@ -13,7 +13,7 @@
 #include <deque>
 #include <optional>
 
-#include "skeleton/Pose.h"
+#include "skeleton/formats/Pose.h"
 
 namespace skel::app {
 

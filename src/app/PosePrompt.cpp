@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "skeleton/Pose.h"
-#include "skeleton/SkeletalModel.h"
-#include "skeleton/TextScan.h"
+#include "skeleton/formats/Pose.h"
+#include "skeleton/formats/TextScan.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel::app {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "skeleton/BvhFile.h"
-#include "skeleton/Export.h"
-#include "skeleton/Files.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/Export.h"
+#include "skeleton/formats/Files.h"
 
 namespace skel::app {
 

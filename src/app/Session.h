@@ -16,8 +16,8 @@
 
 #include "app/Player.h"
 #include "app/PoseHistory.h"
-#include "skeleton/Mirror.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Mirror.h"
 
 namespace skel::app {
 

@@ -42,10 +42,10 @@
 #include "render/Lines.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
-#include "skeleton/Bounds.h"
-#include "skeleton/DefaultSkeleton.h"
-#include "skeleton/Ik.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/formats/DefaultSkeleton.h"
+#include "skeleton/model/Bounds.h"
+#include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Ik.h"
 
 namespace {
 

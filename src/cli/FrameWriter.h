@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "image/Image.h"
-#include "skeleton/Diagnostic.h"
+#include "skeleton/formats/Diagnostic.h"
 
 namespace skel::cli {
 

@@ -11,7 +11,7 @@
 
 #include <cstdio>
 
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel::cli {
 

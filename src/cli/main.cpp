@@ -23,13 +23,13 @@
 #include "cli/Options.h"
 #include "headless/OffscreenRender.h"
 #include "image/Image.h"
-#include "skeleton/Bounds.h"
-#include "skeleton/BvhFile.h"
-#include "skeleton/DefaultSkeleton.h"
-#include "skeleton/Export.h"
-#include "skeleton/Files.h"
-#include "skeleton/Mirror.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/DefaultSkeleton.h"
+#include "skeleton/formats/Export.h"
+#include "skeleton/formats/Files.h"
+#include "skeleton/model/Bounds.h"
+#include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Mirror.h"
 
 namespace {
 

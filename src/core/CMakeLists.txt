@@ -1,5 +1,8 @@
-# skeleton_core: parsing, the joint tree, the matrix stack, transforms, poses.
-# Pure C++ and GLM: no OpenGL, no window.
+# skeleton_core: the pure core, in three rooms (no OpenGL, no window):
+#   formats/  text scanning, .skel, BVH, .pose, export records, file I/O policy
+#   model/    Joint, SkeletalModel, MatrixStack, channels, clips, bounds
+#   posing/   IK, mirror
+# Pure C++ and GLM.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
 add_custom_command(
@@ -10,19 +13,19 @@ add_custom_command(
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
 add_library(skeleton_core STATIC
-    Bounds.cpp
-    BvhFile.cpp
-    Channels.cpp
-    Diagnostic.cpp
-    Export.cpp
-    Files.cpp
-    Ik.cpp
-    MatrixStack.cpp
-    Mirror.cpp
-    Pose.cpp
-    SkelFile.cpp
-    SkeletalModel.cpp
-    TextScan.cpp
+    formats/BvhFile.cpp
+    formats/Diagnostic.cpp
+    formats/Export.cpp
+    formats/Files.cpp
+    formats/Pose.cpp
+    formats/SkelFile.cpp
+    formats/TextScan.cpp
+    model/Bounds.cpp
+    model/Channels.cpp
+    model/MatrixStack.cpp
+    model/SkeletalModel.cpp
+    posing/Ik.cpp
+    posing/Mirror.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -9,7 +9,7 @@
 #include "image/Image.h"
 #include "render/Camera.h"
 #include "render/Renderer.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel::headless {
 

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <memory>
 
-#include "skeleton/Files.h"
-#include "skeleton/Pose.h"
-#include "skeleton/SkelFile.h"
+#include "skeleton/formats/Files.h"
+#include "skeleton/formats/Pose.h"
+#include "skeleton/formats/SkelFile.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "skeleton/Diagnostic.h"
+#include "skeleton/formats/Diagnostic.h"
 
 namespace skel {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "skeleton/Pose.h"
+#include "skeleton/formats/Pose.h"
 
 namespace skel::render {
 

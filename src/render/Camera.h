@@ -8,8 +8,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "skeleton/Bounds.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/Bounds.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel::render {
 

@@ -8,7 +8,7 @@
 
 #include "render/GlCheck.h"
 #include "render/Mesh.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skel {
 std::string_view shader_bone_vert();

@@ -5,7 +5,7 @@
 
 #include "TestUtil.h"
 #include "app/Framing.h"
-#include "skeleton/Bounds.h"
+#include "skeleton/model/Bounds.h"
 
 using skel::app::FitTo;
 using skel::app::Framing;

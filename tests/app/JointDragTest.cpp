@@ -7,7 +7,7 @@
 
 #include <glm/gtc/constants.hpp>
 #include "TestUtil.h"
-#include "skeleton/Pose.h"
+#include "skeleton/formats/Pose.h"
 
 using skel::app::sweptAngle;
 using skel::app::twistJoint;

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "TestUtil.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 using skel::app::PickInput;
 using skel::app::pickJoint;

@@ -4,7 +4,7 @@
 #include "app/PosePrompt.h"
 
 #include "TestUtil.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 using skel::app::PosePrompt;
 

@@ -12,7 +12,7 @@
 #include "app/Panel.h"
 #include "app/Picking.h"
 #include "headless/OffscreenRender.h"
-#include "skeleton/Mirror.h"
+#include "skeleton/posing/Mirror.h"
 
 using namespace std::chrono_literals;
 using skeltest::Viewer;

@@ -11,7 +11,7 @@
 #include "CliRun.h"
 #include "ImageCompare.h"
 #include "TestUtil.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <string_view>
 
-#include "skeleton/BvhFile.h"
-#include "skeleton/DefaultSkeleton.h"
-#include "skeleton/Export.h"
-#include "skeleton/SkelFile.h"
-#include "skeleton/SkeletalModel.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/DefaultSkeleton.h"
+#include "skeleton/formats/Export.h"
+#include "skeleton/formats/SkelFile.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace skelfuzz {
 

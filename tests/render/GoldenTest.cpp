@@ -10,8 +10,8 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
-#include "skeleton/BvhFile.h"
-#include "skeleton/Export.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/Export.h"
 
 using namespace skel;
 

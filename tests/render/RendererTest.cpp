@@ -11,7 +11,7 @@
 #include "headless/OffscreenRender.h"
 #include "render/Mesh.h"
 #include "render/Shader.h"
-#include "skeleton/DefaultSkeleton.h"
+#include "skeleton/formats/DefaultSkeleton.h"
 
 using namespace skel;
 using render::Style;

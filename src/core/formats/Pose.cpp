@@ -1,0 +1,296 @@
+#include "skeleton/formats/Pose.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <glm/gtc/constants.hpp>
+#include <system_error>
+
+#include "skeleton/formats/Files.h"
+#include "skeleton/formats/TextScan.h"
+
+namespace skel {
+
+using text::NumberError;
+
+glm::mat3 eulerXYZDegrees(const glm::vec3& degrees) {
+    const glm::vec3 r = degrees * (glm::pi<float>() / 180.0f);
+    const float cx = std::cos(r.x), sx = std::sin(r.x);
+    const float cy = std::cos(r.y), sy = std::sin(r.y);
+    const float cz = std::cos(r.z), sz = std::sin(r.z);
+    // Columns of Rz * Ry * Rx (GLM matrices are column-major).
+    return glm::mat3(glm::vec3(cz * cy, sz * cy, -sy),
+                     glm::vec3(cz * sy * sx - sz * cx, sz * sy * sx + cz * cx, cy * sx),
+                     glm::vec3(cz * sy * cx + sz * sx, sz * sy * cx - cz * sx, cy * cx));
+}
+
+glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
+    // Column 0 of Rz*Ry*Rx is (cz*cy, sz*cy, -sy); row 2 is (-sy, cy*sx, cy*cx).
+    const float cy = std::hypot(r[1][2], r[2][2]);
+    const float y = std::atan2(-r[0][2], cy);
+    float x, z;
+    if (cy > 1e-6f) {
+        x = std::atan2(r[1][2], r[2][2]);
+        z = std::atan2(r[0][1], r[0][0]);
+    } else {
+        // cy = 0: only x - z (or x + z) is determined; put it all in z.
+        x = 0.0f;
+        z = std::atan2(-r[1][0], r[1][1]);
+    }
+    return glm::vec3(x, y, z) * (180.0f / glm::pi<float>());
+}
+
+namespace {
+
+// "1 joint", "3 joints".
+std::string counted(std::size_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// The joint a .pose line names in fields [0, count - 3): an index, or a name.
+// Returns the joint's index, or -1 after filling diag.
+int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joints,
+              std::vector<std::pair<std::string_view, int>>& byName, const std::string& file,
+              Diagnostic& diag) {
+    const int line = scan.lineNumber();
+    const std::size_t words = scan.fieldCount() - 3;
+    int index = 0;
+    const NumberError je = text::parseInt(scan.field(0), index);
+    if (je == NumberError::kNone || je == NumberError::kIntOutOfRange ||
+        je == NumberError::kNotAnInteger) {
+        if (words != 1) {
+            fail(&diag, file, line,
+                 "expected 4 fields 'joint angleX angleY angleZ', found " +
+                     std::to_string(scan.fieldCount()));
+            return -1;
+        }
+        if (je != NumberError::kNone) {
+            fail(&diag, file, line,
+                 "field 1 (joint) " + text::quoteField(scan.field(0)) + " " + text::describe(je));
+            return -1;
+        }
+        if (index < 0 || static_cast<std::size_t>(index) >= joints.size()) {
+            fail(&diag, file, line,
+                 "joint index " + std::to_string(index) + " is out of range: the skeleton has " +
+                     counted(joints.size(), "joint") + " (0.." +
+                     std::to_string(static_cast<long>(joints.size()) - 1) + ")");
+            return -1;
+        }
+        return index;
+    }
+    if (words > text::LineScanner::kMaxFields - 3) {
+        fail(&diag, file, line,
+             "expected 'joint angleX angleY angleZ' with a joint name of at most " +
+                 std::to_string(text::LineScanner::kMaxFields - 3) + " words, found " +
+                 std::to_string(scan.fieldCount()) + " fields");
+        return -1;
+    }
+    std::string name(scan.field(0));
+    for (std::size_t k = 1; k < words; ++k) {
+        name += ' ';
+        name += scan.field(k);
+    }
+    if (byName.empty()) {  // The first name in the file: sort the skeleton's once.
+        for (std::size_t i = 0; i < joints.size(); ++i) {
+            byName.emplace_back(joints[i].name, static_cast<int>(i));
+        }
+        std::sort(byName.begin(), byName.end());
+    }
+    const auto hit =
+        std::lower_bound(byName.begin(), byName.end(), std::make_pair(std::string_view(name), -1));
+    if (hit == byName.end() || hit->first != name) {
+        fail(&diag, file, line,
+             "joint " + text::quoteField(name) + " is not a joint of the skeleton (" +
+                 counted(joints.size(), "joint") + "; a line may also name one by index)");
+        return -1;
+    }
+    if (hit + 1 != byName.end() && (hit + 1)->first == name) {
+        fail(&diag, file, line,
+             "joint name " + text::quoteField(name) + " is not unique: joints " +
+                 std::to_string(hit->second) + " and " + std::to_string((hit + 1)->second) +
+                 " have it; name the joint by index");
+        return -1;
+    }
+    return hit->second;
+}
+
+}  // namespace
+
+bool parsePose(std::string_view text, std::string_view fileName,
+               const std::vector<PoseJoint>& joints, Pose& out, Diagnostic& diag) {
+    PoseParser parser(fileName, joints);
+    return parser.feed(text, diag) && parser.finish(out, diag);
+}
+
+PoseParser::PoseParser(std::string_view fileName, const std::vector<PoseJoint>& joints)
+    : m_file(fileName), m_joints(joints), m_lines(fileName, 4096) {
+    m_pose.angles.assign(joints.size(), glm::vec3(0.0f));
+}
+
+bool PoseParser::feed(std::string_view piece, Diagnostic& diag) {
+    return m_lines.feed(
+        piece, [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+        diag);
+}
+
+bool PoseParser::finish(Pose& out, Diagnostic& diag) {
+    if (!m_lines.finish(
+            [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
+            diag)) {
+        return false;
+    }
+    out = std::move(m_pose);
+    return true;
+}
+
+bool PoseParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
+    const std::string& file = m_file;
+    const int line = scan.lineNumber();
+    if (scan.fieldCount() < 4) {
+        return fail(&diag, file, line,
+                    "expected 4 fields 'joint angleX angleY angleZ', found " +
+                        std::to_string(scan.fieldCount()));
+    }
+    const int joint = poseJoint(scan, m_joints, m_byName, file, diag);
+    if (joint < 0) {
+        return false;
+    }
+    static const char* const kNames[] = {"angleX", "angleY", "angleZ"};
+    static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
+    const std::size_t first = scan.fieldCount() - 3;
+    glm::vec3 angles;
+    for (int k = 0; k < 3; ++k) {
+        const std::string_view field = scan.field(first + static_cast<std::size_t>(k));
+        const NumberError e = text::parseFloat(field, angles[k]);
+        if (e != NumberError::kNone) {
+            return fail(&diag, file, line,
+                        "field " + std::to_string(first + static_cast<std::size_t>(k) + 1) + " (" +
+                            kNames[k] + ") " + text::quoteField(field) + " " + text::describe(e));
+        }
+        const PoseJoint& j = m_joints[joint];
+        if (angles[k] != 0.0f && !j.channels.has(kAxes[k])) {
+            return fail(&diag, file, line,
+                        "joint " + std::to_string(joint) + " (" + std::string(j.name) + ") " +
+                            (j.endSite ? std::string("is an End Site, which cannot turn")
+                                       : std::string("has no ") + channelName(kAxes[k]) +
+                                             " channel, so " + kNames[k] + " must be 0"));
+        }
+    }
+    m_pose.angles[joint] = angles;
+    return true;
+}
+
+bool parsePose(std::string_view text, std::string_view fileName, std::size_t jointCount, Pose& out,
+               Diagnostic& diag) {
+    std::vector<std::string> names(jointCount);
+    std::vector<PoseJoint> joints(jointCount);
+    for (std::size_t i = 0; i < jointCount; ++i) {
+        names[i] = "joint" + std::to_string(i);
+        joints[i].name = names[i];
+    }
+    return parsePose(text, fileName, joints, out, diag);
+}
+
+std::string shortestFloat(float value) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, value);
+    return std::string(buf, res.ptr);
+}
+
+std::string poseSkeletonName(std::string_view source) {
+    const std::size_t slash = source.find_last_of('/');
+    std::string name(slash == std::string_view::npos ? source : source.substr(slash + 1));
+    for (char& c : name) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            c = '?';  // A newline would end the comment.
+        }
+    }
+    return name;
+}
+
+std::string poseHeader(std::string_view source, std::size_t jointCount) {
+    return "# pose for " + poseSkeletonName(source) + " (" + counted(jointCount, "joint") + ")\n";
+}
+
+namespace {
+
+// "# pose for NAME (N joints)" (or "1 joint"), trailing blanks trimmed.
+bool readHeader(std::string_view line, PoseOrigin& out) {
+    const std::string_view kStart = "# pose for ";
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) {
+        line.remove_suffix(1);
+    }
+    if (line.substr(0, kStart.size()) != kStart || line.empty() || line.back() != ')') {
+        return false;
+    }
+    const std::size_t open = line.rfind(" (");
+    if (open == std::string_view::npos || open < kStart.size()) {
+        return false;
+    }
+    std::string_view count = line.substr(open + 2, line.size() - open - 3);
+    const std::size_t space = count.find(' ');
+    if (space == std::string_view::npos) {
+        return false;
+    }
+    const std::string_view noun = count.substr(space + 1);
+    count = count.substr(0, space);
+    std::size_t n = 0;
+    const auto res = std::from_chars(count.data(), count.data() + count.size(), n);
+    if (res.ec != std::errc() || res.ptr != count.data() + count.size() ||
+        noun != (n == 1 ? "joint" : "joints")) {
+        return false;
+    }
+    out.skeleton = std::string(line.substr(kStart.size(), open - kStart.size()));
+    out.jointCount = n;
+    return true;
+}
+
+}  // namespace
+
+PoseOrigin findPoseOrigin(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+        text.remove_prefix(3);
+    }
+    int number = 0;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        std::string_view line = text.substr(0, end);
+        text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+        ++number;
+        const std::size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string_view::npos) {
+            continue;
+        }
+        if (line[first] != '#') {
+            break;  // A joint line: the header comes before them.
+        }
+        PoseOrigin origin;
+        if (readHeader(line.substr(first), origin)) {
+            origin.line = number;
+            return origin;
+        }
+    }
+    return {};
+}
+
+std::string formatPose(const Pose& pose, std::string_view skeleton,
+                       const std::vector<std::string>* names) {
+    std::string s = skeleton.empty() ? std::string() : poseHeader(skeleton, pose.angles.size());
+    s += "# joint angleX angleY angleZ (degrees, composed in each joint's channel order; "
+         ".skel joints: R = Rz * Ry * Rx)\n";
+    for (std::size_t i = 0; i < pose.angles.size(); ++i) {
+        const glm::vec3& a = pose.angles[i];
+        s += std::to_string(i) + ' ' + shortestFloat(a.x) + ' ' + shortestFloat(a.y) + ' ' +
+             shortestFloat(a.z);
+        if (names && i < names->size() && !(*names)[i].empty()) {
+            s += "  # " + (*names)[i];
+        }
+        s += '\n';
+    }
+    return s;
+}
+
+}  // namespace skel

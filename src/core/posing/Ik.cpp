@@ -1,0 +1,311 @@
+#include "skeleton/posing/Ik.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <limits>
+#include <string>
+
+#include "skeleton/model/SkeletalModel.h"
+
+namespace skel {
+
+namespace {
+
+bool validJoint(const SkeletalModel& model, int joint) {
+    return joint >= 0 && static_cast<std::size_t>(joint) < model.jointCount();
+}
+
+std::size_t childCount(const SkeletalModel& model, int joint) {
+    return model.joints()[joint]->children.size();
+}
+
+// The least rotation taking direction `from` to direction `to` (neither
+// zero); about a perpendicular axis when they are opposite.
+glm::mat3 turnBetween(const glm::vec3& from, const glm::vec3& to) {
+    const glm::vec3 u = glm::normalize(from);
+    const glm::vec3 v = glm::normalize(to);
+    const float c = glm::dot(u, v);
+    glm::vec3 k = glm::cross(u, v);
+    if (c < -1.0f + 1e-6f) {
+        // A half turn about any axis perpendicular to u.
+        glm::vec3 p = std::abs(u.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        p = glm::normalize(glm::cross(u, p));
+        return 2.0f * glm::outerProduct(p, p) - glm::mat3(1.0f);
+    }
+    // Rodrigues with k = u x v: R = I + [k] + [k]^2 / (1 + c).
+    const glm::mat3 kx(0, k.z, -k.y, -k.z, 0, k.x, k.y, -k.x, 0);
+    return glm::mat3(1.0f) + kx + (kx * kx) * (1.0f / (1.0f + c));
+}
+
+// The rotation by |w| radians about w.
+glm::mat3 rotationAbout(const glm::vec3& w) {
+    const float t = glm::length(w);
+    if (t <= 0.0f) {
+        return glm::mat3(1.0f);
+    }
+    const glm::vec3 k = w / t;
+    const glm::mat3 kx(0, k.z, -k.y, -k.z, 0, k.x, k.y, -k.x, 0);
+    return glm::mat3(1.0f) + std::sin(t) * kx + (1.0f - std::cos(t)) * (kx * kx);
+}
+
+// The chain's joints' world rotations and positions from the current angles:
+// pos[k] and rot[k] of chain[k]; the root's parent frame is fixed.
+struct ChainState {
+    std::vector<glm::vec3> angles;       // Channel values, by chain position.
+    std::vector<glm::vec3> translation;  // Local translations (rest + position channels).
+    std::vector<glm::mat3> rot;
+    std::vector<glm::vec3> pos;
+    glm::mat3 baseRot{1.0f};  // The chain root's parent's world rotation.
+
+    // Recomputes from chain position `from` down.
+    void forward(const SkeletalModel& model, const std::vector<int>& chain, std::size_t from) {
+        for (std::size_t k = from; k < chain.size(); ++k) {
+            const glm::mat3 parentRot = k == 0 ? baseRot : rot[k - 1];
+            if (k > 0) {
+                pos[k] = pos[k - 1] + rot[k - 1] * translation[k];
+            }
+            rot[k] = parentRot * rotationDegrees(model.joints()[chain[k]]->channels, angles[k]);
+        }
+    }
+};
+
+}  // namespace
+
+std::vector<int> ikChain(const SkeletalModel& model, int joint, int bones) {
+    if (!validJoint(model, joint) || joint == model.rootIndex()) {
+        return {};
+    }
+    bones = std::clamp(bones, 1, model.depth(joint));
+    std::vector<int> chain;
+    for (int j = joint, k = 0; k <= bones; ++k, j = model.parent(j)) {
+        chain.push_back(j);
+    }
+    std::reverse(chain.begin(), chain.end());
+    return chain;
+}
+
+std::vector<int> defaultIkChain(const SkeletalModel& model, int joint) {
+    if (!validJoint(model, joint) || joint == model.rootIndex()) {
+        return {};
+    }
+    int bones = 1;
+    for (int top = model.parent(joint);
+         top != model.rootIndex() && childCount(model, model.parent(top)) == 1;
+         top = model.parent(top)) {
+        ++bones;
+    }
+    return ikChain(model, joint, bones);
+}
+
+namespace {
+
+// The chain and target solveIk takes: a path from parent to child of at
+// least two joints of the model, a finite target and tolerance.
+bool validateIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+                float tolerance, Diagnostic* diag) {
+    const std::string file = model.sourceName();
+    if (chain.size() < 2) {
+        return fail(diag, file, 0,
+                    "IK chain needs at least two joints, has " + std::to_string(chain.size()));
+    }
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+        if (!validJoint(model, chain[k])) {
+            return fail(
+                diag, file, 0,
+                "IK chain joint " + std::to_string(chain[k]) + " is not a joint of the model");
+        }
+        if (k > 0 && model.parent(chain[k]) != chain[k - 1]) {
+            return fail(diag, file, 0,
+                        "IK chain is not a path: joint " + std::to_string(chain[k]) +
+                            "'s parent is not joint " + std::to_string(chain[k - 1]));
+        }
+    }
+    if (!std::isfinite(target.x) || !std::isfinite(target.y) || !std::isfinite(target.z)) {
+        return fail(diag, file, 0, "IK target is not finite");
+    }
+    if (!std::isfinite(tolerance) || tolerance < 0.0f) {
+        return fail(diag, file, 0, "IK tolerance must be finite and not negative");
+    }
+    return true;
+}
+
+// One FABRIK pass over the points q (q[0] stays), the segments between them
+// `length` long: straight at an unreachable target, else from the target back
+// to the base and out again.
+void fabrikPass(std::vector<glm::vec3>& q, const std::vector<float>& length,
+                const glm::vec3& target) {
+    const std::size_t points = q.size();
+    const glm::vec3 base = q[0];
+    float reach = 0.0f;
+    for (const float l : length) {
+        reach += l;
+    }
+    const auto step = [](const glm::vec3& from, const glm::vec3& toward, const glm::vec3& fallback,
+                         float l) {
+        const glm::vec3 d = toward - from;
+        const float dl = glm::length(d);
+        return from + (dl > 0.0f ? d / dl : fallback) * l;
+    };
+    if (glm::length(target - base) >= reach) {
+        const glm::vec3 dir = glm::normalize(target - base);
+        for (std::size_t p = 0; p + 1 < points; ++p) {
+            q[p + 1] = q[p] + dir * length[p];
+        }
+        return;
+    }
+    const std::vector<glm::vec3> old = q;
+    q[points - 1] = target;
+    for (std::size_t p = points - 1; p-- > 0;) {
+        const glm::vec3 was = glm::normalize(old[p] - old[p + 1]);
+        q[p] = step(q[p + 1], q[p], was, length[p]);
+    }
+    q[0] = base;
+    for (std::size_t p = 0; p + 1 < points; ++p) {
+        const glm::vec3 was = glm::normalize(old[p + 1] - old[p]);
+        q[p + 1] = step(q[p], q[p + 1], was, length[p]);
+    }
+}
+
+// One damped least-squares step (the Jacobian of the end's
+// position in every turned joint's world rotation): FABRIK alone
+// crawls when the target is near the chain's full reach (a nearly
+// straight knee); this step's linearisation bends it at once.
+// Kept only when it brings the end nearer.
+void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
+                const std::vector<std::size_t>& turned, const glm::vec3& target) {
+    const std::size_t n = chain.size();
+    const glm::vec3 e = target - s.pos[n - 1];
+    glm::mat3 a(0.0f);
+    for (const std::size_t k : turned) {
+        const glm::vec3 r = s.pos[n - 1] - s.pos[k];
+        a += glm::dot(r, r) * glm::mat3(1.0f) - glm::outerProduct(r, r);
+    }
+    const float damping = glm::dot(e, e) + 1e-6f * (a[0][0] + a[1][1] + a[2][2]);
+    const std::vector<glm::vec3> before = s.angles;
+    const float errorBefore = glm::length(e);
+    const glm::vec3 y = glm::inverse(a + damping * glm::mat3(1.0f)) * e;
+    std::vector<glm::mat3> deltas;
+    for (const std::size_t k : turned) {
+        const glm::vec3 w = glm::cross(s.pos[n - 1] - s.pos[k], y);
+        const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
+        deltas.push_back(glm::transpose(parentRot) * rotationAbout(w) * parentRot);
+    }
+    for (std::size_t p = 0; p < turned.size(); ++p) {
+        const std::size_t k = turned[p];
+        const glm::mat3 local =
+            deltas[p] * rotationDegrees(model.joints()[chain[k]]->channels, s.angles[k]);
+        s.angles[k] =
+            nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
+    }
+    s.forward(model, chain, turned[0]);
+    if (!(glm::length(s.pos[n - 1] - target) < errorBefore)) {
+        s.angles = before;  // The linearisation overshot: keep FABRIK's pass.
+        s.forward(model, chain, turned[0]);
+    }
+}
+
+}  // namespace
+
+bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+             float tolerance, IkResult& out, Diagnostic* diag) {
+    if (!validateIk(model, chain, target, tolerance, diag)) {
+        return false;
+    }
+    const std::size_t n = chain.size();
+    ChainState s;
+    s.angles.resize(n);
+    s.translation.resize(n);
+    s.rot.resize(n);
+    s.pos.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        s.angles[k] = model.jointAngles(chain[k]);
+        s.translation[k] = glm::vec3(model.joints()[chain[k]]->transform[3]);
+    }
+    const int rootParent = model.parent(chain[0]);
+    if (rootParent >= 0) {
+        s.baseRot = glm::mat3(model.jointMatList[rootParent]);
+    }
+    s.pos[0] = glm::vec3(model.jointMatList[chain[0]][3]);
+    s.forward(model, chain, 0);
+
+    // The joints turned (chain positions), then the end: FABRIK's points. The
+    // joints between two of them are carried rigidly.
+    // Turning a joint above one that branches would move the other branch.
+    std::size_t first = 0;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        if (model.joints()[chain[k]]->children.size() > 1) {
+            first = k + 1;
+        }
+    }
+    std::vector<std::size_t> turned;
+    for (std::size_t k = first; k + 1 < n; ++k) {
+        if (model.joints()[chain[k]]->channels.hasRotation()) {
+            turned.push_back(k);
+        }
+    }
+    const std::size_t points = turned.size() + 1;
+    const auto chainIndex = [&](std::size_t p) { return p < turned.size() ? turned[p] : n - 1; };
+    std::vector<float> length(points > 0 ? points - 1 : 0);
+    for (std::size_t p = 0; p + 1 < points; ++p) {
+        length[p] = glm::length(s.pos[chainIndex(p + 1)] - s.pos[chainIndex(p)]);
+    }
+
+    float error = glm::length(s.pos[n - 1] - target);
+    std::vector<glm::vec3> best = s.angles;
+    float bestError = error;
+    int iterations = 0;
+    std::vector<glm::vec3> q(points);
+    // Turns chain joint k by `delta` (world), as its own channels can.
+    const auto turn = [&](std::size_t k, const glm::mat3& delta) {
+        const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
+        const glm::mat3 local = glm::transpose(parentRot) * delta * s.rot[k];
+        s.angles[k] =
+            nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
+        s.forward(model, chain, k);
+    };
+    while (turned.size() > 0 && bestError > tolerance && iterations < kMaxIkIterations) {
+        for (std::size_t p = 0; p < points; ++p) {
+            q[p] = s.pos[chainIndex(p)];
+        }
+        fabrikPass(q, length, target);
+        // Each turned joint, parents first, points at its next position from
+        // where it really is now.
+        for (std::size_t p = 0; p + 1 < points; ++p) {
+            const std::size_t k = turned[p];
+            const std::size_t next = chainIndex(p + 1);
+            const glm::vec3 now = s.pos[next] - s.pos[k];
+            const glm::vec3 want = q[p + 1] - s.pos[k];
+            if (glm::length(now) <= 0.0f || glm::length(want) <= 0.0f) {
+                continue;
+            }
+            turn(k, turnBetween(now, want));
+        }
+        dampedStep(s, model, chain, turned, target);  // Then one damped least-squares step.
+        ++iterations;
+        error = glm::length(s.pos[n - 1] - target);
+        if (!(error < bestError - tolerance * 1e-3f)) {
+            if (error < bestError) {
+                best = s.angles;
+                bestError = error;
+            }
+            break;  // No longer nearer: straight at an unreachable target, or stuck.
+        }
+        best = s.angles;
+        bestError = error;
+    }
+
+    IkResult result;
+    result.pose = model.pose();
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        result.pose.angles[chain[k]] = best[k];
+    }
+    result.reached = bestError <= tolerance;
+    result.iterations = iterations;
+    result.error = bestError;
+    out = std::move(result);
+    return true;
+}
+
+}  // namespace skel
