@@ -22,6 +22,7 @@ add_library(skeleton_core STATIC
     formats/TextScan.cpp
     model/Bounds.cpp
     model/Channels.cpp
+    model/JointNames.cpp
     model/MatrixStack.cpp
     model/SkeletalModel.cpp
     posing/Ik.cpp

@@ -1,3 +1,4 @@
+skeleton_test(test_joint_names model/JointNamesTest.cpp LIBS skeleton::core)
 skeleton_test(test_matrix_stack model/MatrixStackTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file formats/SkelFileTest.cpp LIBS skeleton::core)
 skeleton_test(test_pose formats/PoseTest.cpp LIBS skeleton::core)

@@ -7,7 +7,9 @@
 // terminals can jump to.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace skel {
 
@@ -25,5 +27,9 @@ struct Diagnostic {
 // `return fail(diag, file, line, "...")`.
 bool fail(Diagnostic* diag, std::string file, int line, std::string message);
 bool fail(Diagnostic* diag, std::string file, int line, int column, std::string message);
+
+// "1 joint", "3 joints": n and the noun, plural when n != 1 (`plural` when
+// given, the noun plus "s" otherwise). The one plural rule of every message.
+std::string counted(std::size_t n, std::string_view noun, std::string_view plural = {});
 
 }  // namespace skel

@@ -21,6 +21,7 @@
 #include "skeleton/formats/Diagnostic.h"
 #include "skeleton/formats/TextScan.h"
 #include "skeleton/model/Channels.h"
+#include "skeleton/model/JointNames.h"
 
 namespace skel {
 
@@ -81,7 +82,7 @@ class PoseParser {
     const std::vector<PoseJoint>& m_joints;
     text::LineFeed m_lines;
     Pose m_pose;
-    std::vector<std::pair<std::string_view, int>> m_byName;  // Sorted, made at the first name.
+    JointNames m_byName;  // Made at the first name.
 };
 
 // .pose text for `pose`, one line per joint, numbers in the shortest form that

@@ -29,4 +29,12 @@ bool fail(Diagnostic* diag, std::string file, int line, int column, std::string 
     return false;
 }
 
+std::string counted(std::size_t n, std::string_view noun, std::string_view plural) {
+    std::string s = std::to_string(n) + ' ';
+    if (n == 1) {
+        return s.append(noun);
+    }
+    return plural.empty() ? s.append(noun).append("s") : s.append(plural);
+}
+
 }  // namespace skel

@@ -45,16 +45,10 @@ glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
 
 namespace {
 
-// "1 joint", "3 joints".
-std::string counted(std::size_t n, const char* noun) {
-    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 // The joint a .pose line names in fields [0, count - 3): an index, or a name.
 // Returns the joint's index, or -1 after filling diag.
 int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joints,
-              std::vector<std::pair<std::string_view, int>>& byName, const std::string& file,
-              Diagnostic& diag) {
+              JointNames& byName, const std::string& file, Diagnostic& diag) {
     const int line = scan.lineNumber();
     const std::size_t words = scan.fieldCount() - 3;
     int index = 0;
@@ -93,28 +87,29 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
         name += ' ';
         name += scan.field(k);
     }
-    if (byName.empty()) {  // The first name in the file: sort the skeleton's once.
-        for (std::size_t i = 0; i < joints.size(); ++i) {
-            byName.emplace_back(joints[i].name, static_cast<int>(i));
+    if (byName.size() != joints.size()) {  // The first name in the file: sort the skeleton's once.
+        std::vector<std::string_view> names;
+        names.reserve(joints.size());
+        for (const PoseJoint& j : joints) {
+            names.push_back(j.name);
         }
-        std::sort(byName.begin(), byName.end());
+        byName = JointNames(std::move(names));
     }
-    const auto hit =
-        std::lower_bound(byName.begin(), byName.end(), std::make_pair(std::string_view(name), -1));
-    if (hit == byName.end() || hit->first != name) {
+    const NameMatch hit = byName.find(name);
+    if (!hit.found()) {
         fail(&diag, file, line,
              "joint " + text::quoteField(name) + " is not a joint of the skeleton (" +
                  counted(joints.size(), "joint") + "; a line may also name one by index)");
         return -1;
     }
-    if (hit + 1 != byName.end() && (hit + 1)->first == name) {
+    if (!hit.unique()) {
         fail(&diag, file, line,
              "joint name " + text::quoteField(name) + " is not unique: joints " +
-                 std::to_string(hit->second) + " and " + std::to_string((hit + 1)->second) +
+                 std::to_string(hit.first) + " and " + std::to_string(hit.second) +
                  " have it; name the joint by index");
         return -1;
     }
-    return hit->second;
+    return hit.first;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Files.h"
 #include "skeleton/formats/SkelFile.h"
+#include "skeleton/model/JointNames.h"
 
 namespace skel {
 
@@ -481,16 +482,13 @@ std::size_t SkeletalModel::boneOf(int joint) const {
 }
 
 int SkeletalModel::findJoint(std::string_view name) const {
-    int found = -1;
-    for (const Joint* j : m_joints) {
-        if (j->name == name) {
-            if (found >= 0) {
-                return -2;
-            }
-            found = j->index;
-        }
+    std::vector<std::string_view> names;
+    names.reserve(m_joints.size());
+    for (const Joint* joint : m_joints) {
+        names.push_back(joint->name);
     }
-    return found;
+    const skel::NameMatch match = skel::JointNames(std::move(names)).find(name);
+    return match.found() && !match.unique() ? -2 : match.first;
 }
 
 bool SkeletalModel::setJointTransform(int jointIndex, float angleX, float angleY, float angleZ,
@@ -616,12 +614,9 @@ std::vector<skel::PoseJoint> SkeletalModel::poseJoints() const {
 bool SkeletalModel::applyLoadedPose(bool parsed, const skel::Pose& pose,
                                     const skel::PoseOrigin& origin, std::string_view name,
                                     skel::Diagnostic& d, std::vector<std::string>* warnings) {
-    const auto counted = [](std::size_t n, const char* noun) {
-        return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-    };
     const std::string ours = skel::poseSkeletonName(m_source);
     const std::string recorded = "the pose was saved for " + origin.skeleton + " (" +
-                                 counted(origin.jointCount, "joint") + ")";
+                                 skel::counted(origin.jointCount, "joint") + ")";
     const bool other =
         origin.line > 0 && (origin.jointCount != m_joints.size() || origin.skeleton != ours);
     if (!parsed) {
@@ -636,7 +631,7 @@ bool SkeletalModel::applyLoadedPose(bool parsed, const skel::Pose& pose,
     if (warnings && other) {
         warnings->push_back(std::string(name) + ":" + std::to_string(origin.line) +
                             ": warning: " + recorded + ", not for this skeleton, " + ours + " (" +
-                            counted(m_joints.size(), "joint") + ")");
+                            skel::counted(m_joints.size(), "joint") + ")");
     }
     return true;
 }
