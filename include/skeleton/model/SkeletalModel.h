@@ -153,7 +153,7 @@ class SkeletalModel {
     const std::string& jointName(int joint) const { return m_joints[joint]->name; }
     glm::vec3 jointAngles(int joint) const { return m_angles[joint]; }
     // The joint called `name`: its index, -1 when none is, -2 when several are.
-    // O(n log n) a call; for many names keep a skel::JointNames of jointNames().
+    // O(n log n) a call; for many names keep a skel::JointNames of the names.
     int findJoint(std::string_view name) const;
     // The joint at the child end of bone k, and the bone ending at a
     // non-root joint (boneOf(boneChild(k)) == k).
