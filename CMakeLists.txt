@@ -27,7 +27,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 
-# One target per room (see readme: core -> render -> front ends).
+# One target per room (docs/architecture.md: core -> render -> front ends).
 add_subdirectory(src/core)
 add_subdirectory(src/render)
 add_subdirectory(src/image)

@@ -24,7 +24,7 @@ using skeltest::Viewer;
 // 11 in this process's end-of-run check, after every test in it had passed;
 // over 300 runs here did not reproduce it. What the harness runs
 // in-process (the headless renderer, image compares) is leak-checked by its
-// own test binaries. README, "Reliability", says the same.
+// own test binaries. docs/testing.md, "Sanitizers", points here.
 extern "C" int __lsan_is_turned_off() {
     return 1;
 }
