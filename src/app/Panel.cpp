@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/Help.h"
+#include "skeleton/formats/Diagnostic.h"
 
 namespace skel::app {
 
@@ -47,8 +48,12 @@ std::string stem(const std::string& path) {
     return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
-const char* plural(std::size_t n, const char* one, const char* many) {
-    return n == 1 ? one : many;
+// A button, greyed out and inert unless `enabled`; true when pressed.
+bool buttonIf(bool enabled, const char* label) {
+    ImGui::BeginDisabled(!enabled);
+    const bool pressed = ImGui::Button(label);
+    ImGui::EndDisabled();
+    return pressed;
 }
 
 }  // namespace
@@ -347,8 +352,8 @@ void Panel::jointTree(Session& session, const Joint* joint, int depth) {
     }
     if (ImGui::IsItemHovered()) {
         const std::size_t n = joint->children.size();
-        ImGui::SetTooltip("%s\ndepth %d, %zu %s%s", jointLabel(m, index).c_str(), depth, n,
-                          plural(n, "child", "children"),
+        ImGui::SetTooltip("%s\ndepth %d, %s%s", jointLabel(m, index).c_str(), depth,
+                          counted(n, "child", "children").c_str(),
                           joint->endSite ? "\nEnd Site: cannot turn" : "");
     }
     if (selected && m_revealed != index) {
@@ -372,16 +377,16 @@ void Panel::jointTree(Session& session, const Joint* joint, int depth) {
     }
 }
 
-PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& area,
-                          const std::string& waiting) {
-    PanelActions actions;
+// Keeps the panel's own state in step with the session: a new model's
+// motion path, and the selection's ancestors to open when it changed
+// outside the tree.
+void Panel::follow(const Session& session) {
     const SkeletalModel& m = session.model();
     if (session.loads() != m_loads) {
         m_loads = session.loads();
         m_motionPath = stem(m.sourceName()) + "-edited.bvh";
         m_revealed = -1;
     }
-    // Open the selection's ancestors when it changed outside the tree.
     m_reveal.clear();
     if (session.selected() >= 0 && session.selected() != m_revealed) {
         for (int j = m.parent(session.selected()); j >= 0; j = m.parent(j)) {
@@ -389,14 +394,11 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         }
         std::sort(m_reveal.begin(), m_reveal.end());
     }
+}
 
-    ImGui::SetNextWindowPos(ImVec2(area.origin.x, area.origin.y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(area.size.x, area.size.y), ImGuiCond_Always);
-    ImGui::Begin("Skeleton", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
-                     ImGuiWindowFlags_NoBringToFrontOnFocus);
-
+// The file's name and size, what the terminal waits for and the last message.
+void Panel::header(const Session& session, const std::string& waiting) {
+    const SkeletalModel& m = session.model();
     ImGui::TextWrapped("%s", m.sourceName().c_str());
     ImGui::TextDisabled("%zu joints, %zu bones, depth %d   h: help", m.jointCount(), m.boneCount(),
                         m.maxDepth());
@@ -416,43 +418,71 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         }
         trace("message");
     }
+}
+
+void Panel::poseSection(Session& session, ViewOptions& options) {
+    jointEditor(session);
+    if (ImGui::Button("Reset all")) {
+        session.resetAll();
+    }
+    trace("reset-all");
+    ImGui::SameLine();
+    if (buttonIf(session.history().undoSteps() > 0, "Undo")) {
+        session.undo();
+    }
+    trace("undo");
+    ImGui::SameLine();
+    if (buttonIf(session.history().redoSteps() > 0, "Redo")) {
+        session.redo();
+    }
+    trace("redo");
+    ImGui::SetNextItemWidth(-1.0f);
+    ImGui::InputText("##pose-path", &m_posePath);
+    trace("pose-path");
+    if (ImGui::Button("Load pose")) {
+        session.openPose(m_posePath);
+    }
+    trace("load-pose");
+    ImGui::SameLine();
+    if (ImGui::Button("Save pose")) {
+        session.savePose(m_posePath);
+    }
+    trace("save-pose");
+    handSection(session, options);
+}
+
+void Panel::treeSection(Session& session) {
+    // At least a few rows, however full the panel above is; deep trees
+    // scroll sideways instead of leaving the panel.
+    const float rows = ImGui::GetTextLineHeightWithSpacing();
+    const float height = std::max(ImGui::GetContentRegionAvail().y - rows * 0.5f, rows * 8.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_IndentSpacing, 12.0f);
+    if (ImGui::BeginChild("tree", ImVec2(0, height), true, ImGuiWindowFlags_HorizontalScrollbar)) {
+        if (session.model().rootJoint()) {
+            jointTree(session, session.model().rootJoint(), 0);
+        }
+    }
+    ImGui::EndChild();
+    ImGui::PopStyleVar();
+}
+
+PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& area,
+                          const std::string& waiting) {
+    PanelActions actions;
+    follow(session);
+    ImGui::SetNextWindowPos(ImVec2(area.origin.x, area.origin.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(area.size.x, area.size.y), ImGuiCond_Always);
+    ImGui::Begin("Skeleton", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    header(session, waiting);
     if (session.player().hasClip() &&
         ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
         motionSection(session, options);
     }
     if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
-        jointEditor(session);
-        if (ImGui::Button("Reset all")) {
-            session.resetAll();
-        }
-        trace("reset-all");
-        ImGui::SameLine();
-        ImGui::BeginDisabled(session.history().undoSteps() == 0);
-        if (ImGui::Button("Undo")) {
-            session.undo();
-        }
-        trace("undo");
-        ImGui::EndDisabled();
-        ImGui::SameLine();
-        ImGui::BeginDisabled(session.history().redoSteps() == 0);
-        if (ImGui::Button("Redo")) {
-            session.redo();
-        }
-        trace("redo");
-        ImGui::EndDisabled();
-        ImGui::SetNextItemWidth(-1.0f);
-        ImGui::InputText("##pose-path", &m_posePath);
-        trace("pose-path");
-        if (ImGui::Button("Load pose")) {
-            session.openPose(m_posePath);
-        }
-        trace("load-pose");
-        ImGui::SameLine();
-        if (ImGui::Button("Save pose")) {
-            session.savePose(m_posePath);
-        }
-        trace("save-pose");
-        handSection(session, options);
+        poseSection(session, options);
     }
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
         fileSection(session);
@@ -461,19 +491,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         viewSection(options, actions, session.player().hasClip());
     }
     if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) {
-        // At least a few rows, however full the panel above is; deep trees
-        // scroll sideways instead of leaving the panel.
-        const float rows = ImGui::GetTextLineHeightWithSpacing();
-        const float height = std::max(ImGui::GetContentRegionAvail().y - rows * 0.5f, rows * 8.0f);
-        ImGui::PushStyleVar(ImGuiStyleVar_IndentSpacing, 12.0f);
-        if (ImGui::BeginChild("tree", ImVec2(0, height), true,
-                              ImGuiWindowFlags_HorizontalScrollbar)) {
-            if (m.rootJoint()) {
-                jointTree(session, m.rootJoint(), 0);
-            }
-        }
-        ImGui::EndChild();
-        ImGui::PopStyleVar();
+        treeSection(session);
     }
     ImGui::End();
     session.showFrame();  // The timeline or an undo may have moved the clip.

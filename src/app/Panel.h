@@ -63,6 +63,10 @@ class Panel {
                              const std::vector<int>& ikChain);
 
   private:
+    void follow(const Session& session);
+    void header(const Session& session, const std::string& waiting);
+    void poseSection(Session& session, ViewOptions& options);
+    void treeSection(Session& session);
     void fileSection(Session& session);
     void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);

@@ -27,7 +27,6 @@ class PoseHistory {
     // A continuous change: `current` at its start, then at its end.
     void begin(const Pose& current, int frame = -1);
     void end(const Pose& current);
-    bool editing() const { return m_pending.has_value(); }
 
     // Steps back (or forward) from `current`; false when there is none.
     bool undo(Pose& current);

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "skeleton/formats/Diagnostic.h"
 #include "skeleton/formats/Pose.h"
 #include "skeleton/formats/TextScan.h"
+#include "skeleton/model/JointNames.h"
 #include "skeleton/model/SkeletalModel.h"
 
 namespace skel::app {
@@ -36,11 +38,6 @@ std::vector<std::string_view> tokens(std::string_view line) {
     return out;
 }
 
-// "1 value", "5 values".
-std::string counted(std::size_t n, const char* noun) {
-    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 std::string range(std::size_t jointCount) {
     return "0.." + std::to_string(jointCount - 1);
 }
@@ -57,9 +54,9 @@ float wrapDegrees(float degrees) {
     return r == 0.0f ? 0.0f : r;  // No -0.
 }
 
-std::vector<PosePrompt::Joint> promptJoints(const SkeletalModel& model) {
+std::vector<PosePrompt::JointInfo> promptJoints(const SkeletalModel& model) {
     static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
-    std::vector<PosePrompt::Joint> joints(model.jointCount());
+    std::vector<PosePrompt::JointInfo> joints(model.jointCount());
     for (std::size_t i = 0; i < joints.size(); ++i) {
         const ::Joint& j = *model.joints()[i];
         joints[i].name = j.name;
@@ -72,7 +69,7 @@ std::vector<PosePrompt::Joint> promptJoints(const SkeletalModel& model) {
     return joints;
 }
 
-std::string PosePrompt::start(std::vector<Joint> joints) {
+std::string PosePrompt::start(std::vector<JointInfo> joints) {
     if (active()) {
         if (m_reminded) {
             return "";
@@ -93,7 +90,7 @@ std::string PosePrompt::start(std::vector<Joint> joints) {
 }
 
 std::string PosePrompt::start(std::size_t jointCount) {
-    std::vector<Joint> joints(jointCount);
+    std::vector<JointInfo> joints(jointCount);
     for (std::size_t i = 0; i < jointCount; ++i) {
         joints[i].name = "joint" + std::to_string(i);
     }
@@ -125,7 +122,7 @@ std::string PosePrompt::question() const {
         return "Enter a joint index (" + range(m_joints.size()) +
                ") or name, optionally followed by angles X Y Z in degrees: ";
     }
-    const Joint& j = m_joints[static_cast<std::size_t>(m_joint)];
+    const JointInfo& j = m_joints[static_cast<std::size_t>(m_joint)];
     const std::string name = j.name == "joint" + std::to_string(m_joint) ? "" : j.name + "; ";
     return "Enter " + wanted() + " in degrees for joint " + std::to_string(m_joint) + " (" + name +
            "now " + shortestFloat(j.angles.x) + " " + shortestFloat(j.angles.y) + " " +
@@ -149,6 +146,40 @@ PosePrompt::Reply PosePrompt::fail(const std::string& why) {
     return {why + "; nothing changed. Press 'c' in the window to try again.\n", std::nullopt};
 }
 
+// Resolves a joint name through the core's lookup; false with `why` when
+// no joint or more than one has it.
+bool PosePrompt::findByName(std::string_view token, int& joint, std::string& why) const {
+    std::vector<std::string_view> names;
+    names.reserve(m_joints.size());
+    for (const JointInfo& j : m_joints) {
+        names.emplace_back(j.name);
+    }
+    const NameMatch match = JointNames(std::move(names)).find(token);
+    if (match.unique()) {
+        joint = match.first;
+        return true;
+    }
+    if (match.found()) {
+        why = "joint name " + text::quoteField(token) + " is not unique: joints " +
+              std::to_string(match.first) + " and " + std::to_string(match.second) +
+              " have it; give the index";
+        return false;
+    }
+    why = "no joint is named " + text::quoteField(token) + " (give an index " +
+          range(m_joints.size()) + " or a name, e.g. " + text::quoteField(m_joints[0].name);
+    for (std::size_t i = 0; i < m_joints.size(); ++i) {
+        const std::string& name = m_joints[i].name;
+        if (name.size() > token.size() && name.compare(0, token.size(), token) == 0 &&
+            name[token.size()] == ' ') {
+            why += "; a name with spaces, such as " + text::quoteField(name) +
+                   ", is given by its index " + std::to_string(i);
+            break;
+        }
+    }
+    why += ")";
+    return false;
+}
+
 // Resolves the joint token (an index, or else a name); false with `why`.
 bool PosePrompt::setJoint(std::string_view token, std::string& why) {
     const std::size_t n = m_joints.size();
@@ -163,41 +194,10 @@ bool PosePrompt::setJoint(std::string_view token, std::string& why) {
             why = "joint index " + std::to_string(joint) + " is out of range (" + range(n) + ")";
             return false;
         }
-    } else {
-        int second = -1;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (m_joints[i].name != token) {
-                continue;
-            }
-            if (joint >= 0) {
-                second = static_cast<int>(i);
-                break;
-            }
-            joint = static_cast<int>(i);
-        }
-        if (second >= 0) {
-            why = "joint name " + text::quoteField(token) + " is not unique: joints " +
-                  std::to_string(joint) + " and " + std::to_string(second) +
-                  " have it; give the index";
-            return false;
-        }
-        if (joint < 0) {
-            why = "no joint is named " + text::quoteField(token) + " (give an index " + range(n) +
-                  " or a name, e.g. " + text::quoteField(m_joints[0].name);
-            for (std::size_t i = 0; i < n; ++i) {
-                const std::string& name = m_joints[i].name;
-                if (name.size() > token.size() && name.compare(0, token.size(), token) == 0 &&
-                    name[token.size()] == ' ') {
-                    why += "; a name with spaces, such as " + text::quoteField(name) +
-                           ", is given by its index " + std::to_string(i);
-                    break;
-                }
-            }
-            why += ")";
-            return false;
-        }
+    } else if (!findByName(token, joint, why)) {
+        return false;
     }
-    const Joint& j = m_joints[static_cast<std::size_t>(joint)];
+    const JointInfo& j = m_joints[static_cast<std::size_t>(joint)];
     if (!j.axes[0] && !j.axes[1] && !j.axes[2]) {
         why = label(joint) +
               (j.endSite ? " is an End Site, which cannot turn" : " has no rotation channels");
@@ -229,7 +229,7 @@ std::optional<PosePrompt::Reply> PosePrompt::take(std::string_view token) {
 }
 
 PosePrompt::Reply PosePrompt::finish() {
-    const Joint& j = m_joints[static_cast<std::size_t>(m_joint)];
+    const JointInfo& j = m_joints[static_cast<std::size_t>(m_joint)];
     glm::vec3 angles(0.0f);
     std::string wraps;
     for (int k = 0; k < 3; ++k) {
@@ -269,7 +269,7 @@ PosePrompt::Reply PosePrompt::answer(std::string_view line) {
     for (std::size_t i = 0; i < words.size(); ++i) {
         if (m_step == Step::kAngles && m_angleCount == 3) {
             return fail("expected a joint and three angles X Y Z; got " +
-                        counted(m_tokens + words.size() - i, "value"));
+                        skel::counted(m_tokens + words.size() - i, "value"));
         }
         if (std::optional<Reply> ended = take(words[i])) {
             return *ended;

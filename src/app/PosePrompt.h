@@ -42,7 +42,7 @@ namespace skel::app {
 class PosePrompt {
   public:
     // What the dialogue knows of one joint of the skeleton (index i = joint i).
-    struct Joint {
+    struct JointInfo {
         std::string name;                   // Its name; a .skel joint's is joint0, joint1...
         bool axes[3] = {true, true, true};  // It has an X, Y, Z rotation channel.
         bool endSite = false;               // A BVH End Site (it has no channels).
@@ -59,7 +59,7 @@ class PosePrompt {
 
     // Starts the dialogue for a skeleton of these joints and returns the
     // question; while one is active, see the top of this file.
-    std::string start(std::vector<Joint> joints);
+    std::string start(std::vector<JointInfo> joints);
     // The same for joint0..joint(n-1), each with three axes, at rest.
     std::string start(std::size_t jointCount);
     Reply answer(std::string_view line);
@@ -78,12 +78,13 @@ class PosePrompt {
     // Takes one token; returns a reply when the dialogue ended with it.
     std::optional<Reply> take(std::string_view token);
     bool setJoint(std::string_view token, std::string& why);
+    bool findByName(std::string_view token, int& joint, std::string& why) const;
     std::string label(int joint) const;
     std::string question() const;
     std::string wanted() const;
 
     Step m_step = Step::kIdle;
-    std::vector<Joint> m_joints;
+    std::vector<JointInfo> m_joints;
     int m_joint = -1;
     int m_angleCount = 0;      // Angles taken so far for m_joint.
     std::size_t m_tokens = 0;  // Tokens taken in this dialogue.
@@ -93,7 +94,7 @@ class PosePrompt {
 
 // The dialogue's view of `model`'s joints: names, rotation axes, End Sites
 // and current angles.
-std::vector<PosePrompt::Joint> promptJoints(const SkeletalModel& model);
+std::vector<PosePrompt::JointInfo> promptJoints(const SkeletalModel& model);
 
 // `degrees` wrapped into (-180, 180]: 180 stays, -180 becomes 180, 1000 -80.
 float wrapDegrees(float degrees);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/Diagnostic.h"
 #include "skeleton/formats/Export.h"
 #include "skeleton/formats/Files.h"
 
@@ -18,6 +19,19 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 Pose restPose(std::size_t joints) {
     return Pose{std::vector<glm::vec3>(joints, glm::vec3(0.0f))};
+}
+
+// What a mirror did, for the message.
+const char* mirrorDone(MirrorMode mode) {
+    switch (mode) {
+        case MirrorMode::kLeftToRight:
+            return "Mirrored the left side onto the right";
+        case MirrorMode::kRightToLeft:
+            return "Mirrored the right side onto the left";
+        case MirrorMode::kFlip:
+            return "Swapped the two sides";
+    }
+    return "Mirrored";
 }
 
 }  // namespace
@@ -159,8 +173,8 @@ bool Session::saveMotion(const std::string& path) {
         return failWith(d);
     }
     m_unsaved = false;
-    tell("Saved the motion (" + std::to_string(clip.frameCount) +
-             (clip.frameCount == 1 ? " frame" : " frames") + ") to " + path + ".",
+    tell("Saved the motion (" + counted(static_cast<std::size_t>(clip.frameCount), "frame") +
+             ") to " + path + ".",
          false);
     return true;
 }
@@ -235,10 +249,7 @@ bool Session::mirror(MirrorMode mode) {
         return false;
     }
     m_history.record(before, m_model.pose(), editFrame());
-    static const char* const kDone[] = {"Mirrored the left side onto the right",
-                                        "Mirrored the right side onto the left",
-                                        "Swapped the two sides"};
-    tell(std::string(kDone[static_cast<int>(mode)]) + " (" + m_symmetry.describe() + ").", false);
+    tell(std::string(mirrorDone(mode)) + " (" + m_symmetry.describe() + ").", false);
     return true;
 }
 

@@ -40,7 +40,6 @@ class ViewControls {
 
     Drag dragging() const { return m_drag; }
     const render::ViewState& view() const { return m_view; }
-    void setView(const render::ViewState& view) { m_view = view; }
 
   private:
     render::ViewState m_view;

@@ -21,8 +21,8 @@ PosePrompt::Reply feed(PosePrompt& p, const std::vector<const char*>& lines) {
 
 // A BVH-like skeleton: Hips turns about all three axes, Chest only about z,
 // Head is shared by two joints, and an End Site.
-std::vector<PosePrompt::Joint> figure() {
-    std::vector<PosePrompt::Joint> j(5);
+std::vector<PosePrompt::JointInfo> figure() {
+    std::vector<PosePrompt::JointInfo> j(5);
     j[0].name = "Hips";
     j[0].angles = glm::vec3(1, 2, 3);
     j[1].name = "Chest";
@@ -126,7 +126,7 @@ TEST(PosePrompt, AnEmptyAnswerCancels) {
 
 TEST(PosePrompt, ShowsTheJointsAnglesNow) {
     PosePrompt p;
-    std::vector<PosePrompt::Joint> joints(5);
+    std::vector<PosePrompt::JointInfo> joints(5);
     joints[1].name = "joint1";
     joints[1].angles = glm::vec3(10, -2.5f, 0);
     p.start(joints);
@@ -184,7 +184,7 @@ TEST(PosePrompt, JointsThatCannotTurnAreRefusedAtOnce) {
               "in the window to try again.\n");
     EXPECT_FALSE(p.active());
 
-    std::vector<PosePrompt::Joint> joints = figure();
+    std::vector<PosePrompt::JointInfo> joints = figure();
     joints[4].endSite = false;
     p.start(joints);
     EXPECT_NE(p.answer("4 0 0 0").text.find("joint 4 (Left Hand) has no rotation channels"),
@@ -313,7 +313,7 @@ TEST(PosePrompt, TakesTheModelsJoints) {
                                "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 10 20 30 40\n",
                                "t.bvh", &d))
         << d.str();
-    const std::vector<PosePrompt::Joint> joints = skel::app::promptJoints(m);
+    const std::vector<PosePrompt::JointInfo> joints = skel::app::promptJoints(m);
     ASSERT_EQ(joints.size(), 3u);
     EXPECT_EQ(joints[0].name, "Hips");
     EXPECT_EQ(joints[0].angles, glm::vec3(20, 30, 10));
