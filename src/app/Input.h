@@ -1,0 +1,173 @@
+// Input: what the mouse and the keys do in the viewer's window, as one state
+// machine with no window, GL or Dear ImGui in it. The GLFW callbacks
+// translate their codes into these enums, say what the window knows at that
+// moment (a Context), and carry out the Command that comes back; the machine
+// keeps what lasts between events: the cursor, which drag is on, whether a
+// press may still become a click, and whether the window asks before
+// quitting.
+//
+// Keys, in the order they are decided:
+//   - only presses count, and repeats of Left / Right (held: keep stepping);
+//     none while Dear ImGui wants the keyboard (a text field is focused);
+//   - while the quit question is open: Enter quits, Esc stays, nothing else;
+//   - with Ctrl: Z undo, Shift+Z or Y redo, M swap sides, nothing else;
+//   - with a clip: Space play / pause, Left / Right one frame (Shift: ten),
+//     Home / End the first / last frame;
+//   - Esc closes the help when it is shown, else quits (asking first when
+//     there are unsaved changes); 'c' starts the terminal's prompt (or says
+//     that the terminal is closed); 'p' prints the pose (beside a waiting
+//     prompt, on a line of its own); s r g f m 0 h Shift+H as Help.h lists.
+//   A key does the same whether or not a drag is on.
+// The left button (other buttons do nothing):
+//   - a press over the panel, or while the quit question is open, is ignored;
+//   - Alt, or the panel's IK drag without Ctrl or Shift, on a joint that has
+//     a chain above it: an IK drag; Alt anywhere else: nothing;
+//   - Ctrl with a joint selected: a twist of that joint;
+//   - else Shift: pan; else rotate, which is a click (select what is under
+//     the cursor) when it is released within kClickSlop of where it began.
+// Motion moves the drag that is on, or else hovers (off the panel). Scroll
+// lengthens or shortens an IK drag's chain, or else zooms (off the panel).
+#pragma once
+
+#include <glm/vec2.hpp>
+
+namespace skel::app {
+
+enum class Key {
+    kOther,
+    kEscape,
+    kEnter,
+    kSpace,
+    kLeft,
+    kRight,
+    kHome,
+    kEnd,
+    k0,
+    kC,
+    kF,
+    kG,
+    kH,
+    kM,
+    kP,
+    kR,
+    kS,
+    kY,
+    kZ,
+};
+enum class KeyEvent { kPress, kRepeat, kRelease };
+struct Mods {
+    bool shift = false;
+    bool ctrl = false;
+    bool alt = false;
+};
+
+// The drag the left button is making.
+enum class Gesture { kNone, kRotate, kPan, kTwist, kIk };
+
+// What the window is to do about an event.
+enum class Action {
+    kNone,
+    // The window.
+    kQuit,     // Close it now.
+    kAskQuit,  // Unsaved changes: ask in the window first (the machine now waits).
+    kStay,     // The question was answered with Esc.
+    kToggleHelp,
+    kCloseHelp,
+    kTogglePanel,
+    kScreenshot,
+    kResetView,
+    kFrame,
+    kToggleGround,
+    kStartPrompt,
+    kPromptUnavailable,  // 'c' with standard input closed.
+    kPrintPose,
+    kPrintPoseBesidePrompt,  // 'p' while the prompt waits on its line.
+    // The pose.
+    kUndo,
+    kRedo,
+    kMirrorLeftToRight,
+    kMirrorRightToLeft,
+    kMirrorFlip,
+    kResetPose,
+    // The clip.
+    kTogglePlay,
+    kStep,  // By `amount` frames.
+    kFirstFrame,
+    kLastFrame,
+    // The mouse.
+    kStartIk,
+    kStartTwist,
+    kStartRotate,
+    kStartPan,
+    kEndIk,
+    kEndTwist,
+    kEndView,
+    kClick,  // Select what is under the cursor, and end the rotate drag.
+    kMoveIk,
+    kMoveTwist,
+    kMoveView,
+    kHover,          // The cursor moved over the view with no drag on.
+    kLeaveView,      // ... or over the panel.
+    kZoom,           // By `amount` scroll steps.
+    kResizeIkChain,  // One bone more (`amount` 1), fewer (-1) or as many (0).
+};
+
+struct Command {
+    Action action = Action::kNone;
+    double amount = 0.0;
+};
+
+// What the window knows when a key comes.
+struct KeyContext {
+    bool uiWantsKeyboard = false;
+    bool unsaved = false;
+    bool helpShown = false;
+    bool hasClip = false;
+    bool promptWaiting = false;
+    bool terminalEnded = false;
+};
+
+// What the window knows when the left button goes down.
+struct PressContext {
+    bool overUi = false;        // The cursor is over the panel or a window in the view.
+    bool ikDragOption = false;  // The panel's IK drag is on.
+    bool ikJointUnder = false;  // A joint with a chain above it is under the cursor.
+    bool hasSelection = false;
+};
+
+class Input {
+  public:
+    // A press and release closer than this (window pixels) is a click.
+    static constexpr float kClickSlop = 4.0f;
+
+    Command key(Key key, KeyEvent event, Mods mods, const KeyContext& context);
+    // The window's close button.
+    Command closeRequested(bool unsaved);
+
+    Command press(Mods mods, const PressContext& context);
+    Command release();
+    // `overUi` is for the new position.
+    Command move(glm::vec2 position, bool overUi);
+    Command scroll(double steps, bool overUi);
+    // Where the cursor is at the start, before any motion.
+    void setCursor(glm::vec2 position) { m_cursor = m_previous = position; }
+
+    Gesture gesture() const { return m_gesture; }
+    bool askingToQuit() const { return m_askingToQuit; }
+    // From motion events, in event order (window pixels); the one before it.
+    glm::vec2 cursor() const { return m_cursor; }
+    glm::vec2 previousCursor() const { return m_previous; }
+
+  private:
+    Command quit(bool unsaved);
+    Command commonKey(Key key, Mods mods, const KeyContext& context);
+
+    Gesture m_gesture = Gesture::kNone;
+    glm::vec2 m_cursor{0.0f};
+    glm::vec2 m_previous{0.0f};
+    glm::vec2 m_pressedAt{0.0f};
+    bool m_clickCandidate = false;  // Pressed and not yet moved more than kClickSlop.
+    bool m_askingToQuit = false;
+};
+
+}  // namespace skel::app

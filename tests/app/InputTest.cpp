@@ -1,0 +1,282 @@
+// The window's input state machine: which drag a press starts, what a key
+// does in which state, with no window.
+#include "app/Input.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace {
+
+using skel::app::Action;
+using skel::app::Gesture;
+using skel::app::Input;
+using skel::app::Key;
+using skel::app::KeyContext;
+using skel::app::KeyEvent;
+using skel::app::Mods;
+using skel::app::PressContext;
+
+const Mods kNoMods{};
+const Mods kShift{true, false, false};
+const Mods kCtrl{false, true, false};
+const Mods kAlt{false, false, true};
+
+const std::vector<Key> kEveryKey = {Key::kOther, Key::kEscape, Key::kEnter, Key::kSpace, Key::kLeft,
+                                    Key::kRight, Key::kHome,   Key::kEnd,   Key::k0,     Key::kC,
+                                    Key::kF,     Key::kG,      Key::kH,     Key::kM,     Key::kP,
+                                    Key::kR,     Key::kS,      Key::kY,     Key::kZ};
+
+Action pressKey(Input& in, Key key, Mods mods = kNoMods, const KeyContext& c = {}) {
+    return in.key(key, KeyEvent::kPress, mods, c).action;
+}
+
+KeyContext withClip() {
+    KeyContext c;
+    c.hasClip = true;
+    return c;
+}
+
+KeyContext unsaved() {
+    KeyContext c;
+    c.unsaved = true;
+    return c;
+}
+
+TEST(InputKeys, NothingWhileDearImGuiWantsTheKeyboard) {
+    KeyContext c = withClip();
+    c.uiWantsKeyboard = true;
+    for (const Key k : kEveryKey) {
+        for (const Mods m : {kNoMods, kShift, kCtrl}) {
+            Input in;
+            EXPECT_EQ(pressKey(in, k, m, c), Action::kNone) << static_cast<int>(k);
+        }
+    }
+}
+
+TEST(InputKeys, ReleasesDoNothingAndOnlyLeftAndRightRepeat) {
+    for (const Key k : kEveryKey) {
+        Input in;
+        EXPECT_EQ(in.key(k, KeyEvent::kRelease, kNoMods, withClip()).action, Action::kNone);
+        const Action repeated = in.key(k, KeyEvent::kRepeat, kNoMods, withClip()).action;
+        EXPECT_EQ(repeated, k == Key::kLeft || k == Key::kRight ? Action::kStep : Action::kNone)
+            << static_cast<int>(k);
+    }
+}
+
+TEST(InputKeys, EachDocumentedKey) {
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kC), Action::kStartPrompt);
+    EXPECT_EQ(pressKey(in, Key::kP), Action::kPrintPose);
+    EXPECT_EQ(pressKey(in, Key::kS), Action::kScreenshot);
+    EXPECT_EQ(pressKey(in, Key::kR), Action::kResetView);
+    EXPECT_EQ(pressKey(in, Key::kG), Action::kToggleGround);
+    EXPECT_EQ(pressKey(in, Key::kF), Action::kFrame);
+    EXPECT_EQ(pressKey(in, Key::kM), Action::kMirrorLeftToRight);
+    EXPECT_EQ(pressKey(in, Key::kM, kShift), Action::kMirrorRightToLeft);
+    EXPECT_EQ(pressKey(in, Key::k0), Action::kResetPose);
+    EXPECT_EQ(pressKey(in, Key::kH), Action::kToggleHelp);
+    EXPECT_EQ(pressKey(in, Key::kH, kShift), Action::kTogglePanel);
+    EXPECT_EQ(pressKey(in, Key::kOther), Action::kNone);
+    EXPECT_EQ(pressKey(in, Key::kEnter), Action::kNone);
+    EXPECT_EQ(pressKey(in, Key::kEscape), Action::kQuit) << "nothing unsaved: quit at once";
+}
+
+TEST(InputKeys, CtrlUndoesRedoesAndSwapsSidesAndNothingElse) {
+    for (const Key k : kEveryKey) {
+        Input in;
+        const Action a = pressKey(in, k, kCtrl, withClip());
+        const Action expected = k == Key::kZ   ? Action::kUndo
+                                : k == Key::kY ? Action::kRedo
+                                : k == Key::kM ? Action::kMirrorFlip
+                                               : Action::kNone;
+        EXPECT_EQ(a, expected) << static_cast<int>(k);
+    }
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kZ, Mods{true, true, false}), Action::kRedo);
+}
+
+TEST(InputKeys, TheTimelineOnlyWithAClip) {
+    for (const Key k : {Key::kSpace, Key::kLeft, Key::kRight, Key::kHome, Key::kEnd}) {
+        Input in;
+        EXPECT_EQ(pressKey(in, k), Action::kNone) << static_cast<int>(k);
+        EXPECT_NE(pressKey(in, k, kNoMods, withClip()), Action::kNone) << static_cast<int>(k);
+    }
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kSpace, kNoMods, withClip()), Action::kTogglePlay);
+    EXPECT_EQ(pressKey(in, Key::kHome, kNoMods, withClip()), Action::kFirstFrame);
+    EXPECT_EQ(pressKey(in, Key::kEnd, kNoMods, withClip()), Action::kLastFrame);
+    EXPECT_EQ(in.key(Key::kLeft, KeyEvent::kPress, kNoMods, withClip()).amount, -1.0);
+    EXPECT_EQ(in.key(Key::kLeft, KeyEvent::kPress, kShift, withClip()).amount, -10.0);
+    EXPECT_EQ(in.key(Key::kRight, KeyEvent::kRepeat, kNoMods, withClip()).amount, 1.0);
+    EXPECT_EQ(in.key(Key::kRight, KeyEvent::kPress, kShift, withClip()).amount, 10.0);
+    EXPECT_EQ(pressKey(in, Key::kC, kNoMods, withClip()), Action::kStartPrompt)
+        << "the other keys still work with a clip";
+}
+
+TEST(InputKeys, ThePromptAndTheTerminal) {
+    KeyContext c;
+    c.promptWaiting = true;
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kC, kNoMods, c), Action::kStartPrompt) << "the prompt reminds";
+    EXPECT_EQ(pressKey(in, Key::kP, kNoMods, c), Action::kPrintPoseBesidePrompt);
+    c.terminalEnded = true;
+    EXPECT_EQ(pressKey(in, Key::kC, kNoMods, c), Action::kPromptUnavailable);
+}
+
+TEST(InputKeys, EscClosesTheHelpFirst) {
+    KeyContext c = unsaved();
+    c.helpShown = true;
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, c), Action::kCloseHelp);
+    EXPECT_FALSE(in.askingToQuit());
+}
+
+TEST(InputKeys, UnsavedChangesAskBeforeQuitting) {
+    Input in;
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
+    EXPECT_TRUE(in.askingToQuit());
+    for (const Key k : kEveryKey) {
+        if (k != Key::kEnter && k != Key::kEscape) {
+            EXPECT_EQ(pressKey(in, k, kNoMods, unsaved()), Action::kNone) << static_cast<int>(k);
+            EXPECT_EQ(pressKey(in, k, kCtrl, unsaved()), Action::kNone) << static_cast<int>(k);
+        }
+    }
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kStay);
+    EXPECT_FALSE(in.askingToQuit());
+    EXPECT_EQ(pressKey(in, Key::kZ, kCtrl, unsaved()), Action::kUndo) << "keys work again";
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
+    EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, unsaved()), Action::kQuit);
+}
+
+TEST(InputKeys, TheCloseButtonAsksOnceThenQuits) {
+    Input saved;
+    EXPECT_EQ(saved.closeRequested(false).action, Action::kQuit);
+    Input in;
+    EXPECT_EQ(in.closeRequested(true).action, Action::kAskQuit);
+    EXPECT_EQ(in.closeRequested(true).action, Action::kQuit);
+}
+
+// --- The mouse ---------------------------------------------------------------
+
+PressContext plain() {
+    return PressContext{};
+}
+
+PressContext onJoint(bool ikDragOption = false, bool selection = false) {
+    PressContext c;
+    c.ikJointUnder = true;
+    c.ikDragOption = ikDragOption;
+    c.hasSelection = selection;
+    return c;
+}
+
+TEST(InputMouse, LeftDragRotatesShiftPansAndScrollZooms) {
+    Input in;
+    EXPECT_EQ(in.press(kNoMods, onJoint()).action, Action::kStartRotate) << "no IK without Alt";
+    EXPECT_EQ(in.gesture(), Gesture::kRotate);
+    EXPECT_EQ(in.move({20, 0}, false).action, Action::kMoveView);
+    EXPECT_EQ(in.release().action, Action::kEndView);
+    EXPECT_EQ(in.gesture(), Gesture::kNone);
+    EXPECT_EQ(in.press(kShift, plain()).action, Action::kStartPan);
+    EXPECT_EQ(in.gesture(), Gesture::kPan);
+    EXPECT_EQ(in.move({0, 0}, false).action, Action::kMoveView);
+    EXPECT_EQ(in.release().action, Action::kEndView) << "a pan is never a click";
+    const skel::app::Command zoom = in.scroll(-2.5, false);
+    EXPECT_EQ(zoom.action, Action::kZoom);
+    EXPECT_EQ(zoom.amount, -2.5);
+    EXPECT_EQ(in.scroll(1.0, true).action, Action::kNone) << "the panel scrolls itself";
+}
+
+TEST(InputMouse, APressThatStaysWithinTheSlopIsAClick) {
+    for (const float d : {0.0f, Input::kClickSlop, Input::kClickSlop + 0.5f}) {
+        Input in;
+        in.setCursor({100, 100});
+        in.press(kNoMods, plain());
+        in.move({100 + d, 100}, false);
+        in.move({100, 100}, false);  // Back where it began: still a drag.
+        EXPECT_EQ(in.release().action, d <= Input::kClickSlop ? Action::kClick : Action::kEndView)
+            << d;
+    }
+}
+
+TEST(InputMouse, PressesOverThePanelOrWhileAskingToQuitAreIgnored) {
+    PressContext over = onJoint(true, true);
+    over.overUi = true;
+    for (const Mods m : {kNoMods, kShift, kCtrl, kAlt}) {
+        Input in;
+        EXPECT_EQ(in.press(m, over).action, Action::kNone);
+        EXPECT_EQ(in.gesture(), Gesture::kNone);
+        EXPECT_EQ(in.release().action, Action::kNone) << "no click either";
+    }
+    Input in;
+    in.key(Key::kEscape, KeyEvent::kPress, kNoMods, unsaved());
+    EXPECT_EQ(in.press(kNoMods, plain()).action, Action::kNone);
+    EXPECT_EQ(in.release().action, Action::kNone);
+}
+
+TEST(InputMouse, CtrlTwistsTheSelectedJointOnly) {
+    Input in;
+    EXPECT_EQ(in.press(kCtrl, onJoint(false, true)).action, Action::kStartTwist);
+    EXPECT_EQ(in.gesture(), Gesture::kTwist);
+    EXPECT_EQ(in.move({30, 0}, true).action, Action::kMoveTwist) << "a drag goes on over the panel";
+    EXPECT_EQ(in.release().action, Action::kEndTwist);
+    EXPECT_EQ(in.press(kCtrl, plain()).action, Action::kStartRotate) << "nothing selected";
+    EXPECT_EQ(in.release().action, Action::kClick);
+}
+
+TEST(InputMouse, AltDragsAJointByIkAndElsewhereNothing) {
+    Input in;
+    EXPECT_EQ(in.press(kAlt, onJoint()).action, Action::kStartIk);
+    EXPECT_EQ(in.gesture(), Gesture::kIk);
+    EXPECT_EQ(in.move({1, 1}, false).action, Action::kMoveIk);
+    EXPECT_EQ(in.scroll(3.0, false).amount, 1.0);
+    EXPECT_EQ(in.scroll(-0.5, true).amount, -1.0) << "even over the panel";
+    EXPECT_EQ(in.scroll(0.0, false).action, Action::kResizeIkChain);
+    EXPECT_EQ(in.release().action, Action::kEndIk);
+    EXPECT_EQ(in.press(kAlt, plain()).action, Action::kNone);
+    EXPECT_EQ(in.gesture(), Gesture::kNone);
+    EXPECT_EQ(in.move({2, 2}, false).action, Action::kHover);
+    EXPECT_EQ(in.release().action, Action::kNone) << "not a click";
+    Mods altCtrl = kAlt;
+    altCtrl.ctrl = true;
+    EXPECT_EQ(in.press(altCtrl, onJoint(false, true)).action, Action::kStartIk) << "Alt wins";
+}
+
+TEST(InputMouse, ThePanelsIkDragMakesAPlainDragAnIkDrag) {
+    Input in;
+    EXPECT_EQ(in.press(kNoMods, onJoint(true)).action, Action::kStartIk);
+    in.release();
+    PressContext empty = plain();
+    empty.ikDragOption = true;
+    EXPECT_EQ(in.press(kNoMods, empty).action, Action::kStartRotate) << "off a joint: rotate";
+    in.release();
+    EXPECT_EQ(in.press(kShift, onJoint(true)).action, Action::kStartPan);
+    in.release();
+    EXPECT_EQ(in.press(kCtrl, onJoint(true, true)).action, Action::kStartTwist);
+    in.release();
+}
+
+TEST(InputMouse, MotionWithoutADragHoversOrLeavesTheView) {
+    Input in;
+    EXPECT_EQ(in.move({5, 5}, false).action, Action::kHover);
+    EXPECT_EQ(in.move({6, 5}, true).action, Action::kLeaveView);
+    EXPECT_EQ(in.cursor(), glm::vec2(6, 5));
+    EXPECT_EQ(in.previousCursor(), glm::vec2(5, 5));
+}
+
+TEST(InputMouse, KeysDoTheSameDuringADragAndLeaveItOn) {
+    for (const Mods start : {kNoMods, kShift, kCtrl, kAlt}) {
+        Input in;
+        in.press(start, onJoint(false, true));
+        const Gesture on = in.gesture();
+        ASSERT_NE(on, Gesture::kNone);
+        Input idle;
+        for (const Key k : kEveryKey) {
+            EXPECT_EQ(pressKey(in, k, kNoMods, withClip()), pressKey(idle, k, kNoMods, withClip()));
+        }
+        EXPECT_EQ(in.gesture(), on);
+    }
+}
+
+}  // namespace
