@@ -41,7 +41,8 @@ void ViewControls::release() {
 }
 
 void ViewControls::scroll(float steps) {
-    m_view.zoom = std::clamp(m_view.zoom * std::pow(kZoomPerStep, steps), kMinZoom, kMaxZoom);
+    m_view.zoom = std::clamp(m_view.zoom * std::pow(kZoomPerStep, steps),
+                             render::ViewState::kMinZoom, render::ViewState::kMaxZoom);
 }
 
 void ViewControls::reset() {

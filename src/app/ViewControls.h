@@ -20,10 +20,8 @@ class ViewControls {
   public:
     // A full-height drag turns the model by this much (radians).
     static constexpr float kRadiansPerWindowHeight = 3.14159265f;
-    // One scroll step scales by this factor.
+    // One scroll step scales by this factor, within ViewState's zoom range.
     static constexpr float kZoomPerStep = 1.1f;
-    static constexpr float kMinZoom = skel::render::ViewState::kMinZoom;
-    static constexpr float kMaxZoom = skel::render::ViewState::kMaxZoom;
 
     enum class Drag { kNone, kRotate, kPan };
 

@@ -77,9 +77,9 @@ TEST(ViewControls, ScrollScalesWithinLimitsAndResetRestores) {
     c.scroll(-2);
     EXPECT_NEAR(c.view().zoom, 1.0f, 1e-5f);
     c.scroll(1000);
-    EXPECT_EQ(c.view().zoom, ViewControls::kMaxZoom);
+    EXPECT_EQ(c.view().zoom, skel::render::ViewState::kMaxZoom);
     c.scroll(-5000);
-    EXPECT_EQ(c.view().zoom, ViewControls::kMinZoom);
+    EXPECT_EQ(c.view().zoom, skel::render::ViewState::kMinZoom);
     c.press({0, 0}, ViewControls::Drag::kRotate);
     c.move({50, 50});
     c.reset();
