@@ -198,6 +198,10 @@ class ViewerE2E : public ::testing::Test {
         viewer->drain(150);
     }
 
+    // Selects the right shoulder (joint 9) and drags its Z slider 50 px to
+    // the left; the pose the viewer then prints.
+    skel::Pose turnShoulderBySlider();
+
     // The pose the viewer has now, from its 'p' output.
     skel::Pose printedPose() {
         const std::size_t mark = viewer->output().size();
@@ -446,6 +450,13 @@ glm::ivec2 shoulderOnScreen() {
     return inWindow(shoulderInView());
 }
 
+skel::Pose ViewerE2E::turnShoulderBySlider() {
+    click(shoulderOnScreen());
+    const glm::ivec2 slider = widget("slider-z");
+    drag(slider, slider + glm::ivec2(-50, 0));
+    return printedPose();
+}
+
 }  // namespace
 
 TEST_F(ViewerE2E, ClickingAJointSelectsItAndEmptySpaceDeselects) {
@@ -467,10 +478,7 @@ TEST_F(ViewerE2E, ClickingAJointSelectsItAndEmptySpaceDeselects) {
 
 TEST_F(ViewerE2E, SliderDragPosesLiveAndUndoRedoRestore) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
-    click(shoulderOnScreen());
-    const glm::ivec2 slider = widget("slider-z");
-    drag(slider, slider + glm::ivec2(-50, 0));
-    const skel::Pose posed = printedPose();
+    const skel::Pose posed = turnShoulderBySlider();
     EXPECT_LT(posed.angles[9].z, -10.0f) << "dragging the Z slider left turned joint 9";
     EXPECT_EQ(posed.angles[9].x, 0.0f);
     const skel::Image dragged = screenshot();
@@ -660,10 +668,7 @@ TEST_F(ViewerE2E, ThePanelNeverCoversTheView) {
 // A button's effect shows in the sliders at once, with no further input.
 TEST_F(ViewerE2E, TheSlidersShowWhatAButtonDidAtOnce) {
     start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
-    click(shoulderOnScreen());
-    const glm::ivec2 slider = widget("slider-z");
-    drag(slider, slider + glm::ivec2(-50, 0));
-    const skel::Pose posed = printedPose();
+    const skel::Pose posed = turnShoulderBySlider();
     ASSERT_LT(posed.angles[9].z, -10.0f);
     const glm::ivec2 undo = widget("undo");
     std::size_t mark = viewer->output().size();
