@@ -1,0 +1,197 @@
+// App: its making, the loop's steps and the frame (see App.h). The view's
+// geometry is in AppView.cpp, what input does in AppInput.cpp.
+#include "app/App.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "app/Screenshot.h"
+#include "app/Terminal.h"
+#include "render/Gl.h"
+
+namespace skel::app {
+
+namespace {
+
+// While playing, frames are drawn at most this often.
+constexpr double kPlaybackFrameSeconds = 1.0 / 60.0;
+// Paused and idle, the loop still wakes this often.
+constexpr double kIdleWakeSeconds = 0.5;
+
+}  // namespace
+
+std::string windowTitle(const SkeletalModel& model) {
+    return "Hierarchical Skeleton - " + model.sourceName();
+}
+
+App::App(Session session, const AppSettings& settings, std::function<void()> wake)
+    : m_session(std::move(session)),
+      m_panel(settings.traceUi),
+      m_terminal(std::move(wake)),
+      m_screenshotDir(settings.screenshotDir),
+      m_toldMessage(m_session.message()),
+      m_title(windowTitle(m_session.model())) {
+    m_options.zUp = settings.zUp;
+}
+
+App::~App() = default;
+
+std::unique_ptr<App> App::create(Session session, const AppSettings& settings,
+                                 std::function<void()> wake, std::string* error) {
+    std::unique_ptr<App> app(new App(std::move(session), settings, std::move(wake)));
+    if (!app->m_renderer.init(error)) {
+        return nullptr;
+    }
+    return app;
+}
+
+double App::sleepSeconds(double now) const {
+    if (m_touched || m_again) {
+        return 0.0;
+    }
+    return m_session.player().playing() ? std::max(0.0, m_nextFrame - now) : kIdleWakeSeconds;
+}
+
+void App::update(double now) {
+    const bool playing = m_session.player().playing();
+    // Time runs from the moment play was pressed.
+    m_session.tick(m_wasPlaying && playing ? now - m_lastTick : 0.0);
+    m_now = m_lastTick = now;
+    m_wasPlaying = playing;
+    applyTerminalInput();
+}
+
+bool App::frameDue() const {
+    return m_touched || m_again || m_session.player().playing();
+}
+
+void App::resize(glm::vec2 window, glm::ivec2 framebuffer) {
+    m_windowSize = window;
+    m_framebuffer = framebuffer;
+    m_framebufferScale = window.x > 0.0f ? static_cast<float>(framebuffer.x) / window.x : 1.0f;
+    m_layout = layoutWindow(m_windowSize, m_options.panel, Panel::kWidth);
+}
+
+bool App::beginFrame(double now) {
+    m_frameAfterInput = m_touched;
+    m_touched = m_again = false;
+    m_frameStarted = now;
+    m_nextFrame = m_now + kPlaybackFrameSeconds;
+    if (m_framebuffer.x <= 0 || m_framebuffer.y <= 0) {
+        return false;  // Minimised.
+    }
+    adoptOpenModel();
+    m_versionAtPass = m_session.version();
+    m_loadsAtPass = m_session.loads();
+    return true;
+}
+
+void App::buildUi() {
+    PanelActions actions;
+    if (m_options.panel) {
+        const std::string waiting = m_prompt.active() ? m_prompt.status() : "";
+        actions = m_panel.build(m_session, m_options, m_layout.panel, waiting);
+    }
+    adoptOpenModel();  // The panel may have opened another model.
+    const bool busy = m_input.gesture() != Gesture::kNone;
+    const PanelActions overlay =
+        m_panel.drawOverlay(m_session, pickInput(), m_layout.view, m_framebufferScale,
+                            busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options,
+                            m_input.askingToQuit(), m_ik.chain);
+    if (actions.refit) {
+        reframe(FitTo::kOnLoad);
+    }
+    if (actions.frame) {
+        frameFigure();
+    }
+    m_quit = m_quit || overlay.quit;
+    // A button's effect shows in the widgets above it only in the next pass.
+    m_again = m_frameAfterInput || m_session.version() != m_versionAtPass ||
+              m_session.loads() != m_loadsAtPass || actions.refit || actions.frame;
+}
+
+bool App::render() {
+    const PixelRect view = viewPixels();
+    const bool hasView = view.width > 0 && view.height > 0;
+    std::string error;
+    if (hasView && !m_target.resize(view.width, view.height, &error)) {
+        std::cerr << "skeleton: " << error << '\n';
+        return false;
+    }
+    const bool screenshot = m_wantScreenshot && hasView;
+    m_wantScreenshot = false;
+    if (hasView) {
+        drawView(view, screenshot && !m_options.labelsInScreenshots);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, m_framebuffer.x, m_framebuffer.y);
+    if (hasView) {
+        m_target.resolveTo(0, view.x, view.y);
+    }
+    // What the view does not cover is the panel's: cleared under it.
+    const PixelRect panel = toFramebuffer(m_layout.panel, m_windowSize, m_framebufferScale);
+    if (!hasView || panel.width > 0) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, hasView ? view.x : m_framebuffer.x, m_framebuffer.y);
+        glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    glViewport(0, 0, m_framebuffer.x, m_framebuffer.y);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot && m_options.labelsInScreenshots) {
+        writeScreenshot(m_screenshotDir, ++m_screenshots, readBackBuffer(view));
+    }
+    return true;
+}
+
+void App::frameShown(double now) {
+    if (m_frameSeconds.size() < 100000) {
+        m_frameSeconds.push_back(now - m_frameStarted);
+    }
+    // Once the first picture is settled (the tests wait for this line).
+    if (!m_greeted && !m_again) {
+        m_greeted = true;
+        const SkeletalModel& m = m_session.model();
+        say("skeleton: showing " + m.sourceName() + " (" + std::to_string(m.jointCount()) +
+            " joints); press h in the window for help\n");
+    }
+}
+
+std::optional<std::string> App::takeNewTitle() {
+    std::string title = windowTitle(m_session.model());
+    if (title == m_title) {
+        return std::nullopt;
+    }
+    m_title = title;
+    return title;
+}
+
+// What the panel says is said on the terminal too.
+void App::sayNewMessage() {
+    if (m_session.message() != m_toldMessage) {
+        m_toldMessage = m_session.message();
+        std::ostream& out = m_session.messageIsError() ? std::cerr : std::cout;
+        out << m_toldMessage << std::endl;
+    }
+}
+
+void App::printFrameStats() const {
+    if (m_frameSeconds.empty()) {
+        return;
+    }
+    std::vector<double> sorted = m_frameSeconds;
+    std::sort(sorted.begin(), sorted.end());
+    double total = 0.0;
+    for (const double s : sorted) {
+        total += s;
+    }
+    std::printf("frame-stats: %zu frames, mean %.2f ms, median %.2f ms\n", sorted.size(),
+                1e3 * total / static_cast<double>(sorted.size()), 1e3 * sorted[sorted.size() / 2]);
+}
+
+}  // namespace skel::app

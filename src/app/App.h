@@ -1,0 +1,192 @@
+// App: the viewer's one window, with no GLFW in it. It owns what the window
+// shows and how it answers: the Session (model, pose, undo), the view
+// controls, the 'c' prompt and the terminal's reader, the renderer and its
+// render target, and the Dear ImGui panel, all made in create().
+//
+// The loop (main.cpp) calls, in order: update() once per wake-up; then, when
+// frameDue() and a frame has begun (GlfwWindow.h: Dear ImGui's NewFrame
+// after beginFrame()), buildUi() - exactly one Dear ImGui pass - and, after
+// ImGui::Render(), render(); then frameShown() after the swap. A pass that
+// changes what the panel shows (a button that undoes, say), or one built
+// right after input (Dear ImGui shows some effects a frame late: a window
+// that appears is measured first), asks for another frame rather than being
+// built again: frameDue() stays true and sleepSeconds() is 0.
+//
+// The input handlers take events already translated (Input.h) and carry out
+// what the Input state machine decides.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/Framing.h"
+#include "app/Input.h"
+#include "app/Layout.h"
+#include "app/Panel.h"
+#include "app/Picking.h"
+#include "app/PosePrompt.h"
+#include "app/Session.h"
+#include "app/StdinReader.h"
+#include "app/ViewControls.h"
+#include "render/Lines.h"
+#include "render/RenderTarget.h"
+#include "render/Renderer.h"
+
+namespace skel::app {
+
+// How the window starts.
+struct AppSettings {
+    std::string screenshotDir = ".";  // Where 's' writes.
+    bool zUp = false;                 // --up z.
+    bool traceUi = false;             // Panel: print where the widgets are (SKELETON_TRACE_UI).
+};
+
+// "Hierarchical Skeleton - NAME": the window's title for a model.
+std::string windowTitle(const SkeletalModel& model);
+
+class App {
+  public:
+    // The viewer for an opened session. A GL 3.3 context must be current
+    // (and stay so until the App is destroyed); `wake` is called from the
+    // terminal's thread to wake a loop that sleeps. Null, with `error`, when
+    // the renderer cannot start.
+    static std::unique_ptr<App> create(Session session, const AppSettings& settings,
+                                       std::function<void()> wake, std::string* error);
+    App(const App&) = delete;
+    App& operator=(const App&) = delete;
+    ~App();
+
+    // --- The loop ---
+    // How long the loop may sleep waiting for events: 0 when a frame is due
+    // now, until the next playback frame while playing, else half a second.
+    double sleepSeconds(double now) const;
+    // Moves the clip on with the clock (`now` in seconds) and applies the
+    // lines typed on the terminal.
+    void update(double now);
+    bool frameDue() const;
+    // The window's size in window pixels and in framebuffer pixels.
+    void resize(glm::vec2 window, glm::ivec2 framebuffer);
+    // Starts a frame at `now`: false when there is nothing to draw into
+    // (minimised), and then the frame is over.
+    bool beginFrame(double now);
+    void buildUi();
+    // Draws the view, clears the panel's column and draws Dear ImGui's draw
+    // data into the default framebuffer; writes a screenshot when one was
+    // asked for. False when the view's target cannot be made (said on stderr).
+    bool render();
+    // After the swap, at `now`: the frame's time, and the greeting after the first.
+    void frameShown(double now);
+    bool quitting() const { return m_quit; }
+    // The title when it changed since it was last taken, and the session's
+    // message when it changed since it was last said (said here).
+    std::optional<std::string> takeNewTitle();
+    void sayNewMessage();
+    // --frame-stats: the drawn frames' mean and median time.
+    void printFrameStats() const;
+
+    // --- Input ---
+    void key(Key key, KeyEvent event, Mods mods);
+    void leftButton(bool pressed, Mods mods);
+    void cursorMoved(glm::vec2 position);
+    void scrolled(double steps);
+    void closeRequested();
+    void openFiles(const std::vector<std::string>& paths);
+    // Something the panel may show happened (a character typed, the window
+    // exposed, resized or entered).
+    void touched() { m_touched = true; }
+    void setCursor(glm::vec2 position) { m_input.setCursor(position); }
+
+  private:
+    // An IK drag: the joint, the chain that follows it, the point it
+    // started from (its plane faces the camera) and the solver's tolerance.
+    struct IkDrag {
+        int joint = -1;
+        std::vector<int> chain;
+        glm::vec3 anchor{0.0f};
+        float tolerance = 1e-4f;
+    };
+
+    App(Session session, const AppSettings& settings, std::function<void()> wake);
+
+    // The view (AppView.cpp).
+    render::UpAxis up() const;
+    render::Fit fit() const;
+    glm::vec3 pivot() const;
+    PixelRect viewPixels() const;
+    PickInput pickInput() const;
+    bool overUi(glm::vec2 cursor) const;
+    int jointUnder(glm::vec2 cursor) const;
+    glm::vec2 inView(glm::vec2 cursor) const;
+    void updateControlsWindow();
+    void reframe(FitTo what);
+    void frameFigure();
+    void adoptOpenModel();
+    render::LineList guideLines() const;
+    void drawView(const PixelRect& view, bool screenshot);
+
+    // Input's effects (AppInput.cpp).
+    void perform(const Command& c);
+    bool performPose(const Command& c);
+    bool performClip(const Command& c);
+    bool performView(const Command& c);
+    void performWindow(const Command& c);
+    void startPrompt();
+    void selectAtCursor();
+    IkDrag ikDragAt(glm::vec2 cursor) const;
+    std::vector<int> ikChainFor(int joint, int bones) const;
+    void solveIkDrag();
+    void resizeIkChain(int change);
+    void twistSelectedJoint();
+    void hover();
+    void applyTerminalInput();
+
+    Session m_session;
+    ViewControls m_controls;
+    PosePrompt m_prompt;
+    ViewOptions m_options;
+    Input m_input;
+    Panel m_panel;
+    render::Renderer m_renderer;
+    render::RenderTarget m_target;
+    StdinReader m_terminal;
+    std::string m_screenshotDir;
+    int m_screenshots = 0;
+    bool m_wantScreenshot = false;
+
+    IkDrag m_ik;
+    int m_hovered = -1;
+    // How the open model is framed, made when it is opened (or 'f' is
+    // pressed), so that posing it never moves the view.
+    Framing m_framing;
+    std::uint64_t m_framedLoad = ~std::uint64_t{0};
+    std::vector<std::uint8_t> m_endSites;  // Per joint: not pickable.
+    Layout m_layout;
+    glm::vec2 m_windowSize{0.0f};
+    glm::ivec2 m_framebuffer{0};
+    float m_framebufferScale = 1.0f;
+
+    // Frames: what asks for one, and the clock.
+    bool m_touched = true;  // An event the window may show came since the last frame.
+    bool m_again = false;   // The last pass asked for another frame.
+    bool m_frameAfterInput = false;
+    std::uint64_t m_versionAtPass = 0;
+    std::uint64_t m_loadsAtPass = 0;
+    double m_now = 0.0;
+    double m_lastTick = 0.0;
+    bool m_wasPlaying = false;
+    double m_nextFrame = 0.0;
+    double m_frameStarted = 0.0;
+    bool m_greeted = false;
+    bool m_quit = false;
+    std::vector<double> m_frameSeconds;  // --frame-stats: each drawn frame's time.
+    std::string m_toldMessage;           // The session's message last said on the terminal.
+    std::string m_title;
+};
+
+}  // namespace skel::app

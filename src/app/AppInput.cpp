@@ -1,0 +1,354 @@
+// App: what each input does, once the Input state machine has decided which
+// action it is (see App.h and Input.h); and the lines typed on the terminal.
+#include <imgui.h>
+
+#include <algorithm>
+#include <glm/gtc/quaternion.hpp>
+
+#include "app/App.h"
+#include "app/Help.h"
+#include "app/JointDrag.h"
+#include "app/Terminal.h"
+#include "skeleton/model/Bounds.h"
+#include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Ik.h"
+
+namespace skel::app {
+
+void App::key(Key key, KeyEvent event, Mods mods) {
+    m_touched = true;  // Dear ImGui sees keys only in a frame built after them.
+    KeyContext context;
+    context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
+    context.unsaved = m_session.unsaved();
+    context.helpShown = m_options.help;
+    context.hasClip = m_session.player().hasClip();
+    context.promptWaiting = m_prompt.active();
+    context.terminalEnded = m_terminal.ended();
+    perform(m_input.key(key, event, mods, context));
+}
+
+void App::closeRequested() {
+    perform(m_input.closeRequested(m_session.unsaved()));
+}
+
+void App::leftButton(bool pressed, Mods mods) {
+    m_touched = true;
+    if (!pressed) {
+        perform(m_input.release());
+        return;
+    }
+    // The position of the last motion event, not the pointer's now: on X11
+    // that asks the server, where the pointer may already have moved on.
+    const glm::vec2 cursor = m_input.cursor();
+    updateControlsWindow();
+    IkDrag ik = ikDragAt(cursor);
+    PressContext context;
+    context.overUi = overUi(cursor);
+    context.ikDragOption = m_options.ikDrag;
+    context.ikJointUnder = ik.chain.size() >= 2;
+    context.hasSelection = m_session.selected() >= 0;
+    const Command c = m_input.press(mods, context);
+    if (c.action == Action::kStartIk) {
+        m_ik = std::move(ik);
+        m_session.select(m_ik.joint);
+    }
+    perform(c);
+}
+
+void App::cursorMoved(glm::vec2 position) {
+    perform(m_input.move(position, overUi(position)));
+}
+
+void App::scrolled(double steps) {
+    m_touched = true;
+    perform(m_input.scroll(steps, overUi(m_input.cursor())));
+}
+
+void App::openFiles(const std::vector<std::string>& paths) {
+    // Each file's outcome is shown in the panel and said on the terminal.
+    for (const std::string& path : paths) {
+        m_session.openFile(path);
+    }
+    m_touched = true;
+}
+
+void App::perform(const Command& c) {
+    if (performPose(c) || performClip(c) || performView(c)) {
+        return;
+    }
+    performWindow(c);
+}
+
+// Actions on the pose, from keys and the mouse; false for any other.
+bool App::performPose(const Command& c) {
+    switch (c.action) {
+        case Action::kUndo:
+            m_session.undo();
+            break;
+        case Action::kRedo:
+            m_session.redo();
+            break;
+        case Action::kMirrorLeftToRight:
+        case Action::kMirrorRightToLeft:
+        case Action::kMirrorFlip:
+            m_session.mirror(c.action == Action::kMirrorFlip          ? MirrorMode::kFlip
+                             : c.action == Action::kMirrorRightToLeft ? MirrorMode::kRightToLeft
+                                                                      : MirrorMode::kLeftToRight);
+            break;
+        case Action::kResetPose:
+            m_session.resetAll();  // The loop says the session's message.
+            break;
+        case Action::kStartIk:
+        case Action::kStartTwist:
+            m_session.beginEdit();
+            break;
+        case Action::kEndIk:
+        case Action::kEndTwist:
+            m_ik = IkDrag{};
+            m_session.endEdit();  // The whole drag: one undo step.
+            break;
+        case Action::kMoveIk:
+            solveIkDrag();
+            m_touched = true;
+            break;
+        case Action::kMoveTwist:
+            twistSelectedJoint();
+            m_touched = true;
+            break;
+        case Action::kResizeIkChain:
+            resizeIkChain(static_cast<int>(c.amount));
+            break;
+        default:
+            return false;
+    }
+    return true;
+}
+
+// The clip's timeline; false for any other action.
+bool App::performClip(const Command& c) {
+    Player& player = m_session.player();
+    switch (c.action) {
+        case Action::kTogglePlay:
+            player.toggle();
+            say((player.playing() ? "playing from frame " : "paused at frame ") +
+                std::to_string(player.frame()) + "\n");
+            break;
+        case Action::kStep:
+            player.step(static_cast<int>(c.amount));
+            break;
+        case Action::kFirstFrame:
+            player.seek(0);
+            break;
+        case Action::kLastFrame:
+            player.seek(player.frames() - 1);
+            break;
+        default:
+            return false;
+    }
+    m_session.showFrame();
+    return true;
+}
+
+// The mouse on the view: turning, moving and scaling it, clicks and
+// hovering; false for any other action.
+bool App::performView(const Command& c) {
+    switch (c.action) {
+        case Action::kStartRotate:
+        case Action::kStartPan:
+            m_controls.press(m_input.cursor(), c.action == Action::kStartPan
+                                                   ? ViewControls::Drag::kPan
+                                                   : ViewControls::Drag::kRotate);
+            break;
+        case Action::kMoveView:
+            m_controls.move(m_input.cursor());
+            m_touched = true;
+            break;
+        case Action::kClick:
+            selectAtCursor();
+            m_controls.release();
+            break;
+        case Action::kEndView:
+            m_controls.release();
+            break;
+        case Action::kZoom:
+            m_controls.scroll(static_cast<float>(c.amount));
+            break;
+        case Action::kHover:
+            hover();
+            break;
+        case Action::kLeaveView:
+            m_hovered = -1;
+            m_touched = true;  // The panel shows hover states too.
+            break;
+        default:
+            return false;
+    }
+    return true;
+}
+
+// The window, the view's keys and the terminal.
+void App::performWindow(const Command& c) {
+    switch (c.action) {
+        case Action::kQuit:
+            m_quit = true;
+            break;
+        case Action::kAskQuit:
+            say("Unsaved changes: press Enter in the window to quit without saving, Esc to "
+                "stay.\n");
+            break;
+        case Action::kStay:
+            say("Not quitting.\n");
+            break;
+        case Action::kToggleHelp:
+            m_options.help = !m_options.help;
+            if (m_options.help) {
+                say(kControlsHelp);
+            }
+            break;
+        case Action::kCloseHelp:
+            m_options.help = false;
+            break;
+        case Action::kTogglePanel:
+            m_options.panel = !m_options.panel;
+            break;
+        case Action::kScreenshot:
+            m_wantScreenshot = true;
+            break;
+        case Action::kResetView:
+            reframe(FitTo::kOnLoad);
+            break;
+        case Action::kFrame:
+            frameFigure();
+            break;
+        case Action::kToggleGround:
+            m_options.ground = !m_options.ground;
+            break;
+        case Action::kStartPrompt:
+            startPrompt();
+            break;
+        case Action::kPromptUnavailable:
+            say("Standard input is closed: the 'c' prompt cannot read an answer.\n");
+            break;
+        case Action::kPrintPose:
+            say(m_session.model().poseText());
+            break;
+        case Action::kPrintPoseBesidePrompt:
+            // Not onto the line where the prompt waits; then it is reminded.
+            say("\n" + m_session.model().poseText() +
+                "(The terminal still waits: " + m_prompt.status() + ") ");
+            break;
+        default:
+            break;
+    }
+}
+
+// 'c': the prompt asks its question (or, while it waits, reminds once).
+void App::startPrompt() {
+    if (const std::string text = m_prompt.start(promptJoints(m_session.model())); !text.empty()) {
+        say("\n" + text);
+    }
+}
+
+// A click: select the joint under the cursor, or deselect.
+void App::selectAtCursor() {
+    const int joint = jointUnder(m_input.cursor());
+    m_session.select(joint);
+    const SkeletalModel& m = m_session.model();
+    say(joint < 0 ? std::string("selection cleared\n")
+        : m.format() == SkeletalModel::Format::kBvh
+            ? "selected joint " + std::to_string(joint) + " " + m.jointName(joint) + "\n"
+            : "selected joint " + std::to_string(joint) + "\n");
+}
+
+void App::hover() {
+    const int hovered = jointUnder(m_input.cursor());
+    if (hovered != m_hovered) {
+        m_hovered = hovered;
+        m_touched = true;
+    }
+}
+
+// The chain an IK drag of `joint` turns: `bones` bones, or (0) up to the
+// nearest branch.
+std::vector<int> App::ikChainFor(int joint, int bones) const {
+    const SkeletalModel& m = m_session.model();
+    return bones > 0 ? ikChain(m, joint, bones) : defaultIkChain(m, joint);
+}
+
+// The IK drag a press at `cursor` would start; its chain has fewer than two
+// joints when there is no joint there or it is the root.
+App::IkDrag App::ikDragAt(glm::vec2 cursor) const {
+    IkDrag ik;
+    ik.joint = jointUnder(cursor);
+    if (ik.joint < 0) {
+        return ik;
+    }
+    ik.chain = ikChainFor(ik.joint, m_options.ikBones);
+    const SkeletalModel& m = m_session.model();
+    ik.anchor = glm::vec3(m.jointMatList[ik.joint][3]);
+    const glm::vec3 size = currentBounds(m).size();
+    ik.tolerance = 1e-4f * std::max({size.x, size.y, size.z, 1e-6f});
+    return ik;
+}
+
+// Moves the IK drag's joint to the point under the cursor; the chain follows.
+void App::solveIkDrag() {
+    const glm::vec3 target = pointUnderCursor(pickInput(), inView(m_input.cursor()), m_ik.anchor);
+    IkResult result;
+    if (solveIk(m_session.model(), m_ik.chain, target, m_ik.tolerance, result)) {
+        m_session.editPose(result.pose);
+    }
+}
+
+// A longer or shorter chain for this drag.
+void App::resizeIkChain(int change) {
+    const int bones = static_cast<int>(m_ik.chain.size()) - 1 + change;
+    std::vector<int> chain = ikChainFor(m_ik.joint, std::max(bones, 1));
+    if (chain.size() >= 2) {
+        m_ik.chain = std::move(chain);
+        solveIkDrag();
+    }
+}
+
+// Ctrl drag: turn the selected joint about the view axis by the angle the
+// cursor sweeps around the joint's projected centre.
+void App::twistSelectedJoint() {
+    const SkeletalModel& m = m_session.model();
+    const int joint = m_session.selected();
+    const glm::vec3 centre = projectToScreen(pickInput(), glm::vec3(m.jointMatList[joint][3]));
+    const glm::vec2 onWindow = glm::vec2(centre) / m_framebufferScale + m_layout.view.origin;
+    const float angle = sweptAngle(onWindow, m_input.previousCursor(), m_input.cursor());
+    const int parent = m.parent(joint);
+    const glm::mat3 parentWorld = parent >= 0 ? glm::mat3(m.jointMatList[parent]) : glm::mat3(1.0f);
+    // The view's rotation composed with the fit's (a Z-up figure is turned).
+    const glm::mat3 fitRotation = glm::mat3(m_framing.fit.matrix) / m_framing.fit.scale;
+    const glm::mat3 viewRotation = glm::mat3_cast(m_controls.view().rotation) * fitRotation;
+    m_session.editJoint(joint, twistJoint(parentWorld, m.joints()[joint]->channels,
+                                          m.jointAngles(joint), viewRotation, angle));
+}
+
+// Lines typed on the terminal, applied on this (the main) thread.
+void App::applyTerminalInput() {
+    while (std::optional<std::string> line = m_terminal.poll()) {
+        const PosePrompt::Reply reply = m_prompt.answer(*line);
+        if (reply.command && !m_session.setJoint(reply.command->joint, reply.command->angles)) {
+            say(m_session.message() + "; nothing changed.\n");
+            continue;
+        }
+        say(reply.text);
+        if (reply.command) {
+            // The panel says it too; the terminal has just been told.
+            std::string text = reply.text;
+            text.erase(text.find_last_not_of('\n') + 1);
+            m_session.note(text);
+            m_toldMessage = text;
+        }
+        m_touched = true;
+    }
+    if (m_prompt.active() && m_terminal.ended()) {
+        m_prompt.cancel();
+        say("\nStandard input closed: prompt cancelled, nothing changed.\n");
+    }
+}
+
+}  // namespace skel::app

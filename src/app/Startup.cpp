@@ -1,0 +1,64 @@
+#include "app/Startup.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+#include "app/Help.h"
+#include "app/Terminal.h"
+
+namespace skel::app {
+
+std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
+    std::string up = "y";
+    CLI::App cli{
+        "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
+        "window.\n\n" +
+        std::string(kControlsHelp)};
+    cli.add_option("FILE", out.skelPath,
+                   "Skeleton (.skel) or motion (.bvh) file; without it the terminal asks "
+                   "(Enter: the built-in figure)");
+    cli.add_flag("--builtin", out.builtin,
+                 "Show the built-in 13-joint human figure without asking");
+    cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
+    cli.add_option("--up", up, "The figure's up axis: y (default) or z")
+        ->check(CLI::IsMember({"y", "z"}));
+    cli.add_option("--screenshot-dir", out.settings.screenshotDir, "Folder for screenshots ('s')")
+        ->capture_default_str();
+    cli.add_flag("--frame-stats", out.frameStats,
+                 "At exit, print how long the window's frames took to draw (mean, median)");
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "skeleton: error: " << e.what() << "\nRun 'skeleton --help' for usage.\n";
+        return 2;
+    }
+    out.settings.zUp = up == "z";
+    out.settings.traceUi = std::getenv("SKELETON_TRACE_UI") != nullptr;
+    return std::nullopt;
+}
+
+bool openAtStart(const StartOptions& start, Session& session) {
+    if (start.builtin) {
+        openBuiltin(session);
+    } else if (start.skelPath.empty()) {
+        askForSkeleton(session);
+    } else if (!session.openSkeleton(start.skelPath)) {
+        std::cerr << session.message() << '\n';
+        if (!::isatty(STDIN_FILENO)) {
+            return false;
+        }
+        askForSkeleton(session);
+    }
+    if (!start.posePath.empty() && !session.openPose(start.posePath)) {
+        std::cerr << session.message() << '\n';
+        return false;
+    }
+    return true;
+}
+
+}  // namespace skel::app

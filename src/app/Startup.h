@@ -1,0 +1,30 @@
+// Startup: the viewer's command line, and opening what it names before the
+// window opens.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/App.h"
+
+namespace skel::app {
+
+struct StartOptions {
+    std::string skelPath;  // Empty: ask on the terminal.
+    std::string posePath;
+    bool builtin = false;
+    bool frameStats = false;
+    AppSettings settings;
+};
+
+// Parses the command line into `out`. Returns the exit status when the
+// program is to end now: 0 after --help, 2 after a usage error (said on
+// stderr); nothing when it is to go on.
+std::optional<int> parseArguments(int argc, char** argv, StartOptions& out);
+
+// Opens the skeleton (or asks for one) and applies the start pose. False
+// when the program is to exit 1, the reason said on stderr: a file that
+// fails without a terminal to ask for another, or a start pose that fails.
+bool openAtStart(const StartOptions& start, Session& session);
+
+}  // namespace skel::app
