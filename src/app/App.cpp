@@ -15,15 +15,6 @@
 
 namespace skel::app {
 
-namespace {
-
-// While playing, frames are drawn at most this often.
-constexpr double kPlaybackFrameSeconds = 1.0 / 60.0;
-// Paused and idle, the loop still wakes this often.
-constexpr double kIdleWakeSeconds = 0.5;
-
-}  // namespace
-
 std::string windowTitle(const SkeletalModel& model) {
     return "Hierarchical Skeleton - " + model.sourceName();
 }
@@ -50,10 +41,7 @@ std::unique_ptr<App> App::create(Session session, const AppSettings& settings,
 }
 
 double App::sleepSeconds(double now) const {
-    if (m_touched || m_again) {
-        return 0.0;
-    }
-    return m_session.player().playing() ? std::max(0.0, m_nextFrame - now) : kIdleWakeSeconds;
+    return m_frames.sleepSeconds(now, m_session.player().playing());
 }
 
 void App::update(double now) {
@@ -66,7 +54,7 @@ void App::update(double now) {
 }
 
 bool App::frameDue() const {
-    return m_touched || m_again || m_session.player().playing();
+    return m_frames.due(m_session.player().playing());
 }
 
 void App::resize(glm::vec2 window, glm::ivec2 framebuffer) {
@@ -77,10 +65,8 @@ void App::resize(glm::vec2 window, glm::ivec2 framebuffer) {
 }
 
 bool App::beginFrame(double now) {
-    m_frameAfterInput = m_touched;
-    m_touched = m_again = false;
+    m_frames.begin(m_now);
     m_frameStarted = now;
-    m_nextFrame = m_now + kPlaybackFrameSeconds;
     if (m_framebuffer.x <= 0 || m_framebuffer.y <= 0) {
         return false;  // Minimised.
     }
@@ -110,8 +96,8 @@ void App::buildUi() {
     }
     m_quit = m_quit || overlay.quit;
     // A button's effect shows in the widgets above it only in the next pass.
-    m_again = m_frameAfterInput || m_session.version() != m_versionAtPass ||
-              m_session.loads() != m_loadsAtPass || actions.refit || actions.frame;
+    m_frames.passBuilt(m_session.version() != m_versionAtPass ||
+                       m_session.loads() != m_loadsAtPass || actions.refit || actions.frame);
 }
 
 bool App::render() {
@@ -154,7 +140,7 @@ void App::frameShown(double now) {
         m_frameSeconds.push_back(now - m_frameStarted);
     }
     // Once the first picture is settled (the tests wait for this line).
-    if (!m_greeted && !m_again) {
+    if (!m_greeted && m_frames.settled()) {
         m_greeted = true;
         const SkeletalModel& m = m_session.model();
         say("skeleton: showing " + m.sourceName() + " (" + std::to_string(m.jointCount()) +

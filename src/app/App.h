@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "app/FrameSchedule.h"
 #include "app/Framing.h"
 #include "app/Input.h"
 #include "app/Layout.h"
@@ -99,7 +100,7 @@ class App {
     void openFiles(const std::vector<std::string>& paths);
     // Something the panel may show happened (a character typed, the window
     // exposed, resized or entered).
-    void touched() { m_touched = true; }
+    void touched() { m_frames.touch(); }
     void setCursor(glm::vec2 position) { m_input.setCursor(position); }
 
   private:
@@ -172,15 +173,12 @@ class App {
     float m_framebufferScale = 1.0f;
 
     // Frames: what asks for one, and the clock.
-    bool m_touched = true;  // An event the window may show came since the last frame.
-    bool m_again = false;   // The last pass asked for another frame.
-    bool m_frameAfterInput = false;
+    FrameSchedule m_frames;
     std::uint64_t m_versionAtPass = 0;
     std::uint64_t m_loadsAtPass = 0;
     double m_now = 0.0;
     double m_lastTick = 0.0;
     bool m_wasPlaying = false;
-    double m_nextFrame = 0.0;
     double m_frameStarted = 0.0;
     bool m_greeted = false;
     bool m_quit = false;

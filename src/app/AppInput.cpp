@@ -16,7 +16,7 @@
 namespace skel::app {
 
 void App::key(Key key, KeyEvent event, Mods mods) {
-    m_touched = true;  // Dear ImGui sees keys only in a frame built after them.
+    m_frames.touch();  // Dear ImGui sees keys only in a frame built after them.
     KeyContext context;
     context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
     context.unsaved = m_session.unsaved();
@@ -32,7 +32,7 @@ void App::closeRequested() {
 }
 
 void App::leftButton(bool pressed, Mods mods) {
-    m_touched = true;
+    m_frames.touch();
     if (!pressed) {
         perform(m_input.release());
         return;
@@ -60,7 +60,7 @@ void App::cursorMoved(glm::vec2 position) {
 }
 
 void App::scrolled(double steps) {
-    m_touched = true;
+    m_frames.touch();
     perform(m_input.scroll(steps, overUi(m_input.cursor())));
 }
 
@@ -69,7 +69,7 @@ void App::openFiles(const std::vector<std::string>& paths) {
     for (const std::string& path : paths) {
         m_session.openFile(path);
     }
-    m_touched = true;
+    m_frames.touch();
 }
 
 void App::perform(const Command& c) {
@@ -109,11 +109,11 @@ bool App::performPose(const Command& c) {
             break;
         case Action::kMoveIk:
             solveIkDrag();
-            m_touched = true;
+            m_frames.touch();
             break;
         case Action::kMoveTwist:
             twistSelectedJoint();
-            m_touched = true;
+            m_frames.touch();
             break;
         case Action::kResizeIkChain:
             resizeIkChain(static_cast<int>(c.amount));
@@ -161,7 +161,7 @@ bool App::performView(const Command& c) {
             break;
         case Action::kMoveView:
             m_controls.move(m_input.cursor());
-            m_touched = true;
+            m_frames.touch();
             break;
         case Action::kClick:
             selectAtCursor();
@@ -178,7 +178,7 @@ bool App::performView(const Command& c) {
             break;
         case Action::kLeaveView:
             m_hovered = -1;
-            m_touched = true;  // The panel shows hover states too.
+            m_frames.touch();  // The panel shows hover states too.
             break;
         default:
             return false;
@@ -264,7 +264,7 @@ void App::hover() {
     const int hovered = jointUnder(m_input.cursor());
     if (hovered != m_hovered) {
         m_hovered = hovered;
-        m_touched = true;
+        m_frames.touch();
     }
 }
 
@@ -343,7 +343,7 @@ void App::applyTerminalInput() {
             m_session.note(text);
             m_toldMessage = text;
         }
-        m_touched = true;
+        m_frames.touch();
     }
     if (m_prompt.active() && m_terminal.ended()) {
         m_prompt.cancel();

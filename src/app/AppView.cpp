@@ -80,7 +80,7 @@ void App::updateControlsWindow() {
 void App::reframe(FitTo what) {
     m_framing = frameModel(m_session.model(), up(), what);
     m_controls.reset();
-    m_touched = true;
+    m_frames.touch();
 }
 
 // 'f': the figure, or its whole path.

@@ -1,6 +1,7 @@
 skeleton_test(test_view_controls ViewControlsTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_pose_prompt PosePromptTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_input InputTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_frame_schedule FrameScheduleTest.cpp LIBS skeleton_app_logic)
 
 # End-to-end: the real window under a private Xvfb, driven by xdotool.
 # Label e2e, to run them alone: ctest --preset ci -L e2e
