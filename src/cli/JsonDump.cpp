@@ -1,8 +1,8 @@
 #include "cli/JsonDump.h"
 
-#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -14,6 +14,51 @@ namespace {
 // Text gathered into blocks of this size between writes.
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 
+// nlohmann's layout: fixed while the decimal point is within these places of
+// the first digit (value = 0.DIGITS x 10^point).
+constexpr int kMinFixedPoint = -3;
+constexpr int kMaxFixedPoint = 15;
+
+char* copy(char* out, const char* from, int count) {
+    std::memcpy(out, from, static_cast<std::size_t>(count));
+    return out + count;
+}
+
+char* zeros(char* out, int count) {
+    std::memset(out, '0', static_cast<std::size_t>(count));
+    return out + count;
+}
+
+// DIGITS x 10^(point - count) in nlohmann's layout.
+char* layOut(char* out, const char* digits, int count, int point) {
+    if (point >= count && point <= kMaxFixedPoint) {  // 1200.0
+        out = zeros(copy(out, digits, count), point - count);
+        return copy(out, ".0", 2);
+    }
+    if (point > 0 && point <= kMaxFixedPoint) {  // 12.5
+        out = copy(out, digits, point);
+        *out++ = '.';
+        return copy(out, digits + point, count - point);
+    }
+    if (point >= kMinFixedPoint && point <= 0) {  // 0.0012
+        out = zeros(copy(out, "0.", 2), -point);
+        return copy(out, digits, count);
+    }
+    *out++ = digits[0];  // 1.25e+20, 1e-05
+    if (count > 1) {
+        *out++ = '.';
+        out = copy(out, digits + 1, count - 1);
+    }
+    const int exponent = point - 1;
+    *out++ = 'e';
+    *out++ = exponent < 0 ? '-' : '+';
+    const int magnitude = std::abs(exponent);
+    if (magnitude < 10) {
+        *out++ = '0';
+    }
+    return std::to_chars(out, out + 3, magnitude).ptr;
+}
+
 class Writer {
   public:
     explicit Writer(std::FILE* out) : m_out(out) { m_buf.reserve(kBlockBytes + 4096); }
@@ -24,22 +69,19 @@ class Writer {
         const auto r = std::to_chars(buf, buf + sizeof buf, v);
         m_buf.append(buf, r.ptr);
     }
-    // As nlohmann::json's dump() of std::stod(shortestFloat(f)).
     void number(float f) {
-        char shortest[32];
-        const auto s = std::to_chars(shortest, shortest + sizeof shortest, f);
-        double d = 0.0;
-        std::from_chars(shortest, s.ptr, d);
-        if (!std::isfinite(d)) {
-            text("null");
-            return;
-        }
-        std::array<char, 64> buf;
-        char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), d);
-        m_buf.append(buf.data(), end);
+        char buf[kMaxNumberChars];
+        m_buf.append(buf, writeNumber(buf, f));
     }
-    void matrix(const glm::mat4& m) {
-        text("[");
+    // Opens the i-th record of a list with `first` ("{\"index\":"), after a
+    // comma unless it is the first.
+    void open(std::size_t i, std::string_view first) {
+        text(i == 0 ? "" : ",");
+        text(first);
+    }
+    // Ends a record with its matrix; false when a full block fails to write.
+    bool close(const glm::mat4& m) {
+        text(",\"world\":[");
         for (int c = 0; c < 4; ++c) {
             for (int r = 0; r < 4; ++r) {
                 if (c + r > 0) {
@@ -48,7 +90,8 @@ class Writer {
                 number(m[c][r]);
             }
         }
-        text("]");
+        text("]}");
+        return flush();
     }
     // Writes the block when it is full (always when `force`).
     bool flush(bool force = false) {
@@ -68,12 +111,40 @@ class Writer {
 
 }  // namespace
 
+char* writeNumber(char* out, float f) {
+    if (!std::isfinite(f)) {
+        return copy(out, "null", 4);
+    }
+    if (std::signbit(f)) {
+        *out++ = '-';
+        f = -f;
+    }
+    if (f == 0.0f) {
+        return copy(out, "0.0", 3);
+    }
+    // "D.DDDDe+XX": the shortest digits, and the power of ten of the first.
+    char sci[kMaxNumberChars];
+    const char* end = std::to_chars(sci, sci + sizeof sci, f, std::chars_format::scientific).ptr;
+    const char* e =
+        static_cast<const char*>(std::memchr(sci, 'e', static_cast<std::size_t>(end - sci)));
+    char digits[kMaxNumberChars];
+    int count = 0;
+    for (const char* p = sci; p < e; ++p) {
+        if (*p != '.') {
+            digits[count++] = *p;
+        }
+    }
+    int exponent = 0;
+    std::from_chars(e + 2, end, exponent);
+    return layOut(out, digits, count, (e[1] == '-' ? -exponent : exponent) + 1);
+}
+
 bool dumpJson(const SkeletalModel& model, std::FILE* out) {
     Writer w(out);
     w.text("{\"joints\":[");
     for (std::size_t i = 0; i < model.jointCount(); ++i) {
         const Joint& joint = *model.joints()[i];
-        w.text(i == 0 ? "{\"index\":" : ",{\"index\":");
+        w.open(i, "{\"index\":");
         w.integer(static_cast<long long>(i));
         w.text(",\"name\":");
         // nlohmann escapes the name; bytes that are not UTF-8 become U+FFFD.
@@ -82,24 +153,18 @@ bool dumpJson(const SkeletalModel& model, std::FILE* out) {
         w.text(",\"parent\":");
         w.integer(model.parent(static_cast<int>(i)));
         w.text(joint.endSite ? ",\"end_site\":true" : ",\"end_site\":false");
-        w.text(",\"world\":");
-        w.matrix(model.jointMatList[i]);
-        w.text("}");
-        if (!w.flush()) {
+        if (!w.close(model.jointMatList[i])) {
             return false;
         }
     }
     w.text("],\"bones\":[");
     for (std::size_t k = 0; k < model.boneCount(); ++k) {
         const int child = model.boneChild(k);
-        w.text(k == 0 ? "{\"parent\":" : ",{\"parent\":");
+        w.open(k, "{\"parent\":");
         w.integer(model.parent(child));
         w.text(",\"child\":");
         w.integer(child);
-        w.text(",\"world\":");
-        w.matrix(model.boneMatList[k]);
-        w.text("}");
-        if (!w.flush()) {
+        if (!w.close(model.boneMatList[k])) {
             return false;
         }
     }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "CliRun.h"
 #include "ImageCompare.h"
@@ -476,14 +477,29 @@ TEST(CliOutput, ADirectoryOrAFifoIsRefusedByKind) {
 
 // ---- dump's bytes, and the largest size.
 
-TEST(CliDump, OutputIsExactlyNlohmannsDumpOfTheSameDocument) {
+// nlohmann::json's dump() of the document dump writes gives back the same
+// bytes, but for the numbers whose shortest text nlohmann's Grisu2 misses
+// (it writes -0.15999998000000001 for -0.15999998): those read back the same
+// and are shorter in ours.
+TEST(CliDump, OutputIsNlohmannsDumpWithTheShortestNumbers) {
+    const std::regex number(R"(-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?)");
     for (const std::string& args :
          {std::string(""), skeltest::dataPath("snake.skel") + " --pose " +
                                skeltest::dataPath("poses/snake-coil.pose")}) {
         const CliRun r = cli("dump " + args);
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_EQ(nlohmann::ordered_json::parse(r.out).dump() + "\n", r.out) << args;
+        const std::string theirs = nlohmann::ordered_json::parse(r.out).dump() + "\n";
+        EXPECT_EQ(std::regex_replace(r.out, number, "N"), std::regex_replace(theirs, number, "N"));
+        std::sregex_iterator o(r.out.begin(), r.out.end(), number),
+            t(theirs.begin(), theirs.end(), number);
+        for (; o != std::sregex_iterator() && t != std::sregex_iterator(); ++o, ++t) {
+            const std::string a = o->str(), b = t->str();
+            EXPECT_EQ(std::stod(a), std::stod(b)) << a << " " << b;
+            EXPECT_TRUE(a == b || a.size() < b.size()) << a << " " << b;
+        }
+        EXPECT_EQ(o, std::sregex_iterator());
     }
+    EXPECT_NE(cli("dump").out.find(",-0.15999998,"), std::string::npos);
     const CliRun one = cli("dump " + skeltest::writeTmp("one.skel", "0 0 0 -1\n"));
     EXPECT_EQ(one.out,
               "{\"joints\":[{\"index\":0,\"name\":\"joint0\",\"parent\":-1,\"end_site\":false,"
