@@ -1,0 +1,36 @@
+// skeleton-cli's commands as a table: each declares its options on its CLI11
+// subcommand, then runs from what was typed and returns the exit status
+// (0, kExitInput or kExitUsage, having printed the error). A new command is
+// one more row and its two functions.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/Inputs.h"
+#include "cli/Options.h"
+
+namespace skel::cli {
+
+// Every option as typed (CLI11 only splits the words); each command declares
+// the ones it takes and checks them when it runs.
+struct Args {
+    Inputs inputs;              // FILE, --pose
+    MomentText moment;          // --frame, --time, --frames, --up
+    RenderText render;          // --size, --rotate, --zoom, --pan
+    std::string output;         // -o, --output
+    std::string mode = "flip";  // mirror --mode
+};
+
+struct Command {
+    const char* name;
+    const char* help;
+    void (*declare)(CLI::App& command, Args& args);
+    int (*run)(const Args& args);
+};
+
+// check, dump, render, convert and mirror, in the order --help lists them.
+const std::vector<Command>& commands();
+
+}  // namespace skel::cli

@@ -1,0 +1,87 @@
+#include "cli/Inputs.h"
+
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "skeleton/formats/DefaultSkeleton.h"
+#include "skeleton/formats/Files.h"
+#include "skeleton/formats/Pose.h"
+
+namespace skel::cli {
+
+std::string checkInputs(const Inputs& in) {
+    if (in.skelPath == "-" && in.posePath == "-") {
+        return "FILE and --pose cannot both be '-': standard input can be read once";
+    }
+    return "";
+}
+
+bool loadSkeletonInput(const Inputs& in, SkeletalModel& model) {
+    Diagnostic diag;
+    bool ok = true;
+    if (in.skelPath.empty()) {
+        ok = model.loadSkeletonFromText(defaultSkeletonText(), kDefaultSkeletonName, &diag);
+    } else {
+        ok = model.loadSkeleton(in.skelPath.c_str(), &diag);
+    }
+    if (!ok) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    for (const std::string& warning : model.loadWarnings()) {
+        std::cerr << warning << '\n';
+    }
+    return true;
+}
+
+bool applyMoment(const Moment& moment, SkeletalModel& model) {
+    Diagnostic diag;
+    const Clip& clip = model.clip();
+    if (moment.kind == Moment::Kind::kFrame && !(moment.frame == 0 && clip.empty()) &&
+        !model.setFrame(moment.frame, &diag)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    if (moment.kind == Moment::Kind::kTime) {
+        // Half a frame past the end still rounds to the last frame: the
+        // duration check prints, rounded, is always accepted.
+        if (!(moment.time <= clip.duration() + (clip.empty() ? 0.0 : clip.frameTime / 2))) {
+            char lasts[64];
+            std::snprintf(lasts, sizeof lasts, "%g", clip.duration());
+            std::cerr << model.sourceName() << ": error: time " << moment.time
+                      << " s is out of range: "
+                      << (clip.empty()
+                              ? std::string("the model has no motion (only time 0)")
+                              : "the clip lasts " + std::string(lasts) + " s (0.." + lasts + ")")
+                      << '\n';
+            return false;
+        }
+        model.setTime(moment.time);
+    }
+    return true;
+}
+
+bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
+    if (in.posePath.empty()) {
+        return true;
+    }
+    Diagnostic diag;
+    std::string text;
+    std::vector<std::string> warnings;
+    if (!readTextFile(in.posePath, kMaxPoseFileBytes, text, diag) ||
+        !model.loadPoseFromText(text, inputName(in.posePath), &diag, &warnings)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    for (const std::string& warning : warnings) {
+        std::cerr << warning << '\n';
+    }
+    return true;
+}
+
+bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model) {
+    return loadSkeletonInput(in, model) && applyMoment(moment, model) && loadPoseInput(in, model);
+}
+
+}  // namespace skel::cli

@@ -1,0 +1,146 @@
+#include "cli/Usage.h"
+
+#include <iostream>
+#include <vector>
+
+#include "skeleton/formats/Diagnostic.h"
+
+namespace skel::cli {
+
+namespace {
+
+// "check, dump, render, convert or mirror": every command `app` declares.
+std::string commandList(const CLI::App& app) {
+    const std::vector<const CLI::App*> commands =
+        app.get_subcommands([](const CLI::App*) { return true; });
+    std::string list;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        list += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i]->get_name();
+    }
+    return list;
+}
+
+// How the option is written on the command line: "--output", "FILE".
+std::string optionName(const CLI::Option& option) {
+    if (!option.get_lnames().empty()) {
+        return "--" + option.get_lnames().front();
+    }
+    if (!option.get_snames().empty()) {
+        return "-" + option.get_snames().front();
+    }
+    return option.get_name(true);
+}
+
+const CLI::App* enteredCommand(const CLI::App& app) {
+    const std::vector<CLI::App*> entered = app.get_subcommands();
+    return entered.empty() ? nullptr : entered.front();
+}
+
+// RequiredError: no command, or a required option of the command missing.
+std::string missing(const CLI::App& app, int argc, const char* const* argv) {
+    const CLI::App* command = enteredCommand(app);
+    if (command == nullptr) {
+        if (argc > 1 && argv[1][0] != '-') {
+            return std::string("unknown command '") + argv[1] + "': expected " + commandList(app);
+        }
+        return "a command is required: " + commandList(app);
+    }
+    for (const CLI::Option* option : command->get_options()) {
+        if (option->get_required() && option->count() == 0) {
+            return optionName(*option) + " is required";
+        }
+    }
+    return "a required argument is missing";
+}
+
+// The words `app` did not take, in the order given, without the "--" that
+// ended its options (remaining_size does not count it).
+std::vector<std::string> leftOver(const CLI::App& app) {
+    std::vector<std::string> words = app.remaining();
+    if (app.remaining_size() < words.size()) {
+        for (auto w = words.begin(); w != words.end(); ++w) {
+            if (*w == "--") {
+                words.erase(w);
+                break;
+            }
+        }
+    }
+    return words;
+}
+
+// ExtrasError: the words no option or positional took, the program's
+// first, then the command's.
+std::string unexpected(const CLI::App& app) {
+    std::vector<std::string> words = leftOver(app);
+    if (const CLI::App* command = enteredCommand(app)) {
+        const std::vector<std::string> more = leftOver(*command);
+        words.insert(words.end(), more.begin(), more.end());
+    }
+    std::string list;
+    for (const std::string& word : words) {
+        list += (list.empty() ? "" : " ") + word;
+    }
+    return std::string("unexpected argument") + (words.size() == 1 ? "" : "s") + " '" + list + "'";
+}
+
+// ArgumentMismatch: an option with no value, or given more than once. CLI11
+// takes the word after an option as its value whatever it looks like, so a
+// value is missing only when the words run out: the option is the last word.
+std::string mismatch(const CLI::App& app, int argc, const char* const* argv) {
+    const CLI::App* command = enteredCommand(app);
+    if (command == nullptr) {
+        return "an option's values do not match it";
+    }
+    const std::string last = argc > 1 ? argv[argc - 1] : "";
+    const CLI::Option* option = last.rfind('-', 0) == 0
+                                    ? command->get_option_no_throw(last.substr(0, last.find('=')))
+                                    : nullptr;
+    if (option != nullptr && !option->get_positional()) {
+        return optionName(*option) + " needs a value";
+    }
+    for (const CLI::Option* o : command->get_options()) {
+        if (o->count() > 1) {
+            return optionName(*o) + " is given " + counted(o->count(), "time") + ": give it once";
+        }
+    }
+    return "an option's values do not match it";
+}
+
+}  // namespace
+
+int usageError(const std::string& what, const std::string& command) {
+    std::cerr << "skeleton-cli: error: " << what << " (see 'skeleton-cli "
+              << (command.empty() ? "" : command + " ") << "--help')\n";
+    return kExitUsage;
+}
+
+std::string commandName(const CLI::App& app) {
+    const CLI::App* command = enteredCommand(app);
+    return command ? command->get_name() : "";
+}
+
+std::string usageMessage(const CLI::ParseError& error, const CLI::App& app, int argc,
+                         const char* const* argv) {
+    if (dynamic_cast<const CLI::RequiredError*>(&error)) {
+        return missing(app, argc, argv);
+    }
+    if (dynamic_cast<const CLI::ExtrasError*>(&error)) {
+        return unexpected(app);
+    }
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&error)) {
+        return mismatch(app, argc, argv);
+    }
+    if (dynamic_cast<const CLI::ConversionError*>(&error) ||
+        dynamic_cast<const CLI::ValidationError*>(&error)) {
+        return "an option's value is not one it takes";
+    }
+    if (dynamic_cast<const CLI::RequiresError*>(&error)) {
+        return "an option is given without the one it needs";
+    }
+    if (dynamic_cast<const CLI::ExcludesError*>(&error)) {
+        return "options are given together that exclude each other";
+    }
+    return "the command line cannot be read";
+}
+
+}  // namespace skel::cli
