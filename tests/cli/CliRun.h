@@ -66,3 +66,12 @@ inline ::testing::AssertionResult isUsageError(const CliRun& r) {
     return ::testing::AssertionFailure()
            << "exit " << r.status << ", stdout '" << r.out << "', stderr '" << r.err << "'";
 }
+
+// Bad input: exit 1, nothing on stdout, and exactly `err` on stderr.
+inline ::testing::AssertionResult isInputError(const CliRun& r, const std::string& err) {
+    if (r.status == 1 && r.out.empty() && r.err == err) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+           << "exit " << r.status << ", stdout '" << r.out << "', stderr '" << r.err << "'";
+}

@@ -118,6 +118,69 @@ TEST(CliUsage, HelpAndUsageErrors) {
     }
 }
 
+// CLI11's parse errors in the program's words, one line each, exit 2: the
+// option at fault, and the words left over in the order they were given.
+TEST(CliUsage, ParseErrorsNameTheOptionAndKeepTheWordsInOrder) {
+    const std::string skel = skeltest::dataPath("human.skel");
+    const std::string out = skeltest::tmpPath("never.bvh");
+    const std::pair<std::string, std::string> cases[] = {
+        {"check a b c", "unexpected arguments 'b c' (see 'skeleton-cli check --help')"},
+        {"check -- a b", "unexpected argument 'b' (see 'skeleton-cli check --help')"},
+        {"check " + skel + " --frame 1",
+         "unexpected arguments '--frame 1' (see 'skeleton-cli check --help')"},
+        {"-x check", "unexpected argument '-x' (see 'skeleton-cli check --help')"},
+        {"convert " + skel + " -o " + out + " --frames 1:2",
+         "unexpected arguments '--frames 1:2' (see 'skeleton-cli convert --help')"},
+        {"mirror " + skel + " -o - --time 1",
+         "unexpected arguments '--time 1' (see 'skeleton-cli mirror --help')"},
+        {"dump --pose a --pose b",
+         "--pose is given 2 times: give it once (see 'skeleton-cli dump --help')"},
+        {"dump --frame 1 --frame 2 --frame 3",
+         "--frame is given 3 times: give it once (see 'skeleton-cli dump --help')"},
+        {"render -o a.png -o b.png",
+         "--output is given 2 times: give it once (see 'skeleton-cli render --help')"},
+        {"dump --pose=", "--pose needs a value (see 'skeleton-cli dump --help')"},
+        {"dump --pose a --pose b --time", "--time needs a value (see 'skeleton-cli dump --help')"},
+        {"convert " + skel + " --time", "--time needs a value (see 'skeleton-cli convert --help')"},
+        {"convert", "FILE is required (see 'skeleton-cli convert --help')"},
+        {"mirror -o -", "FILE is required (see 'skeleton-cli mirror --help')"},
+        {"convert " + skel, "--output is required (see 'skeleton-cli convert --help')"},
+        // The README lists convert's --time, refused with its reason.
+        {"convert " + skel + " -o " + out + " --time 1",
+         "--time picks a moment between frames, which a BVH frame cannot hold: give --frame "
+         "(see 'skeleton-cli convert --help')"},
+        {"convert " + skel + " --time abc -o " + out,
+         "--time picks a moment between frames, which a BVH frame cannot hold: give --frame "
+         "(see 'skeleton-cli convert --help')"},
+    };
+    for (const auto& [args, message] : cases) {
+        const CliRun r = cli(args);
+        EXPECT_TRUE(isUsageError(r)) << args;
+        EXPECT_EQ(r.err, "skeleton-cli: error: " + message + "\n") << args;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A FILE that must be given does not claim a default; one that may be left
+// out names the built-in figure.
+TEST(CliUsage, HelpSaysWhichFileIsRequired) {
+    for (const char* command : {"check", "dump", "render", "convert", "mirror"}) {
+        const CliRun r = cli(std::string(command) + " --help");
+        ASSERT_EQ(r.status, 0) << command;
+        const auto begin = r.out.find("  FILE ");
+        ASSERT_NE(begin, std::string::npos) << r.out;
+        const std::string line = r.out.substr(begin, r.out.find('\n', begin) - begin);
+        const bool required = line.find("REQUIRED") != std::string::npos;
+        EXPECT_EQ(required, command == std::string("convert") || command == std::string("mirror"))
+            << line;
+        EXPECT_NE(line.find("(default: the built-in 13-joint human figure)") == std::string::npos,
+                  !required)
+            << line;
+    }
+    EXPECT_NE(cli("convert --help").out.find("--time TEXT                 Refused"),
+              std::string::npos);
+}
+
 TEST(CliDump, JsonMatchesTheModel) {
     const std::string skelPath = skeltest::dataPath("human.skel");
     const std::string posePath = skeltest::writeTmp("cli.pose", "4 30 0 0\n9 0 0 -60.5\n");
@@ -354,39 +417,31 @@ TEST(CliInput, APoseFromStandardInput) {
 }
 
 TEST(CliInput, BadStreamsNameTheirLine) {
-    const CliRun r = piped("printf '0 0 0 -1\\n0 0 x 0\\n' |", "check -");
-    EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(r.err, "<stdin>:2: error: field 3 (tz) 'x' is not a number\n");
-    const CliRun nul = piped("printf '0 0 0 -1\\n\\n0 1\\0 0 0\\n' |", "check -");
-    EXPECT_EQ(nul.status, 1);
-    EXPECT_EQ(nul.err, "<stdin>:3: error: NUL byte in line: this is not a text file\n");
+    EXPECT_TRUE(isInputError(piped("printf '0 0 0 -1\\n0 0 x 0\\n' |", "check -"),
+                             "<stdin>:2: error: field 3 (tz) 'x' is not a number\n"));
+    EXPECT_TRUE(isInputError(piped("printf '0 0 0 -1\\n\\n0 1\\0 0 0\\n' |", "check -"),
+                             "<stdin>:3: error: NUL byte in line: this is not a text file\n"));
 }
 
 TEST(CliInput, ABadLineStopsAnEndlessStreamThere) {
     // `yes` writes for ever: reading to the end would mean reading to the
     // 512 MiB limit, and that error instead of the line's.
-    const CliRun r = piped("{ printf '0 0 garbage -1\\n'; yes '0 0 0 0'; } |", "check -");
-    EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(r.err, "<stdin>:1: error: field 3 (tz) 'garbage' is not a number\n");
-    const CliRun endless = piped("yes 1 | tr -d '\\n' |", "check -");
-    EXPECT_EQ(endless.status, 1);
-    EXPECT_EQ(endless.err, "<stdin>:1: error: line is longer than the limit of 4096 bytes\n");
+    EXPECT_TRUE(isInputError(piped("{ printf '0 0 garbage -1\\n'; yes '0 0 0 0'; } |", "check -"),
+                             "<stdin>:1: error: field 3 (tz) 'garbage' is not a number\n"));
+    EXPECT_TRUE(isInputError(piped("yes 1 | tr -d '\\n' |", "check -"),
+                             "<stdin>:1: error: line is longer than the limit of 4096 bytes\n"));
 }
 
 TEST(CliInput, DevicesAndDirectoriesAreRefusedAtOnce) {
-    const CliRun zero = cli("check /dev/zero");
-    EXPECT_EQ(zero.status, 1);
-    EXPECT_EQ(zero.err,
-              "/dev/zero: error: cannot read: it is a character device, not a regular "
-              "file\n");
+    EXPECT_TRUE(isInputError(cli("check /dev/zero"),
+                             "/dev/zero: error: cannot read: it is a character device, not a "
+                             "regular file\n"));
     // Standard input that never ends: stopped at its first chunk.
-    const CliRun zeroStdin = cli("check - < /dev/zero");
-    EXPECT_EQ(zeroStdin.status, 1);
-    EXPECT_EQ(zeroStdin.err, "<stdin>:1: error: NUL byte in line: this is not a text file\n");
-    const CliRun dir = cli("check " + skeltest::tmpDir());
-    EXPECT_EQ(dir.status, 1);
-    EXPECT_EQ(dir.err,
-              skeltest::tmpDir() + ": error: cannot read: it is a directory, not a regular file\n");
+    EXPECT_TRUE(isInputError(cli("check - < /dev/zero"),
+                             "<stdin>:1: error: NUL byte in line: this is not a text file\n"));
+    EXPECT_TRUE(isInputError(
+        cli("check " + skeltest::tmpDir()),
+        skeltest::tmpDir() + ": error: cannot read: it is a directory, not a regular file\n"));
     const CliRun pose = cli("dump --pose /dev/zero");
     EXPECT_EQ(pose.status, 1);
     EXPECT_NE(pose.err.find("/dev/zero: error: cannot read: it is a character device"),
