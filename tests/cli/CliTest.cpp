@@ -227,26 +227,27 @@ TEST(CliDump, BadPoseIsExitOneAndNoOutput) {
 }
 
 TEST(CliDump, APoseSavedForAnotherSkeletonWarnsOrSaysWhich) {
-    const std::string human = skeltest::dataPath("human.skel");
-    const std::string other =
-        skeltest::writeTmp("cli-other.pose", "# pose for robot.skel (13 joints)\n4 30 0 0\n");
-    CliRun r = cli("dump " + human + " --pose " + other);
-    EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, other +
-                         ":1: warning: the pose was saved for robot.skel (13 joints), not for this "
-                         "skeleton, human.skel (13 joints)\n");
-    const std::string snake =
-        skeltest::writeTmp("cli-snake.pose", "# pose for snake.skel (40 joints)\n39 0 0 5\n");
-    r = cli("dump " + human + " --pose " + snake);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(r.err, snake +
-                         ":2: error: joint index 39 is out of range: the skeleton has 13 joints "
-                         "(0..12); the pose was saved for snake.skel (40 joints)\n");
-    const std::string own =
-        skeltest::writeTmp("cli-own.pose", "# pose for human.skel (13 joints)\n4 30 0 0\n");
-    r = cli("dump " + human + " --pose " + own);
-    EXPECT_EQ(r.status, 0);
-    EXPECT_EQ(r.err, "");
+    struct Case {
+        const char* name;
+        const char* text;
+        int status;
+        const char* err;  // after the pose's path; "" for nothing at all
+    };
+    const Case cases[] = {
+        {"cli-other.pose", "# pose for robot.skel (13 joints)\n4 30 0 0\n", 0,
+         ":1: warning: the pose was saved for robot.skel (13 joints), not for this skeleton, "
+         "human.skel (13 joints)\n"},
+        {"cli-snake.pose", "# pose for snake.skel (40 joints)\n39 0 0 5\n", 1,
+         ":2: error: joint index 39 is out of range: the skeleton has 13 joints (0..12); the pose "
+         "was saved for snake.skel (40 joints)\n"},
+        {"cli-own.pose", "# pose for human.skel (13 joints)\n4 30 0 0\n", 0, ""},
+    };
+    for (const Case& c : cases) {
+        const std::string pose = skeltest::writeTmp(c.name, c.text);
+        const CliRun r = cli("dump " + skeltest::dataPath("human.skel") + " --pose " + pose);
+        EXPECT_EQ(r.status, c.status) << c.name << ": " << r.err;
+        EXPECT_EQ(r.err, *c.err ? pose + c.err : "") << c.name;
+    }
 }
 
 TEST(CliRender, WritesThePngOfTheGoldenView) {
