@@ -19,4 +19,5 @@ skeleton_test(test_cli_mirror CliMirrorTest.cpp)
 target_compile_definitions(test_cli_mirror PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
     SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 add_dependencies(test_cli_mirror skeleton-cli)
-skeleton_test(test_cli_json JsonNumberTest.cpp LIBS skeleton_cli_json nlohmann_json::nlohmann_json)
+skeleton_test(test_cli_logic JsonNumberTest.cpp UsageTest.cpp
+              LIBS skeleton_cli_logic nlohmann_json::nlohmann_json)
