@@ -71,7 +71,7 @@ void TextbookModel::loadSkeleton(const char* filename) {
 void TextbookModel::copyFrom(const SkeletalModel& model) {
     for (std::size_t i = 0; i < model.jointCount(); ++i) {
         TextbookJoint* joint = new TextbookJoint;
-        joint->transform = model.joints()[i]->transform;
+        joint->transform = model.joint(i).transform;
         m_joints.push_back(joint);
     }
     for (std::size_t i = 0; i < model.jointCount(); ++i) {

@@ -67,8 +67,8 @@ SkeletalModel& model(const benchmark::State& state) {
     return model(Shape(state.range(0)), int(state.range(1)));
 }
 
-Joint* root(SkeletalModel& m) {
-    return m.joints()[static_cast<std::size_t>(m.rootIndex())];
+const Joint* root(SkeletalModel& m) {
+    return m.rootJoint();
 }
 
 void perJoint(benchmark::State& state, double joints) {
@@ -141,10 +141,10 @@ void BaselineJointsAndBones(benchmark::State& state) {
 }
 
 // computeJointTransforms as the project writes it, with the textbook's stack.
-void vectorStackJoints(Joint* joint, VectorStack stack, std::vector<glm::mat4>& out) {
+void vectorStackJoints(const Joint* joint, VectorStack stack, std::vector<glm::mat4>& out) {
     stack.push(joint->transform);
     out[static_cast<std::size_t>(joint->index)] = stack.top();
-    for (Joint* child : joint->children) {
+    for (const Joint* child : joint->children) {
         vectorStackJoints(child, stack, out);
     }
 }
@@ -208,13 +208,12 @@ void BaselineClip(benchmark::State& state) {
     SkeletalModel& m = model(kMocap, 38);
     TextbookModel t;
     t.copyFrom(m);
-    const std::vector<Joint*>& joints = m.joints();  // The channels, in file order.
     const int frames = m.clip().frameCount;
     for (auto _ : state) {
         for (int f = 0; f < frames; ++f) {
             const float* row = m.clip().frame(f);
-            for (std::size_t i = 0; i < joints.size(); ++i) {
-                t.m_joints[i]->transform = textbookLocal(*joints[i], row);
+            for (std::size_t i = 0; i < m.jointCount(); ++i) {  // The channels, in file order.
+                t.m_joints[i]->transform = textbookLocal(m.joint(i), row);
             }
             t.computeTransforms();
             benchmark::DoNotOptimize(t.boneMatList.data());

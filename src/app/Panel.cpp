@@ -183,7 +183,7 @@ void Panel::jointEditor(Session& session) {
         return;
     }
     const SkeletalModel& m = session.model();
-    const Joint& j = *m.joints()[static_cast<std::size_t>(joint)];
+    const Joint& j = m.joint(joint);
     std::string title = jointLabel(m, joint);
     title[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(title[0])));
     ImGui::TextWrapped("%s", title.c_str());
@@ -519,7 +519,7 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
     front->PopClipRect();
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
-        const Joint& j = *m.joints()[static_cast<std::size_t>(hovered)];
+        const Joint& j = m.joint(hovered);
         ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(), a.x,
                           a.y, a.z, j.channels.hasRotation() ? "" : "\ncannot turn");
     }

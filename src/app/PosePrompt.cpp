@@ -61,7 +61,7 @@ std::vector<PosePrompt::Joint> promptJoints(const SkeletalModel& model) {
     static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
     std::vector<PosePrompt::Joint> joints(model.jointCount());
     for (std::size_t i = 0; i < joints.size(); ++i) {
-        const ::Joint& j = *model.joints()[i];
+        const ::Joint& j = model.joint(i);
         joints[i].name = j.name;
         for (int k = 0; k < 3; ++k) {
             joints[i].axes[k] = j.channels.has(kAxes[k]);

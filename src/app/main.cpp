@@ -143,7 +143,7 @@ void adoptOpenModel(App& app) {
     app.options.follow = bvh && skel::app::hasRootMotion(m, upOf(app));
     app.endSites.assign(m.jointCount(), 0);
     for (std::size_t j = 0; j < m.jointCount(); ++j) {
-        app.endSites[j] = !m.joints()[j]->channels.hasRotation();
+        app.endSites[j] = !m.joint(j).channels.hasRotation();
     }
     app.hovered = -1;
     if (app.prompt.active()) {
@@ -540,7 +540,7 @@ void turnSelectedJoint(App& app, glm::vec2 from, glm::vec2 to) {
     // The view's rotation composed with the fit's (a Z-up figure is turned).
     const glm::mat3 fitRotation = glm::mat3(app.framing.fit.matrix) / app.framing.fit.scale;
     const glm::mat3 viewRotation = glm::mat3_cast(app.controls.view().rotation) * fitRotation;
-    app.session.editJoint(joint, skel::app::twistJoint(parentWorld, m.joints()[joint]->channels,
+    app.session.editJoint(joint, skel::app::twistJoint(parentWorld, m.joint(joint).channels,
                                                        m.jointAngles(joint), viewRotation, angle));
 }
 

@@ -72,7 +72,7 @@ bool dumpJson(const SkeletalModel& model, std::FILE* out) {
     Writer w(out);
     w.text("{\"joints\":[");
     for (std::size_t i = 0; i < model.jointCount(); ++i) {
-        const Joint& joint = *model.joints()[i];
+        const Joint& joint = model.joint(i);
         w.text(i == 0 ? "{\"index\":" : ",{\"index\":");
         w.integer(static_cast<long long>(i));
         w.text(",\"name\":");

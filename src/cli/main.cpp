@@ -156,8 +156,8 @@ int runCheck(const Inputs& in) {
               << ", root joint " << model.rootIndex();
     if (model.format() == SkeletalModel::Format::kBvh) {
         std::size_t ends = 0;
-        for (const Joint* j : model.joints()) {
-            ends += j->endSite ? 1 : 0;
+        for (std::size_t j = 0; j < model.jointCount(); ++j) {
+            ends += model.joint(j).endSite ? 1 : 0;
         }
         const skel::Clip& clip = model.clip();
         std::cout << " (" << model.jointName(model.rootIndex()) << "); "

@@ -1,13 +1,42 @@
 // Joint: one node of the skeleton tree, as the assignment defines it, with
 // what a motion-capture joint adds (a name and channels).
+//
+// A SkeletalModel owns its joints and hands them out as const only: through a
+// const Joint its children are const too (JointChildren), so the model's own
+// calls are the only way to change a joint.
 #pragma once
 
+#include <cstddef>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
 #include "skeleton/model/Channels.h"
+
+struct Joint;
+
+// A joint's children, in file order: a list of pointers whose constness
+// follows the joint's (a const Joint's children are const Joint*).
+class JointChildren {
+  public:
+    void reserve(std::size_t n) { m_list.reserve(n); }
+    void push_back(Joint* child) { m_list.push_back(child); }
+
+    std::size_t size() const { return m_list.size(); }
+    bool empty() const { return m_list.empty(); }
+
+    Joint* operator[](std::size_t i) { return m_list[i]; }
+    const Joint* operator[](std::size_t i) const { return m_list[i]; }
+
+    Joint* const* begin() { return m_list.data(); }
+    Joint* const* end() { return m_list.data() + m_list.size(); }
+    const Joint* const* begin() const { return m_list.data(); }
+    const Joint* const* end() const { return m_list.data() + m_list.size(); }
+
+  private:
+    std::vector<Joint*> m_list;
+};
 
 struct Joint {
     // Local transform relative to the parent joint: T(translation) * R, where
@@ -17,7 +46,7 @@ struct Joint {
 
     // The joints whose parent this is, in file order. Not owned: the
     // SkeletalModel that made the joint owns every joint.
-    std::vector<Joint*> children;
+    JointChildren children;
 
     // The joint's name: from a BVH file, or joint0, joint1, ... by file order.
     std::string name;

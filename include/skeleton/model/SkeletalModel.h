@@ -74,17 +74,18 @@ class SkeletalModel {
     // jointCount() and boneCount() entries. An empty model yields empty lists.
     void computeTransforms();
 
-    // The assignment's recursive steps, from `joint` down, each pushing the
-    // joint's transform on its own copy of the stack (copies are O(1), see
-    // MatrixStack.h), into lists that must already have their sizes
+    // The assignment's recursive steps, from `joint` (rootJoint(), or any
+    // joint(i)) down, each pushing the joint's transform on its own copy of
+    // the stack (copies are O(1), see MatrixStack.h). They read the joints and
+    // write only into lists that must already have their sizes
     // (computeTransforms() sets them):
     //   jointMatList[i]  world matrix of joint i (file order); world =
     //                    parent's world * local.
     //   boneMatList[k]   the bone from joint parent(c) to joint c, where c is
     //                    the k-th non-root joint in file order (boneChild(k)):
     //                    parent's world * boneLocalMatrix(c's translation).
-    void computeJointTransforms(Joint* joint, MatrixStack matrixStack);
-    void computeBoneTransforms(Joint* joint, MatrixStack matrixStack);
+    void computeJointTransforms(const Joint* joint, MatrixStack matrixStack);
+    void computeBoneTransforms(const Joint* joint, MatrixStack matrixStack);
 
     // SETS joint i's rotation from its X, Y and Z rotation channel values
     // (degrees) composed in the joint's own order (skel::rotationDegrees): for
@@ -148,7 +149,6 @@ class SkeletalModel {
     int depth(int joint) const { return m_data.depths[joint]; }
     int maxDepth() const { return m_data.maxDepth; }
     int rootIndex() const { return m_data.root; }
-    int sourceLine(int joint) const { return m_data.lines[joint]; }
     glm::vec3 offset(int joint) const { return m_joints[joint]->offset; }
     const std::string& jointName(int joint) const { return m_joints[joint]->name; }
     glm::vec3 jointAngles(int joint) const { return m_angles[joint]; }
@@ -169,9 +169,11 @@ class SkeletalModel {
     // line each (a BVH frame time of 0, rows past the frame count).
     const std::vector<std::string>& loadWarnings() const { return m_warnings; }
 
-    // For reading. Change joints only through the calls above: the model
-    // keeps their angles in step with them.
-    const std::vector<Joint*>& joints() const { return m_joints; }
+    // Joint `index` (0 <= index < jointCount(), file order) and the root, for
+    // reading: the model hands out no mutable joint, and changes them only
+    // through the calls above, which keep their angles in step. The
+    // references stay valid until the next load or move.
+    const Joint& joint(std::size_t index) const { return *m_joints[index]; }
     const Joint* rootJoint() const { return m_rootJoint; }
 
     std::vector<glm::mat4> jointMatList;

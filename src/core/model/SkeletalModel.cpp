@@ -452,17 +452,17 @@ void SkeletalModel::computeTransforms() {
     computeBoneTransforms(m_rootJoint, m_matrixStack);
 }
 
-void SkeletalModel::computeJointTransforms(Joint* joint, MatrixStack matrixStack) {
+void SkeletalModel::computeJointTransforms(const Joint* joint, MatrixStack matrixStack) {
     matrixStack.push(joint->transform);
     jointMatList[joint->index] = matrixStack.top();
-    for (Joint* child : joint->children) {
+    for (const Joint* child : joint->children) {
         computeJointTransforms(child, matrixStack);
     }
 }
 
-void SkeletalModel::computeBoneTransforms(Joint* joint, MatrixStack matrixStack) {
+void SkeletalModel::computeBoneTransforms(const Joint* joint, MatrixStack matrixStack) {
     matrixStack.push(joint->transform);
-    for (Joint* child : joint->children) {
+    for (const Joint* child : joint->children) {
         // The bone's own transforms are pushed, recorded and popped before the
         // child's subtree: they are not part of the hierarchy.
         matrixStack.push(m_boneLocals[boneOf(child->index)]);

@@ -18,7 +18,7 @@ bool validJoint(const SkeletalModel& model, int joint) {
 }
 
 std::size_t childCount(const SkeletalModel& model, int joint) {
-    return model.joints()[joint]->children.size();
+    return model.joint(joint).children.size();
 }
 
 // The least rotation taking direction `from` to direction `to` (neither
@@ -66,7 +66,7 @@ struct ChainState {
             if (k > 0) {
                 pos[k] = pos[k - 1] + rot[k - 1] * translation[k];
             }
-            rot[k] = parentRot * rotationDegrees(model.joints()[chain[k]]->channels, angles[k]);
+            rot[k] = parentRot * rotationDegrees(model.joint(chain[k]).channels, angles[k]);
         }
     }
 };
@@ -195,9 +195,8 @@ void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int
     for (std::size_t p = 0; p < turned.size(); ++p) {
         const std::size_t k = turned[p];
         const glm::mat3 local =
-            deltas[p] * rotationDegrees(model.joints()[chain[k]]->channels, s.angles[k]);
-        s.angles[k] =
-            nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
+            deltas[p] * rotationDegrees(model.joint(chain[k]).channels, s.angles[k]);
+        s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
     }
     s.forward(model, chain, turned[0]);
     if (!(glm::length(s.pos[n - 1] - target) < errorBefore)) {
@@ -221,7 +220,7 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     s.pos.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         s.angles[k] = model.jointAngles(chain[k]);
-        s.translation[k] = glm::vec3(model.joints()[chain[k]]->transform[3]);
+        s.translation[k] = glm::vec3(model.joint(chain[k]).transform[3]);
     }
     const int rootParent = model.parent(chain[0]);
     if (rootParent >= 0) {
@@ -235,13 +234,13 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     // Turning a joint above one that branches would move the other branch.
     std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < n; ++k) {
-        if (model.joints()[chain[k]]->children.size() > 1) {
+        if (model.joint(chain[k]).children.size() > 1) {
             first = k + 1;
         }
     }
     std::vector<std::size_t> turned;
     for (std::size_t k = first; k + 1 < n; ++k) {
-        if (model.joints()[chain[k]]->channels.hasRotation()) {
+        if (model.joint(chain[k]).channels.hasRotation()) {
             turned.push_back(k);
         }
     }
@@ -261,8 +260,7 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     const auto turn = [&](std::size_t k, const glm::mat3& delta) {
         const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
         const glm::mat3 local = glm::transpose(parentRot) * delta * s.rot[k];
-        s.angles[k] =
-            nearestRotationDegrees(model.joints()[chain[k]]->channels, local, s.angles[k]);
+        s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
         s.forward(model, chain, k);
     };
     while (turned.size() > 0 && bestError > tolerance && iterations < kMaxIkIterations) {

@@ -31,7 +31,7 @@ std::vector<int> byDepth(const SkeletalModel& model) {
     }
     order.push_back(model.rootIndex());
     for (std::size_t i = 0; i < order.size(); ++i) {
-        for (const Joint* child : model.joints()[order[i]]->children) {
+        for (const Joint* child : model.joint(order[i]).children) {
             order.push_back(child->index);
         }
     }
@@ -122,7 +122,7 @@ Pairing pairAcross(const SkeletalModel& model, const OffsetGrid& grid, const glm
     for (std::size_t i = 0; i < cands.size(); ++i) {
         const int a = cands[i].a;
         const int b = cands[i].b;
-        for (const Joint* child : model.joints()[a]->children) {
+        for (const Joint* child : model.joint(a).children) {
             const int x = child->index;
             const glm::vec3 want = reflect(model.offset(x), n);
             grid.near(b, want, [&](int y) {
@@ -223,7 +223,7 @@ std::vector<int> sides(const SkeletalModel& model, const Symmetry& s) {
             side[c] = g > 0 ? 1 : -1;
             continue;
         }
-        for (const Joint* child : model.joints()[c]->children) {
+        for (const Joint* child : model.joint(c).children) {
             if (side[child->index] != 0) {
                 side[c] = side[child->index];
                 break;
@@ -386,10 +386,8 @@ bool mirrorPose(const SkeletalModel& model, const Symmetry& symmetry, MirrorMode
         if (!mirrored) {
             continue;
         }
-        const glm::mat3 r =
-            m * rotationDegrees(model.joints()[p]->channels, model.jointAngles(p)) * m;
-        pose.angles[i] =
-            nearestRotationDegrees(model.joints()[j]->channels, r, model.jointAngles(j));
+        const glm::mat3 r = m * rotationDegrees(model.joint(p).channels, model.jointAngles(p)) * m;
+        pose.angles[i] = nearestRotationDegrees(model.joint(j).channels, r, model.jointAngles(j));
     }
     out = std::move(pose);
     return true;

@@ -116,7 +116,7 @@ TEST(BvhModel, BoneLengthsStayConstantWithoutPositionChannels) {
             ASSERT_TRUE(m.setFrame(f));
             for (std::size_t k = 0; k < m.boneCount(); ++k) {
                 const int c = m.boneChild(k);
-                const Joint& child = *m.joints()[c];
+                const Joint& child = m.joint(c);
                 if (child.channels.has(skel::Channel::kXposition) ||
                     child.channels.has(skel::Channel::kYposition) ||
                     child.channels.has(skel::Channel::kZposition)) {
@@ -152,7 +152,7 @@ TEST(BvhModel, ConvertRoundTripsEveryRealFileBitForBit) {
         ASSERT_EQ(back.jointCount(), m.jointCount());
         for (std::size_t i = 0; i < m.jointCount(); ++i) {
             ASSERT_EQ(back.jointName(static_cast<int>(i)), m.jointName(static_cast<int>(i)));
-            ASSERT_EQ(back.joints()[i]->channels, m.joints()[i]->channels);
+            ASSERT_EQ(back.joint(i).channels, m.joint(i).channels);
         }
         EXPECT_EQ(back.clip().frameTime, m.clip().frameTime) << name;
         EXPECT_EQ(back.clip().values, m.clip().values) << name;
@@ -206,7 +206,7 @@ TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
         std::uniform_real_distribution<float> angle(-179.0f, 179.0f);
         skel::Pose pose = m.pose();
         for (std::size_t j = 0; j < m.jointCount(); ++j) {
-            const Joint& joint = *m.joints()[j];
+            const Joint& joint = m.joint(j);
             for (const skel::Channel c : joint.channels) {
                 if (skel::isRotation(c)) {
                     pose.angles[j][skel::channelAxis(c)] = angle(rng);
@@ -225,7 +225,7 @@ TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
         // Only this frame's rotation values differ from before.
         const std::size_t width = static_cast<std::size_t>(m.clip().channelCount);
         for (std::size_t j = 0; j < m.jointCount(); ++j) {
-            const Joint& joint = *m.joints()[j];
+            const Joint& joint = m.joint(j);
             for (int k = 0; k < joint.channels.count; ++k) {
                 const std::size_t at = static_cast<std::size_t>(frame) * width +
                                        static_cast<std::size_t>(joint.firstChannel + k);

@@ -250,7 +250,7 @@ TEST(Joints, NamesChannelsAndEndSites) {
     SkeletalModel skel;
     ASSERT_TRUE(skel.loadSkeletonFromText("0 0 0 -1\n0 1 0 0\n", "two.skel"));
     EXPECT_EQ(skel.jointName(1), "joint1");
-    EXPECT_EQ(skel.joints()[1]->rotationOrder(), "ZYX");
+    EXPECT_EQ(skel.joint(1).rotationOrder(), "ZYX");
     EXPECT_EQ(skel.findJoint("joint1"), 1);
     EXPECT_EQ(skel.findJoint("nope"), -1);
 
@@ -262,8 +262,8 @@ TEST(Joints, NamesChannelsAndEndSites) {
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeletonData(d, Clip{}, "t.bvh"));
     EXPECT_EQ(m.findJoint("Hips"), -2);
-    EXPECT_TRUE(m.joints()[2]->endSite);
-    EXPECT_EQ(m.joints()[1]->firstChannel, 2);
+    EXPECT_TRUE(m.joint(2).endSite);
+    EXPECT_EQ(m.joint(1).firstChannel, 2);
     Diagnostic diag;
     EXPECT_FALSE(m.setJointTransform(2, 0, 0, 0, &diag));
     EXPECT_EQ(diag.message, "joint 2 (Hips End) is an End Site, which cannot turn");
@@ -459,7 +459,7 @@ TEST(Properties, RandomTreesWithRandomChannelsMatchAFlatReference) {
             for (std::size_t k = 0; k < m.boneCount(); ++k) {
                 const int c = m.boneChild(k);
                 ASSERT_EQ(m.boneOf(c), k);
-                const glm::vec3 local = glm::vec3(m.joints()[c]->transform[3]);
+                const glm::vec3 local = glm::vec3(m.joint(c).transform[3]);
                 ASSERT_EQ(m.boneMatList[k],
                           m.jointMatList[m.parent(c)] * skel::boneLocalMatrix(local));
             }

@@ -109,18 +109,17 @@ TEST(Properties, ChildrenAreTheJointsNamingTheParentInFileOrder) {
         ASSERT_TRUE(m.loadSkeletonFromText(t.text, "random.skel"));
         const int n = static_cast<int>(t.parents.size());
         for (int p = 0; p < n; ++p) {
-            std::vector<Joint*> expected;
+            std::vector<const Joint*> expected;
             for (int c = 0; c < n; ++c) {
                 if (t.parents[c] == p) {
-                    expected.push_back(m.joints()[c]);
+                    expected.push_back(&m.joint(c));
                 }
             }
-            const std::vector<Joint*>& kids = m.joints()[p]->children;
-            ASSERT_EQ(std::vector<Joint*>(kids.begin(), kids.end()), expected)
+            const JointChildren& kids = m.joint(p).children;
+            ASSERT_EQ(std::vector<const Joint*>(kids.begin(), kids.end()), expected)
                 << "joint " << p << ", trial " << trial << (shuffled ? " (shuffled)" : "");
-            ASSERT_EQ(kids.capacity(), kids.size()) << "one exact allocation per list";
         }
-        ASSERT_EQ(m.rootJoint(), m.joints()[static_cast<std::size_t>(m.rootIndex())]);
+        ASSERT_EQ(m.rootJoint(), &m.joint(m.rootIndex()));
     }
 }
 
@@ -154,7 +153,7 @@ TEST(Properties, RandomTreesAndPosesMatchAnIndependentComputation) {
             // Exactly the parent's world matrix times the joint's transform,
             // however the traversal reached the joint (a call of its own, a
             // leaf's product, or the loop that goes on down a last child).
-            const glm::mat4& local = m.joints()[static_cast<std::size_t>(i)]->transform;
+            const glm::mat4& local = m.joint(i).transform;
             ASSERT_EQ(m.jointMatList[i],
                       (t.parents[i] < 0 ? glm::mat4(1.0f) : m.jointMatList[t.parents[i]]) * local)
                 << "joint " << i << " of trial " << trial;
@@ -243,7 +242,7 @@ TEST(Properties, TheTwoAssignmentRecursionsMatchComputeTransforms) {
         ASSERT_NO_FATAL_FAILURE(loadAndPose(t, rng, angle, m));
         const std::vector<glm::mat4> joints = m.jointMatList;
         const std::vector<glm::mat4> bones = m.boneMatList;
-        Joint* root = const_cast<Joint*>(m.rootJoint());
+        const Joint* root = m.rootJoint();
 
         std::fill(m.jointMatList.begin(), m.jointMatList.end(), glm::mat4(0.0f));
         std::fill(m.boneMatList.begin(), m.boneMatList.end(), glm::mat4(0.0f));

@@ -9,6 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <random>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "TestUtil.h"
 #include "skeleton/formats/DefaultSkeleton.h"
@@ -46,26 +48,34 @@ struct Snapshot {
 };
 Snapshot snapshot(const SkeletalModel& m) {
     Snapshot s{m.jointMatList, m.boneMatList, {}, m.pose(), m.sourceName()};
-    for (const Joint* j : m.joints()) {
-        s.locals.push_back(j->transform);
+    for (std::size_t j = 0; j < m.jointCount(); ++j) {
+        s.locals.push_back(m.joint(j).transform);
     }
     return s;
 }
 
 }  // namespace
 
+// The model hands out no mutable joint: not as joint(i), nor as a child of one.
+static_assert(
+    std::is_same_v<decltype(std::declval<const SkeletalModel&>().joint(0)), const Joint&>);
+static_assert(std::is_same_v<decltype(std::declval<const Joint&>().children[0]), const Joint*>);
+static_assert(
+    std::is_same_v<decltype(*std::declval<const Joint&>().children.begin()), const Joint* const&>);
+
 TEST(SkeletalModel, BuildsTheJointTree) {
     const SkeletalModel m = load("0 0 0 1\n0 0 0 -1\n0 0 0 1\n0 0 0 0\n");
     ASSERT_EQ(m.jointCount(), 4u);
-    EXPECT_EQ(m.rootJoint(), m.joints()[1]);
+    EXPECT_EQ(m.rootJoint(), &m.joint(1));
     EXPECT_EQ(m.rootIndex(), 1);
-    const auto& kids = m.joints()[1]->children;
+    const JointChildren& kids = m.joint(1).children;
     ASSERT_EQ(kids.size(), 2u);
-    EXPECT_EQ(kids[0], m.joints()[0]);  // file order
-    EXPECT_EQ(kids[1], m.joints()[2]);
-    EXPECT_EQ(m.joints()[0]->children, std::vector<Joint*>{m.joints()[3]});
+    EXPECT_EQ(kids[0], &m.joint(0));  // file order
+    EXPECT_EQ(kids[1], &m.joint(2));
+    ASSERT_EQ(m.joint(0).children.size(), 1u);
+    EXPECT_EQ(m.joint(0).children[0], &m.joint(3));
     for (int i = 0; i < 4; ++i) {
-        EXPECT_EQ(m.joints()[i]->index, i);
+        EXPECT_EQ(m.joint(i).index, i);
     }
     EXPECT_EQ(m.parent(3), 0);
     EXPECT_EQ(m.depth(3), 2);
@@ -74,8 +84,8 @@ TEST(SkeletalModel, BuildsTheJointTree) {
 
 TEST(SkeletalModel, LocalTransformIsTheFileTranslation) {
     const SkeletalModel m = load(kChain);
-    EXPECT_EQ(m.joints()[0]->transform, glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)));
-    EXPECT_EQ(m.joints()[2]->transform, glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
+    EXPECT_EQ(m.joint(0).transform, glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)));
+    EXPECT_EQ(m.joint(2).transform, glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
 }
 
 TEST(SkeletalModel, HandComputedChainAtRest) {
@@ -207,10 +217,10 @@ TEST(Posing, SetsNeverAccumulates) {
     SkeletalModel m = load(kChain);
     ASSERT_TRUE(m.setJointTransform(1, 10, 20, 30));
     const auto once = m.jointMatList;
-    const auto onceLocal = m.joints()[1]->transform;
+    const auto onceLocal = m.joint(1).transform;
     ASSERT_TRUE(m.setJointTransform(1, 10, 20, 30));
     EXPECT_EQ(m.jointMatList, once);
-    EXPECT_EQ(m.joints()[1]->transform, onceLocal);
+    EXPECT_EQ(m.joint(1).transform, onceLocal);
     EXPECT_EQ(m.jointAngles(1), glm::vec3(10, 20, 30));
 }
 
@@ -241,8 +251,8 @@ TEST(Posing, AnglesStartAtZeroAndTurnOneJointAtATime) {
 TEST(Posing, KeepsTheTranslation) {
     SkeletalModel m = load(kChain);
     ASSERT_TRUE(m.setJointTransform(2, 33, 44, 55));
-    EXPECT_EQ(glm::vec4(m.joints()[2]->transform[3]), glm::vec4(0, 1, 0, 1));
-    EXPECT_TRUE(near(glm::mat3(m.joints()[2]->transform), skel::eulerXYZDegrees({33, 44, 55}), 0));
+    EXPECT_EQ(glm::vec4(m.joint(2).transform[3]), glm::vec4(0, 1, 0, 1));
+    EXPECT_TRUE(near(glm::mat3(m.joint(2).transform), skel::eulerXYZDegrees({33, 44, 55}), 0));
 }
 
 TEST(Posing, BadIndexOrAngleChangesNothing) {

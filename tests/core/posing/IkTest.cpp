@@ -47,13 +47,13 @@ bool isBelow(const SkeletalModel& model, int joint, int ancestor) {
 std::vector<int> turnable(const SkeletalModel& model, const std::vector<int>& chain) {
     std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-        if (model.joints()[chain[k]]->children.size() > 1) {
+        if (model.joint(chain[k]).children.size() > 1) {
             first = k + 1;
         }
     }
     std::vector<int> out;
     for (std::size_t k = first; k + 1 < chain.size(); ++k) {
-        if (model.joints()[chain[k]]->channels.hasRotation()) {
+        if (model.joint(chain[k]).channels.hasRotation()) {
             out.push_back(chain[k]);
         }
     }
@@ -68,7 +68,7 @@ skel::Pose randomChainPose(const SkeletalModel& model, const std::vector<int>& c
     skel::Pose pose = model.pose();
     for (const int j : turnable(model, chain)) {
         for (int a = 0; a < 3; ++a) {
-            if (model.joints()[j]->channels.has(static_cast<skel::Channel>(3 + a))) {
+            if (model.joint(j).channels.has(static_cast<skel::Channel>(3 + a))) {
                 pose.angles[j][a] += u(rng);
             }
         }
@@ -316,7 +316,7 @@ TEST(IkSolve, JointsWithoutRotationsAndEndSitesAreNotTurned) {
     ASSERT_TRUE(posed.loadSkeletonFromText(kPositionOnlyBvh, "b.bvh", &d)) << d.str();
     const std::vector<int> chain = skel::ikChain(model, 4, 4);  // Hips A B C End Site
     ASSERT_EQ(chain, (std::vector<int>{0, 1, 2, 3, 4}));
-    ASSERT_TRUE(model.joints()[4]->endSite);
+    ASSERT_TRUE(model.joint(4).endSite);
     std::mt19937 rng(12);
     const float tol = toleranceOf(model);
     for (int t = 0; t < 30; ++t) {
