@@ -39,12 +39,9 @@ inline constexpr int kMaxIkIterations = 64;
 // places the joints' positions (backward from the target, forward from the
 // fixed root) and then turns each joint, parents first, by the least
 // rotation that points it at its next position; then one damped
-// least-squares step (kept only when it brings the end nearer). FABRIK
-// rather than CCD because it converges in a few passes on long chains (the
-// 40-joint snake) where CCD curls the last joints and needs many, and an
-// unreachable target comes out as the straight chain in one pass; the
-// least-squares step because FABRIK alone crawls when the target is near
-// full reach (a nearly straight knee took more than 64 passes). Turning the
+// least-squares step, kept only when it brings the end nearer (it bends a
+// chain whose target is near full reach, where FABRIK alone is slow). An
+// unreachable target gives the straight chain in one pass. Turning the
 // joints after each pass keeps each joint's channels the only way it moves.
 //
 // Stops when the end is within `tolerance` (the viewer passes 1e-4 of the
@@ -59,8 +56,8 @@ inline constexpr int kMaxIkIterations = 64;
 // turning it, or a joint above it, would move that branch). The others (End
 // Sites, position-only joints, branching ones) are carried rigidly. So the
 // chain's root keeps its position, and every joint that is neither in the
-// chain nor below its end keeps its world matrix, exactly. With two rotation channels or one a
-// joint turns by its best fit (nearestRotationDegrees) and the passes go on
+// chain nor below its end keeps its world matrix, exactly. With two rotation
+// channels or one a joint turns by its best fit (nearestRotationDegrees) and the passes go on
 // from where it really points.
 //
 // Returns false (diag filled) when the chain is not a parent-child path of

@@ -1,5 +1,11 @@
 // Mirror: a figure's left-right symmetry, found from its rest geometry, and
 // a pose mirrored across it.
+//
+// findSymmetry never changes the model and pairs joints only by rest
+// offsets (names orient the plane, nothing more); every symmetry it returns
+// is an involution that keeps depths and parents (a joint's partner's parent
+// is its parent's partner). mirrorPose writes a whole pose and leaves the
+// model as it is.
 #pragma once
 
 #include <string>
@@ -17,7 +23,7 @@ namespace skel {
 struct Symmetry {
     bool found = false;
     glm::vec3 normal{1, 0, 0};  // The mirror plane's unit normal, through the root's rest position.
-    glm::vec3 origin{0, 0, 0};  // The root's rest position (added: describe() names the plane).
+    glm::vec3 origin{0, 0, 0};  // The root's rest position, which describe() names.
     std::vector<int> partner;   // partner[j]: j's mirror joint; j itself on the plane; -1 unpaired.
     int pairs = 0, onPlane = 0, unpaired = 0;
     // "plane x = 0 through the root (normal 1 0 0): 6 pairs, 1 on the plane"
@@ -28,8 +34,8 @@ struct Symmetry {
 
 // The relative tolerance of findSymmetry: a joint's rest offset must be
 // within this fraction of the rest box's largest side of its partner's
-// reflected. 2%: the CMU skeletons' halves differ by up to 1% of the figure
-// in one bone (forearms 4.98 and 5.24 in a figure about 27 tall).
+// reflected: loose enough for the halves of a captured skeleton, which
+// differ a little (the CMU figure of MirrorTest pairs Left with Right).
 inline constexpr float kMirrorTolerance = 0.02f;
 
 // The plane through the root's rest position that maps the most joints onto
@@ -37,12 +43,13 @@ inline constexpr float kMirrorTolerance = 0.02f;
 // partner's parent is its parent's partner; the root is on the plane), from
 // the rest pose's geometry, never from names: planes across the three axes
 // and the bisecting planes of same-depth joint pairs near the root (the
-// first 64 joints by depth) are tried, and a joint's partner is the child of
-// its parent's partner whose rest offset is nearest the reflection of its
-// own, within kMirrorTolerance. Offsets rather than positions, so that the
-// small asymmetries of captured skeletons (CMU's) do not add up along a
-// limb; for a joint whose parent pairs, the two are the same test. Joint names only orient the
-// normal: it points to the side whose names say Left (Left/Right, L_/R_,
+// first 64 joints by depth) are tried, and a joint's partner is a child of
+// its parent's partner whose rest offset is within kMirrorTolerance of the
+// reflection of its own (of several, the one below which more of the two
+// subtrees pairs). Offsets rather than positions, so that the
+// small asymmetries of captured skeletons do not add up along a limb; for a
+// joint whose parent pairs, the two are the same test. Joint names only
+// orient the normal: it points to the side whose names say Left (Left/Right, L_/R_,
 // .L/.R, _L/_R, left/right in any case, or an L or R before a capital, as in
 // LHipJoint) by the pairs' majority; without such names its largest
 // component is positive. found = false when no plane pairs two joints.

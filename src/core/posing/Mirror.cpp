@@ -47,6 +47,26 @@ std::vector<glm::vec3> restPositions(const SkeletalModel& model, const std::vect
     return pos;
 }
 
+// A child joint's place in OffsetGrid: its parent and the cell of its offset.
+// Keys are compared whole, so two keys that hash alike never share a list.
+struct CellKey {
+    int parent;
+    glm::ivec3 cell;
+    bool operator==(const CellKey& other) const {
+        return parent == other.parent && cell == other.cell;
+    }
+};
+
+struct CellKeyHash {
+    std::size_t operator()(const CellKey& k) const {
+        std::uint64_t h = static_cast<std::uint64_t>(k.parent) * 0x9E3779B97F4A7C15ull;
+        for (int i = 0; i < 3; ++i) {
+            h = (h ^ static_cast<std::uint32_t>(k.cell[i])) * 0x100000001B3ull;
+        }
+        return static_cast<std::size_t>(h);
+    }
+};
+
 // Joints by their parent and the cell of their offset, for finding a
 // reflected offset among the children of a joint in constant time.
 class OffsetGrid {
@@ -55,20 +75,21 @@ class OffsetGrid {
         for (std::size_t j = 0; j < model.jointCount(); ++j) {
             const int p = model.parent(static_cast<int>(j));
             if (p >= 0) {
-                m_cells[key(p, cellOf(model.offset(static_cast<int>(j))))].push_back(
+                m_cells[{p, cellOf(model.offset(static_cast<int>(j)))}].push_back(
                     static_cast<int>(j));
             }
         }
     }
 
-    // Calls f(joint) for each child of `parent` whose offset is within a cell of `offset`.
+    // Calls f(joint) for each child of `parent` whose offset is within a cell
+    // of `offset`, cell by cell and in file order within a cell.
     template <class F>
     void near(int parent, const glm::vec3& offset, F&& f) const {
         const glm::ivec3 c = cellOf(offset);
         for (int dx = -1; dx <= 1; ++dx) {
             for (int dy = -1; dy <= 1; ++dy) {
                 for (int dz = -1; dz <= 1; ++dz) {
-                    const auto it = m_cells.find(key(parent, c + glm::ivec3(dx, dy, dz)));
+                    const auto it = m_cells.find({parent, c + glm::ivec3(dx, dy, dz)});
                     if (it != m_cells.end()) {
                         for (const int j : it->second) {
                             f(j);
@@ -85,16 +106,9 @@ class OffsetGrid {
         const glm::vec3 lim(1e9f);
         return glm::ivec3(glm::clamp(c, -lim, lim));
     }
-    static std::uint64_t key(int parent, const glm::ivec3& c) {
-        std::uint64_t h = static_cast<std::uint64_t>(parent) * 0x9E3779B97F4A7C15ull;
-        for (int i = 0; i < 3; ++i) {
-            h = (h ^ static_cast<std::uint32_t>(c[i])) * 0x100000001B3ull;
-        }
-        return h;
-    }
 
     float m_cell;
-    std::unordered_map<std::uint64_t, std::vector<int>> m_cells;
+    std::unordered_map<CellKey, std::vector<int>, CellKeyHash> m_cells;
 };
 
 struct Pairing {
@@ -126,7 +140,9 @@ Pairing pairAcross(const SkeletalModel& model, const OffsetGrid& grid, const glm
             const int x = child->index;
             const glm::vec3 want = reflect(model.offset(x), n);
             grid.near(b, want, [&](int y) {
-                if ((a != b || x <= y) && glm::length(model.offset(y) - want) <= tol) {
+                // A partner's parent is the parent's partner: y must be b's.
+                if (model.parent(y) == b && (a != b || x <= y) &&
+                    glm::length(model.offset(y) - want) <= tol) {
                     cands[i].kids.push_back(static_cast<int>(cands.size()));
                     cands.push_back({x, y, 0, {}, {}});
                 }

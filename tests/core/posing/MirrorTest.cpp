@@ -238,6 +238,31 @@ TEST(MirrorFind, HandAndSnakeAreConsistentWhateverTheyFind) {
     }
 }
 
+// A decoy: a child of the root (7) whose offset is the reflection of the left
+// arm's (2), with more of the arm's reflection below it than the right arm
+// (5) has. The arm's partner must be a child of its parent's partner (the
+// chest, 1, on the plane): a lookup that let another parent's child through
+// would pair the arm with the decoy, whose subtree pairs better.
+TEST(MirrorFind, AChildOfAnotherParentIsNeverAPartner) {
+    SkeletalModel model;
+    loadText(model,
+             "0 0 0 -1\n"        // 0 root
+             "0 1 0 0\n"         // 1 chest
+             "0.5 0 0 1\n"       // 2 left arm
+             "0.3 -0.2 0 2\n"    // 3 left hand
+             "0.1 0.2 0 2\n"     // 4 left thumb, with no partner on the right
+             "-0.5 0 0 1\n"      // 5 right arm
+             "-0.3 -0.2 0 5\n"   // 6 right hand
+             "-0.5 0 0 0\n"      // 7 decoy, a child of the root
+             "-0.3 -0.2 0 7\n"   // 8 its hand
+             "-0.1 0.2 0 7\n");  // 9 its thumb
+    const Symmetry s = skel::findSymmetry(model);
+    ASSERT_TRUE(s.found);
+    expectConsistent(model, s);
+    EXPECT_EQ(s.normal, glm::vec3(1, 0, 0));
+    EXPECT_EQ(s.partner, (std::vector<int>{0, 1, 5, 6, -1, 2, 3, -1, -1, -1}));
+}
+
 TEST(MirrorFind, RandomSymmetricTreesInAnyFileOrder) {
     for (unsigned seed = 1; seed <= 60; ++seed) {
         std::mt19937 rng(seed);
