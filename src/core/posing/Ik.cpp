@@ -205,13 +205,8 @@ void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int
     }
 }
 
-}  // namespace
-
-bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
-             float tolerance, IkResult& out, Diagnostic* diag) {
-    if (!validateIk(model, chain, target, tolerance, diag)) {
-        return false;
-    }
+// The chain's state in the model's current pose.
+ChainState chainState(const SkeletalModel& model, const std::vector<int>& chain) {
     const std::size_t n = chain.size();
     ChainState s;
     s.angles.resize(n);
@@ -228,10 +223,15 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     }
     s.pos[0] = glm::vec3(model.jointMatList[chain[0]][3]);
     s.forward(model, chain, 0);
+    return s;
+}
 
-    // The joints turned (chain positions), then the end: FABRIK's points. The
-    // joints between two of them are carried rigidly.
-    // Turning a joint above one that branches would move the other branch.
+// The chain positions turned: the joints above the end with rotation
+// channels, below every chain joint that branches (turning a joint above one
+// that branches would move the other branch). The joints between two of
+// them are carried rigidly.
+std::vector<std::size_t> turnedJoints(const SkeletalModel& model, const std::vector<int>& chain) {
+    const std::size_t n = chain.size();
     std::size_t first = 0;
     for (std::size_t k = 0; k + 1 < n; ++k) {
         if (model.joint(chain[k]).children.size() > 1) {
@@ -244,45 +244,72 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
             turned.push_back(k);
         }
     }
-    const std::size_t points = turned.size() + 1;
-    const auto chainIndex = [&](std::size_t p) { return p < turned.size() ? turned[p] : n - 1; };
-    std::vector<float> length(points > 0 ? points - 1 : 0);
-    for (std::size_t p = 0; p + 1 < points; ++p) {
-        length[p] = glm::length(s.pos[chainIndex(p + 1)] - s.pos[chainIndex(p)]);
+    return turned;
+}
+
+// FABRIK's points: the turned joints, then the end (chain positions).
+struct Points {
+    const std::vector<std::size_t>& turned;
+    std::size_t end;
+    std::size_t size() const { return turned.size() + 1; }
+    std::size_t operator[](std::size_t p) const { return p < turned.size() ? turned[p] : end; }
+};
+
+// Turns chain joint k by `delta` (world), as its own channels can.
+void turnJoint(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
+               std::size_t k, const glm::mat3& delta) {
+    const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
+    const glm::mat3 local = glm::transpose(parentRot) * delta * s.rot[k];
+    s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
+    s.forward(model, chain, k);
+}
+
+// One solver pass: FABRIK places the points, each turned joint, parents
+// first, points at its next point from where it really is now, then one
+// damped least-squares step.
+void solverPass(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
+                const Points& points, const std::vector<float>& length, const glm::vec3& target,
+                std::vector<glm::vec3>& q) {
+    for (std::size_t p = 0; p < points.size(); ++p) {
+        q[p] = s.pos[points[p]];
+    }
+    fabrikPass(q, length, target);
+    for (std::size_t p = 0; p + 1 < points.size(); ++p) {
+        const std::size_t k = points.turned[p];
+        const glm::vec3 now = s.pos[points[p + 1]] - s.pos[k];
+        const glm::vec3 want = q[p + 1] - s.pos[k];
+        if (glm::length(now) <= 0.0f || glm::length(want) <= 0.0f) {
+            continue;
+        }
+        turnJoint(s, model, chain, k, turnBetween(now, want));
+    }
+    dampedStep(s, model, chain, points.turned, target);
+}
+
+}  // namespace
+
+bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+             float tolerance, IkResult& out, Diagnostic* diag) {
+    if (!validateIk(model, chain, target, tolerance, diag)) {
+        return false;
+    }
+    const std::size_t n = chain.size();
+    ChainState s = chainState(model, chain);
+    const std::vector<std::size_t> turned = turnedJoints(model, chain);
+    const Points points{turned, n - 1};
+    std::vector<float> length(points.size() - 1);
+    for (std::size_t p = 0; p + 1 < points.size(); ++p) {
+        length[p] = glm::length(s.pos[points[p + 1]] - s.pos[points[p]]);
     }
 
-    float error = glm::length(s.pos[n - 1] - target);
     std::vector<glm::vec3> best = s.angles;
-    float bestError = error;
+    float bestError = glm::length(s.pos[n - 1] - target);
     int iterations = 0;
-    std::vector<glm::vec3> q(points);
-    // Turns chain joint k by `delta` (world), as its own channels can.
-    const auto turn = [&](std::size_t k, const glm::mat3& delta) {
-        const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
-        const glm::mat3 local = glm::transpose(parentRot) * delta * s.rot[k];
-        s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
-        s.forward(model, chain, k);
-    };
-    while (turned.size() > 0 && bestError > tolerance && iterations < kMaxIkIterations) {
-        for (std::size_t p = 0; p < points; ++p) {
-            q[p] = s.pos[chainIndex(p)];
-        }
-        fabrikPass(q, length, target);
-        // Each turned joint, parents first, points at its next position from
-        // where it really is now.
-        for (std::size_t p = 0; p + 1 < points; ++p) {
-            const std::size_t k = turned[p];
-            const std::size_t next = chainIndex(p + 1);
-            const glm::vec3 now = s.pos[next] - s.pos[k];
-            const glm::vec3 want = q[p + 1] - s.pos[k];
-            if (glm::length(now) <= 0.0f || glm::length(want) <= 0.0f) {
-                continue;
-            }
-            turn(k, turnBetween(now, want));
-        }
-        dampedStep(s, model, chain, turned, target);  // Then one damped least-squares step.
+    std::vector<glm::vec3> q(points.size());
+    while (!turned.empty() && bestError > tolerance && iterations < kMaxIkIterations) {
+        solverPass(s, model, chain, points, length, target, q);
         ++iterations;
-        error = glm::length(s.pos[n - 1] - target);
+        const float error = glm::length(s.pos[n - 1] - target);
         if (!(error < bestError - tolerance * 1e-3f)) {
             if (error < bestError) {
                 best = s.angles;
