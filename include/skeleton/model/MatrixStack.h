@@ -62,11 +62,6 @@ class MatrixStack {
     // Number of matrices pushed and not popped.
     std::size_t size() const;
 
-    // Number of matrices the arena keeps for this stack and its copies: the
-    // depth of the deepest of them (for tests: it never exceeds what live
-    // stacks can still reach).
-    std::size_t arenaSlotsInUse() const;
-
   private:
     struct Arena {
         std::vector<glm::mat4> slots{glm::mat4(1.0f)};  // slots[0]: identity.

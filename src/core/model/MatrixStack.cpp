@@ -51,7 +51,3 @@ void MatrixStack::clear() {
         m_arena = nullptr;  // Shared: leave it to the other copies.
     }
 }
-
-std::size_t MatrixStack::arenaSlotsInUse() const {
-    return m_arena ? m_arena->deepest : 0;
-}

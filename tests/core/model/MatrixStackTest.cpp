@@ -1,14 +1,45 @@
 #include "skeleton/model/MatrixStack.h"
 
+#include <cstdlib>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
+#include <new>
 #include <vector>
 
 #include "TestUtil.h"
 
 using skeltest::near;
 
+// Every allocation of this program is counted, so that a test can tell that
+// the stack's copies share one arena and its pushes write into it in place:
+// such a traversal allocates nothing once the arena has its room.
 namespace {
+std::size_t allocations = 0;
+}  // namespace
+
+[[gnu::noinline]] void* operator new(std::size_t size) {
+    ++allocations;
+    if (void* p = std::malloc(size ? size : 1)) {
+        return p;
+    }
+    throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept {
+    std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+namespace {
+
+// How many allocations `f()` makes.
+template <class F>
+std::size_t allocationsOf(F&& f) {
+    const std::size_t before = allocations;
+    f();
+    return allocations - before;
+}
 
 glm::mat4 translate(float x, float y, float z) {
     return glm::translate(glm::mat4(1.0f), glm::vec3(x, y, z));
@@ -69,7 +100,13 @@ TEST(MatrixStack, ClearEmptiesTheStack) {
     s.clear();
     EXPECT_EQ(s.size(), 0u);
     EXPECT_EQ(s.top(), glm::mat4(1.0f));
-    EXPECT_EQ(s.arenaSlotsInUse(), 0u);
+    // It keeps the room of the two matrices it held.
+    EXPECT_EQ(allocationsOf([&] {
+                  s.push(translate(0, 0, 1));
+                  s.push(translate(0, 0, 1));
+              }),
+              0u);
+    EXPECT_EQ(s.top(), translate(0, 0, 2));
 }
 
 TEST(MatrixStack, CopiesAreIndependentValues) {
@@ -114,20 +151,26 @@ TEST(MatrixStack, AssignmentAndMove) {
 }
 
 // The property the recursive traversal relies on: passing a stack by value is
-// O(1), and the arena holds only what live stacks can still reach.
+// O(1), and the arena holds only what live stacks can still reach. Room for
+// 11 matrices is enough for a binary tree 11 deep, 2047 pushes in all, and
+// none of them copies the arena.
 TEST(MatrixStack, ByValueRecursionKeepsTheArenaAsSmallAsTheDepth) {
-    std::size_t peak = 0;
-    std::function<void(MatrixStack, int)> walk = [&](MatrixStack s, int depth) {
+    std::size_t pushes = 0;
+    const std::function<void(MatrixStack, int)> walk = [&](MatrixStack s, int depth) {
         s.push(translate(0, 1, 0));
-        peak = std::max(peak, s.arenaSlotsInUse());
+        ++pushes;
+        ASSERT_EQ(s.top(), translate(0, static_cast<float>(s.size()), 0));
         if (depth > 0) {
             walk(s, depth - 1);
             walk(s, depth - 1);
         }
     };
     MatrixStack root;
-    walk(root, 10);  // 2047 pushes in all, at most 11 alive at once.
-    EXPECT_EQ(peak, 11u);
+    root.reserve(11);
+    EXPECT_EQ(allocationsOf([&] { walk(root, 10); }), 0u);
+    EXPECT_EQ(pushes, 2047u);
+    // One more level needs one more slot.
+    EXPECT_GT(allocationsOf([&] { walk(root, 11); }), 0u);
 }
 
 TEST(MatrixStack, MatchesAVectorStackOnRandomOperations) {
@@ -206,7 +249,14 @@ TEST(MatrixStack, ClearAloneOrShared) {
     alone.clear();
     EXPECT_EQ(alone.size(), 0u);
     EXPECT_EQ(alone.top(), glm::mat4(1.0f));
-    EXPECT_EQ(alone.arenaSlotsInUse(), 0u);
+    EXPECT_EQ(allocationsOf([&] {
+                  for (int i = 0; i < 100; ++i) {
+                      alone.push(translate(1, 0, 0));
+                  }
+              }),
+              0u)
+        << "the arena and its room stay";
+    alone.clear();
     alone.push(translate(0, 2, 0));
     EXPECT_EQ(alone.top(), translate(0, 2, 0));
 
@@ -236,10 +286,14 @@ TEST(MatrixStack, ReserveKeepsTheStackEmptyAndSharesTheRoom) {
             walk(s, depth - 1);
         }
     };
-    walk(kept, 64);
-    walk(kept, 64);  // Again, in the same arena.
+    EXPECT_EQ(allocationsOf([&] {
+                  walk(kept, 64);
+                  walk(kept, 64);  // Again, in the same arena.
+              }),
+              0u);
     EXPECT_EQ(kept.size(), 0u);
-    EXPECT_EQ(kept.arenaSlotsInUse(), 0u);
-    kept.push(translate(1, 0, 0));
+    // The copies are gone, and with them their claim on the arena: kept
+    // pushes in place, as the only stack left.
+    EXPECT_EQ(allocationsOf([&] { kept.push(translate(1, 0, 0)); }), 0u);
     EXPECT_EQ(kept.top(), translate(1, 0, 0));
 }
