@@ -134,8 +134,4 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
     return true;
 }
 
-const render::Renderer::Stats& OffscreenRenderer::lastStats() const {
-    return m_impl->renderer->lastStats();
-}
-
 }  // namespace skel::headless

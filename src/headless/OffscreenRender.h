@@ -1,6 +1,8 @@
-// renderOffscreen: a model and a view to an Image, without a display. The
-// command-line tool and the golden-image tests both call this, so the tests
-// check exactly what `skeleton-cli render` writes.
+// OffscreenRenderer: a model and a view to an Image, without a display.
+// `skeleton-cli render` and the golden-image tests both draw through
+// OffscreenRenderer::render, so the tests check exactly what the command
+// writes. render() either fills the whole image or returns false with a
+// message and leaves `out` as it was; the model is only read.
 #pragma once
 
 #include <memory>
@@ -42,8 +44,6 @@ class OffscreenRenderer {
     bool render(const SkeletalModel& model, const render::ViewState& view, int width, int height,
                 const render::Style& style, Image& out, std::string* error, int highlightJoint = -1,
                 const render::Fit* fit = nullptr);
-
-    const render::Renderer::Stats& lastStats() const;
 
   private:
     struct Impl;

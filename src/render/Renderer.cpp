@@ -24,6 +24,23 @@ std::string_view shader_lines_frag();
 
 namespace skel::render {
 
+namespace {
+
+// Vertex attribute `location` of the bound vertex array: `size` floats at
+// byte `offset` of each `stride` bytes of the bound GL_ARRAY_BUFFER, advancing
+// per vertex, or per instance when `perInstance`.
+void floatAttribute(GLuint location, GLint size, std::size_t stride, std::size_t offset,
+                    bool perInstance = false) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(stride),
+                          reinterpret_cast<void*>(offset));
+    if (perInstance) {
+        glVertexAttribDivisor(location, 1);
+    }
+}
+
+}  // namespace
+
 Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m_spheres.vao);
     glDeleteVertexArrays(1, &m_cylinders.vao);
@@ -36,6 +53,17 @@ Renderer::~Renderer() {
 }
 
 bool Renderer::init(std::string* error) {
+    if (!buildPrograms(error)) {
+        return false;
+    }
+    setUpMeshes();
+    setUpQuads();
+    setUpLines();
+    checkGl("Renderer::init");
+    return true;
+}
+
+bool Renderer::buildPrograms(std::string* error) {
     // The skeleton fragment shaders start with the shared lighting code.
     const std::string lighting(shader_lighting_glsl());
     if (!m_boneProgram.build(shader_bone_vert(), lighting + std::string(shader_bone_frag()),
@@ -53,7 +81,11 @@ bool Renderer::init(std::string* error) {
         glUniform1i(glGetUniformLocation(p, "u_highlight"), -1);
     }
     glUseProgram(0);
+    return true;
+}
 
+// The closed cylinder's levels, with the bone matrices per instance.
+void Renderer::setUpMeshes() {
     // Every level of both meshes in one vertex and one index buffer.
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
@@ -79,10 +111,19 @@ bool Renderer::init(std::string* error) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
                  GL_STATIC_DRAW);
-    setUp(m_cylinders, m_vbo, m_ibo);
+    // The bones' VAO: the mesh at locations 0-1 (position, normal).
+    glGenVertexArrays(1, &m_cylinders.vao);
+    glBindVertexArray(m_cylinders.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
+    floatAttribute(0, 3, sizeof(Vertex), offsetof(Vertex, position));
+    floatAttribute(1, 3, sizeof(Vertex), offsetof(Vertex, normal));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_ibo);
+    setUpInstances(m_cylinders);
+}
 
-    // The quad of a ray-cast joint or tube: four corners drawn as a triangle
-    // strip per instance.
+// The quad of a ray-cast joint or tube: four corners at location 0, drawn as
+// a triangle strip per instance.
+void Renderer::setUpQuads() {
     const float corners[] = {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f};
     glGenBuffers(1, &m_quadVbo);
     glBindBuffer(GL_ARRAY_BUFFER, m_quadVbo);
@@ -91,51 +132,29 @@ bool Renderer::init(std::string* error) {
         glGenVertexArrays(1, &batch->vao);
         glBindVertexArray(batch->vao);
         glBindBuffer(GL_ARRAY_BUFFER, m_quadVbo);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+        floatAttribute(0, 2, 2 * sizeof(float), 0);
         setUpInstances(*batch);
     }
+}
 
+// The guide lines: position and colour at locations 0-1, refilled each draw.
+void Renderer::setUpLines() {
     glGenVertexArrays(1, &m_lineVao);
     glBindVertexArray(m_lineVao);
     glGenBuffers(1, &m_lineVbo);
     glBindBuffer(GL_ARRAY_BUFFER, m_lineVbo);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
-                          reinterpret_cast<void*>(offsetof(LineVertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
-                          reinterpret_cast<void*>(offsetof(LineVertex, color)));
+    floatAttribute(0, 3, sizeof(LineVertex), offsetof(LineVertex, position));
+    floatAttribute(1, 3, sizeof(LineVertex), offsetof(LineVertex, color));
     glBindVertexArray(0);
-    checkGl("Renderer::init");
-    return true;
 }
 
-// The bones' VAO: the shared mesh buffers at locations 0-1, and the bone
-// matrices at 2-5.
-void Renderer::setUp(Batch& batch, GLuint vbo, GLuint ibo) {
-    glGenVertexArrays(1, &batch.vao);
-    glBindVertexArray(batch.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    setUpInstances(batch);
-}
-
-// The batch's instance matrices at locations 2-5, advancing once per instance.
+// The batch's instance matrices at locations 2-5 (one column each),
+// advancing once per instance.
 void Renderer::setUpInstances(Batch& batch) {
     glGenBuffers(1, &batch.instances);
     glBindBuffer(GL_ARRAY_BUFFER, batch.instances);
     for (GLuint c = 0; c < 4; ++c) {
-        glEnableVertexAttribArray(2 + c);
-        glVertexAttribPointer(2 + c, 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
-                              reinterpret_cast<void*>(sizeof(glm::vec4) * c));
-        glVertexAttribDivisor(2 + c, 1);
+        floatAttribute(2 + c, 4, sizeof(glm::mat4), sizeof(glm::vec4) * c, true);
     }
 }
 
@@ -149,7 +168,6 @@ void Renderer::upload(Batch& batch, const glm::mat4* matrices, std::size_t count
 
 void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices,
                              std::size_t count, GLint highlightLocation, int highlight) {
-    const GLsizei perInstance = mesh ? mesh->indexCount : 4;
     // A driver may take draws faster than it carries them out, and keep each
     // waiting one's work (llvmpipe: its binned triangles). So each run waits
     // until the one before it is drawn: one is drawn while the next is queued.
@@ -172,8 +190,6 @@ void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* ma
         } else {
             glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
         }
-        ++m_stats.drawCalls;
-        m_stats.vertices += n * static_cast<std::size_t>(perInstance);
         if (first + n < count || previous) {  // Not for a model drawn in one run.
             const GLsync drawn = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
             if (previous) {
@@ -249,7 +265,6 @@ void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& styl
 }
 
 void Renderer::draw(const Frame& frame, const Style& style) {
-    m_stats = Stats{};
     glClearColor(style.background.r, style.background.g, style.background.b, 1.0f);
     glClearDepth(1.0);
     glEnable(GL_DEPTH_TEST);
@@ -270,7 +285,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     // Bone detail from the on-screen radius at the pivot's depth: one level
     // for all the bones.
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
-    m_stats.cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
+    const int cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
     if (style.showJoints && frame.jointCount > 0) {
         drawSpheres(frame, style, modelView, projection);
@@ -288,7 +303,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
             glUseProgram(m_boneProgram.id());
             setCommonUniforms(m_boneProgram, style, modelView, projection);
             glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
-            const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(m_stats.cylinderLevel)];
+            const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(cylinderLevel)];
             drawInstances(m_cylinders, &mesh, frame.bones, frame.boneCount, -1, -1);
         }
     }
@@ -312,7 +327,6 @@ void Renderer::drawLines(const Frame& frame, const glm::mat4& modelView,
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(frame.lineCount * sizeof(LineVertex)),
                  frame.lines, GL_STREAM_DRAW);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(frame.lineCount));
-    ++m_stats.drawCalls;
 }
 
 }  // namespace skel::render

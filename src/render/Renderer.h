@@ -79,14 +79,6 @@ class Renderer {
     // Clears the bound framebuffer to the background and draws the frame.
     void draw(const Frame& frame, const Style& style);
 
-    // What the last draw() did (for tests and benchmarks).
-    struct Stats {
-        int drawCalls = 0;
-        std::size_t vertices = 0;
-        int cylinderLevel = -1;  // Index into kSliceLevels.
-    };
-    const Stats& lastStats() const { return m_stats; }
-
   private:
     struct Mesh {
         GLint baseVertex = 0;
@@ -99,7 +91,10 @@ class Renderer {
         GLuint instances = 0;
         std::vector<Mesh> levels;  // Bones only: one mesh per detail level.
     };
-    void setUp(Batch& batch, GLuint vbo, GLuint ibo);
+    bool buildPrograms(std::string* error);
+    void setUpMeshes();
+    void setUpQuads();
+    void setUpLines();
     void setUpInstances(Batch& batch);
     void upload(Batch& batch, const glm::mat4* matrices, std::size_t count);
     // Draws `count` instances of `batch` (the quad, or `mesh` of its levels)
@@ -124,7 +119,6 @@ class Renderer {
     GLuint m_lineVao = 0, m_lineVbo = 0;
     GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;
     Batch m_spheres, m_cylinders, m_tubes;
-    Stats m_stats;
 };
 
 }  // namespace skel::render

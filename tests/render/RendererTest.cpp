@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <random>
+#include <tuple>
 
+#include "DrawCounter.h"
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
@@ -41,6 +43,18 @@ SkeletalModel load(const std::string& text) {
     EXPECT_TRUE(m.loadSkeletonFromText(text, "t.skel", &d)) << d.str();
     m.computeTransforms();
     return m;
+}
+
+// The detail level (index into kSliceLevels) of a closed cylinder mesh drawn
+// with `indices` indices; -1 for none.
+int cylinderLevel(GLsizei indices) {
+    for (std::size_t k = 0; k < render::kSliceLevels.size(); ++k) {
+        if (render::makeCylinder(render::kSliceLevels[k]).indices.size() ==
+            static_cast<std::size_t>(indices)) {
+            return static_cast<int>(k);
+        }
+    }
+    return -1;
 }
 
 glm::ivec3 rgb(const Image& image, int x, int y) {
@@ -113,8 +127,10 @@ TEST_F(RendererTest, TwoDrawCallsWhateverTheJointCount) {
             text += std::to_string(static_cast<float>(i % 100) * 0.01f - 0.5f) + " " +
                     std::to_string(static_cast<float>(i / 100) * 0.01f - 0.5f) + " 0 0\n";
         }
-        draw(load(text));
-        EXPECT_EQ(renderer->lastStats().drawCalls, 2) << n << " joints";
+        const SkeletalModel m = load(text);
+        const skeltest::DrawCounter counter;
+        draw(m);
+        EXPECT_EQ(counter.draws().calls, 2) << n << " joints";
     }
 }
 
@@ -131,9 +147,10 @@ TEST_F(RendererTest, LargeModelsAreDrawnInRunsAndTheHighlightFollows) {
     }
     const SkeletalModel m = load(text);
     ASSERT_EQ(m.jointCount(), n);
+    skeltest::DrawCounter counter;
     const Image plain = draw(m);
-    EXPECT_EQ(renderer->lastStats().drawCalls, 4) << "two runs of joints, two of bones";
-    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + 4 * m.boneCount());
+    EXPECT_EQ(counter.draws().calls, 4) << "two runs of joints, two of bones";
+    EXPECT_EQ(counter.draws().vertices, 4 * m.jointCount() + 4 * m.boneCount());
     const Image lastLit = draw(m, {}, 200, 150, Style{}, static_cast<int>(last));
     const Image twinLit = draw(m, {}, 200, 150, Style{}, static_cast<int>(twin));
     const glm::ivec3 orange = rgb(lastLit, 100, 75);
@@ -158,25 +175,38 @@ TEST_F(RendererTest, LargeModelsAreDrawnInRunsAndTheHighlightFollows) {
 
 TEST_F(RendererTest, DetailFollowsOnScreenSize) {
     const SkeletalModel m = load(std::string(skel::defaultSkeletonText()));
-    draw(m, ViewState{}, 800, 600);
-    const int normal = renderer->lastStats().cylinderLevel;
-    draw(m, ViewState{}, 80, 60);
-    const int small = renderer->lastStats().cylinderLevel;
-    draw(m, render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600);
-    const int zoomed = renderer->lastStats().cylinderLevel;
-    EXPECT_LT(small, normal);
-    EXPECT_GT(zoomed, normal);
+    skeltest::DrawCounter counter;
     // Joints are ray-cast on one quad each: four vertices, at any size. So
     // are bones, as open tubes, when their ends lie inside the joints'
     // spheres...
-    EXPECT_EQ(renderer->lastStats().vertices, 4 * m.jointCount() + 4 * m.boneCount());
-    // ...but they are the closed cylinder mesh when the joints are hidden.
+    for (const auto& [view, w, h] : {std::tuple{ViewState{}, 800, 600},
+                                     {ViewState{}, 80, 60},
+                                     {render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600}}) {
+        counter.reset();
+        draw(m, view, w, h);
+        EXPECT_EQ(counter.draws().vertices, 4 * m.jointCount() + 4 * m.boneCount());
+        EXPECT_TRUE(counter.draws().meshIndexCounts.empty());
+    }
+    // ...but they are the closed cylinder mesh when the joints are hidden,
+    // one level for every bone, with more detail the larger they are on screen.
     Style noJoints;
     noJoints.showJoints = false;
-    draw(m, render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600, noJoints);
-    const std::size_t closed =
-        skel::render::makeCylinder(skel::render::kSliceLevels[zoomed]).indices.size();
-    EXPECT_EQ(renderer->lastStats().vertices, m.boneCount() * closed);
+    const auto level = [&](const ViewState& view, int w, int h) {
+        counter.reset();
+        draw(m, view, w, h, noJoints);
+        const skeltest::Draws& d = counter.draws();
+        EXPECT_EQ(d.calls, 1);
+        EXPECT_EQ(d.meshIndexCounts.size(), 1u);
+        const GLsizei indices = d.meshIndexCounts.empty() ? 0 : d.meshIndexCounts[0];
+        EXPECT_EQ(d.vertices, m.boneCount() * static_cast<std::size_t>(indices));
+        return cylinderLevel(indices);
+    };
+    const int normal = level(ViewState{}, 800, 600);
+    const int small = level(ViewState{}, 80, 60);
+    const int zoomed = level(render::viewFromEuler(glm::vec3(0), 6.0f), 800, 600);
+    EXPECT_GE(small, 0);
+    EXPECT_LT(small, normal);
+    EXPECT_GT(zoomed, normal);
 }
 
 TEST_F(RendererTest, ShaderErrorsComeWithTheLog) {
