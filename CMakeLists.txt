@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Every matrix is glm's to the bit (skeleton/Mat4Product.h), in any build: a
+# Every matrix is glm's to the bit, in any build: a
 # compiler may not fuse glm's multiplies and adds into FMAs, as GCC does by
 # default, in every standard mode, once the target has them (-march=native,
 # -mfma), and clang within an expression. Without FMA in the target this

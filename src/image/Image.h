@@ -1,4 +1,7 @@
 // Image: an RGBA8 picture (rows top to bottom) and PNG files.
+//
+// writePng writes every image the same way for the same pixels (an opaque
+// image as RGB), and readPng gives back exactly the pixels written.
 #pragma once
 
 #include <cstdint>
@@ -19,19 +22,8 @@ struct Image {
     }
 };
 
-// PNG encoding, chosen by measurement on an 800x600 render (mostly flat
-// background, anti-aliased edges), in ms and KB:
-//                                  RGBA          RGB (opaque)
-//   stb's own deflate, any level   18  / 42      -
-//   zlib level 1, no row filter     4.5 / 35      2.3 / 28
-//   zlib level 1, filter "up"       9.8 / 31      2.6 / 26
-//   zlib level 6, filter "up"      12.6 / 22      5.0 / 19
-//   zlib level 1, best filter/row  20   / 31     10.6 / 26
-// So stb's PNG writer is given zlib's deflate (stb's ignores the level: its
-// files came out the same at every one), opaque images are written as RGB,
-// and every row uses the "up" filter at zlib level 1: nearly the fastest,
-// and smaller than stb's own at any setting. Level 6 would save a quarter of
-// the bytes for twice the time.
+// The PNG encoding: stb's writer with zlib's deflate at this level, every
+// row with this filter (bench/NOTES.md has the measurements behind them).
 inline constexpr int kPngCompressionLevel = 1;
 inline constexpr int kPngRowFilter = 2;  // "Up": the difference from the row above.
 

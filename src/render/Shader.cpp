@@ -6,20 +6,22 @@ namespace skel::render {
 
 namespace {
 
-std::string shaderLog(GLuint shader) {
+// The info log of a shader or program, read with that kind's two calls.
+template <class GetInt, class GetLog>
+std::string infoLog(GLuint object, GetInt getInt, GetLog getLog) {
     GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    getInt(object, GL_INFO_LOG_LENGTH, &length);
     std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    getLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
     return log.data();
 }
 
+std::string shaderLog(GLuint shader) {
+    return infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
+}
+
 std::string programLog(GLuint program) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
-    glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    return log.data();
+    return infoLog(program, glGetProgramiv, glGetProgramInfoLog);
 }
 
 GLuint compile(GLenum stage, std::string_view source, std::string* error) {

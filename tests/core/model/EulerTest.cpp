@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "ChannelLists.h"
 #include "skeleton/model/Channels.h"
 
 using skel::Channel;
@@ -16,12 +17,8 @@ using skel::ChannelList;
 
 namespace {
 
-ChannelList rotations(std::vector<int> axes) {
-    ChannelList c;
-    for (const int a : axes) {
-        c.list[c.count++] = static_cast<Channel>(3 + a);
-    }
-    return c;
+ChannelList rotations(const std::vector<int>& axes) {
+    return skeltest::rotationChannels(axes);
 }
 
 // The six orders of three rotation axes.

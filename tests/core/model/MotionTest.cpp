@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <random>
 
+#include "ChannelLists.h"
 #include "TestUtil.h"
 #include "skeleton/model/SkeletalModel.h"
 
@@ -15,17 +16,10 @@ using skel::ChannelList;
 using skel::Clip;
 using skel::Diagnostic;
 using skel::SkelData;
+using skeltest::channelList;
 using skeltest::near;
 
 namespace {
-
-ChannelList channels(std::initializer_list<Channel> list) {
-    ChannelList c;
-    for (const Channel ch : list) {
-        c.list[c.count++] = ch;
-    }
-    return c;
-}
 
 // Records for a tree: parents (parents first or not), offsets, channels.
 SkelData records(const std::vector<int>& parents, const std::vector<glm::vec3>& offsets,
@@ -83,11 +77,11 @@ TEST(Channels, NamesOrdersAndTheSkelDefault) {
     EXPECT_STREQ(skel::channelName(Channel::kYposition), "Yposition");
     EXPECT_FALSE(skel::channelFromName("Wrotation", c));
     const ChannelList six =
-        channels({Channel::kXposition, Channel::kYposition, Channel::kZposition,
-                  Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
+        channelList({Channel::kXposition, Channel::kYposition, Channel::kZposition,
+                     Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
     EXPECT_EQ(six.rotationOrder(), "ZXY");
     EXPECT_TRUE(six.hasRotation());
-    EXPECT_FALSE(channels({Channel::kXposition}).hasRotation());
+    EXPECT_FALSE(channelList({Channel::kXposition}).hasRotation());
 }
 
 // The .skel order composes exactly as the assignment's closed form does.
@@ -116,7 +110,7 @@ TEST(Sampling, EveryRotationOrderMatchesItsHandComputedProduct) {
         {{Channel::kZrotation, Channel::kYrotation, Channel::kXrotation}, {Z, Y, X}},
     };
     for (const Order& o : orders) {
-        const ChannelList c = channels({o.list[0], o.list[1], o.list[2]});
+        const ChannelList c = channelList({o.list[0], o.list[1], o.list[2]});
         // A root at (1, 2, 3) with the rotation, and a child one unit along x.
         SkelData d = records({-1, 0}, {{1, 2, 3}, {1, 0, 0}}, {c, ChannelList{}}, {0, 1});
         const float v[3] = {20.0f, -35.0f, 50.0f};  // In the listed order.
@@ -146,9 +140,9 @@ TEST(Sampling, EveryRotationOrderMatchesItsHandComputedProduct) {
 // Position channels replace their offset component; the others keep the
 // offset's. Mixed layouts: positions after rotations, and only some axes.
 TEST(Sampling, PositionChannelsReplaceTheirOffsetComponents) {
-    const ChannelList root = channels(
+    const ChannelList root = channelList(
         {Channel::kZrotation, Channel::kXposition, Channel::kYposition, Channel::kZposition});
-    const ChannelList partial = channels({Channel::kYposition, Channel::kXrotation});
+    const ChannelList partial = channelList({Channel::kYposition, Channel::kXrotation});
     SkelData d = records({-1, 0, 1}, {{5, 5, 5}, {0, 1, 2}, {0, 1, 0}},
                          {root, partial, ChannelList{}}, {0, 0, 1});
     SkeletalModel m;
@@ -169,7 +163,7 @@ TEST(Sampling, PositionChannelsReplaceTheirOffsetComponents) {
 // runs from the parent joint to the child joint.
 TEST(Sampling, BonesOfAnimatedOffsetsFollowEveryFrame) {
     const ChannelList pos =
-        channels({Channel::kXposition, Channel::kYposition, Channel::kZposition});
+        channelList({Channel::kXposition, Channel::kYposition, Channel::kZposition});
     SkelData d = records({-1, 0}, {{0, 0, 0}, {0, 1, 0}}, {ChannelList{}, pos});
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeletonData(d, clipOf(3, {0, 1, 0, 0, 0, 3, 2, 0, 0}), "t.bvh"));
@@ -184,7 +178,7 @@ TEST(Sampling, BonesOfAnimatedOffsetsFollowEveryFrame) {
 }
 
 TEST(Sampling, FramesOutOfRangeAndModelsWithoutMotionChangeNothing) {
-    SkelData d = records({-1}, {{0, 0, 0}}, {channels({Channel::kZrotation})});
+    SkelData d = records({-1}, {{0, 0, 0}}, {channelList({Channel::kZrotation})});
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeletonData(d, clipOf(1, {10, 20}), "t.bvh"));
     ASSERT_TRUE(m.setFrame(1));
@@ -208,8 +202,8 @@ TEST(Sampling, FramesOutOfRangeAndModelsWithoutMotionChangeNothing) {
 // the frames themselves, exactly; the ends clamp.
 TEST(Sampling, TimesBetweenFramesInterpolate) {
     const ChannelList six =
-        channels({Channel::kXposition, Channel::kYposition, Channel::kZposition,
-                  Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
+        channelList({Channel::kXposition, Channel::kYposition, Channel::kZposition,
+                     Channel::kZrotation, Channel::kXrotation, Channel::kYrotation});
     SkelData d = records({-1}, {{0, 0, 0}}, {six});
     SkeletalModel m;
     ASSERT_TRUE(
@@ -237,7 +231,7 @@ TEST(Sampling, TimesBetweenFramesInterpolate) {
 // 170 degrees to -170 degrees about z is 20 degrees the short way, through
 // 180, not 340 through 0.
 TEST(Sampling, SlerpTakesTheShorterArc) {
-    SkelData d = records({-1}, {{0, 0, 0}}, {channels({Channel::kZrotation})});
+    SkelData d = records({-1}, {{0, 0, 0}}, {channelList({Channel::kZrotation})});
     SkeletalModel m;
     ASSERT_TRUE(m.loadSkeletonData(d, clipOf(1, {170, -170}), "t.bvh"));
     m.setTime(0.05);
@@ -255,8 +249,8 @@ TEST(Joints, NamesChannelsAndEndSites) {
     EXPECT_EQ(skel.findJoint("nope"), -1);
 
     SkelData d = records({-1, 0, 1}, {{0, 0, 0}, {0, 1, 0}, {0, 1, 0}},
-                         {channels({Channel::kZrotation, Channel::kXrotation}),
-                          channels({Channel::kYrotation}), ChannelList{}},
+                         {channelList({Channel::kZrotation, Channel::kXrotation}),
+                          channelList({Channel::kYrotation}), ChannelList{}},
                          {0, 0, 1});
     d.names = {"Hips", "Hips", "Hips End"};
     SkeletalModel m;
@@ -278,7 +272,7 @@ TEST(Joints, BadRecordsAreRefusedAndChangeNothing) {
     ASSERT_TRUE(m.loadSkeletonFromText("0 0 0 -1\n0 1 0 0\n", "two.skel"));
     ASSERT_TRUE(m.setJointTransform(1, 0, 0, 30));
     const std::vector<glm::mat4> before = m.jointMatList;
-    const ChannelList rz = channels({Channel::kZrotation});
+    const ChannelList rz = channelList({Channel::kZrotation});
     Diagnostic diag;
 
     SkelData cycle = records({-1, 2, 1}, {{0, 0, 0}, {0, 1, 0}, {0, 1, 0}}, {rz, rz, rz});
@@ -304,12 +298,12 @@ TEST(Joints, BadRecordsAreRefusedAndChangeNothing) {
     negative.frameCount = -1;
     EXPECT_FALSE(m.loadSkeletonData(good, negative, "negative.bvh", &diag));
     SkelData twice = good;
-    twice.channels[1] = channels({Channel::kZrotation, Channel::kZrotation});
+    twice.channels[1] = channelList({Channel::kZrotation, Channel::kZrotation});
     EXPECT_FALSE(m.loadSkeletonData(twice, Clip{}, "twice.bvh", &diag));
     EXPECT_NE(diag.message.find("one twice"), std::string::npos) << diag.str();
     Clip far = clipOf(2, {1, 2});
     SkelData moving = good;
-    moving.channels[1] = channels({Channel::kXposition});
+    moving.channels[1] = channelList({Channel::kXposition});
     far.values = {0, 2e6f};
     EXPECT_FALSE(m.loadSkeletonData(moving, far, "far.bvh", &diag));
     EXPECT_NE(diag.message.find("Xposition"), std::string::npos) << diag.str();

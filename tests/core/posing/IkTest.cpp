@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "Figure.h"
 #include "ModelLoad.h"
 #include "TestUtil.h"
 #include "skeleton/model/Bounds.h"
@@ -19,18 +20,14 @@ using skel::IkResult;
 using skeltest::bvhPath;
 using skeltest::loadFile;
 using skeltest::loadText;
+using skeltest::position;
 
 namespace {
 
 // The tolerance the viewer passes: 1e-4 of the figure's size (the rest box's
 // largest side).
 float toleranceOf(const SkeletalModel& model) {
-    const glm::vec3 s = skel::restBounds(model).size();
-    return 1e-4f * std::max({s.x, s.y, s.z});
-}
-
-glm::vec3 position(const SkeletalModel& model, int joint) {
-    return glm::vec3(model.jointMatList[joint][3]);
+    return 1e-4f * skeltest::figureSize(model);
 }
 
 bool isBelow(const SkeletalModel& model, int joint, int ancestor) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "Figure.h"
 #include "ModelLoad.h"
 #include "TestUtil.h"
 #include "skeleton/model/Bounds.h"
@@ -17,19 +18,12 @@ using skel::MirrorMode;
 using skel::Symmetry;
 
 using skeltest::bvhPath;
+using skeltest::figureSize;
 using skeltest::loadFile;
 using skeltest::loadText;
+using skeltest::position;
 
 namespace {
-
-float sizeOf(const SkeletalModel& model) {
-    const glm::vec3 s = skel::restBounds(model).size();
-    return std::max({s.x, s.y, s.z});
-}
-
-glm::vec3 position(const SkeletalModel& model, int joint) {
-    return glm::vec3(model.jointMatList[joint][3]);
-}
 
 glm::vec3 restPosition(const SkeletalModel& model, int joint) {
     glm::vec3 p(0.0f);
@@ -48,7 +42,7 @@ glm::vec3 reflect(const glm::vec3& p, const glm::vec3& origin, const glm::vec3& 
 // tolerance (offsets, as findSymmetry compares them), counts that add up.
 void expectConsistent(const SkeletalModel& model, const Symmetry& s) {
     ASSERT_EQ(s.partner.size(), model.jointCount());
-    const float tol = skel::kMirrorTolerance * sizeOf(model);
+    const float tol = skel::kMirrorTolerance * figureSize(model);
     EXPECT_NEAR(glm::length(s.normal), 1.0f, 1e-6f);
     EXPECT_EQ(s.partner[model.rootIndex()], s.found ? model.rootIndex() : -1);
     int pairs = 0, on = 0, un = 0;
@@ -90,7 +84,7 @@ template <class Slack>
 void expectFlipReflects(SkeletalModel& model, SkeletalModel& copy, const Symmetry& s, Slack slack) {
     // Float rounding, which grows with the depth of the joint.
     const auto round = [&](std::size_t j) {
-        return 2e-5f * sizeOf(model) * static_cast<float>(1 + model.depth(static_cast<int>(j)));
+        return 2e-5f * figureSize(model) * static_cast<float>(1 + model.depth(static_cast<int>(j)));
     };
     const skel::Pose flipped = mirrored(model, s, MirrorMode::kFlip);
     ASSERT_TRUE(copy.applyPose(flipped));
@@ -205,12 +199,22 @@ TEST(MirrorNames, SayWhichSide) {
     }
 }
 
+namespace {
+
+// The symmetry found in data/`name`, loaded into `model`: found, and consistent.
+Symmetry dataSymmetry(SkeletalModel& model, const char* name) {
+    loadFile(model, skeltest::dataPath(name));
+    const Symmetry s = skel::findSymmetry(model);
+    EXPECT_TRUE(s.found) << name;
+    expectConsistent(model, s);
+    return s;
+}
+
+}  // namespace
+
 TEST(MirrorFind, HumanPairsArmsAndLegsWithTheSpineOnThePlane) {
     SkeletalModel model;
-    loadFile(model, skeltest::dataPath("human.skel"));
-    const Symmetry s = skel::findSymmetry(model);
-    ASSERT_TRUE(s.found);
-    expectConsistent(model, s);
+    const Symmetry s = dataSymmetry(model, "human.skel");
     EXPECT_EQ(s.normal, glm::vec3(1, 0, 0));  // The left (+x) side, as the file's comments say.
     EXPECT_EQ(s.partner, (std::vector<int>{0, 1, 2, 6, 7, 8, 3, 4, 5, 11, 12, 9, 10}));
     EXPECT_EQ(s.describe(), "plane x = 0 through the root (normal 1 0 0): 5 pairs, 3 on the plane");
@@ -218,10 +222,7 @@ TEST(MirrorFind, HumanPairsArmsAndLegsWithTheSpineOnThePlane) {
 
 TEST(MirrorFind, QuadrupedAcrossZ) {
     SkeletalModel model;
-    loadFile(model, skeltest::dataPath("quadruped.skel"));
-    const Symmetry s = skel::findSymmetry(model);
-    ASSERT_TRUE(s.found);
-    expectConsistent(model, s);
+    const Symmetry s = dataSymmetry(model, "quadruped.skel");
     EXPECT_EQ(s.normal, glm::vec3(0, 0, 1));
     EXPECT_EQ(s.partner[6], 9);    // shoulders
     EXPECT_EQ(s.partner[15], 19);  // hind paws
