@@ -1,4 +1,6 @@
 // Shader: compiles and links a GLSL program, reporting the driver's log.
+// A ShaderProgram owns its GL program: build and destroy it with the same
+// context current.
 #pragma once
 
 #include <string>

@@ -1,4 +1,8 @@
 // Bounds: the box around a skeleton's joints, for framing it in a view.
+//
+// Each function reads the model and changes nothing; the box holds every
+// joint's position (its centre, not its sphere), and is empty for a model
+// without joints.
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -1,4 +1,8 @@
 // Clip: a motion, as a BVH file's MOTION section holds it.
+//
+// Plain data: a SkeletalModel checks a clip against its joints when it loads
+// one (every value finite, frameCount * channelCount values, at most
+// kMaxFrames frames), and the BVH reader refuses a clip past kMaxClipValues.
 #pragma once
 
 #include <cstddef>
