@@ -323,8 +323,9 @@ void App::twistSelectedJoint() {
     // The view's rotation composed with the fit's (a Z-up figure is turned).
     const glm::mat3 fitRotation = glm::mat3(m_framing.fit.matrix) / m_framing.fit.scale;
     const glm::mat3 viewRotation = glm::mat3_cast(m_controls.view().rotation) * fitRotation;
-    m_session.editJoint(joint, twistJoint(parentWorld, m.joints()[joint]->channels,
-                                          m.jointAngles(joint), viewRotation, angle));
+    m_session.editJoint(joint,
+                        twistJoint(parentWorld, m.joint(static_cast<std::size_t>(joint)).channels,
+                                   m.jointAngles(joint), viewRotation, angle));
 }
 
 // Lines typed on the terminal, applied on this (the main) thread.

@@ -101,7 +101,7 @@ void App::adoptOpenModel() {
     m_options.follow = bvh && hasRootMotion(m, up());
     m_endSites.assign(m.jointCount(), 0);
     for (std::size_t j = 0; j < m.jointCount(); ++j) {
-        m_endSites[j] = !m.joints()[j]->channels.hasRotation();
+        m_endSites[j] = !m.joint(j).channels.hasRotation();
     }
     m_hovered = -1;
     if (m_prompt.active()) {
