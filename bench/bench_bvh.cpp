@@ -149,7 +149,7 @@ int writeClip(const char* cmuPath, const char* outPath) {
     skel::Diagnostic diag;
     skel::SkelData data;
     skel::Clip clip;
-    if (!skel::readTextFile(cmuPath, skel::kMaxFileBytes, text, diag) ||
+    if (!skel::readFile(cmuPath, skel::kMaxFileBytes, text, diag) ||
         !skel::parseBvh(text, cmuPath, data, clip, diag) || clip.frameCount < 2) {
         std::cerr << "bench_bvh: " << diag.str() << '\n';
         return 1;

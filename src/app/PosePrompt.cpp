@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "skeleton/formats/Fields.h"
 #include "skeleton/formats/Pose.h"
-#include "skeleton/formats/TextScan.h"
 #include "skeleton/model/SkeletalModel.h"
 
 namespace skel::app {

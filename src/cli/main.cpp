@@ -118,7 +118,7 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
     skel::Diagnostic diag;
     std::string text;
     std::vector<std::string> warnings;
-    if (!skel::readTextFile(in.posePath, skel::kMaxPoseFileBytes, text, diag) ||
+    if (!skel::readFile(in.posePath, skel::kMaxPoseFileBytes, text, diag) ||
         !model.loadPoseFromText(text, skel::inputName(in.posePath), &diag, &warnings)) {
         std::cerr << diag.str() << '\n';
         return false;

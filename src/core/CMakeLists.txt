@@ -16,10 +16,12 @@ add_library(skeleton_core STATIC
     formats/BvhFile.cpp
     formats/Diagnostic.cpp
     formats/Export.cpp
+    formats/Fields.cpp
     formats/Files.cpp
+    formats/LineFeed.cpp
     formats/Pose.cpp
+    formats/SkelData.cpp
     formats/SkelFile.cpp
-    formats/TextScan.cpp
     model/Bounds.cpp
     model/Channels.cpp
     model/JointNames.cpp

@@ -85,7 +85,7 @@ bool writePng(const std::string& path, const Image& image, Diagnostic& diag) {
 
 bool readPng(const std::string& path, Image& image, Diagnostic& diag) {
     std::string bytes;
-    if (!readBinaryFile(path, std::size_t{256} << 20, bytes, diag)) {
+    if (!readFile(path, std::size_t{256} << 20, bytes, diag)) {
         return false;
     }
     int w = 0, h = 0, channels = 0;

@@ -1,3 +1,5 @@
+# Unit tests of the core. They may include its private headers (formats/...).
+include_directories(${PROJECT_SOURCE_DIR}/src/core)
 skeleton_test(test_joint_names model/JointNamesTest.cpp LIBS skeleton::core)
 skeleton_test(test_matrix_stack model/MatrixStackTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_file formats/SkelFileTest.cpp LIBS skeleton::core)

@@ -100,10 +100,7 @@ class BvhParser {
                 std::vector<std::string>* warnings = nullptr);
 
   private:
-    bool parseLines(std::string_view text, Diagnostic& diag);
-
     std::unique_ptr<bvh::LineParser> m_lines;  // The statements parsed so far.
-    std::string m_kept;                        // The line begun and not yet ended.
     std::size_t m_bytes = 0;                   // Fed so far.
 };
 

@@ -5,7 +5,8 @@
 // is; so are pipes (process substitution's /dev/fd/63). A regular file is
 // read too; the limit is enforced as the bytes arrive. Anything else (a
 // directory, a device such as /dev/zero or /dev/null) is refused without
-// reading it.
+// reading it. The core's loaders read an input a chunk at a time
+// (src/core/formats/InputReader.h) and parse it as it comes.
 //
 // Outputs: "-", and any path that is the process's standard output
 // (/dev/stdout), write to standard output. A symbolic link is followed to its
@@ -32,50 +33,11 @@ inline constexpr const char* kStdoutName = "<stdout>";
 // The name an input path goes by in messages: kStdinName for "-".
 std::string inputName(const std::string& path);
 
-// An input read a chunk at a time by the rules above, for a reader that stops
-// at its first error without reading the rest.
-class InputReader {
-  public:
-    InputReader() = default;
-    InputReader(const InputReader&) = delete;
-    InputReader& operator=(const InputReader&) = delete;
-    ~InputReader();
-
-    // Opens `path` for at most maxBytes. Text has no NUL byte: the chunks stop
-    // at the start of the line holding the first one, which read() then
-    // reports (FILE:LINE: error: NUL byte ...). On failure fills `diag`.
-    bool open(const std::string& path, std::size_t maxBytes, bool isText, Diagnostic& diag);
-
-    // The next chunk (at most 64 KiB) into `chunk`, valid until the next
-    // call; an empty chunk is the end of the input. On failure fills `diag`.
-    bool read(std::string_view& chunk, Diagnostic& diag);
-
-    // A regular file's size (0 for a stream): what the whole input will take.
-    std::size_t sizeHint() const { return m_sizeHint; }
-
-  private:
-    int m_fd = -1;
-    bool m_owned = false;
-    bool m_isText = false;
-    std::string m_name;
-    std::size_t m_maxBytes = 0;
-    std::size_t m_sizeHint = 0;
-    std::size_t m_bytes = 0;  // Read so far.
-    long long m_lines = 0;    // Line ends handed out so far.
-    int m_nulLine = 0;        // The line of a NUL byte found but not yet reported.
-    std::string m_buffer;
-};
-
-// Reads a whole input of at most maxBytes into `out`. Text has no NUL byte:
-// the first one is reported at its line (FILE:LINE: error: NUL byte ...), as
-// soon as the chunk holding it is read. On failure fills `diag` (naming the
-// input by inputName), leaves `out` as it was and reads no further.
-bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                  Diagnostic& diag);
-
-// The same for any bytes (images): NUL bytes are allowed.
-bool readBinaryFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                    Diagnostic& diag);
+// Reads a whole input of at most maxBytes into `out`, bytes as they are:
+// what is text is for the parsers to say (they reject NUL bytes). On failure
+// fills `diag` (naming the input by inputName), leaves `out` as it was and
+// reads no further.
+bool readFile(const std::string& path, std::size_t maxBytes, std::string& out, Diagnostic& diag);
 
 // True when writing `path` writes to standard output ("-", /dev/stdout, or
 // a path naming the very file, pipe or terminal that standard output is).

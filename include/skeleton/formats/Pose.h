@@ -7,21 +7,21 @@
 //   Rx(angleX) (Blender's "XYZ Euler"). `#` comments and blank lines are
 //   allowed; when a joint appears twice the later line wins; joints not
 //   listed are at rest. A saved pose starts with a header comment naming its
-//   skeleton (PoseOrigin below).
+//   skeleton (PoseOrigin below). Lines and numbers are read as in a .skel
+//   file (SkelFile.h, Fields.h).
 // Parsing validates the whole file before anything is applied.
 #pragma once
 
+#include <cstddef>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "skeleton/formats/Diagnostic.h"
-#include "skeleton/formats/TextScan.h"
 #include "skeleton/model/Channels.h"
-#include "skeleton/model/JointNames.h"
 
 namespace skel {
 
@@ -37,11 +37,6 @@ struct Pose {
 
 // R = Rz(z) * Ry(y) * Rx(x), angles in degrees.
 glm::mat3 eulerXYZDegrees(const glm::vec3& degrees);
-
-// The angles (degrees) whose eulerXYZDegrees is the rotation `r`:
-// eulerXYZDegrees(eulerXYZFromMatrix(r)) == r up to rounding, with y in
-// [-90, 90] and x, z in (-180, 180]. At y = +-90 (gimbal lock) x is 0.
-glm::vec3 eulerXYZFromMatrix(const glm::mat3& r);
 
 // What a .pose file is read against: each joint's name, the channels that
 // say which angles it takes, and whether it is an End Site.
@@ -69,6 +64,9 @@ bool parsePose(std::string_view text, std::string_view fileName, std::size_t joi
 class PoseParser {
   public:
     PoseParser(std::string_view fileName, const std::vector<PoseJoint>& joints);
+    PoseParser(const PoseParser&) = delete;
+    PoseParser& operator=(const PoseParser&) = delete;
+    ~PoseParser();
 
     // The next piece of the text, cut anywhere; false on an error (diag filled).
     bool feed(std::string_view piece, Diagnostic& diag);
@@ -76,13 +74,8 @@ class PoseParser {
     bool finish(Pose& out, Diagnostic& diag);
 
   private:
-    bool addLine(const text::LineScanner& scan, Diagnostic& diag);
-
-    std::string m_file;
-    const std::vector<PoseJoint>& m_joints;
-    text::LineFeed m_lines;
-    Pose m_pose;
-    JointNames m_byName;  // Made at the first name.
+    struct Lines;
+    std::unique_ptr<Lines> m_lines;  // The lines read so far.
 };
 
 // .pose text for `pose`, one line per joint, numbers in the shortest form that

@@ -41,4 +41,32 @@ struct SkelData {
     std::size_t size() const { return parents.size(); }
 };
 
+// The children of every joint of a parents array (index i = joint i, -1 for
+// no parent), each joint's in index order: the one table the loaders, the
+// model and the BVH writer walk the tree by. A parent outside 0..n-1 counts
+// as none. Built in O(n), in two arrays whatever the tree's shape.
+class ChildTable {
+  public:
+    // The children of one joint, as a range of joint indices.
+    struct Row {
+        const int* first;
+        const int* last;
+        const int* begin() const { return first; }
+        const int* end() const { return last; }
+        std::size_t size() const { return static_cast<std::size_t>(last - first); }
+        bool empty() const { return first == last; }
+    };
+
+    explicit ChildTable(const std::vector<int>& parents);
+
+    std::size_t jointCount() const { return m_start.size() - 1; }
+    Row children(int joint) const {
+        return {m_child.data() + m_start[joint], m_child.data() + m_start[joint + 1]};
+    }
+
+  private:
+    std::vector<int> m_start;  // Joint j's children are m_child[m_start[j] .. m_start[j + 1]).
+    std::vector<int> m_child;
+};
+
 }  // namespace skel

@@ -2,12 +2,15 @@
 //
 // Format (one joint per line):   tx ty tz parent
 //   - tx ty tz: the joint's translation relative to its parent (floats, any C
-//     float syntax: `+1e-1`, `.5`, `1.`, `-0`); for the root, its world position.
+//     float syntax: `+1e-1`, `.5`, `1.`, `-0`; a value too small for a float
+//     reads as 0, as in every format: Fields.h); for the root, its world
+//     position.
 //   - parent: zero-based index of the parent joint among the joint lines, or -1
 //     for the one root. A parent may come after its child in the file.
 //   - Fields are separated by spaces or tabs. Blank lines and `#` comments (to
 //     the end of the line) are ignored; CRLF, a missing final newline and a
-//     UTF-8 byte order mark are accepted.
+//     UTF-8 byte order mark are accepted. A line ends at LF only, and a NUL
+//     byte is an error at its line.
 //
 // Parsing only produces records; SkeletalModel builds the Joint tree from them.
 // Nothing here allocates without bound: the limits below are enforced and named
@@ -15,14 +18,11 @@
 #pragma once
 
 #include <cstddef>
-#include <glm/vec3.hpp>
-#include <string>
+#include <memory>
 #include <string_view>
-#include <vector>
 
 #include "skeleton/formats/Diagnostic.h"
 #include "skeleton/formats/SkelData.h"
-#include "skeleton/formats/TextScan.h"
 
 namespace skel {
 
@@ -39,6 +39,9 @@ bool parseSkel(std::string_view text, std::string_view fileName, SkelData& out, 
 class SkelParser {
   public:
     explicit SkelParser(std::string_view fileName);
+    SkelParser(const SkelParser&) = delete;
+    SkelParser& operator=(const SkelParser&) = delete;
+    ~SkelParser();
 
     // The next piece of the text, cut anywhere. False on an error (diag
     // filled); then nothing more is to be fed.
@@ -49,11 +52,8 @@ class SkelParser {
     bool finish(SkelData& out, Diagnostic& diag);
 
   private:
-    bool addLine(const text::LineScanner& scan, Diagnostic& diag);
-
-    std::string m_file;
-    text::LineFeed m_lines;
-    SkelData m_data;
+    struct Lines;
+    std::unique_ptr<Lines> m_lines;  // The lines read so far.
 };
 
 }  // namespace skel

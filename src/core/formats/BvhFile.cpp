@@ -6,22 +6,23 @@
 #include <limits>
 #include <utility>
 
-#include "skeleton/formats/TextScan.h"
+#include "formats/LineFeed.h"
+#include "skeleton/formats/Fields.h"
 
 namespace skel {
 
 namespace {
 
+using text::NumberError;
+
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
+// Blanks within a line; CR and LF end lines (the line feed's work).
 bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\v' || c == '\f';
 }
 bool isLineEnd(char c) {
     return c == '\n' || c == '\r';
-}
-bool isDigit(char c) {
-    return c >= '0' && c <= '9';
 }
 char lower(char c) {
     return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
@@ -43,97 +44,9 @@ std::string quoted(std::string_view word) {
     return word.empty() ? std::string("the end of the line") : text::quoteField(word);
 }
 
-// A decimal number as C writes it (`+1`, `.5`, `1.`, `2e-007`), or why not.
-enum class NumberError { kNone, kNotANumber, kNotFinite, kTooLarge };
-
-// True when the digits of [s, e) (a number from_chars found out of range)
-// stand for a magnitude below 1, i.e. it underflowed rather than overflowed.
-bool belowOne(const char* s, const char* e) {
-    long exponent = 0;  // Of the first significant digit.
-    bool seenPoint = false, seenDigit = false;
-    const char* p = s;
-    if (p < e && (*p == '-' || *p == '+')) {
-        ++p;
-    }
-    for (; p < e && (isDigit(*p) || *p == '.'); ++p) {
-        if (*p == '.') {
-            seenPoint = true;
-        } else if (!seenDigit && *p == '0') {
-            exponent -= seenPoint ? 1 : 0;
-        } else if (!seenDigit) {
-            seenDigit = true;
-        } else if (!seenPoint) {
-            ++exponent;
-        }
-    }
-    if (p < e && (*p == 'e' || *p == 'E')) {
-        ++p;
-        const bool negative = p < e && *p == '-';
-        if (p < e && (*p == '-' || *p == '+')) {
-            ++p;
-        }
-        long written = 0;
-        for (; p < e && isDigit(*p); ++p) {
-            written = std::min(written * 10 + (*p - '0'), 100'000L);
-        }
-        exponent += negative ? -written : written;
-    }
-    return exponent < 0;
-}
-
-// Reads the number at p, which must end at a blank, a line end or `end`.
-// On success advances p past it. A magnitude too small for T reads as a
-// signed zero, as strtod would give.
-template <class T>
-NumberError readNumber(const char*& p, const char* end, T& out) {
-    const char* s = p;
-    if (end - s >= 2 && *s == '+' && (isDigit(s[1]) || s[1] == '.')) {
-        ++s;
-    }
-    T value{};
-    const auto [next, ec] = std::from_chars(s, end, value, std::chars_format::general);
-    if (ec == std::errc::invalid_argument ||
-        (next != end && !isBlank(*next) && !isLineEnd(*next))) {
-        return NumberError::kNotANumber;
-    }
-    if (ec == std::errc::result_out_of_range) {
-        if (!belowOne(s, next)) {
-            return NumberError::kTooLarge;
-        }
-        value = *s == '-' ? -T(0) : T(0);
-    } else if (!std::isfinite(value)) {
-        return NumberError::kNotFinite;
-    }
-    out = value;
-    p = next;
-    return NumberError::kNone;
-}
-
-// A count: digits only, a '+' allowed in front. kTooLarge when it does not
-// fit an int.
+// A count: a whole number, 0 or more ('+' allowed, no '-', not even for 0).
 NumberError readCount(std::string_view word, int& out) {
-    if (word.size() >= 2 && word[0] == '+' && isDigit(word[1])) {
-        word.remove_prefix(1);
-    }
-    if (word.empty() || !isDigit(word[0])) {
-        return NumberError::kNotANumber;
-    }
-    const auto [next, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
-    if (next != word.data() + word.size()) {
-        return NumberError::kNotANumber;
-    }
-    return ec == std::errc::result_out_of_range ? NumberError::kTooLarge : NumberError::kNone;
-}
-
-const char* describe(NumberError e) {
-    switch (e) {
-        case NumberError::kNotFinite:
-            return "is not a finite number";
-        case NumberError::kTooLarge:
-            return "is outside the range of a float";
-        default:
-            return "is not a number";
-    }
+    return !word.empty() && word[0] == '-' ? NumberError::kNotANumber : text::parseInt(word, out);
 }
 
 std::string limitText(float limit) {
@@ -150,80 +63,54 @@ struct Token {
     int column = 0;
 };
 
-// Walks the text one byte at a time, keeping the line and column; a line
-// ends at LF, CRLF or a lone CR. The text may go on from an earlier one: it
-// starts at the start of line `firstLine`.
+// Walks one line a byte at a time, keeping the column. At the end of the
+// text it is an empty line at the text's end position.
 class Scanner {
   public:
-    explicit Scanner(std::string_view text = {}, int firstLine = 1)
-        : m_p(text.data()), m_end(text.data() + text.size()), m_lineStart(m_p), m_line(firstLine) {}
+    Scanner() = default;
+    Scanner(std::string_view text, int line, int firstColumn = 1)
+        : m_p(text.data()),
+          m_end(text.data() + text.size()),
+          m_lineStart(m_p),
+          m_line(line),
+          m_firstColumn(firstColumn) {}
 
-    bool atEnd() const { return m_p == m_end; }
-    bool atLineEnd() const { return m_p == m_end || isLineEnd(*m_p); }
+    bool atLineEnd() const { return m_p == m_end; }
     int line() const { return m_line; }
-    int column() const { return static_cast<int>(m_p - m_lineStart) + 1; }
+    int column() const { return static_cast<int>(m_p - m_lineStart) + m_firstColumn; }
     const char* pos() const { return m_p; }
-    const char* end() const { return m_end; }
-    std::size_t remaining() const { return static_cast<std::size_t>(m_end - m_p); }
-    // Moves within the current line (to where a peek started, or past a number).
+    // Moves within the line (to where a peek started).
     void setPos(const char* p) { m_p = p; }
+    void skipLine() { m_p = m_end; }
+    // The rest of the line, and a step over some of it.
+    std::string_view rest() const { return {m_p, static_cast<std::size_t>(m_end - m_p)}; }
+    void advance(std::size_t bytes) { m_p += bytes; }
 
     void skipBlanks() {
         while (m_p < m_end && isBlank(*m_p)) {
             ++m_p;
         }
     }
-    // At a line end: steps over it.
-    void skipLineEnd() {
-        if (*m_p++ == '\r' && m_p < m_end && *m_p == '\n') {
-            ++m_p;
-        }
-        ++m_line;
-        m_lineStart = m_p;
-    }
-    // Blanks and line ends.
-    void skipSpace() {
-        for (;;) {
-            skipBlanks();
-            if (m_p == m_end || !isLineEnd(*m_p)) {
-                return;
-            }
-            skipLineEnd();
-        }
-    }
-    // To the end of the text, counting its lines.
-    void skipAll() {
-        while (m_p < m_end) {
-            if (isLineEnd(*m_p)) {
-                skipLineEnd();
-            } else {
-                ++m_p;
-            }
-        }
-    }
-    // The word at the current position (empty at a line end).
+    // The word at the current position (empty at the line's end).
     Token word() {
         Token t{{}, m_line, column()};
         const char* s = m_p;
-        while (m_p < m_end && !isBlank(*m_p) && !isLineEnd(*m_p)) {
+        // Any byte above ' ' is a word's; below it, only some are blanks.
+        while (m_p < m_end && (static_cast<unsigned char>(*m_p) > ' ' || !isBlank(*m_p))) {
             ++m_p;
         }
         t.text = std::string_view(s, static_cast<std::size_t>(m_p - s));
         return t;
     }
-    // The next word, on any line; empty at the end of the text.
+    // The next word on the line; empty at its end.
     Token next() {
-        skipSpace();
-        return word();
-    }
-    // The next word on the current line; empty at its end.
-    Token nextOnLine() {
         skipBlanks();
         return word();
     }
     // Case-insensitively matches the lower-case `keyword` here and steps over it.
     bool take(std::string_view keyword) {
-        if (remaining() < keyword.size() || !is({m_p, keyword.size()}, keyword)) {
+        if (static_cast<std::size_t>(m_end - m_p) < keyword.size() ||
+            !is({m_p, keyword.size()}, keyword)) {
             return false;
         }
         m_p += keyword.size();
@@ -231,55 +118,32 @@ class Scanner {
     }
 
   private:
-    const char* m_p;
-    const char* m_end;
-    const char* m_lineStart;
-    int m_line;
+    const char* m_p = nullptr;
+    const char* m_end = nullptr;
+    const char* m_lineStart = nullptr;
+    int m_line = 1;
+    int m_firstColumn = 1;
 };
-
-// Where the whole lines of `text` end: after its last line end. A CR at the
-// very end may be the first half of a CRLF, so it waits for the next byte.
-std::size_t wholeLinesEnd(std::string_view text) {
-    if (!text.empty() && text.back() == '\r') {
-        text.remove_suffix(1);
-    }
-    const std::size_t last = text.find_last_of("\r\n");
-    return last == std::string_view::npos ? 0 : last + 1;
-}
-
-// The length of the first line of `lines` (which holds a line end), with
-// its LF, CRLF or CR.
-std::size_t firstLineLength(std::string_view lines) {
-    std::size_t end = lines.find_first_of("\r\n") + 1;
-    if (lines[end - 1] == '\r' && end < lines.size() && lines[end] == '\n') {
-        ++end;
-    }
-    return end;
-}
 
 }  // namespace
 
 namespace bvh {
 
-// The statements of a BVH text, parsed from whole lines as they arrive.
-// Every statement is a word and the rest of its line (a joint's '{' on a
-// later line is a statement of its own, and so is each MOTION header line
-// and each row), so a parse of whole lines always ends between statements:
-// nothing of those lines is needed again.
+// The statements of a BVH text, parsed a line at a time as the lines
+// arrive. Every statement is a word and the rest of its line (a joint's '{'
+// on a later line is a statement of its own, and so is each MOTION header
+// line and each row), so nothing of a line is needed once it is parsed.
 class LineParser {
   public:
     LineParser(std::string_view fileName, std::size_t textBytes)
-        : m_file(fileName), m_textBytes(textBytes) {}
+        : m_feed(fileName, text::LineRules{0, true, true}), m_textBytes(textBytes) {}
 
-    const std::string& file() const { return m_file; }
+    const std::string& file() const { return m_feed.file(); }
 
-    // Parses `lines`, which follow the lines parsed before: whole lines, but
-    // for the text's last when `final`. False on an error (diag filled).
-    bool parse(std::string_view lines, bool final, Diagnostic& diag);
-
-    // Fails with the NUL byte that follows `unparsed` (the text after the
-    // lines parsed so far).
-    bool failNul(std::string_view unparsed, Diagnostic& diag) const;
+    // The next piece of the text; false on an error (diag filled).
+    bool feed(std::string_view piece, Diagnostic& diag);
+    // The end of the text: its last line, then the end's own checks.
+    bool finish(Diagnostic& diag);
 
     SkelData data;
     Clip clip;
@@ -316,18 +180,20 @@ class LineParser {
     static const char* keywordText(Kind kind) {
         return kind == Kind::kRoot ? "ROOT" : kind == Kind::kJoint ? "JOINT" : "End Site";
     }
-    // The text without a byte order mark, if it is the start of the file.
-    std::string_view withoutBom(std::string_view text) const {
-        return !m_begun && text.substr(0, kBom.size()) == kBom ? text.substr(kBom.size()) : text;
+    auto onLine() {
+        return [this](const text::Line& line, Diagnostic& diag) {
+            m_diag = &diag;
+            return parseLine(line);
+        };
     }
     bool error(int line, int column, std::string message) {
-        return fail(m_diag, m_file, line, column, std::move(message));
+        return fail(m_diag, file(), line, column, std::move(message));
     }
     bool error(const Token& t, std::string message) {
         return error(t.line, t.column, std::move(message));
     }
     void warn(int line, const std::string& message) {
-        warnings.push_back(m_file + ":" + std::to_string(line) + ": warning: " + message);
+        warnings.push_back(file() + ":" + std::to_string(line) + ": warning: " + message);
     }
     bool endSite(int j) const { return data.endSites[j] != 0; }
     // "joint 'Hips'" or "End Site 'LeftHand_End'", with its line.
@@ -336,6 +202,7 @@ class LineParser {
                std::to_string(data.lines[j]) + ")";
     }
 
+    bool parseLine(const text::Line& line);
     bool statement();
     bool hierarchy();
     bool rootJoint();
@@ -349,15 +216,15 @@ class LineParser {
     bool label(std::string_view first, std::string_view second, const char* shown);
     bool frames();
     bool frameTime();
+    void startRows();
     bool row();
     bool afterRows();
 
-    std::string m_file;
+    text::LineFeed m_feed;
     std::size_t m_textBytes;  // The whole text's size, 0 if not known.
     Diagnostic* m_diag = nullptr;
-    Scanner m_scan;
-    int m_line = 1;        // The first line of the next lines parsed.
-    bool m_begun = false;  // Text has been parsed: a byte order mark is behind.
+    Scanner m_scan;        // On the line being parsed.
+    bool m_atEnd = false;  // It is the end of the text.
     Stage m_stage = Stage::kHierarchy;
     std::vector<Open> m_open;
     Named m_named;
@@ -372,27 +239,34 @@ class LineParser {
     int m_firstExtraLine = 0;
 };
 
-bool LineParser::parse(std::string_view lines, bool final, Diagnostic& diag) {
+bool LineParser::feed(std::string_view piece, Diagnostic& diag) {
     m_diag = &diag;
-    m_scan = Scanner(withoutBom(lines), m_line);
-    m_begun = m_begun || !lines.empty();
+    return m_feed.feed(piece, onLine(), diag);
+}
+
+bool LineParser::finish(Diagnostic& diag) {
+    m_diag = &diag;
+    if (!m_feed.finish(onLine(), diag)) {
+        return false;
+    }
+    // At the end, every stage is either complete or an error.
+    m_scan = Scanner({}, m_feed.endLine(), m_feed.endColumn());
+    m_atEnd = true;
+    return statement();
+}
+
+// The statements of one line.
+bool LineParser::parseLine(const text::Line& line) {
+    m_scan = Scanner(line.text, line.number);
     for (;;) {
-        m_scan.skipSpace();
-        if (m_stage == Stage::kDone || (m_scan.atEnd() && !final)) {
-            break;
+        m_scan.skipBlanks();
+        if (m_scan.atLineEnd() || m_stage == Stage::kDone) {
+            return true;
         }
         if (!statement()) {
             return false;
         }
     }
-    m_line = m_scan.line();
-    return true;
-}
-
-bool LineParser::failNul(std::string_view unparsed, Diagnostic& diag) const {
-    Scanner scan(withoutBom(unparsed), m_line);
-    scan.skipAll();
-    return fail(&diag, m_file, scan.line(), scan.column(), "NUL byte: this is not a text file");
 }
 
 bool LineParser::statement() {
@@ -495,7 +369,7 @@ bool LineParser::body() {
 bool LineParser::openJoint(const Token& keyword, Kind kind) {
     const char* const keywordText = LineParser::keywordText(kind);
     if (kind == Kind::kEndSite) {
-        const Token site = m_scan.nextOnLine();
+        const Token site = m_scan.next();
         if (!is(site.text, "site")) {
             return error(site, "expected 'Site' after 'End', found " + quoted(site.text));
         }
@@ -506,7 +380,7 @@ bool LineParser::openJoint(const Token& keyword, Kind kind) {
     m_scan.skipBlanks();
     const int nameColumn = m_scan.column();
     int braceColumn = 0;
-    for (Token w = m_scan.nextOnLine(); !w.text.empty(); w = m_scan.nextOnLine()) {
+    for (Token w = m_scan.next(); !w.text.empty(); w = m_scan.next()) {
         if (braceOnLine) {
             name += name.empty() ? "{" : " {";
             braceOnLine = false;
@@ -596,28 +470,26 @@ bool LineParser::offset(const Token& keyword) {
             return error(m_scan.line(), m_scan.column(),
                          "OFFSET needs three numbers on its line, found " + std::to_string(k));
         }
-        const char* p = m_scan.pos();
-        const NumberError e = readNumber(p, m_scan.end(), offset[k]);
+        const Token w = m_scan.word();
+        const NumberError e = text::parseFloat(w.text, offset[k]);
         if (e != NumberError::kNone) {
-            const Token w = m_scan.word();
-            return error(w, "OFFSET value " + quoted(w.text) + " " + describe(e));
+            return error(w, "OFFSET value " + quoted(w.text) + " " + text::describe(e));
         }
         if (std::abs(offset[k]) > kMaxCoordinate) {
-            const Token w = m_scan.word();
             return error(w, "OFFSET value " + quoted(w.text) + " is beyond the limit of " +
                                 limitText(kMaxCoordinate) + " in absolute value");
         }
-        m_scan.setPos(p);
     }
     // A fourth number on the line is an error; anything else (a '}') is the
     // next statement.
     m_scan.skipBlanks();
-    const char* p = m_scan.pos();
+    const char* const peek = m_scan.pos();
+    const Token w = m_scan.word();
     float extra = 0.0f;
-    if (!m_scan.atLineEnd() && readNumber(p, m_scan.end(), extra) == NumberError::kNone) {
-        const Token w = m_scan.word();
+    if (!w.text.empty() && text::parseFloat(w.text, extra) == NumberError::kNone) {
         return error(w, "OFFSET has more than three numbers: " + quoted(w.text) + " is a fourth");
     }
+    m_scan.setPos(peek);
     return true;
 }
 
@@ -631,7 +503,7 @@ bool LineParser::channels(const Token& keyword) {
         return error(keyword, "a second CHANNELS in " + what(open.joint));
     }
     open.hasChannels = true;
-    const Token countToken = m_scan.nextOnLine();
+    const Token countToken = m_scan.next();
     int count = 0;
     if (readCount(countToken.text, count) != NumberError::kNone || count > kMaxChannels) {
         return error(countToken, "expected the number of channels (0 to 6) after CHANNELS, found " +
@@ -639,7 +511,7 @@ bool LineParser::channels(const Token& keyword) {
     }
     ChannelList& list = data.channels[open.joint];
     for (int i = 0; i < count; ++i) {
-        const Token name = m_scan.nextOnLine();
+        const Token name = m_scan.next();
         if (name.text.empty()) {
             return error(name, "CHANNELS says " + std::to_string(count) + " but lists " +
                                    std::to_string(i) + " channel name" + (i == 1 ? "" : "s"));
@@ -664,7 +536,7 @@ bool LineParser::channels(const Token& keyword) {
     Token extra = m_scan.word();
     if (!extra.text.empty() && channelFromName(extra.text, c)) {
         int listed = count + 1;
-        while (channelFromName(m_scan.nextOnLine().text, c)) {
+        while (channelFromName(m_scan.next().text, c)) {
             ++listed;
         }
         return error(extra, "CHANNELS says " + std::to_string(count) + " but lists " +
@@ -678,7 +550,7 @@ bool LineParser::channels(const Token& keyword) {
 // "Frames:" or "Frame Time:", with any blanks before the colon (and between
 // the two words), in any case; `second` may be empty.
 bool LineParser::label(std::string_view first, std::string_view second, const char* shown) {
-    m_scan.skipSpace();
+    m_scan.skipBlanks();
     const char* const start = m_scan.pos();
     const int line = m_scan.line();
     const int column = m_scan.column();
@@ -689,15 +561,14 @@ bool LineParser::label(std::string_view first, std::string_view second, const ch
     }
     if (ok) {
         m_scan.skipBlanks();
-        ok = !m_scan.atEnd() && *m_scan.pos() == ':';
+        ok = !m_scan.atLineEnd() && *m_scan.pos() == ':';
     }
     if (!ok) {
         m_scan.setPos(start);
         const Token w = m_scan.word();
         return error(line, column,
                      std::string("expected '") + shown + "', found " +
-                         (m_scan.atEnd() && w.text.empty() ? std::string("the end of the file")
-                                                           : quoted(w.text)));
+                         (m_atEnd ? std::string("the end of the file") : quoted(w.text)));
     }
     m_scan.setPos(m_scan.pos() + 1);
     return true;
@@ -711,7 +582,7 @@ bool LineParser::afterHierarchy() {
     }
     if (is(t.text, "motion")) {
         // The MOTION line holds nothing else.
-        const Token junk = m_scan.nextOnLine();
+        const Token junk = m_scan.next();
         if (!junk.text.empty()) {
             return error(junk, "unexpected " + quoted(junk.text) + " after MOTION");
         }
@@ -734,16 +605,16 @@ bool LineParser::frames() {
     if (!label("frames", "", "Frames:")) {
         return false;
     }
-    const Token framesToken = m_scan.nextOnLine();
+    const Token framesToken = m_scan.next();
     int frames = 0;
     const NumberError e = readCount(framesToken.text, frames);
-    if (e == NumberError::kNotANumber) {
+    if (e != NumberError::kNone && e != NumberError::kIntOutOfRange) {
         return error(framesToken,
                      "expected the number of frames (a whole number, 0 or more) after "
                      "'Frames:', found " +
                          quoted(framesToken.text));
     }
-    if (e == NumberError::kTooLarge || frames > kMaxFrames) {
+    if (e == NumberError::kIntOutOfRange || frames > kMaxFrames) {
         return error(framesToken, "Frames: " + std::string(framesToken.text) +
                                       " is more than the limit of " + std::to_string(kMaxFrames) +
                                       " frames");
@@ -756,7 +627,7 @@ bool LineParser::frames() {
                                       std::to_string(values) + " values, more than the limit of " +
                                       std::to_string(kMaxClipValues));
     }
-    if (const Token more = m_scan.nextOnLine(); !more.text.empty()) {
+    if (const Token more = m_scan.next(); !more.text.empty()) {
         return error(more, "unexpected " + quoted(more.text) + " after the frame count");
     }
     m_frames = frames;
@@ -775,29 +646,31 @@ bool LineParser::frameTime() {
     if (m_scan.atLineEnd()) {
         return error(timeToken, "expected the seconds per frame after 'Frame Time:'");
     }
-    const char* p = m_scan.pos();
+    const Token w = m_scan.word();
     double frameTime = 0.0;
-    const NumberError timeError = readNumber(p, m_scan.end(), frameTime);
+    const NumberError timeError = text::parseFloat(w.text, frameTime);
     if (timeError != NumberError::kNone) {
-        const Token w = m_scan.word();
-        return error(w, "Frame Time " + quoted(w.text) + " " + describe(timeError));
+        return error(w, "Frame Time " + quoted(w.text) + " " + text::describe(timeError));
     }
     if (frameTime < 0.0) {
-        const Token w = m_scan.word();
         return error(w, "Frame Time " + quoted(w.text) +
                             " is negative: it is the seconds from one frame to the next");
     }
-    m_scan.setPos(p);
     if (frameTime == 0.0) {
         warn(timeToken.line, "Frame Time is 0; using 1/30 s");
         frameTime = 1.0 / 30.0;
     }
-    if (const Token more = m_scan.nextOnLine(); !more.text.empty()) {
+    if (const Token more = m_scan.next(); !more.text.empty()) {
         return error(more, "unexpected " + quoted(more.text) + " after the frame time");
     }
     clip.frameTime = frameTime;
     clip.frameCount = m_frames;
+    startRows();
+    return true;
+}
 
+// Before the rows: which channels are positions, and room for the values.
+void LineParser::startRows() {
     // Position channels are held to the offsets' limit, so world positions
     // stay finite; rotations take any finite angle.
     const int channels = clip.channelCount;
@@ -817,48 +690,50 @@ bool LineParser::frameTime() {
     }
     clip.values.reserve(values);
     m_stage = channels > 0 && m_frames > 0 ? Stage::kRows : Stage::kAfterRows;
-    return true;
 }
 
 // The row of values for the next frame.
 bool LineParser::row() {
     const int f = m_rows;
     const int channels = clip.channelCount;
-    if (m_scan.atEnd()) {
+    if (m_atEnd) {
         return error(m_framesLine, m_framesColumn,
                      "Frames: says " + std::to_string(m_frames) + ", but the file ends after " +
-                         std::to_string(f) + " row" + (f == 1 ? "" : "s"));
+                         counted(static_cast<std::size_t>(f), "row"));
     }
+    // Read in place (rows are most of a file), a word taken only for a message.
     const std::uint8_t* const position = m_position.data();
     const char* p = m_scan.pos();
-    const char* const end = m_scan.end();
+    const char* const end = p + m_scan.rest().size();
     for (int c = 0; c < channels; ++c) {
         while (p < end && isBlank(*p)) {
             ++p;
         }
-        if (p == end || isLineEnd(*p)) {
-            m_scan.setPos(p);
+        m_scan.setPos(p);
+        if (p == end) {
             return error(m_scan.line(), m_scan.column(),
-                         "the row for frame " + std::to_string(f) + " has " + std::to_string(c) +
-                             " value" + (c == 1 ? "" : "s") + "; expected " +
+                         "the row for frame " + std::to_string(f) + " has " +
+                             counted(static_cast<std::size_t>(c), "value") + "; expected " +
                              std::to_string(channels) + ", one per channel");
         }
         float v = 0.0f;
-        const char* const start = p;
-        const NumberError e = readNumber(p, end, v);
+        std::size_t used = 0;
+        NumberError e = text::parseFloatPrefix({p, static_cast<std::size_t>(end - p)}, v, used);
+        if (p + used < end && !isBlank(p[used])) {
+            e = NumberError::kNotANumber;
+        }
         if (e != NumberError::kNone) {
-            m_scan.setPos(start);
             const Token w = m_scan.word();
             return error(w, "value " + quoted(w.text) + " in the row for frame " +
-                                std::to_string(f) + " " + describe(e));
+                                std::to_string(f) + " " + text::describe(e));
         }
         if (position[c] && std::abs(v) > kMaxCoordinate) {
-            m_scan.setPos(start);
             const Token w = m_scan.word();
             return error(w, "position value " + quoted(w.text) + " in the row for frame " +
                                 std::to_string(f) + " is beyond the limit of " +
                                 limitText(kMaxCoordinate) + " in absolute value");
         }
+        p += used;
         clip.values.push_back(v);
     }
     m_scan.setPos(p);
@@ -866,7 +741,7 @@ bool LineParser::row() {
     if (!m_scan.atLineEnd()) {
         const Token first = m_scan.word();
         int found = channels + 1;
-        while (!m_scan.nextOnLine().text.empty()) {
+        while (!m_scan.next().text.empty()) {
             ++found;
         }
         return error(first, "the row for frame " + std::to_string(f) + " has " +
@@ -881,12 +756,12 @@ bool LineParser::row() {
 
 // Lines after the last row are ignored, with a warning at the end.
 bool LineParser::afterRows() {
-    if (m_scan.atEnd()) {
+    if (m_atEnd) {
         if (const int count = m_extraLines; count > 0) {
-            warn(m_firstExtraLine, std::to_string(count) + " line" + (count == 1 ? "" : "s") +
-                                       " after the " + std::to_string(m_frames) + " row" +
-                                       (m_frames == 1 ? "" : "s") + " that Frames: says " +
-                                       (count == 1 ? "is" : "are") + " ignored");
+            warn(m_firstExtraLine,
+                 counted(static_cast<std::size_t>(count), "line") + " after the " +
+                     counted(static_cast<std::size_t>(m_frames), "row") + " that Frames: says " +
+                     (count == 1 ? "is" : "are") + " ignored");
         }
         m_stage = Stage::kDone;
         return true;
@@ -894,32 +769,46 @@ bool LineParser::afterRows() {
     if (m_extraLines++ == 0) {
         m_firstExtraLine = m_scan.line();
     }
-    while (!m_scan.atLineEnd()) {
-        m_scan.setPos(m_scan.pos() + 1);
-    }
+    m_scan.skipLine();
     return true;
 }
 
 }  // namespace bvh
 
-bool isBvhText(std::string_view text) {
+namespace {
+
+// The first word of `text`, after a byte order mark and any blanks and line
+// ends; `more` tells whether a byte follows it.
+std::string_view firstWord(std::string_view text, bool& more) {
     if (text.substr(0, kBom.size()) == kBom) {
         text.remove_prefix(kBom.size());
     }
-    Scanner scan(text);
-    return is(scan.next().text, "hierarchy");
+    std::size_t i = 0;
+    while (i < text.size() && (isBlank(text[i]) || isLineEnd(text[i]))) {
+        ++i;
+    }
+    std::size_t j = i;
+    while (j < text.size() && !isBlank(text[j]) && !isLineEnd(text[j])) {
+        ++j;
+    }
+    more = j < text.size();
+    return text.substr(i, j - i);
+}
+
+}  // namespace
+
+bool isBvhText(std::string_view text) {
+    bool more = false;
+    return is(firstWord(text, more), "hierarchy");
 }
 
 bool isBvhTextKnown(std::string_view head) {
     if (head.size() < kBom.size() && kBom.substr(0, head.size()) == head) {
         return false;  // Maybe the start of a byte order mark.
     }
-    if (head.substr(0, kBom.size()) == kBom) {
-        head.remove_prefix(kBom.size());
-    }
-    Scanner scan(head);
-    const std::string_view word = scan.next().text;
-    return !scan.atEnd() || word.size() > std::string_view("hierarchy").size();
+    bool more = false;
+    const std::string_view word = firstWord(head, more);
+    return more || word.size() > std::string_view("hierarchy").size();
 }
 
 bool parseBvh(std::string_view text, std::string_view fileName, SkelData& out, Clip& clip,
@@ -940,54 +829,14 @@ bool BvhParser::feed(std::string_view piece, Diagnostic& diag) {
             &diag, m_lines->file(), 0,
             "the file is larger than the limit of " + std::to_string(kMaxFileBytes >> 20) + " MiB");
     }
-    // Text has no NUL byte: the text before one is parsed, then it is the error.
-    const std::size_t nul = piece.find('\0');
-    if (!parseLines(piece.substr(0, nul), diag)) {
-        return false;
-    }
-    if (nul != std::string_view::npos) {
-        return m_lines->failNul(m_kept, diag);
-    }
-    return true;
-}
-
-// Parses the whole lines `text` completes and keeps the rest for later.
-bool BvhParser::parseLines(std::string_view text, Diagnostic& diag) {
-    if (!text.empty() && !m_kept.empty() && m_kept.back() == '\r' && text[0] != '\n') {
-        // The kept line ended in a lone CR.
-        if (!m_lines->parse(m_kept, false, diag)) {
-            return false;
-        }
-        m_kept.clear();
-    }
-    const std::size_t end = wholeLinesEnd(text);
-    if (end == 0) {
-        m_kept.append(text);
-        return true;
-    }
-    std::string_view lines = text.substr(0, end);
-    if (!m_kept.empty()) {
-        // The line begun in an earlier piece ends in this one.
-        const std::size_t first = firstLineLength(lines);
-        m_kept.append(lines.substr(0, first));
-        if (!m_lines->parse(m_kept, false, diag)) {
-            return false;
-        }
-        lines.remove_prefix(first);
-    }
-    if (!lines.empty() && !m_lines->parse(lines, false, diag)) {
-        return false;
-    }
-    m_kept.assign(text.substr(end));
-    return true;
+    return m_lines->feed(piece, diag);
 }
 
 bool BvhParser::finish(SkelData& out, Clip& clip, Diagnostic& diag,
                        std::vector<std::string>* warnings) {
-    if (!m_lines->parse(m_kept, true, diag)) {
+    if (!m_lines->finish(diag)) {
         return false;
     }
-    m_kept.clear();
     bvh::LineParser& parsed = *m_lines;
     parsed.data.root = 0;
     out = std::move(parsed.data);
@@ -1018,53 +867,79 @@ void indent(std::string& s, int depth) {
     s.append(static_cast<std::size_t>(std::min(depth, kMaxIndent)), '\t');
 }
 
-}  // namespace
+// The joints of `data` as formatBvh writes them: names, channels and End
+// Sites where the records have them, defaults where they do not.
+struct Joints {
+    explicit Joints(const SkelData& d)
+        : data(d),
+          tree(d.parents),
+          named(d.names.size() == d.size()),
+          channeled(d.channels.size() == d.size()),
+          flagged(d.endSites.size() == d.size()) {}
 
-std::string formatBvh(const SkelData& data, const Clip& clip) {
-    const int n = static_cast<int>(data.size());
-    const bool named = data.names.size() == data.size();
-    const bool channeled = data.channels.size() == data.size();
-    const bool flagged = data.endSites.size() == data.size();
-    const auto name = [&](int j) { return named ? data.names[j] : "joint" + std::to_string(j); };
-    const auto channelsOf = [&](int j) { return channeled ? data.channels[j] : ChannelList{}; };
+    std::string name(int j) const { return named ? data.names[j] : "joint" + std::to_string(j); }
+    ChannelList channels(int j) const { return channeled ? data.channels[j] : ChannelList{}; }
+    // Only a leaf without channels below the root can be an End Site.
+    bool endSite(int j, int depth) const {
+        return flagged && data.endSites[j] && depth > 0 && channels(j).count == 0 &&
+               tree.children(j).empty();
+    }
 
-    // Children in index order (compressed rows), and where each joint's
-    // values start within a frame.
-    std::vector<int> childStart(static_cast<std::size_t>(n) + 1, 0), children(data.size());
-    std::vector<int> firstValue(data.size());
-    int channelSum = 0;
-    for (int j = 0; j < n; ++j) {
-        if (data.parents[j] >= 0) {
-            ++childStart[data.parents[j] + 1];
+    const SkelData& data;
+    const ChildTable tree;
+    const bool named, channeled, flagged;
+};
+
+// A joint's lines before its children: its keyword and name, '{', OFFSET
+// and CHANNELS.
+void writeJointHead(const Joints& joints, int j, int depth, std::string& s) {
+    const bool end = joints.endSite(j, depth);
+    indent(s, depth);
+    if (end) {
+        s += "End Site";
+        const std::string own = joints.name(j);
+        const int parent = joints.data.parents[j];
+        if (parent < 0 || own != joints.name(parent) + "_End") {
+            s += ' ';
+            s += own;
         }
-        firstValue[j] = channelSum;
-        channelSum += channelsOf(j).count;
+    } else {
+        s += depth == 0 ? "ROOT " : "JOINT ";
+        s += joints.name(j);
     }
-    for (int j = 0; j < n; ++j) {
-        childStart[j + 1] += childStart[j];
+    s += '\n';
+    indent(s, depth);
+    s += "{\n";
+    indent(s, depth + 1);
+    s += "OFFSET";
+    for (int k = 0; k < 3; ++k) {
+        s += ' ';
+        appendNumber(s, joints.data.offsets[j][k]);
     }
-    {
-        std::vector<int> fill(childStart.begin(), childStart.end() - 1);
-        for (int j = 0; j < n; ++j) {
-            if (data.parents[j] >= 0) {
-                children[fill[data.parents[j]]++] = j;
-            }
+    s += '\n';
+    if (!end) {
+        const ChannelList list = joints.channels(j);
+        indent(s, depth + 1);
+        s += "CHANNELS ";
+        appendNumber(s, static_cast<int>(list.count));
+        for (const Channel c : list) {
+            s += ' ';
+            s += channelName(c);
         }
+        s += '\n';
     }
+}
 
-    const bool motion = clip.frameCount > 0 && clip.channelCount == channelSum &&
-                        clip.values.size() == static_cast<std::size_t>(clip.frameCount) *
-                                                  static_cast<std::size_t>(channelSum);
-    std::string s;
-    s.reserve(data.size() * 96 + (motion ? clip.values.size() * 12 : 0) + 64);
-    s += "HIERARCHY\n";
-
-    // Depth-first, pre-order: each stack entry is a joint and its next child.
+// The HIERARCHY section's joints, depth-first and pre-order from the root;
+// returns the joints in the order written.
+std::vector<int> writeHierarchy(const Joints& joints, std::string& s) {
+    const SkelData& data = joints.data;
     std::vector<int> order;
     order.reserve(data.size());
-    std::vector<std::pair<int, int>> stack;
-    if (data.root >= 0 && data.root < n) {
-        stack.emplace_back(data.root, childStart[data.root]);
+    // Each stack entry is a joint and its next child to write.
+    std::vector<std::pair<int, const int*>> stack;
+    if (data.root >= 0 && static_cast<std::size_t>(data.root) < data.size()) {
+        stack.emplace_back(data.root, joints.tree.children(data.root).begin());
     }
     bool opened = false;
     while (!stack.empty()) {
@@ -1073,47 +948,11 @@ std::string formatBvh(const SkelData& data, const Clip& clip) {
         if (!opened) {
             opened = true;
             order.push_back(j);
-            // Only a leaf without channels below the root can be an End Site.
-            const bool end = flagged && data.endSites[j] && depth > 0 && channelsOf(j).count == 0 &&
-                             childStart[j] == childStart[j + 1];
-            indent(s, depth);
-            if (end) {
-                s += "End Site";
-                const std::string own = name(j);
-                const int parent = data.parents[j];
-                if (parent < 0 || own != name(parent) + "_End") {
-                    s += ' ';
-                    s += own;
-                }
-            } else {
-                s += depth == 0 ? "ROOT " : "JOINT ";
-                s += name(j);
-            }
-            s += '\n';
-            indent(s, depth);
-            s += "{\n";
-            indent(s, depth + 1);
-            s += "OFFSET";
-            for (int k = 0; k < 3; ++k) {
-                s += ' ';
-                appendNumber(s, data.offsets[j][k]);
-            }
-            s += '\n';
-            if (!end) {
-                const ChannelList list = channelsOf(j);
-                indent(s, depth + 1);
-                s += "CHANNELS ";
-                appendNumber(s, static_cast<int>(list.count));
-                for (const Channel c : list) {
-                    s += ' ';
-                    s += channelName(c);
-                }
-                s += '\n';
-            }
+            writeJointHead(joints, j, depth, s);
         }
-        if (next < childStart[j + 1]) {
-            const int child = children[next++];
-            stack.emplace_back(child, childStart[child]);
+        if (next != joints.tree.children(j).end()) {
+            const int child = *next++;
+            stack.emplace_back(child, joints.tree.children(child).begin());
             opened = false;
         } else {
             indent(s, depth);
@@ -1121,7 +960,22 @@ std::string formatBvh(const SkelData& data, const Clip& clip) {
             stack.pop_back();
         }
     }
+    return order;
+}
 
+// The MOTION section: each frame's values in the order the joints were
+// written, or `Frames: 0` when the clip does not match the joints.
+void writeMotion(const Joints& joints, const std::vector<int>& order, const Clip& clip,
+                 std::string& s) {
+    std::vector<int> firstValue(joints.data.size());  // Where a joint's values start in a row.
+    int channelSum = 0;
+    for (std::size_t j = 0; j < firstValue.size(); ++j) {
+        firstValue[j] = channelSum;
+        channelSum += joints.channels(static_cast<int>(j)).count;
+    }
+    const bool motion = clip.frameCount > 0 && clip.channelCount == channelSum &&
+                        clip.values.size() == static_cast<std::size_t>(clip.frameCount) *
+                                                  static_cast<std::size_t>(channelSum);
     s += "MOTION\nFrames: ";
     appendNumber(s, motion ? clip.frameCount : 0);
     s += "\nFrame Time: ";
@@ -1131,7 +985,7 @@ std::string formatBvh(const SkelData& data, const Clip& clip) {
         const float* row = clip.frame(f);
         bool first = true;
         for (const int j : order) {
-            const int count = channelsOf(j).count;
+            const int count = joints.channels(j).count;
             for (int c = 0; c < count; ++c) {
                 if (!first) {
                     s += ' ';
@@ -1142,6 +996,17 @@ std::string formatBvh(const SkelData& data, const Clip& clip) {
         }
         s += '\n';
     }
+}
+
+}  // namespace
+
+std::string formatBvh(const SkelData& data, const Clip& clip) {
+    const Joints joints(data);
+    std::string s;
+    s.reserve(data.size() * 96 + clip.values.size() * 12 + 64);
+    s += "HIERARCHY\n";
+    const std::vector<int> order = writeHierarchy(joints, s);
+    writeMotion(joints, order, clip, s);
     return s;
 }
 

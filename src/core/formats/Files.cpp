@@ -1,5 +1,7 @@
 #include "skeleton/formats/Files.h"
 
+#include "formats/InputReader.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -85,25 +87,6 @@ class OwnedFd {
   private:
     int m_fd;
 };
-
-bool readInput(const std::string& path, std::size_t maxBytes, bool isText, std::string& out,
-               Diagnostic& diag) {
-    InputReader in;
-    if (!in.open(path, maxBytes, isText, diag)) {
-        return false;
-    }
-    std::string text;
-    text.reserve(in.sizeHint());
-    std::string_view chunk;
-    do {
-        if (!in.read(chunk, diag)) {
-            return false;
-        }
-        text.append(chunk);
-    } while (!chunk.empty());
-    out = std::move(text);
-    return true;
-}
 
 // Writes all of `bytes` to `fd`, through short writes and signals.
 bool writeAll(int fd, std::string_view bytes) {
@@ -214,11 +197,9 @@ InputReader::~InputReader() {
     }
 }
 
-bool InputReader::open(const std::string& path, std::size_t maxBytes, bool isText,
-                       Diagnostic& diag) {
+bool InputReader::open(const std::string& path, std::size_t maxBytes, Diagnostic& diag) {
     m_name = inputName(path);
     m_maxBytes = maxBytes;
-    m_isText = isText;
     if (path.empty()) {
         return fail(&diag, m_name, 0, "cannot open file: no file name given");
     }
@@ -261,9 +242,6 @@ bool InputReader::open(const std::string& path, std::size_t maxBytes, bool isTex
 
 bool InputReader::read(std::string_view& chunk, Diagnostic& diag) {
     chunk = {};
-    if (m_nulLine > 0) {
-        return fail(&diag, m_name, m_nulLine, "NUL byte in line: this is not a text file");
-    }
     ssize_t got = 0;
     do {
         got = ::read(m_fd, m_buffer.data(), m_buffer.size());
@@ -282,19 +260,6 @@ bool InputReader::read(std::string_view& chunk, Diagnostic& diag) {
     }
     m_bytes += n;
     chunk = std::string_view(m_buffer.data(), n);
-    if (m_isText) {
-        if (const auto nul = chunk.find('\0'); nul != std::string_view::npos) {
-            // The whole lines before the NUL byte's go out first.
-            const std::size_t lineStart = chunk.rfind('\n', nul) + 1;  // 0 when npos.
-            chunk = chunk.substr(0, lineStart);
-            m_nulLine =
-                static_cast<int>(m_lines + std::count(chunk.begin(), chunk.end(), '\n') + 1);
-            if (chunk.empty()) {
-                return read(chunk, diag);
-            }
-        }
-        m_lines += std::count(chunk.begin(), chunk.end(), '\n');
-    }
     return true;
 }
 
@@ -302,14 +267,22 @@ std::string inputName(const std::string& path) {
     return path == "-" ? kStdinName : path;
 }
 
-bool readTextFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                  Diagnostic& diag) {
-    return readInput(path, maxBytes, true, out, diag);
-}
-
-bool readBinaryFile(const std::string& path, std::size_t maxBytes, std::string& out,
-                    Diagnostic& diag) {
-    return readInput(path, maxBytes, false, out, diag);
+bool readFile(const std::string& path, std::size_t maxBytes, std::string& out, Diagnostic& diag) {
+    InputReader in;
+    if (!in.open(path, maxBytes, diag)) {
+        return false;
+    }
+    std::string bytes;
+    bytes.reserve(in.sizeHint());
+    std::string_view chunk;
+    do {
+        if (!in.read(chunk, diag)) {
+            return false;
+        }
+        bytes.append(chunk);
+    } while (!chunk.empty());
+    out = std::move(bytes);
+    return true;
 }
 
 bool isStandardOutput(const std::string& path) {

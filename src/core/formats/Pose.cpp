@@ -1,20 +1,20 @@
 #include "skeleton/formats/Pose.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <glm/gtc/constants.hpp>
 #include <system_error>
 
-#include "skeleton/formats/Files.h"
-#include "skeleton/formats/TextScan.h"
+#include "formats/LineFeed.h"
+#include "skeleton/formats/Fields.h"
+#include "skeleton/model/JointNames.h"
 
 namespace skel {
 
 using text::NumberError;
+
+constexpr std::size_t kMaxPoseLineBytes = 4096;
 
 glm::mat3 eulerXYZDegrees(const glm::vec3& degrees) {
     const glm::vec3 r = degrees * (glm::pi<float>() / 180.0f);
@@ -27,43 +27,26 @@ glm::mat3 eulerXYZDegrees(const glm::vec3& degrees) {
                      glm::vec3(cz * sy * cx + sz * sx, sz * sy * cx - cz * sx, cy * cx));
 }
 
-glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
-    // Column 0 of Rz*Ry*Rx is (cz*cy, sz*cy, -sy); row 2 is (-sy, cy*sx, cy*cx).
-    const float cy = std::hypot(r[1][2], r[2][2]);
-    const float y = std::atan2(-r[0][2], cy);
-    float x, z;
-    if (cy > 1e-6f) {
-        x = std::atan2(r[1][2], r[2][2]);
-        z = std::atan2(r[0][1], r[0][0]);
-    } else {
-        // cy = 0: only x - z (or x + z) is determined; put it all in z.
-        x = 0.0f;
-        z = std::atan2(-r[1][0], r[1][1]);
-    }
-    return glm::vec3(x, y, z) * (180.0f / glm::pi<float>());
-}
-
 namespace {
 
 // The joint a .pose line names in fields [0, count - 3): an index, or a name.
 // Returns the joint's index, or -1 after filling diag.
-int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joints,
+int poseJoint(const text::LineFields& fields, int line, const std::vector<PoseJoint>& joints,
               JointNames& byName, const std::string& file, Diagnostic& diag) {
-    const int line = scan.lineNumber();
-    const std::size_t words = scan.fieldCount() - 3;
+    const std::size_t words = fields.count() - 3;
     int index = 0;
-    const NumberError je = text::parseInt(scan.field(0), index);
+    const NumberError je = text::parseInt(fields.field(0), index);
     if (je == NumberError::kNone || je == NumberError::kIntOutOfRange ||
         je == NumberError::kNotAnInteger) {
         if (words != 1) {
             fail(&diag, file, line,
                  "expected 4 fields 'joint angleX angleY angleZ', found " +
-                     std::to_string(scan.fieldCount()));
+                     std::to_string(fields.count()));
             return -1;
         }
         if (je != NumberError::kNone) {
             fail(&diag, file, line,
-                 "field 1 (joint) " + text::quoteField(scan.field(0)) + " " + text::describe(je));
+                 "field 1 (joint) " + text::quoteField(fields.field(0)) + " " + text::describe(je));
             return -1;
         }
         if (index < 0 || static_cast<std::size_t>(index) >= joints.size()) {
@@ -75,17 +58,17 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
         }
         return index;
     }
-    if (words > text::LineScanner::kMaxFields - 3) {
+    if (words > text::LineFields::kMaxFields - 3) {
         fail(&diag, file, line,
              "expected 'joint angleX angleY angleZ' with a joint name of at most " +
-                 std::to_string(text::LineScanner::kMaxFields - 3) + " words, found " +
-                 std::to_string(scan.fieldCount()) + " fields");
+                 std::to_string(text::LineFields::kMaxFields - 3) + " words, found " +
+                 std::to_string(fields.count()) + " fields");
         return -1;
     }
-    std::string name(scan.field(0));
+    std::string name(fields.field(0));
     for (std::size_t k = 1; k < words; ++k) {
         name += ' ';
-        name += scan.field(k);
+        name += fields.field(k);
     }
     if (byName.size() != joints.size()) {  // The first name in the file: sort the skeleton's once.
         std::vector<std::string_view> names;
@@ -114,6 +97,27 @@ int poseJoint(const text::LineScanner& scan, const std::vector<PoseJoint>& joint
 
 }  // namespace
 
+// The text's lines as they arrive, and the pose of those read so far.
+struct PoseParser::Lines {
+    Lines(std::string_view fileName, const std::vector<PoseJoint>& skeleton)
+        : file(fileName),
+          joints(skeleton),
+          feed(fileName, text::LineRules{kMaxPoseLineBytes, false, false}) {
+        pose.angles.assign(skeleton.size(), glm::vec3(0.0f));
+    }
+
+    bool add(const text::Line& line, Diagnostic& diag);
+    auto onLine() {
+        return [this](const text::Line& line, Diagnostic& d) { return add(line, d); };
+    }
+
+    std::string file;
+    const std::vector<PoseJoint>& joints;
+    text::LineFeed feed;
+    Pose pose;
+    JointNames byName;  // Made at the first name.
+};
+
 bool parsePose(std::string_view text, std::string_view fileName,
                const std::vector<PoseJoint>& joints, Pose& out, Diagnostic& diag) {
     PoseParser parser(fileName, joints);
@@ -121,51 +125,50 @@ bool parsePose(std::string_view text, std::string_view fileName,
 }
 
 PoseParser::PoseParser(std::string_view fileName, const std::vector<PoseJoint>& joints)
-    : m_file(fileName), m_joints(joints), m_lines(fileName, 4096) {
-    m_pose.angles.assign(joints.size(), glm::vec3(0.0f));
-}
+    : m_lines(std::make_unique<Lines>(fileName, joints)) {}
+
+PoseParser::~PoseParser() = default;
 
 bool PoseParser::feed(std::string_view piece, Diagnostic& diag) {
-    return m_lines.feed(
-        piece, [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
-        diag);
+    return m_lines->feed.feed(piece, m_lines->onLine(), diag);
 }
 
 bool PoseParser::finish(Pose& out, Diagnostic& diag) {
-    if (!m_lines.finish(
-            [this](const text::LineScanner& scan, Diagnostic& d) { return addLine(scan, d); },
-            diag)) {
+    if (!m_lines->feed.finish(m_lines->onLine(), diag)) {
         return false;
     }
-    out = std::move(m_pose);
+    out = std::move(m_lines->pose);
     return true;
 }
 
-bool PoseParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
-    const std::string& file = m_file;
-    const int line = scan.lineNumber();
-    if (scan.fieldCount() < 4) {
+bool PoseParser::Lines::add(const text::Line& text, Diagnostic& diag) {
+    const text::LineFields fields(text.text);
+    const int line = text.number;
+    if (fields.count() == 0) {
+        return true;  // Blank, or a comment.
+    }
+    if (fields.count() < 4) {
         return fail(&diag, file, line,
                     "expected 4 fields 'joint angleX angleY angleZ', found " +
-                        std::to_string(scan.fieldCount()));
+                        std::to_string(fields.count()));
     }
-    const int joint = poseJoint(scan, m_joints, m_byName, file, diag);
+    const int joint = poseJoint(fields, line, joints, byName, file, diag);
     if (joint < 0) {
         return false;
     }
     static const char* const kNames[] = {"angleX", "angleY", "angleZ"};
     static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
-    const std::size_t first = scan.fieldCount() - 3;
+    const std::size_t first = fields.count() - 3;
     glm::vec3 angles;
     for (int k = 0; k < 3; ++k) {
-        const std::string_view field = scan.field(first + static_cast<std::size_t>(k));
+        const std::string_view field = fields.field(first + static_cast<std::size_t>(k));
         const NumberError e = text::parseFloat(field, angles[k]);
         if (e != NumberError::kNone) {
             return fail(&diag, file, line,
                         "field " + std::to_string(first + static_cast<std::size_t>(k) + 1) + " (" +
                             kNames[k] + ") " + text::quoteField(field) + " " + text::describe(e));
         }
-        const PoseJoint& j = m_joints[joint];
+        const PoseJoint& j = joints[joint];
         if (angles[k] != 0.0f && !j.channels.has(kAxes[k])) {
             return fail(&diag, file, line,
                         "joint " + std::to_string(joint) + " (" + std::string(j.name) + ") " +
@@ -174,7 +177,7 @@ bool PoseParser::addLine(const text::LineScanner& scan, Diagnostic& diag) {
                                              " channel, so " + kNames[k] + " must be 0"));
         }
     }
-    m_pose.angles[joint] = angles;
+    pose.angles[joint] = angles;
     return true;
 }
 

@@ -6,6 +6,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <utility>
 
+#include "formats/InputReader.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Files.h"
 #include "skeleton/formats/SkelFile.h"
@@ -76,7 +77,7 @@ bool parseText(std::string_view text, std::string_view name, skel::SkelData& dat
 bool readAndParse(const std::string& path, const std::string& name, skel::SkelData& data,
                   skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
     skel::InputReader in;
-    if (!in.open(path, skel::kMaxFileBytes, true, diag)) {
+    if (!in.open(path, skel::kMaxFileBytes, diag)) {
         return false;
     }
     // Enough of the start to tell the format.
@@ -352,6 +353,28 @@ bool SkeletalModel::loadSkeletonData(skel::SkelData data, skel::Clip clip, std::
     return true;
 }
 
+namespace {
+
+// Where each joint is stored: depth-first pre-order from the root, the order
+// the recursion visits them in.
+std::vector<int> storageSlots(const skel::ChildTable& tree, int root) {
+    std::vector<int> slot(tree.jointCount());
+    std::vector<int> todo{root};
+    int next = 0;
+    while (!todo.empty()) {
+        const int j = todo.back();
+        todo.pop_back();
+        slot[j] = next++;
+        const skel::ChildTable::Row children = tree.children(j);
+        for (const int* c = children.end(); c-- != children.begin();) {
+            todo.push_back(*c);
+        }
+    }
+    return slot;
+}
+
+}  // namespace
+
 bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::string_view name,
                               skel::Diagnostic& diag) {
     m_source = std::string(name);
@@ -361,42 +384,8 @@ bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::strin
     const std::size_t n = data.size();
     const bool named = !data.names.empty();
 
-    // Each joint's children in file order, as rows of one array.
-    std::vector<int> first(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (data.parents[i] >= 0) {
-            ++first[data.parents[i] + 1];
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        first[i + 1] += first[i];
-    }
-    std::vector<int> kids(n - 1);
-    {
-        std::vector<int> fill(first.begin(), first.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (data.parents[i] >= 0) {
-                kids[fill[data.parents[i]]++] = static_cast<int>(i);
-            }
-        }
-    }
-
-    // Where each joint is stored: depth-first pre-order from the root, the
-    // order the recursion visits them in.
-    std::vector<int> slot(n);
-    {
-        std::vector<int> todo{data.root};
-        std::size_t next = 0;
-        while (!todo.empty()) {
-            const int j = todo.back();
-            todo.pop_back();
-            slot[j] = static_cast<int>(next++);
-            for (int c = first[j + 1]; c-- > first[j];) {
-                todo.push_back(kids[c]);
-            }
-        }
-    }
-
+    const skel::ChildTable tree(data.parents);
+    const std::vector<int> slot = storageSlots(tree, data.root);
     m_storage.resize(n);
     m_joints.resize(n);
     int channel = 0;
@@ -411,9 +400,10 @@ bool SkeletalModel::buildFrom(skel::SkelData& data, skel::Clip& clip, std::strin
         joint.endSite = named && data.endSites[i];
         joint.firstChannel = channel;
         channel += joint.channels.count;
-        joint.children.reserve(static_cast<std::size_t>(first[i + 1] - first[i]));
-        for (int c = first[i]; c < first[i + 1]; ++c) {
-            joint.children.push_back(&m_storage[slot[kids[c]]]);
+        const skel::ChildTable::Row children = tree.children(static_cast<int>(i));
+        joint.children.reserve(children.size());
+        for (const int c : children) {
+            joint.children.push_back(&m_storage[slot[c]]);
         }
     }
     m_rootJoint = m_joints[data.root];
@@ -571,7 +561,7 @@ bool SkeletalModel::loadPose(const char* filename, skel::Diagnostic* diag,
     skel::PoseParser parser(name, joints);
     skel::InputReader in;
     skel::PoseOrigin origin;
-    bool ok = in.open(filename, skel::kMaxPoseFileBytes, true, d);
+    bool ok = in.open(filename, skel::kMaxPoseFileBytes, d);
     for (bool first = true; ok; first = false) {
         std::string_view chunk;
         ok = in.read(chunk, d);

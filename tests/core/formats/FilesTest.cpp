@@ -10,9 +10,14 @@
 #include <filesystem>
 #include <thread>
 
+#include <tuple>
+
 #include "TestUtil.h"
+#include "formats/InputReader.h"
+#include "skeleton/model/SkeletalModel.h"
 
 namespace fs = std::filesystem;
+using namespace std::string_literals;
 using skel::Diagnostic;
 
 namespace {
@@ -68,25 +73,25 @@ TEST(ReadInput, ReadsARegularFile) {
     const std::string path = skeltest::writeTmp("a.skel", "0 0 0 -1\n");
     std::string text;
     Diagnostic d;
-    ASSERT_TRUE(skel::readTextFile(path, 100, text, d)) << d.str();
+    ASSERT_TRUE(skel::readFile(path, 100, text, d)) << d.str();
     EXPECT_EQ(text, "0 0 0 -1\n");
 }
 
 TEST(ReadInput, RefusesWhatIsNotAFileWithoutReadingIt) {
     std::string text = "unchanged";
     Diagnostic d;
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpDir(), 100, text, d));
+    EXPECT_FALSE(skel::readFile(skeltest::tmpDir(), 100, text, d));
     EXPECT_EQ(d.str(), skeltest::tmpDir() +
                            ": error: cannot read: it is a directory, not a "
                            "regular file");
     // A device that never ends is refused at once, not read to the limit.
-    EXPECT_FALSE(skel::readBinaryFile("/dev/zero", std::size_t{1} << 40, text, d));
+    EXPECT_FALSE(skel::readFile("/dev/zero", std::size_t{1} << 40, text, d));
     EXPECT_EQ(d.str(),
               "/dev/zero: error: cannot read: it is a character device, not a regular "
               "file");
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpPath("missing"), 100, text, d));
+    EXPECT_FALSE(skel::readFile(skeltest::tmpPath("missing"), 100, text, d));
     EXPECT_EQ(d.message, "cannot open file: no such file");
-    EXPECT_FALSE(skel::readTextFile("", 100, text, d));
+    EXPECT_FALSE(skel::readFile("", 100, text, d));
     EXPECT_EQ(text, "unchanged");
 }
 
@@ -94,35 +99,61 @@ TEST(ReadInput, OverTheLimitIsRefusedBeforeReading) {
     const std::string path = skeltest::writeTmp("big.skel", std::string(101, '0'));
     std::string text;
     Diagnostic d;
-    EXPECT_FALSE(skel::readTextFile(path, 100, text, d));
+    EXPECT_FALSE(skel::readFile(path, 100, text, d));
     EXPECT_EQ(d.message, "file is 101 bytes, over the limit of 100");
-    EXPECT_TRUE(skel::readTextFile(path, 101, text, d)) << d.str();
+    EXPECT_TRUE(skel::readFile(path, 101, text, d)) << d.str();
 }
 
-TEST(ReadInput, NulByteIsReportedAtItsLine) {
-    const std::string path = skeltest::writeTmp("nul.skel", std::string("a\nb\n\nc\0d\n", 9));
+TEST(ReadInput, BytesAreReadAsTheyAre) {
+    // What is text is the parsers' to say: the reader hands on NUL bytes.
+    const std::string bytes("a\nb\n\nc\0d\n", 9);
+    const std::string path = skeltest::writeTmp("nul.skel", bytes);
     std::string text;
     Diagnostic d;
-    EXPECT_FALSE(skel::readTextFile(path, 100, text, d));
-    EXPECT_EQ(d.str(), path + ":4: error: NUL byte in line: this is not a text file");
-    // Bytes are bytes: an image may hold NULs.
-    EXPECT_TRUE(skel::readBinaryFile(path, 100, text, d)) << d.str();
-    EXPECT_EQ(text.size(), 9u);
+    EXPECT_TRUE(skel::readFile(path, 100, text, d)) << d.str();
+    EXPECT_EQ(text, bytes);
 }
 
-TEST(ReadInput, ChunksStopAtTheLineOfANulByteThenItIsReported) {
-    const std::string path = skeltest::writeTmp("nul2.skel", std::string("a\nb\nc\0d\n", 8));
+TEST(ReadInput, ChunksAreTheBytesOfTheInput) {
+    const std::string bytes("a\nb\nc\0d\n", 8);
+    const std::string path = skeltest::writeTmp("nul2.skel", bytes);
     skel::InputReader in;
     Diagnostic d;
-    ASSERT_TRUE(in.open(path, 100, true, d)) << d.str();
+    ASSERT_TRUE(in.open(path, 100, d)) << d.str();
+    EXPECT_EQ(in.sizeHint(), 8u);
     std::string_view chunk;
     ASSERT_TRUE(in.read(chunk, d)) << d.str();
-    EXPECT_EQ(chunk, "a\nb\n");
-    EXPECT_FALSE(in.read(chunk, d));
-    EXPECT_EQ(d.str(), path + ":3: error: NUL byte in line: this is not a text file");
+    EXPECT_EQ(chunk, bytes);
+    ASSERT_TRUE(in.read(chunk, d)) << d.str();
+    EXPECT_TRUE(chunk.empty());
 }
 
-TEST(ReadInput, AHugeFileOfZerosStopsAtTheFirstChunk) {
+// A NUL byte is found in one place, the line feed, whatever the input: a
+// file, a stream or a text in memory get the same message.
+TEST(LoadInput, ANulByteIsTheSameErrorFromAFileAStreamOrAText) {
+    const std::string skel = "0 0 0 -1\n0 1 0 0\n\n0 2\0 0 0\n"s;
+    const std::string skelPath = skeltest::writeTmp("nul3.skel", skel);
+    const std::string bvh = "HIERARCHY\nROOT A\n{\n  OFF\0SET 0 0 0\n}\n"s;
+    const std::string bvhPath = skeltest::writeTmp("nul3.bvh", bvh);
+    const std::string skelError = ":4: error: NUL byte in line: this is not a text file";
+    const std::string bvhError = ":4:6: error: NUL byte: this is not a text file";
+    for (const auto& [text, path, error] :
+         {std::tuple{skel, skelPath, skelError}, std::tuple{bvh, bvhPath, bvhError}}) {
+        SkeletalModel model;
+        Diagnostic d;
+        EXPECT_FALSE(model.loadSkeleton(path.c_str(), &d));
+        EXPECT_EQ(d.str(), path + error);
+        EXPECT_FALSE(model.loadSkeletonFromText(text, "t", &d));
+        EXPECT_EQ(d.str(), "t" + error);
+        PipedFd in(STDIN_FILENO);
+        ASSERT_EQ(::write(in.write(), text.data(), text.size()), static_cast<ssize_t>(text.size()));
+        in.closeWrite();
+        EXPECT_FALSE(model.loadSkeleton("-", &d));
+        EXPECT_EQ(d.str(), "<stdin>" + error);
+    }
+}
+
+TEST(LoadInput, AHugeFileOfZerosStopsAtTheFirstChunk) {
     // 400 MB of NUL bytes, sparse: reading it whole would take seconds.
     const std::string path = skeltest::tmpPath("zeros.skel");
     {
@@ -131,11 +162,10 @@ TEST(ReadInput, AHugeFileOfZerosStopsAtTheFirstChunk) {
         ASSERT_EQ(::ftruncate(fd, 400 << 20), 0);
         ::close(fd);
     }
-    std::string text;
+    SkeletalModel model;
     Diagnostic d;
-    EXPECT_FALSE(skel::readTextFile(path, std::size_t{512} << 20, text, d));
-    EXPECT_EQ(d.line, 1);
-    EXPECT_NE(d.message.find("NUL byte"), std::string::npos);
+    EXPECT_FALSE(model.loadSkeleton(path.c_str(), &d));
+    EXPECT_EQ(d.str(), path + ":1: error: NUL byte in line: this is not a text file");
     fs::remove(path);
 }
 
@@ -150,7 +180,7 @@ TEST(ReadInput, APipeIsReadAsAStreamWithinTheLimit) {
     const std::string path = "/dev/fd/" + std::to_string(ends[0]);  // As <(...) gives.
     std::string text;
     Diagnostic d;
-    EXPECT_TRUE(skel::readTextFile(path, 100, text, d)) << d.str();
+    EXPECT_TRUE(skel::readFile(path, 100, text, d)) << d.str();
     writer.join();
     ::close(ends[0]);
     EXPECT_EQ(text, "0 0 0 -1\n");
@@ -159,7 +189,7 @@ TEST(ReadInput, APipeIsReadAsAStreamWithinTheLimit) {
     const std::string flood(3000, 'x');  // Fits the pipe's buffer: no writer to wait for.
     ASSERT_EQ(::write(ends[1], flood.data(), flood.size()), 3000);
     ::close(ends[1]);
-    EXPECT_FALSE(skel::readTextFile("/dev/fd/" + std::to_string(ends[0]), 2500, text, d));
+    EXPECT_FALSE(skel::readFile("/dev/fd/" + std::to_string(ends[0]), 2500, text, d));
     ::close(ends[0]);
     EXPECT_EQ(d.message, "input is over the limit of 2500 bytes");
 }
@@ -172,16 +202,9 @@ TEST(ReadInput, DashAndDevStdinAreStandardInput) {
         in.closeWrite();
         std::string text;
         Diagnostic d;
-        EXPECT_TRUE(skel::readTextFile(path, 100, text, d)) << path << ": " << d.str();
+        EXPECT_TRUE(skel::readFile(path, 100, text, d)) << path << ": " << d.str();
         EXPECT_EQ(text, s) << path;
     }
-    PipedFd in(STDIN_FILENO);
-    ASSERT_EQ(::write(in.write(), "\0", 1), 1);
-    in.closeWrite();
-    std::string text;
-    Diagnostic d;
-    EXPECT_FALSE(skel::readTextFile("-", 100, text, d));
-    EXPECT_EQ(d.str(), "<stdin>:1: error: NUL byte in line: this is not a text file");
 }
 
 TEST(WriteOutput, WritesAndReplacesAtomicallyKeepingPermissions) {
@@ -283,31 +306,31 @@ TEST(WriteOutput, DashAndDevStdoutAreStandardOutput) {
 }
 
 // Missing, oversized and unreachable inputs, as a .skel loader meets them.
-TEST(ReadTextFile, RejectsMissingFilesDirectoriesAndOversizedFiles) {
+TEST(ReadFile, RejectsMissingFilesDirectoriesAndOversizedFiles) {
     std::string text = "unchanged";
     Diagnostic diag;
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpPath("no-such.skel"), 100, text, diag));
+    EXPECT_FALSE(skel::readFile(skeltest::tmpPath("no-such.skel"), 100, text, diag));
     EXPECT_EQ(diag.str(),
               skeltest::tmpPath("no-such.skel") + ": error: cannot open file: no such file");
-    EXPECT_FALSE(skel::readTextFile(skeltest::tmpDir(), 100, text, diag));
+    EXPECT_FALSE(skel::readFile(skeltest::tmpDir(), 100, text, diag));
     EXPECT_NE(diag.message.find("is a directory"), std::string::npos);
     const std::string big = skeltest::writeTmp("big.skel", std::string(101, '0'));
-    EXPECT_FALSE(skel::readTextFile(big, 100, text, diag));
+    EXPECT_FALSE(skel::readFile(big, 100, text, diag));
     EXPECT_NE(diag.message.find("over the limit of 100"), std::string::npos);
-    EXPECT_FALSE(skel::readTextFile("/dev/null", 100, text, diag));
+    EXPECT_FALSE(skel::readFile("/dev/null", 100, text, diag));
     EXPECT_NE(diag.message.find("not a regular file"), std::string::npos);
     EXPECT_EQ(text, "unchanged");
 }
 
-TEST(ReadTextFile, RejectsDanglingLinksAndPathsThroughFiles) {
+TEST(ReadFile, RejectsDanglingLinksAndPathsThroughFiles) {
     const std::string link = skeltest::tmpPath("dangling.skel");
     fs::remove(link);
     fs::create_symlink(skeltest::tmpPath("nothing-here"), link);
     std::string text;
     Diagnostic diag;
-    EXPECT_FALSE(skel::readTextFile(link, 100, text, diag));
+    EXPECT_FALSE(skel::readFile(link, 100, text, diag));
     EXPECT_NE(diag.message.find("no such file"), std::string::npos) << diag.str();
     const std::string file = skeltest::writeTmp("plain.skel", "0 0 0 -1\n");
-    EXPECT_FALSE(skel::readTextFile(file + "/inner.skel", 100, text, diag));
+    EXPECT_FALSE(skel::readFile(file + "/inner.skel", 100, text, diag));
     EXPECT_EQ(diag.file, file + "/inner.skel");
 }

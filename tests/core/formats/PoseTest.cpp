@@ -1,7 +1,9 @@
 // Euler angles, the .pose format and atomic saving.
 #include "skeleton/formats/Pose.h"
 
+#include <cmath>
 #include <filesystem>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "TestUtil.h"
@@ -12,6 +14,24 @@ using skel::Diagnostic;
 using skel::Pose;
 
 namespace {
+
+// The angles (degrees) whose eulerXYZDegrees is the rotation `r`, with y in
+// [-90, 90] and x, z in (-180, 180]; at y = +-90 (gimbal lock) x is 0.
+glm::vec3 eulerXYZFromMatrix(const glm::mat3& r) {
+    // Column 0 of Rz*Ry*Rx is (cz*cy, sz*cy, -sy); row 2 is (-sy, cy*sx, cy*cx).
+    const float cy = std::hypot(r[1][2], r[2][2]);
+    const float y = std::atan2(-r[0][2], cy);
+    float x, z;
+    if (cy > 1e-6f) {
+        x = std::atan2(r[1][2], r[2][2]);
+        z = std::atan2(r[0][1], r[0][0]);
+    } else {
+        // cy = 0: only x - z (or x + z) is determined; put it all in z.
+        x = 0.0f;
+        z = std::atan2(-r[1][0], r[1][1]);
+    }
+    return glm::vec3(x, y, z) * (180.0f / glm::pi<float>());
+}
 
 glm::mat3 axisRotation(float degrees, glm::vec3 axis) {
     return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), axis));
@@ -56,7 +76,7 @@ TEST(Euler, FromMatrixRoundTrips) {
     for (int i = 0; i < 2000; ++i) {
         const glm::vec3 a(u(rng), u(rng) * 0.5f, u(rng));
         const glm::mat3 r = skel::eulerXYZDegrees(a);
-        const glm::mat3 back = skel::eulerXYZDegrees(skel::eulerXYZFromMatrix(r));
+        const glm::mat3 back = skel::eulerXYZDegrees(eulerXYZFromMatrix(r));
         for (int c = 0; c < 3; ++c) {
             ASSERT_TRUE(skeltest::near(back[c], r[c], 2e-4f)) << a.x << " " << a.y << " " << a.z;
         }
@@ -64,12 +84,12 @@ TEST(Euler, FromMatrixRoundTrips) {
     // Gimbal lock still gives back the rotation.
     for (const float y : {90.0f, -90.0f}) {
         const glm::mat3 r = skel::eulerXYZDegrees({30, y, 40});
-        const glm::mat3 back = skel::eulerXYZDegrees(skel::eulerXYZFromMatrix(r));
+        const glm::mat3 back = skel::eulerXYZDegrees(eulerXYZFromMatrix(r));
         for (int c = 0; c < 3; ++c) {
             EXPECT_TRUE(skeltest::near(back[c], r[c], 1e-3f));
         }
     }
-    EXPECT_TRUE(skeltest::near(skel::eulerXYZFromMatrix(skel::eulerXYZDegrees({10, 20, 30})),
+    EXPECT_TRUE(skeltest::near(eulerXYZFromMatrix(skel::eulerXYZDegrees({10, 20, 30})),
                                glm::vec3(10, 20, 30), 1e-3f));
 }
 
