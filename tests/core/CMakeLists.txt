@@ -23,3 +23,6 @@ skeleton_test(test_mirror posing/MirrorTest.cpp LIBS skeleton::core)
 foreach(t test_ik test_mirror)
     target_compile_definitions(${t} PRIVATE SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 endforeach()
+# The line feed and number reader of every text format, and the children table.
+skeleton_test(test_line_feed formats/LineFeedTest.cpp LIBS skeleton::core)
+skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)

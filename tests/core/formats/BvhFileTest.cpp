@@ -1162,3 +1162,18 @@ TEST(BvhParser, ABadLineStopsTheFeedingWithinALineOfIt) {
         }
     }
 }
+
+// The rule of Fields.h, as every format has it: a value too small for a
+// float (or, for the frame time, a double) reads as a zero of its sign, one
+// too large is an error, in OFFSET, Frame Time and rows alike.
+TEST(BvhFile, AValueTooSmallForItsTypeReadsAsZero) {
+    const Parsed p =
+        parseOk(small("Frames: 1\nFrame Time: 1e-400\n"
+                      "1e-50 -1e-50 0 0 0 0 0 0 0\n"));
+    EXPECT_TRUE(p.clip.values[1] == 0.0f && std::signbit(p.clip.values[1]));
+    EXPECT_EQ(p.clip.values[0], 0.0f);
+    EXPECT_EQ(p.clip.frameTime, 1.0 / 30.0);  // A frame time of 0, with its warning.
+    EXPECT_EQ(parseOk(root("OFFSET 1e-50 0 0\n")).data.offsets[0], glm::vec3(0));
+    EXPECT_EQ(parseError(root("OFFSET 1e-50 1e39 0\n")),
+              "t.bvh:4:14: error: OFFSET value '1e39' is outside the range of a float");
+}

@@ -352,3 +352,12 @@ TEST(PoseFile, PiecesCutAnywhereParseAsTheWholeText) {
         }
     }
 }
+
+TEST(PoseFile, AnAngleTooSmallForAFloatReadsAsZero) {
+    Pose p;
+    Diagnostic d;
+    ASSERT_TRUE(skel::parsePose("1 1e-50 -1e-50 5\n", "p.pose", 2, p, d)) << d.str();
+    EXPECT_EQ(p.angles[1], glm::vec3(0, 0, 5));
+    EXPECT_TRUE(std::signbit(p.angles[1].y));
+    expectPoseError("0 1e-50 1e39 0\n", 1, 1, "field 3 (angleY) '1e39' is outside the range");
+}

@@ -258,3 +258,12 @@ TEST(SkelFile, DiagnosticFormat) {
     d.line = 0;
     EXPECT_EQ(d.str(), "m.skel: error: bad thing");
 }
+
+// The rule of Fields.h, as every format has it: a value too small for a
+// float reads as a zero of its sign, one too large is an error.
+TEST(SkelFile, AValueTooSmallForAFloatReadsAsZero) {
+    const SkelData d = parseOk("1e-50 -1e-50 2 -1\n");
+    EXPECT_EQ(d.offsets[0], glm::vec3(0, 0, 2));
+    EXPECT_TRUE(std::signbit(d.offsets[0].y));
+    expectError("1e-50 0 1e39 -1\n", 1, "field 3 (tz) '1e39' is outside the range of a float");
+}
