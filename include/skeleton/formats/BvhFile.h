@@ -8,9 +8,9 @@
 //     line; a name after `End Site`; names with spaces (kept single-spaced),
 //     colons, dots, dashes (a name is the rest of its line, but for a final
 //     `{`, and may not end in a second one).
-//   - Numbers in decimal C float syntax (`+1`, `.5`, `1.`, `1e-007`); a value
-//     too small for a float reads as 0. NaN, infinities, hex and values too
-//     large for a float are errors.
+//   - Numbers in decimal C float syntax (`+1`, `.5`, `1.`, `1e-007`), read
+//     as every format reads them (Fields.h): a value too small for a float
+//     reads as 0; NaN, infinities, hex and values too large are errors.
 //   - `Frames:` and `Frame Time:` with or without blanks around the colon.
 //     `Frame Time: 0` reads as 1/30 s with a warning. `Frames: 0`, or no
 //     MOTION section at all, is a skeleton at rest (frameCount 0).
@@ -28,9 +28,10 @@
 //     larger than a text of known size can hold fails without reserving
 //     more than the text could fill.
 //   - A NUL byte is an error at its line and column, once the lines before
-//     its own are parsed: an error in them is the one reported. So is a
-//     text longer than kMaxFileBytes, once the pieces before the one that
-//     passes it are parsed.
+//     its own are parsed: an error in them is the one reported (the lines
+//     are read as .skel and .pose lines are, but for the line ends above and
+//     no line limit). So is a text longer than kMaxFileBytes, once the
+//     pieces before the one that passes it are parsed.
 #pragma once
 
 #include <cstddef>
