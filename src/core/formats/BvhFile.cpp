@@ -709,8 +709,8 @@ bool LineParser::row() {
         while (p < end && isBlank(*p)) {
             ++p;
         }
-        m_scan.setPos(p);
         if (p == end) {
+            m_scan.setPos(p);
             return error(m_scan.line(), m_scan.column(),
                          "the row for frame " + std::to_string(f) + " has " +
                              counted(static_cast<std::size_t>(c), "value") + "; expected " +
@@ -723,11 +723,13 @@ bool LineParser::row() {
             e = NumberError::kNotANumber;
         }
         if (e != NumberError::kNone) {
+            m_scan.setPos(p);
             const Token w = m_scan.word();
             return error(w, "value " + quoted(w.text) + " in the row for frame " +
                                 std::to_string(f) + " " + text::describe(e));
         }
         if (position[c] && std::abs(v) > kMaxCoordinate) {
+            m_scan.setPos(p);
             const Token w = m_scan.word();
             return error(w, "position value " + quoted(w.text) + " in the row for frame " +
                                 std::to_string(f) + " is beyond the limit of " +

@@ -123,18 +123,16 @@ bool LineFeed::lines(const char* p, const char* end, OnLine& onLine, Diagnostic&
         }
         p += *p == '\n' ? 1 : 0;
     }
-    // The next LF and CR at or after p, found once each (a text of lone CRs
-    // is not searched for LFs once per line).
-    const auto find = [end](const char* from, char c) {
-        const void* hit = std::memchr(from, c, static_cast<std::size_t>(end - from));
-        return hit ? static_cast<const char*>(hit) : end;
+    // The next LF at or after p, found once (a text of lone CRs is not
+    // searched for LFs once per line), and a CR searched for before it only.
+    const auto find = [](const char* from, const char* to, char c) {
+        const void* hit = std::memchr(from, c, static_cast<std::size_t>(to - from));
+        return hit ? static_cast<const char*>(hit) : to;
     };
-    const char* lf = find(p, '\n');
-    const char* crAt = cr ? find(p, '\r') : end;
+    const char* lf = nullptr;
     while (p < end) {
-        lf = lf < p ? find(p, '\n') : lf;
-        crAt = cr && crAt < p ? find(p, '\r') : crAt;
-        const char* const e = std::min(lf, crAt);
+        lf = !lf || lf < p ? find(p, end, '\n') : lf;
+        const char* const e = cr ? find(p, lf, '\r') : lf;
         if (e == end || (*e == '\r' && e + 1 == end)) {
             break;  // Not ended yet (a final CR may be half of a CRLF).
         }
