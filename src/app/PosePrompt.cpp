@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "skeleton/formats/Diagnostic.h"
+#include "skeleton/formats/Fields.h"
 #include "skeleton/formats/Pose.h"
-#include "skeleton/formats/TextScan.h"
 #include "skeleton/model/JointNames.h"
 #include "skeleton/model/SkeletalModel.h"
 

@@ -66,11 +66,10 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
     if (in.posePath.empty()) {
         return true;
     }
+    // Parsed as it is read, so a bad line stops the reading there.
     Diagnostic diag;
-    std::string text;
     std::vector<std::string> warnings;
-    if (!readTextFile(in.posePath, kMaxPoseFileBytes, text, diag) ||
-        !model.loadPoseFromText(text, inputName(in.posePath), &diag, &warnings)) {
+    if (!model.loadPose(in.posePath.c_str(), &diag, &warnings)) {
         std::cerr << diag.str() << '\n';
         return false;
     }
