@@ -8,13 +8,6 @@
 
 namespace skeltest {
 
-#ifdef SKELETON_SHARED_BVH_DIR
-// A real BVH file of ../shared/bvh/.
-inline std::string bvhPath(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
-#endif
-
 inline void loadFile(SkeletalModel& model, const std::string& path) {
     skel::Diagnostic d;
     ASSERT_TRUE(model.loadSkeleton(path.c_str(), &d)) << d.str();

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -14,6 +15,9 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
+
+#include "GeneratedBvh.h"
 
 namespace skeltest {
 
@@ -45,6 +49,32 @@ inline std::string writeTmp(const std::string& name, const std::string& contents
 inline std::string readAll(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A BVH file the tests read: one committed in tests/data/bvh/ (its
+// SOURCES.md says where each came from), or one of GeneratedBvh.h's, written
+// afresh into the running test's tmp folder (so never one an older generator
+// left there). Nothing outside the repository is read.
+inline std::string bvhPath(const std::string& name) {
+    if (!isGeneratedBvh(name)) {
+        return std::string(SKELETON_BVH_DIR) + "/" + name;
+    }
+    return writeTmp(name, generatedBvhText(name));
+}
+
+// The names of every BVH file bvhPath knows: each .bvh in tests/data/bvh/
+// (sorted), then the generated ones.
+inline std::vector<std::string> everyBvhFile() {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(SKELETON_BVH_DIR)) {
+        if (entry.path().extension() == ".bvh") {
+            names.push_back(entry.path().filename().string());
+        }
+    }
+    std::sort(names.begin(), names.end());
+    names.push_back(kGeneratedBow);
+    names.push_back(kGeneratedDance);
+    return names;
 }
 
 inline ::testing::AssertionResult near(const glm::vec3& a, const glm::vec3& b, float tol) {

@@ -15,7 +15,7 @@ target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     SKELETON_VIEWER="$<TARGET_FILE:skeleton>"
     SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+    SKELETON_BVH_DIR="${SKELETON_TESTS_DIR}/data/bvh")
 add_dependencies(test_viewer_e2e skeleton skeleton-cli)
 skeleton_warnings(test_viewer_e2e)
 # Under AddressSanitizer: Mesa's GLX driver is dlopen'ed and dlclose'd by
@@ -39,8 +39,4 @@ skeleton_test(test_pose_history PoseHistoryTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_session SessionTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_player PlayerTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_layout LayoutTest.cpp LIBS skeleton_app_logic)
-target_compile_definitions(test_session PRIVATE
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
 skeleton_test(test_framing FramingTest.cpp LIBS skeleton_app_logic)
-target_compile_definitions(test_framing PRIVATE
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")

@@ -21,7 +21,7 @@ SkeletalModel loaded(const std::string& path) {
 }
 
 std::string cmu() {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh";
+    return skeltest::bvhPath("cmu_01_01_zyx.bvh");
 }
 
 glm::vec3 apply(const skel::render::Fit& fit, const glm::vec3& p) {

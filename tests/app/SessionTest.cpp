@@ -98,7 +98,7 @@ namespace {
 
 Session cmuSession() {
     Session s;
-    EXPECT_TRUE(s.openSkeleton(std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh"));
+    EXPECT_TRUE(s.openSkeleton(skeltest::bvhPath("cmu_01_01_zyx.bvh")));
     return s;
 }
 
@@ -202,7 +202,7 @@ TEST(SessionMotion, SavedMotionHoldsTheEditsAndLoadsBack) {
 TEST(SessionMotion, RecentFilesListTheLatestFirstWithoutRepeats) {
     Session s;
     const std::string human = skeltest::dataPath("human.skel");
-    const std::string cmu = std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh";
+    const std::string cmu = skeltest::bvhPath("cmu_01_01_zyx.bvh");
     ASSERT_TRUE(s.openSkeleton(human));
     ASSERT_TRUE(s.openSkeleton(cmu));
     ASSERT_TRUE(s.openSkeleton(human));

@@ -561,7 +561,7 @@ TEST(ViewerInput, HelpOption) {
 
 namespace {
 
-const std::string kCmu = std::string(SKELETON_SHARED_BVH_DIR) + "/cmu_01_01_zyx.bvh";
+const std::string kCmu = skeltest::bvhPath("cmu_01_01_zyx.bvh");
 
 // What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
 skel::Image cliFrame(const std::string& file, int frame) {

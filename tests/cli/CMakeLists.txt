@@ -3,8 +3,7 @@ target_compile_definitions(test_cli PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton
     SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(test_cli skeleton-cli)
 skeleton_test(test_cli_bvh CliBvhTest.cpp LIBS skeleton_image nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli_bvh PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+target_compile_definitions(test_cli_bvh PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_bvh skeleton-cli)
 # three.js's BVHLoader, installed from npm outside the source tree by
 # scripts/test.sh (SKELETON_THREE_DIR), reads what convert writes.
@@ -16,6 +15,5 @@ if(SKELETON_THREE_DIR)
         SKELETON_THREE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/three_positions.mjs")
 endif()
 skeleton_test(test_cli_mirror CliMirrorTest.cpp)
-target_compile_definitions(test_cli_mirror PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+target_compile_definitions(test_cli_mirror PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_mirror skeleton-cli)

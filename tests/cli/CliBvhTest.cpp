@@ -9,11 +9,9 @@
 #include "CliRun.h"
 #include "image/Image.h"
 
-namespace {
+using skeltest::bvhPath;
 
-std::string shared(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
+namespace {
 
 // The joints of a dump, by name: name -> its world matrix as 16 numbers.
 std::map<std::string, std::vector<double>> jointsByName(const std::string& json) {
@@ -34,13 +32,13 @@ const char* const kTiny =
 }  // namespace
 
 TEST(CliBvh, CheckSummarisesTheMotion) {
-    const CliRun r = cli("check " + shared("cmu_01_01_zyx.bvh"));
+    const CliRun r = cli("check " + bvhPath("cmu_01_01_zyx.bvh"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out,
-              shared("cmu_01_01_zyx.bvh") +
+              bvhPath("cmu_01_01_zyx.bvh") +
                   ": 38 joints, 37 bones, depth 10, root joint 0 (Hips); 7 End Sites, 96 "
                   "channels, 2752 frames of 0.0083333 s (120 fps), 22.9249 s\n" +
-                  shared("cmu_01_01_zyx.bvh") +
+                  bvhPath("cmu_01_01_zyx.bvh") +
                   ": plane x = 0 through the root (normal 1 0 0): 15 pairs, 8 on the plane\n");
     EXPECT_EQ(r.err, "");
 }
@@ -76,7 +74,7 @@ TEST(CliBvh, DumpTakesAFrameOrATimeAndNamesTheRangeOtherwise) {
     EXPECT_EQ(late.err, tiny + ": error: time 1.5 s is out of range: the clip lasts 1 s (0..1)\n");
     // The duration as check prints it (rounded) is accepted: it rounds to
     // the last frame.
-    EXPECT_EQ(cli("dump " + shared("walk01_zxy.bvh") + " --time 4.16667").status, 0);
+    EXPECT_EQ(cli("dump " + bvhPath("walk01_zxy.bvh") + " --time 4.16667").status, 0);
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame 1 --time 0")));
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --frame -1")));
     EXPECT_TRUE(isUsageError(cli("dump " + tiny + " --time nan")));
@@ -125,14 +123,14 @@ TEST(CliBvh, BrokenFilesNameTheirLineAndColumn) {
 // whose joints have the .skel's matrices.
 TEST(CliBvh, ConvertRoundTripsBvhAndWritesSkelPoses) {
     for (const char* name :
-         {"walk01_zxy.bvh", "bandai_bow_6ch_zxy.bvh", "mixamo_colon_names_zyx.bvh"}) {
+         {"walk01_zxy.bvh", skeltest::kGeneratedBow, "mixamo_colon_names_zyx.bvh"}) {
         const std::string out = skeltest::tmpPath(std::string("converted-") + name);
-        const CliRun r = cli("convert " + shared(name) + " -o " + out);
+        const CliRun r = cli("convert " + bvhPath(name) + " -o " + out);
         ASSERT_EQ(r.status, 0) << r.err;
         EXPECT_EQ(r.out, out + "\n");
         for (const char* frame : {"0", "17", "60"}) {
             EXPECT_EQ(cli("dump " + out + " --frame " + frame).out,
-                      cli("dump " + shared(name) + " --frame " + frame).out)
+                      cli("dump " + bvhPath(name) + " --frame " + frame).out)
                 << name << " frame " << frame;
         }
     }
@@ -159,7 +157,7 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     namespace fs = std::filesystem;
     const std::string dir = skeltest::tmpPath("frames");
     fs::remove_all(dir);
-    const CliRun r = cli("render " + shared("walk01_zxy.bvh") +
+    const CliRun r = cli("render " + bvhPath("walk01_zxy.bvh") +
                          " --frames 10:20:5 --size 160x120 -o " + dir + "/");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, dir + "/: 3 frames\n");
@@ -173,23 +171,23 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 3);
     // Each frame is what render --frame N draws.
     const std::string single = skeltest::tmpPath("frame15.png");
-    ASSERT_EQ(cli("render " + shared("walk01_zxy.bvh") + " --frame 15 --size 160x120 -o " + single)
+    ASSERT_EQ(cli("render " + bvhPath("walk01_zxy.bvh") + " --frame 15 --size 160x120 -o " + single)
                   .status,
               0);
     EXPECT_EQ(skeltest::readAll(single), skeltest::readAll(dir + "/frame_00015.png"));
 
-    const CliRun past = cli("render " + shared("walk01_zxy.bvh") + " --frames 90:101 -o " + dir);
+    const CliRun past = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 90:101 -o " + dir);
     EXPECT_EQ(past.status, 1);
     EXPECT_NE(past.err.find("the clip has 101 frames (0..100)"), std::string::npos) << past.err;
-    const CliRun notDir = cli("render " + shared("walk01_zxy.bvh") + " --frames 0:1 -o " + single);
+    const CliRun notDir = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 0:1 -o " + single);
     EXPECT_EQ(notDir.status, 1);
     EXPECT_NE(notDir.err.find("not a folder"), std::string::npos) << notDir.err;
     EXPECT_TRUE(
-        isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --frames 5:2 -o " + dir)));
-    EXPECT_TRUE(isUsageError(cli("render " + shared("walk01_zxy.bvh") + " --up x -o " + single)));
+        isUsageError(cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 5:2 -o " + dir)));
+    EXPECT_TRUE(isUsageError(cli("render " + bvhPath("walk01_zxy.bvh") + " --up x -o " + single)));
     // A step past the last frame ends the sequence (and cannot overflow).
     fs::remove_all(dir);
-    const CliRun big = cli("render " + shared("walk01_zxy.bvh") +
+    const CliRun big = cli("render " + bvhPath("walk01_zxy.bvh") +
                            " --frames 1:2:2147483647 --size 32x24 -o " + dir);
     ASSERT_EQ(big.status, 0) << big.err;
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);

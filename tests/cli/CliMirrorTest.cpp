@@ -9,11 +9,9 @@
 #include "CliRun.h"
 #include "TestUtil.h"
 
-namespace {
+using skeltest::bvhPath;
 
-std::string shared(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
+namespace {
 
 // A skeleton with no mirror plane: two root children of different lengths.
 const char* const kLopsided = "0 0 0 -1\n0.3 0.1 0 0\n0.1 0.25 0.05 0\n0.2 -0.3 0.1 1\n";
@@ -89,7 +87,7 @@ TEST(CliMirror, ModesCopyOneSide) {
 }
 
 TEST(CliMirror, AClipFrameOfACapturedFigure) {
-    const std::string bvh = shared("cmu_01_01_zyx.bvh");
+    const std::string bvh = bvhPath("cmu_01_01_zyx.bvh");
     const CliRun r = cli("mirror " + bvh + " --frame 300 -o -");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.rfind("# pose for cmu_01_01_zyx.bvh (38 joints)\n", 0), 0u);

@@ -7,17 +7,11 @@ skeleton_test(test_skeletal_model model/SkeletalModelTest.cpp LIBS skeleton::cor
 skeleton_test(test_motion model/MotionTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties model/PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale model/ScaleTest.cpp LIBS skeleton::core)
-# BVH files, against the public files in ../shared/bvh/ (never copied into
-# the repository; CI has them at the same place).
+# BVH files, against the real and generated files of tests/data/bvh/
+# (skeltest::bvhPath).
 skeleton_test(test_bvh_file formats/BvhFileTest.cpp LIBS skeleton::core)
 skeleton_test(test_bvh_model model/BvhModelTest.cpp LIBS skeleton::core)
-foreach(t test_bvh_file test_bvh_model)
-    target_compile_definitions(${t} PRIVATE SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
-endforeach()
-# IK, the Euler choice and mirroring (issue 32); the captured figure from ../shared/bvh/.
+# IK, the Euler choice and mirroring (issue 32); the captured CMU figure.
 skeleton_test(test_euler model/EulerTest.cpp LIBS skeleton::core)
 skeleton_test(test_ik posing/IkTest.cpp LIBS skeleton::core)
 skeleton_test(test_mirror posing/MirrorTest.cpp LIBS skeleton::core)
-foreach(t test_ik test_mirror)
-    target_compile_definitions(${t} PRIVATE SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
-endforeach()

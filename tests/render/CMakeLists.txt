@@ -3,6 +3,5 @@ skeleton_test(test_camera CameraTest.cpp LIBS skeleton_render_math)
 skeleton_test(test_renderer RendererTest.cpp LIBS skeleton_headless)
 skeleton_test(test_golden GoldenTest.cpp LIBS skeleton_headless)
 target_compile_definitions(test_golden PRIVATE
-    SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-    SKELETON_SHARED_BVH_DIR="${PROJECT_SOURCE_DIR}/../shared/bvh")
+    SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 skeleton_test(test_render_target RenderTargetTest.cpp LIBS skeleton_headless)

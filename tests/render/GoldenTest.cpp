@@ -1,5 +1,5 @@
 // Golden images: every data/ model at rest and in two poses, and frames of
-// real BVH clips from ../shared/bvh/, rendered headless exactly as
+// BVH clips (skeltest::bvhPath: tests/data/bvh/), rendered headless exactly as
 // `skeleton-cli render` does, compared with tests/golden/*.png.
 //
 // To regenerate after an intended change: scripts/update-goldens.sh (then
@@ -126,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(DataModels, Golden, ::testing::ValuesIn(kCases),
 // figure), and a posed .skel model converted to BVH and read back.
 struct MotionCase {
     const char* name;
-    const char* file;  // In ../shared/bvh/, or data/ for a .skel to convert.
+    const char* file;  // A skeltest::bvhPath name, or in data/ for a .skel to convert.
     int frame;
     glm::vec3 rotate;
     const char* pose;  // For a converted .skel; "" otherwise.
@@ -136,7 +136,7 @@ const MotionCase kMotionCases[] = {
     {"cmu-walk-0", "cmu_01_01_zyx.bvh", 0, {0, 0, 0}, ""},
     {"cmu-walk-900", "cmu_01_01_zyx.bvh", 900, {10, -50, 0}, ""},
     {"cmu-walk-1800", "cmu_01_01_zyx.bvh", 1800, {10, 60, 0}, ""},
-    {"bandai-bow-64", "bandai_bow_6ch_zxy.bvh", 64, {0, 70, 0}, ""},
+    {"generated-bow-64", skeltest::kGeneratedBow, 64, {0, 70, 0}, ""},
     {"walk01-50", "walk01_zxy.bvh", 50, {0, -60, 0}, ""},
     {"human-wave-converted", "human.skel", 0, {0, -35, 0}, "poses/human-wave.pose"},
 };
@@ -154,7 +154,7 @@ SkeletalModel loadMotionCase(const MotionCase& c) {
         EXPECT_TRUE(m.loadSkeletonFromText(formatBvh(data, clip), "converted.bvh", &d)) << d.str();
         return m;
     }
-    const std::string path = std::string(SKELETON_SHARED_BVH_DIR) + "/" + c.file;
+    const std::string path = skeltest::bvhPath(c.file);
     EXPECT_TRUE(m.loadSkeleton(path.c_str(), &d)) << d.str();
     EXPECT_TRUE(m.setFrame(c.frame, &d)) << d.str();
     return m;

@@ -1,4 +1,4 @@
-// The BVH format: every real file in ../shared/bvh/ loads as SOURCES.md says,
+// The BVH format: every test file (tests/data/bvh/) loads as SOURCES.md says,
 // everything read writes back bit for bit, each forgiving rule accepts what it
 // should, and each strict rule rejects with the exact line, column and words.
 #include "skeleton/formats/BvhFile.h"
@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <iterator>
 #include <random>
 #include <sstream>
@@ -129,19 +131,15 @@ const RealFile kRealFiles[] = {
     {"mocapbank_crlf_zxy.bvh", 19, 5, 60, 455, 0.033333, "ZXY", "ZXY"},
     {"mixamo_colon_names_zyx.bvh", 55, 15, 168, 69, 0.0333333, "ZYX", "ZYX"},
     {"walk01_zxy.bvh", 19, 5, 60, 101, 0.0416667, "ZXY", "ZXY"},
-    {"bandai_bow_6ch_zxy.bvh", 22, 5, 132, 128, 0.0333333, "ZXY", "ZXY"},
-    {"bandai_dance_6ch_large.bvh", 22, 5, 132, 1901, 0.0333333, "ZXY", "ZXY"},
+    {skeltest::kGeneratedBow, 22, 5, 132, 128, 0.0333333, "ZXY", "ZXY"},
+    {skeltest::kGeneratedDance, 22, 5, 132, 1901, 0.0333333, "ZXY", "ZXY"},
     {"pymo_walk_xyz_rootoffset.bvh", 23, 7, 72, 1064, 0.008333, "XYZ", "XYZ"},
     {"sinusoidal_tiny_xyz.bvh", 4, 0, 15, 120, 0.016666666666666666, "XYZ", "XYZ"},
 };
 
-std::string sharedPath(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
-
-std::string readShared(const std::string& name) {
-    const std::string text = skeltest::readAll(sharedPath(name));
-    EXPECT_FALSE(text.empty()) << sharedPath(name) << " is missing or empty";
+std::string readBvh(const std::string& name) {
+    const std::string text = skeltest::readAll(skeltest::bvhPath(name));
+    EXPECT_FALSE(text.empty()) << skeltest::bvhPath(name) << " is missing or empty";
     return text;
 }
 
@@ -162,7 +160,7 @@ std::vector<float> lastRow(const std::string& text) {
 TEST(BvhFile, EveryRealFileLoadsAsSourcesMdSays) {
     for (const RealFile& f : kRealFiles) {
         SCOPED_TRACE(f.name);
-        const std::string text = readShared(f.name);
+        const std::string text = readBvh(f.name);
         EXPECT_TRUE(skel::isBvhText(text));
         const Parsed p = parseOk(text, f.name);
         const SkelData& d = p.data;
@@ -212,7 +210,7 @@ TEST(BvhFile, EveryRealFileLoadsAsSourcesMdSays) {
 }
 
 TEST(BvhFile, RealFilesDetails) {
-    const Parsed cmu = parseOk(readShared("cmu_01_01_zyx.bvh"));
+    const Parsed cmu = parseOk(readBvh("cmu_01_01_zyx.bvh"));
     EXPECT_EQ(cmu.data.names[0], "Hips");
     EXPECT_EQ(cmu.data.lines[0], 2);
     EXPECT_EQ(cmu.data.lines[6], 26);  // The first End Site.
@@ -221,36 +219,48 @@ TEST(BvhFile, RealFilesDetails) {
               channels({Channel::kXposition, Channel::kYposition, Channel::kZposition,
                         Channel::kZrotation, Channel::kYrotation, Channel::kXrotation}));
 
-    const Parsed mixamo = parseOk(readShared("mixamo_colon_names_zyx.bvh"));
+    const Parsed mixamo = parseOk(readBvh("mixamo_colon_names_zyx.bvh"));
     EXPECT_EQ(mixamo.data.names[0], "mixamorig:Hips");
     EXPECT_NE(std::find(mixamo.data.names.begin(), mixamo.data.names.end(), "mixamorig:LeftHand"),
               mixamo.data.names.end());
 
     // Positions replace OFFSET: walk01's root OFFSET is its Yposition.
-    const Parsed walk = parseOk(readShared("walk01_zxy.bvh"));
+    const Parsed walk = parseOk(readBvh("walk01_zxy.bvh"));
     EXPECT_EQ(walk.data.offsets[0], glm::vec3(0, 103.511f, 0));
 
-    const Parsed bow = parseOk(readShared("bandai_bow_6ch_zxy.bvh"));
+    // The stand-in for Bandai-Namco's bow has their traits: the hips' OFFSET
+    // far from their position channels, and a rest pose lying along x.
+    const Parsed bow = parseOk(readBvh(skeltest::kGeneratedBow));
     EXPECT_EQ(bow.data.names[0], "joint_Root");
     EXPECT_EQ(bow.data.names[1], "Hips");
-    EXPECT_EQ(bow.data.offsets[1], glm::vec3(0.847027f, 93.984f, -452.225f));
+    EXPECT_EQ(bow.data.offsets[1], glm::vec3(0.85f, 93.98f, -452.2f));
+    const float* hips = bow.clip.frame(0) + 6;
+    EXPECT_GT(glm::distance(bow.data.offsets[1], glm::vec3(hips[0], hips[1], hips[2])), 400.0f);
+    std::vector<glm::vec3> rest(bow.data.size(), glm::vec3(0.0f));  // From the hips.
+    glm::vec3 lo(0.0f), hi(0.0f);
+    for (std::size_t i = 2; i < bow.data.size(); ++i) {
+        rest[i] = rest[bow.data.parents[i]] + bow.data.offsets[i];
+        lo = glm::min(lo, rest[i]);
+        hi = glm::max(hi, rest[i]);
+    }
+    EXPECT_GT(hi.x - lo.x, 5 * std::max(hi.y - lo.y, hi.z - lo.z));
 
-    const Parsed pymo = parseOk(readShared("pymo_walk_xyz_rootoffset.bvh"));
+    const Parsed pymo = parseOk(readBvh("pymo_walk_xyz_rootoffset.bvh"));
     EXPECT_EQ(pymo.data.offsets[0], glm::vec3(11.2666f, 35.4190f, -54.3259f));
 
     // Leaf joints without an End Site stay plain joints.
-    const Parsed sine = parseOk(readShared("sinusoidal_tiny_xyz.bvh"));
+    const Parsed sine = parseOk(readBvh("sinusoidal_tiny_xyz.bvh"));
     EXPECT_EQ(sine.data.parents, (std::vector<int>{-1, 0, 1, 2}));
     EXPECT_EQ(sine.clip.frame(0)[9], -90.0f);
     EXPECT_EQ(sine.clip.frame(119)[9], -61.0f);
 
     // CRLF, and the rest pose of pfnn in metres.
-    const Parsed pfnn = parseOk(readShared("pfnn_rest_crlf_zyx.bvh"));
+    const Parsed pfnn = parseOk(readBvh("pfnn_rest_crlf_zyx.bvh"));
     EXPECT_EQ(pfnn.data.lines[6], 26);
 }
 
 TEST(BvhFile, TheLargeCmuFileParsesInAFewMilliseconds) {
-    const std::string text = readShared("cmu_01_01_zyx.bvh");
+    const std::string text = readBvh("cmu_01_01_zyx.bvh");
     SkelData d;
     Clip c;
     Diagnostic diag;
@@ -271,7 +281,7 @@ TEST(BvhFile, TheLargeCmuFileParsesInAFewMilliseconds) {
 TEST(BvhFile, EveryRealFileRoundTripsBitForBit) {
     for (const RealFile& f : kRealFiles) {
         SCOPED_TRACE(f.name);
-        const Parsed a = parseOk(readShared(f.name));
+        const Parsed a = parseOk(readBvh(f.name));
         const std::string written = skel::formatBvh(a.data, a.clip);
         const Parsed b = parseOk(written, "written.bvh");
         expectSameRecords(a, b);
@@ -1035,13 +1045,9 @@ std::string mutate(const std::string& base, std::mt19937& rng) {
 
 TEST(BvhParser, EveryRealFileInPiecesIsTheWholeFile) {
     std::size_t files = 0;
-    for (const auto& entry : std::filesystem::directory_iterator(SKELETON_SHARED_BVH_DIR)) {
-        if (entry.path().extension() != ".bvh") {
-            continue;
-        }
+    for (const std::string& name : skeltest::everyBvhFile()) {
         ++files;
-        const std::string name = entry.path().filename().string();
-        const std::string text = skeltest::readAll(entry.path().string());
+        const std::string text = readBvh(name);
         const Outcome whole = parseWhole(text);
         ASSERT_TRUE(whole.ok) << name << ": " << whole.message;
         // Reserved once, at what Frames: says: never grown by doubling.

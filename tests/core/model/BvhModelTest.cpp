@@ -1,4 +1,4 @@
-// BVH files through SkeletalModel: the real files in ../shared/bvh/ load,
+// BVH files through SkeletalModel: the test files (tests/data/bvh/) load,
 // sample to the positions another tool wrote, keep their bone lengths, and
 // convert back to BVH without losing a bit.
 #include <unistd.h>
@@ -18,17 +18,14 @@
 #include "skeleton/model/SkeletalModel.h"
 
 using skel::Diagnostic;
+using skeltest::bvhPath;
 
 namespace {
 
 const char* const kRealFiles[] = {
-    "bandai_bow_6ch_zxy.bvh",       "bandai_dance_6ch_large.bvh", "cmu_01_01_zyx.bvh",
-    "mixamo_colon_names_zyx.bvh",   "mocapbank_crlf_zxy.bvh",     "pfnn_rest_crlf_zyx.bvh",
-    "pymo_walk_xyz_rootoffset.bvh", "sinusoidal_tiny_xyz.bvh",    "walk01_zxy.bvh"};
-
-std::string shared(const std::string& name) {
-    return std::string(SKELETON_SHARED_BVH_DIR) + "/" + name;
-}
+    skeltest::kGeneratedBow,        skeltest::kGeneratedDance, "cmu_01_01_zyx.bvh",
+    "mixamo_colon_names_zyx.bvh",   "mocapbank_crlf_zxy.bvh",  "pfnn_rest_crlf_zyx.bvh",
+    "pymo_walk_xyz_rootoffset.bvh", "sinusoidal_tiny_xyz.bvh", "walk01_zxy.bvh"};
 
 void load(SkeletalModel& m, const std::string& path) {
     Diagnostic d;
@@ -53,7 +50,7 @@ std::vector<glm::mat4> everyFrame(SkeletalModel& m) {
 TEST(BvhModel, EveryRealFileLoadsAsABvhFigure) {
     for (const char* name : kRealFiles) {
         SkeletalModel m;
-        ASSERT_NO_FATAL_FAILURE(load(m, shared(name))) << name;
+        ASSERT_NO_FATAL_FAILURE(load(m, bvhPath(name))) << name;
         EXPECT_EQ(m.format(), SkeletalModel::Format::kBvh) << name;
         EXPECT_GT(m.clip().frameCount, 0) << name;
         EXPECT_EQ(m.jointMatList.size(), m.jointCount()) << name;
@@ -68,8 +65,8 @@ TEST(BvhModel, EveryRealFileLoadsAsABvhFigure) {
 // rounding and float precision.
 TEST(BvhModel, Walk01MatchesThePositionsAnotherToolWrote) {
     SkeletalModel m;
-    ASSERT_NO_FATAL_FAILURE(load(m, shared("walk01_zxy.bvh")));
-    std::ifstream csv(shared("walk01_pos.csv"));
+    ASSERT_NO_FATAL_FAILURE(load(m, bvhPath("walk01_zxy.bvh")));
+    std::ifstream csv(bvhPath("walk01_pos.csv"));
     ASSERT_TRUE(csv) << "walk01_pos.csv";
     std::string header;
     std::getline(csv, header);
@@ -110,7 +107,7 @@ TEST(BvhModel, Walk01MatchesThePositionsAnotherToolWrote) {
 TEST(BvhModel, BoneLengthsStayConstantWithoutPositionChannels) {
     for (const char* name : kRealFiles) {
         SkeletalModel m;
-        ASSERT_NO_FATAL_FAILURE(load(m, shared(name)));
+        ASSERT_NO_FATAL_FAILURE(load(m, bvhPath(name)));
         std::vector<float> rest(m.boneCount());
         for (int f = 0; f < m.clip().frameCount; f += std::max(1, m.clip().frameCount / 50)) {
             ASSERT_TRUE(m.setFrame(f));
@@ -141,7 +138,7 @@ TEST(BvhModel, BoneLengthsStayConstantWithoutPositionChannels) {
 TEST(BvhModel, ConvertRoundTripsEveryRealFileBitForBit) {
     for (const char* name : kRealFiles) {
         SkeletalModel m;
-        ASSERT_NO_FATAL_FAILURE(load(m, shared(name)));
+        ASSERT_NO_FATAL_FAILURE(load(m, bvhPath(name)));
         skel::SkelData data;
         skel::Clip clip;
         skel::exportRecords(m, skel::ExportMotion::kAsLoaded, data, clip);
@@ -197,7 +194,7 @@ TEST(BvhModel, AStoredPoseIsWhatItsFrameSamplesAndNothingElseChanges) {
     for (const char* file : kRealFiles) {
         SCOPED_TRACE(file);
         SkeletalModel m;
-        load(m, shared(file));
+        load(m, bvhPath(file));
         const int frames = m.clip().frameCount;
         ASSERT_GT(frames, 0);
         const int frame = std::uniform_int_distribution<int>(0, frames - 1)(rng);
@@ -283,7 +280,7 @@ TEST(BvhModel, ABadLineStopsTheReadingThere) {
 // Read from a stream (no size known beforehand), a file gives what parseBvh
 // makes of its text.
 TEST(BvhModel, AStreamLoadsAsTheWholeText) {
-    const std::string text = skeltest::readAll(shared("cmu_01_01_zyx.bvh"));
+    const std::string text = skeltest::readAll(bvhPath("cmu_01_01_zyx.bvh"));
     skel::SkelData data;
     skel::Clip clip;
     Diagnostic d;
