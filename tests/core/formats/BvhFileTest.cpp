@@ -157,6 +157,49 @@ std::vector<float> lastRow(const std::string& text) {
 
 }  // namespace
 
+// Every file in tests/data/bvh/ has its row in SOURCES.md's table (origin,
+// a 40-digit commit, a blob id, a licence), and every row names a file there.
+TEST(BvhFile, EveryCommittedFileHasItsSourcesRow) {
+    namespace fs = std::filesystem;
+    const std::string dir = SKELETON_BVH_DIR;
+    std::istringstream sources(skeltest::readAll(dir + "/SOURCES.md"));
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(sources, line);) {
+        std::vector<std::string> cells;  // Between the bars, trimmed.
+        for (std::size_t at = line.find('|'); at != std::string::npos;) {
+            const std::size_t next = line.find('|', at + 1);
+            if (next == std::string::npos) {
+                break;
+            }
+            const std::string cell = line.substr(at + 1, next - at - 1);
+            const std::size_t first = cell.find_first_not_of(' ');
+            cells.push_back(first == std::string::npos
+                                ? ""
+                                : cell.substr(first, cell.find_last_not_of(' ') + 1 - first));
+            at = next;
+        }
+        const auto hex = [](const std::string& t) {
+            return t.find_first_not_of("0123456789abcdef") == std::string::npos;
+        };
+        if (cells.size() == 5 && cells[2].size() == 40 && hex(cells[2])) {
+            EXPECT_TRUE(cells[3].size() >= 8 && hex(cells[3])) << line;
+            EXPECT_FALSE(cells[4].empty()) << line;
+            EXPECT_TRUE(fs::is_regular_file(dir + "/" + cells[0])) << line;
+            rows.push_back(cells[0]);
+        }
+    }
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name != "SOURCES.md" && name[0] != '.') {
+            ++files;
+            EXPECT_EQ(std::count(rows.begin(), rows.end(), name), 1) << name;
+        }
+    }
+    EXPECT_EQ(rows.size(), files);
+    EXPECT_GE(files, 8u);
+}
+
 TEST(BvhFile, EveryRealFileLoadsAsSourcesMdSays) {
     for (const RealFile& f : kRealFiles) {
         SCOPED_TRACE(f.name);
