@@ -114,8 +114,9 @@ inline Angles standing(int joint) {
     }
 }
 
-// A bow: the spine, chest and neck bend forward (up to 45 degrees at the
-// middle frame) and back; a slight sway keeps every frame distinct.
+// A bow: the spine, chest, neck and head bend forward (75 degrees in all at
+// the middle frame) and back, the upper arms turning so that the arms still
+// hang; a slight sway keeps every frame distinct.
 inline Angles bow(int joint, int frame, int frames) {
     const double s = std::sin(kPi * frame / (frames - 1));
     const double bend = 75.0 * s * s;
@@ -194,7 +195,8 @@ inline Angles dance(int joint, int frame) {
     return a;
 }
 
-// The hips' position channels: near the origin, 452 units from their OFFSET.
+// The hips' position channels: near the origin, about 440 units from their
+// OFFSET.
 inline void hipsPosition(bool isBow, int frame, int frames, double out[3]) {
     if (isBow) {
         const double s = std::sin(kPi * frame / (frames - 1));
