@@ -3,11 +3,14 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "CliRun.h"
 #include "ImageCompare.h"
@@ -533,27 +536,62 @@ TEST(CliOutput, ADirectoryOrAFifoIsRefusedByKind) {
 
 // ---- dump's bytes, and the largest size.
 
+// The numbers of a JSON text, in order, and the text with each number
+// replaced by N (JSON numbers: -?digits[.digits][e[+-]digits]). By hand, not
+// std::regex, whose GCC 12 headers warn (maybe-uninitialized) under ASan.
+std::pair<std::string, std::vector<std::string>> splitNumbers(const std::string& text) {
+    std::pair<std::string, std::vector<std::string>> out;
+    const auto digit = [&](std::size_t i) {
+        return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]));
+    };
+    const auto digits = [&](std::size_t i) {
+        while (digit(i)) {
+            ++i;
+        }
+        return i;
+    };
+    for (std::size_t i = 0; i < text.size();) {
+        if (!digit(i) && !(text[i] == '-' && digit(i + 1))) {
+            out.first += text[i++];
+            continue;
+        }
+        std::size_t end = digits(text[i] == '-' ? i + 1 : i);
+        if (end < text.size() && text[end] == '.' && digit(end + 1)) {
+            end = digits(end + 1);
+        }
+        if (end + 1 < text.size() && text[end] == 'e' &&
+            (text[end + 1] == '-' || text[end + 1] == '+') && digit(end + 2)) {
+            end = digits(end + 2);
+        }
+        out.second.push_back(text.substr(i, end - i));
+        out.first += 'N';
+        i = end;
+    }
+    return out;
+}
+
 // nlohmann::json's dump() of the document dump writes gives back the same
 // bytes, but for the numbers whose shortest text nlohmann's Grisu2 misses
 // (it writes -0.15999998000000001 for -0.15999998): those read back the same
 // and are shorter in ours.
 TEST(CliDump, OutputIsNlohmannsDumpWithTheShortestNumbers) {
-    const std::regex number(R"(-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?)");
     for (const std::string& args :
          {std::string(""), skeltest::dataPath("snake.skel") + " --pose " +
                                skeltest::dataPath("poses/snake-coil.pose")}) {
         const CliRun r = cli("dump " + args);
         ASSERT_EQ(r.status, 0) << r.err;
         const std::string theirs = nlohmann::ordered_json::parse(r.out).dump() + "\n";
-        EXPECT_EQ(std::regex_replace(r.out, number, "N"), std::regex_replace(theirs, number, "N"));
-        std::sregex_iterator o(r.out.begin(), r.out.end(), number),
-            t(theirs.begin(), theirs.end(), number);
-        for (; o != std::sregex_iterator() && t != std::sregex_iterator(); ++o, ++t) {
-            const std::string a = o->str(), b = t->str();
+        const auto ours = splitNumbers(r.out);
+        const auto nlohmanns = splitNumbers(theirs);
+        EXPECT_EQ(ours.first, nlohmanns.first);
+        ASSERT_EQ(ours.second.size(), nlohmanns.second.size());
+        ASSERT_GT(ours.second.size(), 100u);
+        for (std::size_t k = 0; k < ours.second.size(); ++k) {
+            const std::string& a = ours.second[k];
+            const std::string& b = nlohmanns.second[k];
             EXPECT_EQ(std::stod(a), std::stod(b)) << a << " " << b;
             EXPECT_TRUE(a == b || a.size() < b.size()) << a << " " << b;
         }
-        EXPECT_EQ(o, std::sregex_iterator());
     }
     EXPECT_NE(cli("dump").out.find(",-0.15999998,"), std::string::npos);
     const CliRun one = cli("dump " + skeltest::writeTmp("one.skel", "0 0 0 -1\n"));
