@@ -366,8 +366,8 @@ std::vector<int> storageSlots(const skel::ChildTable& tree, int root) {
         todo.pop_back();
         slot[j] = next++;
         const skel::ChildTable::Row children = tree.children(j);
-        for (const int* c = children.end(); c-- != children.begin();) {
-            todo.push_back(*c);
+        for (std::size_t k = children.size(); k-- > 0;) {  // Pushed last first: popped in order.
+            todo.push_back(children.begin()[k]);
         }
     }
     return slot;
