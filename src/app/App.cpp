@@ -12,6 +12,7 @@
 #include "app/Screenshot.h"
 #include "app/Terminal.h"
 #include "render/Gl.h"
+#include "skeleton/formats/Diagnostic.h"
 
 namespace skel::app {
 
@@ -143,8 +144,8 @@ void App::frameShown(double now) {
     if (!m_greeted && m_frames.settled()) {
         m_greeted = true;
         const SkeletalModel& m = m_session.model();
-        say("skeleton: showing " + m.sourceName() + " (" + std::to_string(m.jointCount()) +
-            " joints); press h in the window for help\n");
+        say("skeleton: showing " + m.sourceName() + " (" + skel::counted(m.jointCount(), "joint") +
+            "); press h in the window for help\n");
     }
 }
 

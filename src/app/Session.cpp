@@ -68,7 +68,7 @@ bool Session::adoptSkeleton(const std::string& path) {
         m_recent.resize(std::min(m_recent.size(), kRecent));
     }
     std::string text =
-        "Loaded " + m_model.sourceName() + " (" + std::to_string(m_model.jointCount()) + " joints";
+        "Loaded " + m_model.sourceName() + " (" + skel::counted(m_model.jointCount(), "joint");
     if (m_player.hasClip()) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.2f", m_model.clip().duration());

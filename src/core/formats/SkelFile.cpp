@@ -40,7 +40,8 @@ bool checkParents(const SkelData& out, const std::string& file, Diagnostic& diag
         if (out.parents[i] >= n) {
             return fail(&diag, file, out.lines[i],
                         "parent index " + std::to_string(out.parents[i]) +
-                            " is out of range: the file has " + std::to_string(n) + " joints (0.." +
+                            " is out of range: the file has " +
+                            counted(static_cast<std::size_t>(n), "joint") + " (0.." +
                             std::to_string(n - 1) + ")");
         }
     }
