@@ -15,11 +15,11 @@ foreach(b bench_load bench_transforms)
 endforeach()
 # The motion-capture clip of the clip benchmark, beside the project's tree.
 target_compile_definitions(bench_transforms PRIVATE
-    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/../shared/bvh/cmu_01_01_zyx.bvh")
+    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE skeleton_bench_models skeleton_headless benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE
-    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/../shared/bvh/cmu_01_01_zyx.bvh")
+    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
 skeleton_warnings(bench_render)
 add_executable(bench_bvh bench_bvh.cpp)
 target_link_libraries(bench_bvh PRIVATE skeleton::core assimp::assimp benchmark::benchmark)

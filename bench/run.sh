@@ -32,12 +32,21 @@ png=$(mktemp --suffix=.png)
 tmp=$(mktemp -d)
 trap 'rm -rf "$big" "$png" "$tmp"' EXIT
 
-# BVH load: two real files and a 20,000-frame clip of the CMU rig (15 MB),
-# by the project, assimp and the floor (bench_bvh), and three.js (node).
-cmu=../shared/bvh/cmu_01_01_zyx.bvh
+# BVH load: the CMU file, the large Bandai-Namco file when ../shared/bvh has
+# it (its CC BY-NC licence keeps it out of the repository) and a 20,000-frame
+# clip of the CMU rig (15 MB), by the project, assimp and the floor
+# (bench_bvh), and three.js (node).
+cmu=tests/data/bvh/cmu_01_01_zyx.bvh
+bandai=../shared/bvh/bandai_dance_6ch_large.bvh
 clip=$tmp/cmu_20000_frames.bvh
 "$b/bench_bvh" --write-clip "$cmu" "$clip"
-bvh=("$cmu" ../shared/bvh/bandai_dance_6ch_large.bvh "$clip")
+bvh=("$cmu")
+if [ -f "$bandai" ]; then
+    bvh+=("$bandai")
+else
+    echo "bench: $bandai is not there; its row is left out" >&2
+fi
+bvh+=("$clip")
 "$b/bench_bvh" --benchmark_repetitions=8 "${reps[@]}" --benchmark_format=json "${bvh[@]}" \
     >"$out/bvh.json"
 node bench/three_bvh.mjs "$three_dir" 5 "${bvh[@]}" >"$out/three.json"
