@@ -1,7 +1,8 @@
-# skeleton_core: the pure core, in three rooms (no OpenGL, no window):
-#   formats/  text scanning, .skel, BVH, .pose, export records, file I/O policy
-#   model/    Joint, SkeletalModel, MatrixStack, channels, clips, bounds
-#   posing/   IK, mirror
+# skeleton_core: the pure core, in four rooms (no OpenGL, no window):
+#   formats/   text scanning, .skel, BVH, .pose, export records, file I/O policy
+#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, bounds
+#   posing/    IK, mirror
+#   analysis/  a clip's positions, and the statistics of its motion
 # Pure C++ and GLM.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
@@ -13,6 +14,8 @@ add_custom_command(
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
 add_library(skeleton_core STATIC
+    analysis/ClipPositions.cpp
+    analysis/Stats.cpp
     formats/BvhFile.cpp
     formats/Diagnostic.cpp
     formats/Export.cpp

@@ -20,3 +20,6 @@ skeleton_test(test_mirror posing/MirrorTest.cpp LIBS skeleton::core)
 # The line feed and number reader of every text format, and the children table.
 skeleton_test(test_line_feed formats/LineFeedTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
+# The statistics of a motion (issue 39): synthetic clips with answers worked
+# out by hand, and the CMU clip.
+skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)

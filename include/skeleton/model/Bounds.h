@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 #include <limits>
+#include <vector>
 
 class SkeletalModel;
 
@@ -25,6 +26,9 @@ struct Bounds {
 // The joints' world positions at rest: no rotation, every translation its
 // rest offset. Empty for an empty model.
 Bounds restBounds(const SkeletalModel& model);
+
+// The same positions one by one: element i is joint i's (file order).
+std::vector<glm::vec3> restPositions(const SkeletalModel& model);
 
 // The joints' world positions now (jointMatList).
 Bounds currentBounds(const SkeletalModel& model);

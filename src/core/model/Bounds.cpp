@@ -13,9 +13,9 @@ void Bounds::add(const glm::vec3& p) {
 
 namespace {
 
-void addRest(const Joint& joint, const glm::vec3& parent, Bounds& out) {
+void addRest(const Joint& joint, const glm::vec3& parent, std::vector<glm::vec3>& out) {
     const glm::vec3 p = parent + joint.offset;
-    out.add(p);
+    out[static_cast<std::size_t>(joint.index)] = p;
     for (const Joint* child : joint.children) {
         addRest(*child, p, out);
     }
@@ -58,10 +58,18 @@ Bounds clipBounds(const SkeletalModel& model, int frame) {
     return b;
 }
 
+std::vector<glm::vec3> restPositions(const SkeletalModel& model) {
+    std::vector<glm::vec3> out(model.jointCount());
+    if (model.rootJoint()) {
+        addRest(*model.rootJoint(), glm::vec3(0.0f), out);
+    }
+    return out;
+}
+
 Bounds restBounds(const SkeletalModel& model) {
     Bounds b;
-    if (model.rootJoint()) {
-        addRest(*model.rootJoint(), glm::vec3(0.0f), b);
+    for (const glm::vec3& p : restPositions(model)) {
+        b.add(p);
     }
     return b;
 }
