@@ -1,12 +1,14 @@
-# skeleton-cli: the command-line front end (check, dump, render, convert, mirror).
-# What needs neither GL nor files (dump's JSON writer, the usage messages) is a
-# library of its own, for its unit tests.
+# skeleton-cli: the command-line front end (check, dump, render, convert, mirror, stats).
+# What needs neither GL nor files (dump's JSON writer, the usage messages,
+# stats' reports) is a library of its own, for its unit tests.
 add_library(skeleton_cli_logic STATIC JsonDump.cpp Usage.cpp)
+target_sources(skeleton_cli_logic PRIVATE StatsReport.cpp)
 target_include_directories(skeleton_cli_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_cli_logic PUBLIC skeleton::core CLI11::CLI11
                                          PRIVATE nlohmann_json::nlohmann_json)
 skeleton_warnings(skeleton_cli_logic)
 add_executable(skeleton-cli main.cpp Commands.cpp Inputs.cpp Options.cpp FrameWriter.cpp)
+target_sources(skeleton-cli PRIVATE StatsCommand.cpp)
 target_include_directories(skeleton-cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # FrameWriter's thread.
 target_link_libraries(skeleton-cli PRIVATE skeleton_cli_logic skeleton_headless skeleton::core

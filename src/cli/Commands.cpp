@@ -408,6 +408,10 @@ const std::vector<Command>& commands() {
          "Write the pose mirrored across the figure's symmetry plane (found from its rest "
          "geometry) as a .pose file",
          declareMirror, runMirror},
+        {"stats",
+         "Print the numbers of a motion: foot contacts and skating, ground penetration, jitter, "
+         "bone length drift, the root's path",
+         declareStats, runStats},
     };
     return table;
 }

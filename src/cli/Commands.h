@@ -10,6 +10,7 @@
 
 #include "cli/Inputs.h"
 #include "cli/Options.h"
+#include "cli/StatsCommand.h"
 
 namespace skel::cli {
 
@@ -21,6 +22,7 @@ struct Args {
     RenderText render;          // --size, --rotate, --zoom, --pan
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
+    StatsText stats;            // stats' options
 };
 
 struct Command {
@@ -30,7 +32,7 @@ struct Command {
     int (*run)(const Args& args);
 };
 
-// check, dump, render, convert and mirror, in the order --help lists them.
+// check, dump, render, convert, mirror and stats, in the order --help lists them.
 const std::vector<Command>& commands();
 
 }  // namespace skel::cli

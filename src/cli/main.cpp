@@ -1,4 +1,5 @@
-// skeleton-cli: check, dump, render, convert and mirror skeletons (.skel, BVH) from the shell.
+// skeleton-cli: check, dump, render, convert, mirror and measure skeletons (.skel, BVH) from the
+// shell.
 //
 // Exit status: 0 success; 1 bad input, reported as FILE[:LINE[:COL]]: error:
 // WHAT; 2 bad usage, reported on one line as skeleton-cli: error: WHAT.
@@ -13,8 +14,8 @@
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "skeleton-cli: check, dump, render, convert and mirror hierarchical skeletons (.skel and "
-        "BVH files)."};
+        "skeleton-cli: check, dump, render, convert, mirror and measure hierarchical skeletons "
+        "(.skel and BVH files)."};
     app.require_subcommand(1);
     skel::cli::Args args;
     for (const skel::cli::Command& command : skel::cli::commands()) {
