@@ -96,11 +96,11 @@ TEST(CliUsage, HelpAndUsageErrors) {
     }
     const std::pair<const char*, const char*> cases[] = {
         {"",
-         "skeleton-cli: error: a command is required: check, dump, render, convert or mirror (see "
-         "'skeleton-cli --help')\n"},
+         "skeleton-cli: error: a command is required: check, dump, render, convert, mirror or "
+         "stats (see 'skeleton-cli --help')\n"},
         {"frobnicate",
          "skeleton-cli: error: unknown command 'frobnicate': expected check, dump, "
-         "render, convert or mirror (see 'skeleton-cli --help')\n"},
+         "render, convert, mirror or stats (see 'skeleton-cli --help')\n"},
         {"check --bogus",
          "skeleton-cli: error: unexpected argument '--bogus' (see 'skeleton-cli "
          "check --help')\n"},
