@@ -24,3 +24,10 @@ skeleton_warnings(bench_render)
 add_executable(bench_bvh bench_bvh.cpp)
 target_link_libraries(bench_bvh PRIVATE skeleton::core assimp::assimp benchmark::benchmark)
 skeleton_warnings(bench_bvh)
+# stats against sampling every frame (issue 39), on a clip made from the CMU
+# file the tests carry.
+add_executable(bench_stats bench_stats.cpp)
+target_link_libraries(bench_stats PRIVATE skeleton::core benchmark::benchmark)
+target_compile_definitions(bench_stats PRIVATE
+    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
+skeleton_warnings(bench_stats)
