@@ -80,6 +80,12 @@ TEST(CliStats, JsonGivesEveryNumberUnderItsName) {
     EXPECT_EQ(s["bone_length_drift"]["name"], "LeftFoot");
     EXPECT_EQ(s["path"], json::parse(R"({"length":0.0,"mean_speed":0.0})"));
 
+    // With z up the same file is measured along z: the toes are still the
+    // feet (the only leaves off the plane), 0.125 along z in every frame.
+    const json zUp = json::parse(cli("stats --json --up z " + file).out);
+    EXPECT_EQ(zUp["up"], "z");
+    EXPECT_EQ(zUp["ground"]["height"], 0.125);
+
     // Feet by name: only those, with no side.
     const json named = json::parse(cli("stats --json --feet RightFoot " + file).out);
     ASSERT_EQ(named["feet"].size(), 1u);

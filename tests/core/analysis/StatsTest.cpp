@@ -37,13 +37,14 @@ struct Frame {
 // The figure with a clip of `frames` frames, frame f placed by place(f).
 // The feet's channels hold their translation from the hips.
 void build(SkeletalModel& model, int frames, double frameTime,
-           const std::function<Frame(int)>& place) {
+           const std::function<Frame(int)>& place,
+           std::vector<std::string> names = {"Hips", "LeftFoot", "RightFoot", "Head"}) {
     const skel::ChannelList pos =
         channelList({Channel::kXposition, Channel::kYposition, Channel::kZposition});
     skel::SkelData d;
     d.parents = {-1, 0, 0, 0};
     d.offsets = {{0, 1, 0}, {0.25f, -1, 0}, {-0.25f, -1, 0}, {0, 0.75f, 0}};
-    d.names = {"Hips", "LeftFoot", "RightFoot", "Head"};
+    d.names = std::move(names);
     d.channels = {pos, pos, pos, skel::ChannelList{}};
     d.endSites = {0, 0, 0, 1};
     d.lines = {1, 2, 3, 4};
@@ -123,6 +124,15 @@ TEST(Stats, TheFeetAreTheLowestLeafOnEachSideByGeometry) {
     EXPECT_EQ(feet.sides, (std::vector<int>{1, -1}));
     // Along z, the lowest leaf of each side is still the only one on it.
     EXPECT_EQ(skel::findFeet(model, 2).joints, (std::vector<int>{kLeft, kRight}));
+    // Names that say no side, or the wrong one, find the same two feet: the
+    // geometry decides. Only which is called left follows the names (by
+    // them the plane's normal points to Left; without them along +x).
+    SkeletalModel plain, swapped;
+    build(plain, 1, 0.125, [](int) { return Frame{}; }, {"a", "b", "c", "d"});
+    EXPECT_EQ(skel::findFeet(plain, 1).joints, (std::vector<int>{kLeft, kRight}));
+    build(swapped, 1, 0.125, [](int) { return Frame{}; },
+          {"Hips", "RightFoot", "LeftFoot", "Head"});
+    EXPECT_EQ(skel::findFeet(swapped, 1).joints, (std::vector<int>{kRight, kLeft}));
 
     // A chain has no mirror plane: no feet, and the ground is the lowest
     // joint's (here the end, at 0.5 - 1 = -0.5 in every frame).
