@@ -149,6 +149,27 @@ TEST(CliStats, BadValuesAreUsageErrorsThatNameThem) {
     refused("--ground 1e999", "--ground '1e999' is out of range");
     refused("--up x", "--up 'x' is invalid");
     EXPECT_TRUE(isUsageError(cli("stats")));
+    // A name two joints share names neither.
+    std::string twins = slideBvh();
+    twins.replace(twins.find("RightFoot"), 9, "LeftFoot");
+    const std::string twinsFile = skeltest::writeTmp("twins.bvh", twins);
+    const CliRun r = cli("stats " + twinsFile + " --feet LeftFoot");
+    EXPECT_TRUE(isUsageError(r));
+    EXPECT_NE(r.err.find("--feet 'LeftFoot': several joints of " + twinsFile +
+                         " are called 'LeftFoot' (1 and 3)"),
+              std::string::npos)
+        << r.err;
+}
+
+TEST(CliStats, ReadsStandardInput) {
+    const std::string file = skeltest::writeTmp("slide.bvh", slideBvh());
+    const CliRun piped = ::piped("cat " + file + " |", std::string("stats - --json") + kThresholds);
+    ASSERT_EQ(piped.status, 0) << piped.err;
+    const CliRun named = cli("stats --json " + file + kThresholds);
+    json a = json::parse(piped.out), b = json::parse(named.out);
+    EXPECT_EQ(a["file"], "<stdin>");
+    a.erase("file"), b.erase("file");
+    EXPECT_EQ(a, b);
 }
 
 TEST(CliStats, AFileWithoutMotionIsBadInput) {
