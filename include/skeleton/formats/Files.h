@@ -47,6 +47,42 @@ bool isStandardOutput(const std::string& path);
 // naming `path` as given, and any old file is left as it was.
 bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag);
 
+// An output written in pieces, by the rules above (writeFileAtomically is
+// open, one write, commit). open() follows links and refuses what is not a
+// file; a regular file or new path is written as a temporary file beside its
+// target (an existing file's permissions already set), which commit() renames
+// over it. Until commit() succeeds the target is as it was, and the
+// destructor, or discard(), removes the temporary file: a failed or
+// interrupted writer leaves nothing behind. Standard output and the null
+// device are written into directly; commit() then only closes. Every failure
+// fills `diag` naming the path as given, as writeFileAtomically does.
+class OutputFile {
+  public:
+    OutputFile() = default;
+    ~OutputFile();  // discard()
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    bool open(const std::string& path, Diagnostic& diag);
+    // The descriptor written to, -1 when not open.
+    int fd() const { return m_fd; }
+    // True when the output is a file of its own (the temporary one), which
+    // can be sought in; false for standard output and the null device.
+    bool seekable() const { return !m_temp.empty(); }
+    // Writes all of `bytes`, through short writes and signals.
+    bool write(std::string_view bytes, Diagnostic& diag);
+    bool commit(Diagnostic& diag);
+    // Closes, and removes the temporary file if any. Safe to call twice.
+    void discard();
+
+  private:
+    std::string m_path;    // As given, for messages.
+    std::string m_target;  // Links followed.
+    std::string m_temp;    // "" when writing into standard output or a device.
+    int m_fd = -1;
+    bool m_ownsFd = false;
+};
+
 // Makes `dir` a folder to write files into: an existing directory (links
 // followed), or a new one (its parent must exist). Anything else is refused,
 // naming its kind.

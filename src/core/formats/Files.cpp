@@ -66,28 +66,6 @@ std::string errorText(int e) {
     return std::strerror(e);
 }
 
-// Closes a descriptor this file opened (never standard input or output).
-class OwnedFd {
-  public:
-    explicit OwnedFd(int fd) : m_fd(fd) {}
-    OwnedFd(const OwnedFd&) = delete;
-    OwnedFd& operator=(const OwnedFd&) = delete;
-    ~OwnedFd() {
-        if (m_fd >= 0) {
-            ::close(m_fd);
-        }
-    }
-    // Closes now, reporting the error (a write can first fail at close).
-    bool close() {
-        const int fd = m_fd;
-        m_fd = -1;
-        return ::close(fd) == 0;
-    }
-
-  private:
-    int m_fd;
-};
-
 // Writes all of `bytes` to `fd`, through short writes and signals.
 bool writeAll(int fd, std::string_view bytes) {
     while (!bytes.empty()) {
@@ -99,15 +77,6 @@ bool writeAll(int fd, std::string_view bytes) {
             return false;
         }
         bytes.remove_prefix(static_cast<std::size_t>(put));
-    }
-    return true;
-}
-
-bool writeStandardOutput(const std::string& path, std::string_view contents, Diagnostic& diag) {
-    const std::string name = path == "-" ? kStdoutName : path;
-    std::fflush(stdout);  // Whatever the program printed before goes first.
-    if (!writeAll(STDOUT_FILENO, contents)) {
-        return fail(&diag, name, 0, "cannot write: " + errorText(errno));
     }
     return true;
 }
@@ -154,11 +123,9 @@ bool finalTarget(const std::string& path, std::string& target, bool& exists, str
     }
 }
 
-// A temporary file beside `target`, then renamed over it.
-bool replaceAtomically(const std::string& path, const std::string& target, bool exists,
-                       const struct stat& st, std::string_view contents, Diagnostic& diag) {
+// A new temporary file beside `target`, for writing: its path and descriptor.
+int openTemporary(const std::string& target, std::string& tmp) {
     static std::atomic<unsigned> counter{0};
-    std::string tmp;
     int fd = -1;
     for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
         tmp = target + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
@@ -167,26 +134,7 @@ bool replaceAtomically(const std::string& path, const std::string& target, bool 
             break;
         }
     }
-    if (fd < 0) {
-        return fail(&diag, path, 0, "cannot write: " + errorText(errno));
-    }
-    OwnedFd owned(fd);
-    // An existing file keeps its permissions; a new one gets 0666 less umask.
-    bool ok = !exists || ::fchmod(fd, st.st_mode & 07777) == 0;
-    ok = ok && writeAll(fd, contents);
-    const int writeErrno = errno;
-    const bool closed = owned.close();
-    if (!ok || !closed) {
-        const int e = ok ? errno : writeErrno;
-        ::unlink(tmp.c_str());
-        return fail(&diag, path, 0, "cannot write: " + errorText(e));
-    }
-    if (::rename(tmp.c_str(), target.c_str()) != 0) {
-        const int e = errno;
-        ::unlink(tmp.c_str());
-        return fail(&diag, path, 0, "cannot replace file: " + errorText(e));
-    }
-    return true;
+    return fd;
 }
 
 }  // namespace
@@ -291,37 +239,100 @@ bool isStandardOutput(const std::string& path) {
            (!path.empty() && ::stat(path.c_str(), &st) == 0 && isDescriptor(STDOUT_FILENO, st));
 }
 
-bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag) {
+OutputFile::~OutputFile() {
+    discard();
+}
+
+bool OutputFile::open(const std::string& path, Diagnostic& diag) {
+    discard();
+    m_path = path;
     if (path.empty()) {
         return fail(&diag, "''", 0, "cannot write: no file name given");
     }
     if (isStandardOutput(path)) {
-        return writeStandardOutput(path, contents, diag);
-    }
-    std::string target;
-    bool exists = false;
-    struct stat st;
-    if (!finalTarget(path, target, exists, st, diag)) {
-        return false;
-    }
-    if (!exists || S_ISREG(st.st_mode)) {
-        return replaceAtomically(path, target, exists, st, contents, diag);
-    }
-    if (isNullDevice(st)) {
-        // Written into, as any tool does: the bytes go nowhere, the device stays.
-        const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
-        if (fd < 0) {
-            return fail(&diag, path, 0, "cannot write: " + errorText(errno));
-        }
-        OwnedFd owned(fd);
-        const bool wrote = writeAll(fd, contents);
-        const int e = errno;
-        if (!owned.close() || !wrote) {
-            return fail(&diag, path, 0, "cannot write: " + errorText(wrote ? errno : e));
-        }
+        m_path = path == "-" ? kStdoutName : path;
+        std::fflush(stdout);  // Whatever the program printed before goes first.
+        m_fd = STDOUT_FILENO;
         return true;
     }
-    return fail(&diag, path, 0, "is " + kindOf(st.st_mode) + ", not a file");
+    bool exists = false;
+    struct stat st;
+    if (!finalTarget(path, m_target, exists, st, diag)) {
+        return false;
+    }
+    if (exists && !S_ISREG(st.st_mode)) {
+        if (!isNullDevice(st)) {
+            return fail(&diag, path, 0, "is " + kindOf(st.st_mode) + ", not a file");
+        }
+        // Written into, as any tool does: the bytes go nowhere, the device stays.
+        m_fd = ::open(m_target.c_str(), O_WRONLY | O_CLOEXEC);
+        m_ownsFd = m_fd >= 0;
+        return m_fd >= 0 || fail(&diag, path, 0, "cannot write: " + errorText(errno));
+    }
+    std::string tmp;
+    const int fd = openTemporary(m_target, tmp);
+    if (fd < 0) {
+        return fail(&diag, path, 0, "cannot write: " + errorText(errno));
+    }
+    m_fd = fd;
+    m_ownsFd = true;
+    m_temp = tmp;
+    // An existing file keeps its permissions; a new one gets 0666 less umask.
+    if (exists && ::fchmod(fd, st.st_mode & 07777) != 0) {
+        const int e = errno;
+        discard();
+        return fail(&diag, path, 0, "cannot write: " + errorText(e));
+    }
+    return true;
+}
+
+bool OutputFile::write(std::string_view bytes, Diagnostic& diag) {
+    if (m_fd < 0 || !writeAll(m_fd, bytes)) {
+        const int e = m_fd < 0 ? EBADF : errno;
+        return fail(&diag, m_path, 0, "cannot write: " + errorText(e));
+    }
+    return true;
+}
+
+bool OutputFile::commit(Diagnostic& diag) {
+    if (m_fd < 0) {
+        return fail(&diag, m_path, 0, "cannot write: " + errorText(EBADF));
+    }
+    if (!m_ownsFd) {  // Standard output stays open.
+        m_fd = -1;
+        return true;
+    }
+    const int fd = m_fd;
+    m_fd = -1;
+    if (::close(fd) != 0) {  // A write can first fail at close.
+        const int e = errno;
+        discard();
+        return fail(&diag, m_path, 0, "cannot write: " + errorText(e));
+    }
+    if (!m_temp.empty() && ::rename(m_temp.c_str(), m_target.c_str()) != 0) {
+        const int e = errno;
+        discard();
+        return fail(&diag, m_path, 0, "cannot replace file: " + errorText(e));
+    }
+    m_temp.clear();
+    return true;
+}
+
+void OutputFile::discard() {
+    if (m_fd >= 0 && m_ownsFd) {
+        ::close(m_fd);
+    }
+    m_fd = -1;
+    m_ownsFd = false;
+    if (!m_temp.empty()) {
+        ::unlink(m_temp.c_str());
+        m_temp.clear();
+    }
+}
+
+bool writeFileAtomically(const std::string& path, std::string_view contents, Diagnostic& diag) {
+    OutputFile out;
+    return out.open(path, diag) && out.write(contents, diag) && out.commit(diag);
 }
 
 bool makeOutputDirectory(const std::string& dir, Diagnostic& diag) {

@@ -222,6 +222,48 @@ TEST(WriteOutput, WritesAndReplacesAtomicallyKeepingPermissions) {
     }
 }
 
+// OutputFile, written in pieces: the target is as it was until commit(),
+// and an output given up (destroyed, or discarded) leaves no file behind.
+TEST(WriteOutput, AnOutputInPiecesAppearsOnlyWhenCommitted) {
+    const std::string fresh = skeltest::tmpPath("fresh.txt");
+    fs::remove(fresh);  // Left by an earlier run.
+    const std::string old = skeltest::writeTmp("old.txt", "old");
+    const auto files = [] {
+        return std::distance(fs::directory_iterator(skeltest::tmpDir()), fs::directory_iterator{});
+    };
+    for (const std::string& path : {fresh, old}) {
+        Diagnostic d;
+        {
+            skel::OutputFile out;
+            ASSERT_TRUE(out.open(path, d)) << d.str();
+            EXPECT_TRUE(out.seekable());
+            ASSERT_TRUE(out.write("new ", d) && out.write("bytes", d)) << d.str();
+            EXPECT_EQ(files(), 2);  // old.txt and the temporary file.
+        }
+        skel::OutputFile discarded;
+        ASSERT_TRUE(discarded.open(path, d) && discarded.write("x", d));
+        discarded.discard();
+        discarded.discard();
+        EXPECT_FALSE(discarded.write("x", d));
+    }
+    EXPECT_FALSE(fs::exists(fresh));
+    EXPECT_EQ(skeltest::readAll(old), "old");
+    EXPECT_EQ(files(), 1);
+    skel::OutputFile out;
+    Diagnostic d;
+    ASSERT_TRUE(out.open(fresh, d) && out.write("new ", d) && out.write("bytes", d)) << d.str();
+    EXPECT_FALSE(fs::exists(fresh));
+    ASSERT_TRUE(out.commit(d)) << d.str();
+    EXPECT_EQ(skeltest::readAll(fresh), "new bytes");
+    EXPECT_EQ(files(), 2);
+    // Standard output is written into directly, and cannot be sought in.
+    skel::OutputFile stdoutFile;
+    ASSERT_TRUE(stdoutFile.open("-", d));
+    EXPECT_FALSE(stdoutFile.seekable());
+    EXPECT_EQ(stdoutFile.fd(), STDOUT_FILENO);
+    EXPECT_TRUE(stdoutFile.commit(d));
+}
+
 TEST(WriteOutput, ASymlinkIsWrittenThroughAndKept) {
     const std::string real = skeltest::writeTmp("real.txt", "old\n");
     fs::create_directories(skeltest::tmpPath("links"));
