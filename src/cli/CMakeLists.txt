@@ -1,4 +1,5 @@
-# skeleton-cli: the command-line front end (check, dump, render, convert, mirror).
+# skeleton-cli: the command-line front end (check, dump, render, convert, mirror);
+# render writes videos through skeleton_video.
 # What needs neither GL nor files (dump's JSON writer, the usage messages) is a
 # library of its own, for its unit tests.
 add_library(skeleton_cli_logic STATIC JsonDump.cpp Usage.cpp)
@@ -6,10 +7,11 @@ target_include_directories(skeleton_cli_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_cli_logic PUBLIC skeleton::core CLI11::CLI11
                                          PRIVATE nlohmann_json::nlohmann_json)
 skeleton_warnings(skeleton_cli_logic)
-add_executable(skeleton-cli main.cpp Commands.cpp Inputs.cpp Options.cpp FrameWriter.cpp)
+add_executable(skeleton-cli main.cpp Commands.cpp Inputs.cpp Options.cpp FrameWriter.cpp
+               Interrupt.cpp Progress.cpp VideoPlan.cpp)
 target_include_directories(skeleton-cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # FrameWriter's thread.
-target_link_libraries(skeleton-cli PRIVATE skeleton_cli_logic skeleton_headless skeleton::core
-                                           CLI11::CLI11 Threads::Threads)
+target_link_libraries(skeleton-cli PRIVATE skeleton_cli_logic skeleton_headless skeleton_video
+                                           skeleton::core CLI11::CLI11 Threads::Threads)
 skeleton_warnings(skeleton-cli)
 install(TARGETS skeleton-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,8 +9,11 @@
 #include <iostream>
 
 #include "cli/FrameWriter.h"
+#include "cli/Interrupt.h"
 #include "cli/JsonDump.h"
+#include "cli/Progress.h"
 #include "cli/Usage.h"
+#include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "image/Image.h"
 #include "skeleton/formats/BvhFile.h"
@@ -18,6 +21,7 @@
 #include "skeleton/formats/Files.h"
 #include "skeleton/model/Bounds.h"
 #include "skeleton/posing/Mirror.h"
+#include "video/VideoWriter.h"
 
 namespace skel::cli {
 
@@ -80,6 +84,18 @@ int printWritten(const std::string& output) {
         std::cout << output << '\n';
     }
     return 0;
+}
+
+// "" when `output`'s extension is one `command` writes (or it has none, or
+// is standard output: the command's default), else the usage message.
+std::string checkExtension(const std::string& output, const std::string& command,
+                           const std::string& writes, const std::string& expected) {
+    const std::string ext = extensionOf(output);
+    if (ext.empty() || ext == writes || isStandardOutput(output)) {
+        return "";
+    }
+    return "--output '" + output + "' has an extension " + command + " does not write (." + ext +
+           "): expected " + expected;
 }
 
 // A number as %g prints it: "0.0083333", "22.925".
@@ -154,7 +170,9 @@ int runDump(const Args& args) {
 void declareRender(CLI::App& command, Args& args) {
     addFile(command, args, false);
     addOutput(command, args,
-              "PNG file to write, or - for standard output; with --frames, a folder");
+              "File to write, its format by its extension: .png (the default, and for -, "
+              "standard output), or a video, .mp4 or .mkv (H.264); with --frames, a folder of "
+              "PNGs or a video");
     addPose(command, args);
     addFrame(command, args);
     addTime(command, args);
@@ -167,6 +185,13 @@ void declareRender(CLI::App& command, Args& args) {
     command.add_option("--rotate", args.render.rotate, kRotateHelp)->capture_default_str();
     command.add_option("--zoom", args.render.zoom, kZoomHelp)->capture_default_str();
     command.add_option("--pan", args.render.pan, kPanHelp)->capture_default_str();
+    command.add_option("--fps", args.video.fps,
+                       "Video: frames a second, 1 to 240 (default: the clip's rate, at most 60)");
+    command.add_option("--time-range", args.video.timeRange,
+                       "Video: START:END in seconds from the first frame (default: the whole "
+                       "clip)");
+    command.add_option("--quality", args.video.quality,
+                       "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
 }
 
 // The renderer, ready, with the size checked against what it can draw.
@@ -184,6 +209,21 @@ int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& s
     return 0;
 }
 
+// One frame, framed by the clip's box `clip` (render::fitFor).
+// Prints the error and returns false on failure.
+bool renderFrame(headless::OffscreenRenderer& renderer, const SkeletalModel& model,
+                 render::UpAxis up, const Bounds& clip, const RenderSettings& settings,
+                 Image& image) {
+    std::string error;
+    const render::Fit fit = render::fitFor(model, up, clip);
+    if (!renderer.render(model, settings.view, settings.width, settings.height, render::Style{},
+                         image, &error, -1, &fit)) {
+        std::cerr << "skeleton-cli: error: " << error << '\n';
+        return false;
+    }
+    return true;
+}
+
 // One PNG of the model at the moment asked for.
 int renderImage(const Inputs& in, const Moment& moment, const std::string& output,
                 const RenderSettings& settings) {
@@ -195,12 +235,8 @@ int renderImage(const Inputs& in, const Moment& moment, const std::string& outpu
     if (const int status = startRenderer(renderer, settings)) {
         return status;
     }
-    std::string error;
     Image image;
-    const render::Fit fit = render::fitFor(model, moment.up);
-    if (!renderer.render(model, settings.view, settings.width, settings.height, render::Style{},
-                         image, &error, -1, &fit)) {
-        std::cerr << "skeleton-cli: error: " << error << '\n';
+    if (!renderFrame(renderer, model, moment.up, clipBounds(model), settings, image)) {
         return kExitInput;
     }
     Diagnostic diag;
@@ -221,14 +257,8 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
         return kExitInput;
     }
     const Pose pose = model.pose();
-    const int frames = std::max(1, model.clip().frameCount);
-    if (moment.last >= frames) {
-        std::cerr << model.sourceName() << ": error: --frames " << moment.frame << ":"
-                  << moment.last << " is out of range: "
-                  << (model.clip().empty() ? std::string("the model has no motion (only frame 0)")
-                                           : "the clip has " + std::to_string(frames) +
-                                                 " frames (0.." + std::to_string(frames - 1) + ")")
-                  << '\n';
+    if (const std::string why = checkFrames(model.clip(), moment); !why.empty()) {
+        std::cerr << model.sourceName() << ": error: " << why << '\n';
         return kExitInput;
     }
     Diagnostic diag;
@@ -242,7 +272,6 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
     }
     FrameWriter writer;
     const Bounds clip = clipBounds(model);  // Measured once for every frame's fit.
-    std::string error;
     int written = 0;
     for (int f = moment.frame;; f += moment.step) {
         if (!model.clip().empty()) {
@@ -252,10 +281,7 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
             }
         }
         Image image;
-        const render::Fit fit = render::fitFor(model, moment.up, clip);
-        if (!renderer.render(model, settings.view, settings.width, settings.height, render::Style{},
-                             image, &error, -1, &fit)) {
-            std::cerr << "skeleton-cli: error: " << error << '\n';
+        if (!renderFrame(renderer, model, moment.up, clip, settings, image)) {
             return kExitInput;
         }
         char name[32];
@@ -276,25 +302,174 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
     return 0;
 }
 
+// Renders every frame of `plan` into `writer`, on this thread, while a
+// second one encodes the frame before. Stops early when a signal arrives.
+// Prints the error and returns false on failure.
+bool encodeFrames(SkeletalModel& model, const Inputs& in, const Moment& moment,
+                  const VideoPlan& plan, headless::OffscreenRenderer& renderer,
+                  const RenderSettings& settings, video::VideoWriter& writer,
+                  const InterruptGuard& interrupt) {
+    const Pose pose = model.pose();
+    const Bounds clip = clipBounds(model);  // Measured once for every frame's fit.
+    Progress progress(plan.frames);
+    FrameWriter encoder([&writer](const std::string&, const Image& image, Diagnostic& d) {
+        return writer.write(image.rgba.data(), d);
+    });
+    for (std::int64_t k = 0; k < plan.frames && interrupt.signal() == 0; ++k) {
+        if (!model.clip().empty()) {
+            if (plan.byFrame) {
+                model.setFrame(plan.first + static_cast<int>(k) * plan.step);  // Checked.
+            } else {
+                model.setTime(plan.timeOf(k));
+            }
+            if (!in.posePath.empty()) {
+                model.applyPose(pose);
+            }
+        }
+        Image image;
+        if (!renderFrame(renderer, model, moment.up, clip, settings, image)) {
+            return false;
+        }
+        if (!encoder.write("", std::move(image))) {
+            break;  // finish() says why.
+        }
+        progress.update(k + 1);
+    }
+    Diagnostic diag;
+    if (!encoder.finish(diag)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    return true;
+}
+
+// A video of the motion (VideoPlan.h says which moments), written
+// atomically: a failure or a signal leaves nothing at `output`.
+int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& options,
+                const std::string& output, const RenderSettings& settings) {
+    SkeletalModel model;
+    if (!loadSkeletonInput(in, model) || !loadPoseInput(in, model)) {
+        return kExitInput;
+    }
+    VideoPlan plan;
+    if (const std::string why = planVideo(model.clip(), moment, options, plan); !why.empty()) {
+        std::cerr << model.sourceName() << ": error: " << why << '\n';
+        return kExitInput;
+    }
+    if (!video::haveH264Encoder()) {
+        std::cerr << "skeleton-cli: error: the installed libavcodec has no H.264 encoder "
+                     "(libx264): cannot write "
+                  << output << '\n';
+        return kExitInput;
+    }
+    headless::OffscreenRenderer renderer;
+    if (const int status = startRenderer(renderer, settings)) {
+        return status;
+    }
+    const InterruptGuard interrupt;  // From here a signal removes the temporary file.
+    video::VideoWriter writer;
+    video::Settings encoding;
+    encoding.container =
+        extensionOf(output) == "mkv" ? video::Container::kMkv : video::Container::kMp4;
+    encoding.width = settings.width;
+    encoding.height = settings.height;
+    encoding.rate = plan.rate;
+    encoding.crf = options.crf;
+    Diagnostic diag;
+    if (!writer.open(output, encoding, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    const bool encoded =
+        encodeFrames(model, in, moment, plan, renderer, settings, writer, interrupt);
+    if (interrupt.signal() != 0) {
+        writer.discard();
+        interrupt.endAsSignalled();
+    }
+    if (!encoded || !writer.finish(diag)) {
+        if (encoded) {
+            std::cerr << diag.str() << '\n';
+        }
+        return kExitInput;
+    }
+    std::cout << output << ": " << counted(static_cast<std::size_t>(plan.frames), "frame") << " at "
+              << g(plan.rate.fps()) << " fps, "
+              << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
+    return 0;
+}
+
+enum class RenderOutput { kPng, kFolder, kVideo };
+
+// What render writes, by --output's extension and --frames: "" or the usage
+// message.
+std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& kind) {
+    const std::string ext = extensionOf(args.output);
+    const bool sequence = moment.kind == Moment::Kind::kSequence;
+    if (ext == "mp4" || ext == "mkv") {
+        kind = RenderOutput::kVideo;
+        if (moment.kind == Moment::Kind::kFrame || moment.kind == Moment::Kind::kTime) {
+            return "--frame and --time pick one moment, a video shows a span: give --time-range "
+                   "or --frames";
+        }
+        if (sequence && (!args.video.fps.empty() || !args.video.timeRange.empty())) {
+            return "--frames plays those frames at the clip's rate / STEP: give --frames, or "
+                   "--time-range and --fps, not both";
+        }
+        return "";
+    }
+    if (!args.video.fps.empty() || !args.video.timeRange.empty() || !args.video.quality.empty()) {
+        return "--fps, --time-range and --quality are for a video: give -o OUT.mp4 or OUT.mkv";
+    }
+    if (sequence && isStandardOutput(args.output)) {
+        return "--frames writes one PNG a frame: --output must be a folder";
+    }
+    if (sequence && ext == "png") {
+        return "--frames writes a folder of PNGs or a video, not one PNG: give a folder, or an "
+               ".mp4 or .mkv file, not '" +
+               args.output + "'";
+    }
+    kind = sequence ? RenderOutput::kFolder : RenderOutput::kPng;
+    return sequence ? "" : checkExtension(args.output, "render", "png", ".png, .mp4 or .mkv");
+}
+
 int runRender(const Args& args) {
     Moment moment;
     RenderSettings settings;
+    VideoOptions videoOptions;
+    RenderOutput kind = RenderOutput::kPng;
     std::string why = checkWithOutput(args, moment);
     if (why.empty()) {
         why = parseRender(args.render, settings);
     }
-    const bool sequence = moment.kind == Moment::Kind::kSequence;
-    if (why.empty() && sequence && isStandardOutput(args.output)) {
-        why = "--frames writes one PNG a frame: --output must be a folder";
+    if (why.empty()) {
+        why = renderOutput(args, moment, kind);
     }
-    if (why.empty() && !sequence && isStandardOutput(args.output) && ::isatty(STDOUT_FILENO)) {
+    if (why.empty() && kind == RenderOutput::kVideo) {
+        why = parseVideo(args.video, videoOptions);
+    }
+    if (why.empty() && kind == RenderOutput::kVideo &&
+        (settings.width % 2 != 0 || settings.height % 2 != 0)) {
+        why = "--size '" + settings.sizeText +
+              "' is odd: H.264 in yuv420p needs an even width and height (e.g. " +
+              std::to_string(settings.width + settings.width % 2) + "x" +
+              std::to_string(settings.height + settings.height % 2) + ")";
+    }
+    if (why.empty() && kind == RenderOutput::kPng && isStandardOutput(args.output) &&
+        ::isatty(STDOUT_FILENO)) {
         why = "will not write a PNG to a terminal: redirect standard output";
     }
     if (!why.empty()) {
         return usageError(why, "render");
     }
-    return sequence ? renderSequence(args.inputs, moment, args.output, settings)
-                    : renderImage(args.inputs, moment, args.output, settings);
+    switch (kind) {
+        case RenderOutput::kVideo:
+            return renderVideo(args.inputs, moment, videoOptions, args.output, settings);
+        case RenderOutput::kFolder:
+            return renderSequence(args.inputs, moment, args.output, settings);
+        case RenderOutput::kPng:
+            break;
+    }
+    return renderImage(args.inputs, moment, args.output, settings);
 }
 
 // ---- convert FILE -o OUT.bvh: a BVH file of the model, written atomically.
@@ -311,10 +486,12 @@ void declareConvert(CLI::App& command, Args& args) {
 
 int runConvert(const Args& args) {
     Moment moment;
-    const std::string why =
+    const std::string picked =
         args.moment.time.empty()
             ? checkWithOutput(args, moment)
             : "--time picks a moment between frames, which a BVH frame cannot hold: give --frame";
+    const std::string why =
+        picked.empty() ? checkExtension(args.output, "convert", "bvh", ".bvh") : picked;
     if (!why.empty()) {
         return usageError(why, "convert");
     }
@@ -372,6 +549,9 @@ int runMirror(const Args& args) {
     if (why.empty()) {
         why = parseMode(args.mode, mode);
     }
+    if (why.empty()) {
+        why = checkExtension(args.output, "mirror", "pose", ".pose");
+    }
     if (!why.empty()) {
         return usageError(why, "mirror");
     }
@@ -398,7 +578,9 @@ const std::vector<Command>& commands() {
          declareCheck, runCheck},
         {"dump", "Print every joint's and bone's world matrix as JSON (column-major)", declareDump,
          runDump},
-        {"render", "Render to a PNG headless (OSMesa, no display needed); prints the PNG's path",
+        {"render",
+         "Render to a PNG, a folder of PNGs or a video (.mp4, .mkv) headless (OSMesa, no display "
+         "needed); prints what it wrote",
          declareRender, runRender},
         {"convert",
          "Write the skeleton and its motion as BVH: a .bvh as read, a .skel (or a --pose or "

@@ -19,6 +19,7 @@ struct Args {
     Inputs inputs;              // FILE, --pose
     MomentText moment;          // --frame, --time, --frames, --up
     RenderText render;          // --size, --rotate, --zoom, --pan
+    VideoText video;            // --fps, --time-range, --quality
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
 };

@@ -4,7 +4,9 @@
 
 namespace skel::cli {
 
-FrameWriter::FrameWriter() : m_thread([this] { run(); }) {}
+FrameWriter::FrameWriter() : FrameWriter(writePng) {}
+
+FrameWriter::FrameWriter(Write write) : m_write(std::move(write)), m_thread([this] { run(); }) {}
 
 FrameWriter::~FrameWriter() {
     {
@@ -47,7 +49,7 @@ void FrameWriter::run() {
         m_busy = true;
         lock.unlock();
         Diagnostic diag;
-        const bool ok = m_failed ? false : writePng(job.path, job.image, diag);
+        const bool ok = m_failed ? false : m_write(job.path, job.image, diag);
         lock.lock();
         m_busy = false;
         if (!ok && !m_failed) {

@@ -1,9 +1,12 @@
-// FrameWriter: writes the PNGs of a frame sequence on a thread of its own, so
+// FrameWriter: hands the frames of a sequence, in order, to a write function
+// on a thread of its own (a PNG file each by default, or a video encoder), so
 // that encoding one frame overlaps rendering the next and both cores work.
+// At most kQueued frames wait, whatever the sequence's length.
 #pragma once
 
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -15,13 +18,18 @@ namespace skel::cli {
 
 class FrameWriter {
   public:
-    FrameWriter();
+    // Writes `image` (to `path`, for PNGs); false with `diag` filled on failure.
+    using Write =
+        std::function<bool(const std::string& path, const Image& image, Diagnostic& diag)>;
+
+    FrameWriter();  // skel::writePng.
+    explicit FrameWriter(Write write);
     ~FrameWriter();  // Writes what is queued, then stops.
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
 
-    // Queues `image` for `path` (skel::writePng), waiting while kQueued
-    // images are already waiting. False once a write has failed.
+    // Queues `image` for `path`, waiting while kQueued images are already
+    // waiting. False once a write has failed.
     bool write(std::string path, Image image);
 
     // Waits until every queued image is written. False, with the first
@@ -36,6 +44,7 @@ class FrameWriter {
     };
     void run();
 
+    Write m_write;
     std::mutex m_mutex;
     std::condition_variable m_changed;
     std::deque<Job> m_jobs;

@@ -1,5 +1,6 @@
 #include "cli/Options.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -123,6 +124,59 @@ std::string parseMoment(const MomentText& text, Moment& out) {
         return "--up '" + text.up + "' is invalid: expected y or z";
     }
     return "";
+}
+
+std::string parseVideo(const VideoText& text, VideoOptions& out) {
+    std::vector<float> v;
+    if (!text.fps.empty()) {
+        if (const Parsed p = parseNumbers(text.fps, 1, 1.0f, static_cast<float>(kMaxFps), v);
+            p != Parsed::Good) {
+            return message("--fps", text.fps, p,
+                           "frames a second, from 1 to " + shortText(static_cast<float>(kMaxFps)));
+        }
+        out.fps = v[0];
+    }
+    if (!text.timeRange.empty()) {
+        const std::string& s = text.timeRange;
+        const auto colon = s.find(':');
+        std::vector<float> end;
+        const bool ok = colon != std::string::npos &&
+                        parseNumbers(s.substr(0, colon), 1, 0.0f, 1e9f, v) == Parsed::Good &&
+                        parseNumbers(s.substr(colon + 1), 1, 0.0f, 1e9f, end) == Parsed::Good &&
+                        v[0] <= end[0];
+        if (!ok) {
+            return "--time-range '" + s +
+                   "' is invalid: expected START:END in seconds from the first frame, 0 <= "
+                   "START <= END (e.g. 1.5:4)";
+        }
+        out.hasRange = true;
+        out.start = v[0];
+        out.end = end[0];
+    }
+    if (!text.quality.empty()) {
+        const bool ok = parseIndex(text.quality, out.crf) && out.crf >= video::kMinCrf &&
+                        out.crf <= video::kMaxCrf;
+        if (!ok) {
+            return "--quality '" + text.quality + "' is invalid: expected x264's CRF, a whole " +
+                   "number from " + std::to_string(video::kMinCrf) + " (lossless) to " +
+                   std::to_string(video::kMaxCrf) + " (worst)";
+        }
+    }
+    return "";
+}
+
+std::string extensionOf(const std::string& path) {
+    const auto slash = path.rfind('/');
+    const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    const auto dot = name.rfind('.');
+    if (dot == std::string::npos || dot == 0) {
+        return "";  // "out", or a hidden file's name (".png").
+    }
+    std::string ext = name.substr(dot + 1);
+    for (char& c : ext) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return ext;
 }
 
 std::string sizeError(const std::string& text, int maxSide) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/Camera.h"
+#include "video/VideoWriter.h"
 
 namespace skel::cli {
 
@@ -59,6 +60,35 @@ struct Moment {
     double time = 0.0;  // kTime, in seconds
     render::UpAxis up = render::UpAxis::kY;
 };
+
+// render's video options as typed (--fps, --time-range, --quality), and
+// checked. They apply to a .mp4 or .mkv output only.
+struct VideoText {
+    std::string fps;
+    std::string timeRange;
+    std::string quality;
+};
+
+struct VideoOptions {
+    double fps = 0.0;  // 0: the clip's rate, at most kMaxDefaultFps
+    bool hasRange = false;
+    double start = 0.0;  // hasRange: seconds from the first frame
+    double end = 0.0;    // hasRange: included when a frame falls on it
+    int crf = video::kDefaultCrf;
+};
+
+// The default --fps is the clip's rate, capped here (a 120 fps capture makes
+// a 60 fps video of the same length).
+inline constexpr double kMaxDefaultFps = 60.0;
+// --fps: from 1 to this.
+inline constexpr double kMaxFps = 240.0;
+
+// Checks the video options as text: "" when good, else the usage message.
+std::string parseVideo(const VideoText& text, VideoOptions& out);
+
+// The extension of the last component of `path`, lower case and without
+// its dot ("mp4" for "out/Walk.MP4"); "" when it has none.
+std::string extensionOf(const std::string& path);
 
 // Checks the moment's options as text. "" when good, else the usage message.
 std::string parseMoment(const MomentText& text, Moment& out);

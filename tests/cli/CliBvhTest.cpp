@@ -179,7 +179,11 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     const CliRun past = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 90:101 -o " + dir);
     EXPECT_EQ(past.status, 1);
     EXPECT_NE(past.err.find("the clip has 101 frames (0..100)"), std::string::npos) << past.err;
-    const CliRun notDir = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 0:1 -o " + single);
+    // A .png names one PNG, not a folder; a file by another name is no folder either.
+    EXPECT_TRUE(
+        isUsageError(cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 0:1 -o " + single)));
+    const std::string plain = skeltest::writeTmp("plain", "x");
+    const CliRun notDir = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 0:1 -o " + plain);
     EXPECT_EQ(notDir.status, 1);
     EXPECT_NE(notDir.err.find("not a folder"), std::string::npos) << notDir.err;
     EXPECT_TRUE(
