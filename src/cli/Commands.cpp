@@ -178,7 +178,8 @@ void declareRender(CLI::App& command, Args& args) {
     addTime(command, args);
     command.add_option("--frames", args.moment.frames,
                        "Frames FIRST:LAST[:STEP] (LAST included), one PNG each in the --output "
-                       "folder: frame_00000.png, ...");
+                       "folder (frame_00000.png, ...), or a video of them at the clip's rate / "
+                       "STEP");
     command.add_option("--up", args.moment.up, "The figure's up axis, y or z (BVH figures)")
         ->capture_default_str();
     command.add_option("--size", args.render.size, kSizeHelp)->capture_default_str();
