@@ -10,7 +10,9 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j"$(nproc)"
+# Only the fuzz targets and the core they link: the rest of the product is
+# compiled (warnings as errors) by the ci and asan passes.
+cmake --build --preset fuzz -j"$(nproc)" --target fuzz_skel fuzz_pose fuzz_bvh
 
 for kind in skel pose bvh; do
     work=build/fuzz/corpus/$kind

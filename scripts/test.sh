@@ -22,6 +22,8 @@
 #     product a third time only to link them.
 #   - Each fuzzer runs 30 s (it was 45 s); every seed and every past crasher is
 #     still replayed, one test each, by test_fuzz_corpus in both passes.
+#   - The fuzz preset (clang) builds only the three fuzz targets and the core
+#     they link, not the whole product a third time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
