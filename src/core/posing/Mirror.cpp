@@ -38,15 +38,6 @@ std::vector<int> byDepth(const SkeletalModel& model) {
     return order;
 }
 
-std::vector<glm::vec3> restPositions(const SkeletalModel& model, const std::vector<int>& order) {
-    std::vector<glm::vec3> pos(model.jointCount());
-    for (const int j : order) {
-        const int p = model.parent(j);
-        pos[j] = (p < 0 ? glm::vec3(0.0f) : pos[p]) + model.offset(j);
-    }
-    return pos;
-}
-
 // A child joint's place in OffsetGrid: its parent and the cell of its offset.
 // Keys are compared whole, so two keys that hash alike never share a list.
 struct CellKey {
@@ -223,7 +214,7 @@ std::vector<glm::vec3> candidatePlanes(const SkeletalModel& model, const std::ve
 // side of its first child pair that has one.
 std::vector<int> sides(const SkeletalModel& model, const Symmetry& s) {
     const std::vector<int> order = byDepth(model);
-    const std::vector<glm::vec3> pos = restPositions(model, order);
+    const std::vector<glm::vec3> pos = restPositions(model);
     const Bounds box = restBounds(model);
     const glm::vec3 size = box.size();
     const float tol = kMirrorTolerance * std::max({size.x, size.y, size.z});
@@ -319,7 +310,7 @@ Symmetry findSymmetry(const SkeletalModel& model) {
         return best;
     }
     const std::vector<int> order = byDepth(model);
-    const std::vector<glm::vec3> pos = restPositions(model, order);
+    const std::vector<glm::vec3> pos = restPositions(model);
     const glm::vec3 size = restBounds(model).size();
     const float tol = kMirrorTolerance * std::max({size.x, size.y, size.z});
     best.origin = pos[model.rootIndex()];
