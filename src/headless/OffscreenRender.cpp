@@ -50,10 +50,12 @@ int OffscreenRenderer::maxImageSize() const {
 render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view, int width,
                        int height, const render::Fit* fit) {
     render::Frame f;
-    f.joints = model.jointMatList.data();
-    f.jointCount = model.jointMatList.size();
-    f.bones = model.boneMatList.data();
-    f.boneCount = model.boneMatList.size();
+    render::Figure figure;
+    figure.joints = model.jointMatList.data();
+    figure.jointCount = model.jointMatList.size();
+    figure.bones = model.boneMatList.data();
+    figure.boneCount = model.boneMatList.size();
+    f.figures.push_back(figure);
     f.view = view;
     f.fit = fit ? *fit : render::fitFor(model, render::UpAxis::kY);
     f.pivot = model.empty() ? glm::vec3(0.0f)
@@ -66,6 +68,22 @@ render::Frame frameFor(const SkeletalModel& model, const render::ViewState& view
 bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewState& view, int width,
                                int height, const render::Style& style, Image& out,
                                std::string* error, int highlightJoint, const render::Fit* fit) {
+    if (model.jointMatList.size() != model.jointCount() ||
+        model.boneMatList.size() != model.boneCount()) {
+        if (error) {
+            *error = "the model's matrices are not computed: call computeTransforms() after a load";
+        }
+        return false;
+    }
+    render::Frame frame = frameFor(model, view, width, height, fit);
+    frame.figures.front().highlightJoint = highlightJoint;
+    return draw(frame, style, out, error);
+}
+
+bool OffscreenRenderer::draw(const render::Frame& frame, const render::Style& style, Image& out,
+                             std::string* error) {
+    const int width = frame.width;
+    const int height = frame.height;
     const int maxSide = m_impl->maxImageSize;
     if (width < 1 || height < 1 || width > maxSide || height > maxSide) {
         if (error) {
@@ -80,15 +98,6 @@ bool OffscreenRenderer::render(const SkeletalModel& model, const render::ViewSta
         }
         return false;
     }
-    if (model.jointMatList.size() != model.jointCount() ||
-        model.boneMatList.size() != model.boneCount()) {
-        if (error) {
-            *error = "the model's matrices are not computed: call computeTransforms() after a load";
-        }
-        return false;
-    }
-    render::Frame frame = frameFor(model, view, width, height, fit);
-    frame.highlightJoint = highlightJoint;
     render::RenderTarget& target = *m_impl->target;
     const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     if (pixels <= static_cast<std::size_t>(kTileSide) * kTileSide) {

@@ -45,6 +45,12 @@ class OffscreenRenderer {
                 const render::Style& style, Image& out, std::string* error, int highlightJoint = -1,
                 const render::Fit* fit = nullptr);
 
+    // Draws any frame (several figures, guide lines) into a frame.width x
+    // frame.height image, each side 1..maxImageSize(); render() above is
+    // this for one model's frameFor.
+    bool draw(const render::Frame& frame, const render::Style& style, Image& out,
+              std::string* error);
+
   private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;

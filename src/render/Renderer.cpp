@@ -204,10 +204,10 @@ void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* ma
     }
 }
 
-void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
-                           const glm::mat4& projection) {
+void Renderer::drawSpheres(const Frame& frame, const Figure& figure, const Style& style,
+                           const glm::mat4& modelView, const glm::mat4& projection) {
     glUseProgram(m_sphereProgram.id());
-    setCommonUniforms(m_sphereProgram, style, modelView, projection);
+    setCommonUniforms(m_sphereProgram, style, figure.colour, modelView, projection);
     glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius / frame.fit.scale);
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
@@ -219,21 +219,21 @@ void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::ma
     glDisable(GL_CULL_FACE);
     glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    drawInstances(m_spheres, nullptr, frame.joints, frame.jointCount,
-                  m_sphereProgram.uniform("u_highlight"), frame.highlightJoint);
+    drawInstances(m_spheres, nullptr, figure.joints, figure.jointCount,
+                  m_sphereProgram.uniform("u_highlight"), figure.highlightJoint);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glEnable(GL_CULL_FACE);
 }
 
-void Renderer::drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
-                         const glm::mat4& projection) {
+void Renderer::drawTubes(const Frame& frame, const Figure& figure, const Style& style,
+                         const glm::mat4& modelView, const glm::mat4& projection) {
     glUseProgram(m_tubeProgram.id());
-    setCommonUniforms(m_tubeProgram, style, modelView, projection);
+    setCommonUniforms(m_tubeProgram, style, figure.colour, modelView, projection);
     glUniform1f(m_tubeProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
     // Each quad faces the eye whichever way round its corners go.
     glDisable(GL_CULL_FACE);
-    drawInstances(m_tubes, nullptr, frame.bones, frame.boneCount, -1, -1);
+    drawInstances(m_tubes, nullptr, figure.bones, figure.boneCount, -1, -1);
     glEnable(GL_CULL_FACE);
 }
 
@@ -257,11 +257,37 @@ void Renderer::setSamplePositions(const ShaderProgram& program) {
 }
 
 void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& style,
-                                 const glm::mat4& modelView, const glm::mat4& projection) {
+                                 const glm::vec3& colour, const glm::mat4& modelView,
+                                 const glm::mat4& projection) {
     glUniformMatrix4fv(program.uniform("u_modelView"), 1, GL_FALSE, glm::value_ptr(modelView));
     glUniformMatrix4fv(program.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform3fv(program.uniform("u_color"), 1, glm::value_ptr(style.skeleton));
+    glUniform3fv(program.uniform("u_color"), 1, glm::value_ptr(colour));
     glUniform3fv(program.uniform("u_highlightColor"), 1, glm::value_ptr(style.highlight));
+}
+
+void Renderer::drawFigure(const Frame& frame, const Figure& figure, const Style& style,
+                          const glm::mat4& modelView, const glm::mat4& projection,
+                          int cylinderLevel) {
+    if (style.showJoints && figure.jointCount > 0) {
+        drawSpheres(frame, figure, style, modelView, projection);
+    }
+    if (!style.showBones || figure.boneCount == 0) {
+        return;
+    }
+    // A bone's end caps sit at its two joints' centres, inside their spheres
+    // whenever joints are drawn at least as thick as bones: then the open
+    // tube is enough, and it is ray-cast. Otherwise the closed cylinder mesh.
+    const bool capsHidden =
+        style.showJoints && figure.jointCount > 0 && style.jointRadius >= kBoneRadius;
+    if (capsHidden) {
+        drawTubes(frame, figure, style, modelView, projection);
+        return;
+    }
+    glUseProgram(m_boneProgram.id());
+    setCommonUniforms(m_boneProgram, style, figure.colour, modelView, projection);
+    glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
+    const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(cylinderLevel)];
+    drawInstances(m_cylinders, &mesh, figure.bones, figure.boneCount, -1, -1);
 }
 
 void Renderer::draw(const Frame& frame, const Style& style) {
@@ -287,25 +313,8 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
     const int cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
-    if (style.showJoints && frame.jointCount > 0) {
-        drawSpheres(frame, style, modelView, projection);
-    }
-    if (style.showBones && frame.boneCount > 0) {
-        // A bone's end caps sit at its two joints' centres, inside their
-        // spheres whenever joints are drawn at least as thick as bones: then
-        // the open tube is enough, and it is ray-cast. Otherwise the closed
-        // cylinder mesh.
-        const bool capsHidden =
-            style.showJoints && frame.jointCount > 0 && style.jointRadius >= kBoneRadius;
-        if (capsHidden) {
-            drawTubes(frame, style, modelView, projection);
-        } else {
-            glUseProgram(m_boneProgram.id());
-            setCommonUniforms(m_boneProgram, style, modelView, projection);
-            glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
-            const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(cylinderLevel)];
-            drawInstances(m_cylinders, &mesh, frame.bones, frame.boneCount, -1, -1);
-        }
+    for (const Figure& figure : frame.figures) {
+        drawFigure(frame, figure, style, modelView, projection, cylinderLevel);
     }
     if (frame.lineCount > 0) {
         drawLines(frame, modelView, projection);

@@ -10,7 +10,7 @@
 // the closed cylinder is a mesh whose detail follows the on-screen size of a
 // bone: more segments when zoomed in, fewer when it is a few pixels wide.
 // Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call
-// (one call each for a figure), and each call waits until the one before it
+// (one call each for a figure, and a figure at a time), and each call waits until the one before it
 // is drawn: however large the model, the driver holds the work of a few calls
 // instead of a whole frame's (bench/NOTES.md has the measurements).
 //
@@ -31,23 +31,34 @@
 
 namespace skel::render {
 
-// How the skeleton looks. The defaults are the assignment's.
+// How the skeletons look. The defaults are the assignment's.
 struct Style {
     glm::vec3 background{0.95f, 0.95f, 0.95f};
-    glm::vec3 skeleton{0.6f, 1.0f, 0.6f};
     glm::vec3 highlight{1.0f, 0.55f, 0.1f};
     float jointRadius = 0.02f;
     bool showJoints = true;
     bool showBones = true;
 };
 
-// One frame's input: the two matrix lists (not copied, not kept), the view and
-// the size of the framebuffer it is drawn into.
-struct Frame {
+// The assignment's skeleton colour: a figure's unless it is given another.
+inline const glm::vec3 kSkeletonColour{0.6f, 1.0f, 0.6f};
+
+// One figure: its two matrix lists (not copied, not kept), its colour and
+// the joint drawn in Style::highlight (-1 for none).
+struct Figure {
     const glm::mat4* joints = nullptr;
     std::size_t jointCount = 0;
     const glm::mat4* bones = nullptr;
     std::size_t boneCount = 0;
+    glm::vec3 colour = kSkeletonColour;
+    int highlightJoint = -1;
+};
+
+// One frame's input: the figures, the view and the size of the framebuffer
+// it is drawn into. The figures are drawn in order with the depth test, all
+// in the same world: one for a model, several for a scene or a strobe.
+struct Frame {
+    std::vector<Figure> figures;
     ViewState view;
     // The figure's fit (Camera.h): the matrix lists are in model units, and
     // joints and bones are drawn as thick on screen as the assignment's
@@ -56,7 +67,6 @@ struct Frame {
     glm::vec3 pivot{0.0f};  // The root joint after the fit: what the view turns about.
     int width = 0;
     int height = 0;
-    int highlightJoint = -1;  // Joint drawn in Style::highlight; -1 for none.
     // Guide lines (grid, axes) in world space, drawn with depth test; may be empty.
     const LineVertex* lines = nullptr;
     std::size_t lineCount = 0;
@@ -102,13 +112,16 @@ class Renderer {
     // to the uniform at `highlightLocation` (unless -1) relative to each run.
     void drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices, std::size_t count,
                        GLint highlightLocation, int highlight);
-    void drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
-                     const glm::mat4& projection);
-    void drawTubes(const Frame& frame, const Style& style, const glm::mat4& modelView,
-                   const glm::mat4& projection);
+    void drawFigure(const Frame& frame, const Figure& figure, const Style& style,
+                    const glm::mat4& modelView, const glm::mat4& projection, int cylinderLevel);
+    void drawSpheres(const Frame& frame, const Figure& figure, const Style& style,
+                     const glm::mat4& modelView, const glm::mat4& projection);
+    void drawTubes(const Frame& frame, const Figure& figure, const Style& style,
+                   const glm::mat4& modelView, const glm::mat4& projection);
     static void setSamplePositions(const ShaderProgram& program);
     static void setCommonUniforms(const ShaderProgram& program, const Style& style,
-                                  const glm::mat4& modelView, const glm::mat4& projection);
+                                  const glm::vec3& colour, const glm::mat4& modelView,
+                                  const glm::mat4& projection);
 
     void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
 
