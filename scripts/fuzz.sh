@@ -9,23 +9,44 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 
+kinds=(skel pose bvh)
+
 cmake --preset fuzz >/dev/null
 # Only the fuzz targets and the core they link: the rest of the product is
-# compiled (warnings as errors) by the ci and asan passes.
-cmake --build --preset fuzz -j"$(nproc)" --target fuzz_skel fuzz_pose fuzz_bvh
+# compiled (warnings as errors) by the asan pass.
+cmake --build --preset fuzz -j"$(nproc)" --target "${kinds[@]/#/fuzz_}"
 
-for kind in skel pose bvh; do
-    work=build/fuzz/corpus/$kind
+# One target: its log in build/fuzz/fuzz_KIND.log, its findings in artifacts/.
+run_one() {
+    local kind=$1 work=build/fuzz/corpus/$1 log=build/fuzz/fuzz_$1.log
     mkdir -p "$work" build/fuzz/artifacts
-    echo "== fuzz_$kind for ${seconds}s"
-    log=build/fuzz/fuzz_$kind.log
     if ! build/fuzz/tests/fuzz/fuzz_$kind -max_total_time="$seconds" -timeout=10 \
         -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
         -artifact_prefix=build/fuzz/artifacts/ "$work" "tests/fuzz/corpus/$kind" >"$log" 2>&1; then
         tail -n 60 "$log" >&2
         echo "fuzz_$kind failed: the input is in build/fuzz/artifacts/ (full log: $log)" >&2
-        exit 1
+        return 1
     fi
-    grep -E '^(Done|stat::number_of_executed_units|stat::peak_rss_mb)' "$log" || true
+    echo "== fuzz_$kind ran ${seconds}s: $(grep -E '^stat::number_of_executed_units' "$log" || true)"
+}
+
+# The targets side by side, one a core.
+echo "== fuzzing ${kinds[*]}, ${seconds}s each, $(nproc) at a time"
+failed=0
+running=0
+for kind in "${kinds[@]}"; do
+    if ((running >= $(nproc))); then
+        wait -n || failed=1
+        running=$((running - 1))
+    fi
+    run_one "$kind" &
+    running=$((running + 1))
 done
+while ((running > 0)); do
+    wait -n || failed=1
+    running=$((running - 1))
+done
+if ((failed)); then
+    exit 1
+fi
 echo "fuzz: no crash, leak, timeout or out-of-memory"
