@@ -44,16 +44,6 @@ std::string range(std::size_t jointCount) {
 
 }  // namespace
 
-float wrapDegrees(float degrees) {
-    float r = std::fmod(degrees, 360.0f);  // (-360, 360), exact
-    if (r > 180.0f) {
-        r -= 360.0f;
-    } else if (r <= -180.0f) {
-        r += 360.0f;
-    }
-    return r == 0.0f ? 0.0f : r;  // No -0.
-}
-
 std::vector<PosePrompt::JointInfo> promptJoints(const SkeletalModel& model) {
     static const Channel kAxes[] = {Channel::kXrotation, Channel::kYrotation, Channel::kZrotation};
     std::vector<PosePrompt::JointInfo> joints(model.jointCount());

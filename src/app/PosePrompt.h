@@ -35,6 +35,8 @@
 #include <string_view>
 #include <vector>
 
+#include "skeleton/model/Channels.h"
+
 class SkeletalModel;
 
 namespace skel::app {
@@ -96,7 +98,7 @@ class PosePrompt {
 // and current angles.
 std::vector<PosePrompt::JointInfo> promptJoints(const SkeletalModel& model);
 
-// `degrees` wrapped into (-180, 180]: 180 stays, -180 becomes 180, 1000 -80.
-float wrapDegrees(float degrees);
+// `degrees` wrapped into (-180, 180] (the core's one wrap, Channels.h).
+using skel::wrapDegrees;
 
 }  // namespace skel::app

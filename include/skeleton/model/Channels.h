@@ -89,4 +89,14 @@ glm::mat3 rotationDegrees(const ChannelList& channels, const glm::vec3& degrees)
 glm::vec3 nearestRotationDegrees(const ChannelList& channels, const glm::mat3& r,
                                  const glm::vec3& previous);
 
+// The rotation at `t` (0..1) between the channel values `degreesA` and
+// `degreesB`, as the viewer samples between two frames: the quaternion slerp
+// of their rotationDegrees along the shorter arc.
+glm::mat3 interpolateRotation(const ChannelList& channels, const glm::vec3& degreesA,
+                              const glm::vec3& degreesB, float t);
+
+// `degrees` wrapped into (-180, 180], the range every angle the program
+// writes is in: 180 stays, -180 becomes 180, 1000 becomes -80; never -0.
+float wrapDegrees(float degrees);
+
 }  // namespace skel

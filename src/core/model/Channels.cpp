@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
 namespace skel {
@@ -267,6 +268,23 @@ glm::vec3 nearestRotationDegrees(const ChannelList& channels, const glm::mat3& r
         out[k] = x.c;
     }
     return glm::vec3(out);
+}
+
+glm::mat3 interpolateRotation(const ChannelList& channels, const glm::vec3& degreesA,
+                              const glm::vec3& degreesB, float t) {
+    const glm::quat a = glm::quat_cast(rotationDegrees(channels, degreesA));
+    const glm::quat b = glm::quat_cast(rotationDegrees(channels, degreesB));
+    return glm::mat3_cast(glm::slerp(a, b, t));  // The shorter arc.
+}
+
+float wrapDegrees(float degrees) {
+    float r = std::fmod(degrees, 360.0f);  // (-360, 360), exact
+    if (r > 180.0f) {
+        r -= 360.0f;
+    } else if (r <= -180.0f) {
+        r += 360.0f;
+    }
+    return r == 0.0f ? 0.0f : r;  // No -0.
 }
 
 }  // namespace skel

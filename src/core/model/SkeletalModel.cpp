@@ -697,10 +697,8 @@ void SkeletalModel::setTime(double seconds) {
         glm::vec3 translationA, translationB, degreesA, degreesB;
         readChannels(joint, rowA, translationA, degreesA);
         readChannels(joint, rowB, translationB, degreesB);
-        const glm::quat a = glm::quat_cast(skel::rotationDegrees(joint.channels, degreesA));
-        const glm::quat b = glm::quat_cast(skel::rotationDegrees(joint.channels, degreesB));
-        const glm::mat3 r = glm::mat3_cast(glm::slerp(a, b, t));  // The shorter arc.
-        joint.transform = glm::mat4(r);
+        joint.transform =
+            glm::mat4(skel::interpolateRotation(joint.channels, degreesA, degreesB, t));
         joint.transform[3] = glm::vec4(glm::mix(translationA, translationB, t), 1.0f);
         if (joint.channels.hasPosition()) {
             updateBoneLocal(joint);

@@ -394,7 +394,9 @@ bool mirrorPose(const SkeletalModel& model, const Symmetry& symmetry, MirrorMode
             continue;
         }
         const glm::mat3 r = m * rotationDegrees(model.joint(p).channels, model.jointAngles(p)) * m;
-        pose.angles[i] = nearestRotationDegrees(model.joint(j).channels, r, model.jointAngles(j));
+        const glm::vec3 a =
+            nearestRotationDegrees(model.joint(j).channels, r, model.jointAngles(j));
+        pose.angles[i] = glm::vec3(wrapDegrees(a.x), wrapDegrees(a.y), wrapDegrees(a.z));
     }
     out = std::move(pose);
     return true;
