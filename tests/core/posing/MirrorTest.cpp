@@ -417,3 +417,31 @@ TEST(MirrorPose, CapturedLeftToRightKeepsTheLeftAndThePlane) {
     const int right = model.findJoint("RightArm");
     EXPECT_NE(out.angles[right], model.jointAngles(right));
 }
+
+TEST(MirrorPose, MirroredAnglesAreWrappedIntoTheHalfOpenTurn) {
+    // The captured clip has angles past 180 (the mirror wrote 214.8 for one,
+    // issue 41); every mirrored joint's come out in (-180, 180], and the
+    // rotation is the one of the unwrapped angles.
+    SkeletalModel model;
+    loadFile(model, bvhPath("cmu_01_01_zyx.bvh"));
+    const Symmetry s = skel::findSymmetry(model);
+    int wrapped = 0;
+    for (int f = 0; f < model.clip().frameCount; f += 50) {
+        ASSERT_TRUE(model.setFrame(f));
+        const skel::Pose out = mirrored(model, s, MirrorMode::kFlip);
+        for (std::size_t j = 0; j < model.jointCount(); ++j) {
+            for (int a = 0; a < 3; ++a) {
+                const float v = out.angles[j][a];
+                ASSERT_TRUE(v > -180.0f && v <= 180.0f) << f << " " << j << " " << v;
+                ASSERT_FALSE(v == 0.0f && std::signbit(v));
+            }
+            const int p = s.partner[j];
+            if (p >= 0) {
+                const glm::vec3 a = model.jointAngles(p);
+                wrapped +=
+                    std::abs(a.x) > 180.0f || std::abs(a.y) > 180.0f || std::abs(a.z) > 180.0f;
+            }
+        }
+    }
+    EXPECT_GT(wrapped, 0) << "the clip has no angle past 180 to wrap: the test cannot fail";
+}
