@@ -1,7 +1,7 @@
 # skeleton_core: the pure core, in four rooms (no OpenGL, no window):
 #   formats/   text scanning, .skel, BVH, .pose, export records, file I/O policy
-#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, bounds
-#   posing/    IK, mirror
+#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, clip operations, bounds
+#   posing/    IK, mirror, edits over a range (layers), keys
 #   analysis/  a clip's positions, and the statistics of its motion
 # Pure C++ and GLM.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
@@ -27,10 +27,13 @@ add_library(skeleton_core STATIC
     formats/SkelFile.cpp
     model/Bounds.cpp
     model/Channels.cpp
+    model/ClipOps.cpp
     model/JointNames.cpp
     model/MatrixStack.cpp
     model/SkeletalModel.cpp
     posing/Ik.cpp
+    posing/Keys.cpp
+    posing/Layer.cpp
     posing/Mirror.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)

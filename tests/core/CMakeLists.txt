@@ -6,7 +6,7 @@ skeleton_test(test_skel_file formats/SkelFileTest.cpp LIBS skeleton::core)
 skeleton_test(test_pose formats/PoseTest.cpp LIBS skeleton::core)
 skeleton_test(test_files formats/FilesTest.cpp LIBS skeleton::core)
 skeleton_test(test_skeletal_model model/SkeletalModelTest.cpp LIBS skeleton::core)
-skeleton_test(test_motion model/MotionTest.cpp LIBS skeleton::core)
+skeleton_test(test_motion model/MotionTest.cpp model/ClipOpsTest.cpp LIBS skeleton::core)
 skeleton_test(test_properties model/PropertiesTest.cpp LIBS skeleton::core)
 skeleton_test(test_scale model/ScaleTest.cpp LIBS skeleton::core)
 # BVH files, against the real and generated files of tests/data/bvh/
@@ -23,3 +23,5 @@ skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
 skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# Edits over a range and keys (issue 41), on real and random clips.
+skeleton_test(test_layer posing/LayerTest.cpp posing/KeysTest.cpp LIBS skeleton::core)
