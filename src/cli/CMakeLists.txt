@@ -2,7 +2,7 @@
 # stats); render writes videos through skeleton_video. What needs neither GL
 # nor files (dump's JSON writer, the usage messages, stats' reports) is a
 # library of its own, for its unit tests.
-add_library(skeleton_cli_logic STATIC JsonDump.cpp Usage.cpp StatsReport.cpp)
+add_library(skeleton_cli_logic STATIC JsonDump.cpp Usage.cpp StatsReport.cpp ClipOptions.cpp)
 target_include_directories(skeleton_cli_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_cli_logic PUBLIC skeleton::core CLI11::CLI11
                                          PRIVATE nlohmann_json::nlohmann_json)

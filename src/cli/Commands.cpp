@@ -483,6 +483,7 @@ void declareConvert(CLI::App& command, Args& args) {
     // The README lists it, to be refused with its reason.
     command.add_option("--time", args.moment.time,
                        "Refused: a BVH frame cannot hold a moment between frames (give --frame)");
+    declareClipOptions(command, args.clip);
 }
 
 int runConvert(const Args& args) {
@@ -491,8 +492,12 @@ int runConvert(const Args& args) {
         args.moment.time.empty()
             ? checkWithOutput(args, moment)
             : "--time picks a moment between frames, which a BVH frame cannot hold: give --frame";
-    const std::string why =
+    std::string why =
         picked.empty() ? checkExtension(args.output, "convert", "bvh", ".bvh") : picked;
+    ClipPlan plan;
+    if (why.empty()) {
+        why = parseClipOptions(args.clip, plan);
+    }
     if (!why.empty()) {
         return usageError(why, "convert");
     }
@@ -506,6 +511,10 @@ int runConvert(const Args& args) {
     Clip clip;
     exportRecords(model, oneFrame ? ExportMotion::kCurrentPose : ExportMotion::kAsLoaded, data,
                   clip);
+    why = applyClipOptions(plan, data.channels, clip);
+    if (!why.empty()) {
+        return usageError(why, "convert");
+    }
     Diagnostic diag;
     if (!writeFileAtomically(args.output, formatBvh(data, clip), diag)) {
         std::cerr << diag.str() << '\n';

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/ClipOptions.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
 #include "cli/StatsCommand.h"
@@ -24,6 +25,7 @@ struct Args {
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
+    ClipText clip;              // convert --range, --reverse, --fps
 };
 
 struct Command {
