@@ -142,6 +142,13 @@ class SkeletalModel {
     // and export writes. Out of range changes nothing.
     bool storePose(int frame, skel::Diagnostic* diag = nullptr);
 
+    // Replaces a BVH model's clip with another of at least one frame, checked
+    // as a load checks one (the same channels, every value finite, a positive
+    // frame time): what edits over a range and clip operations make. The pose
+    // is left as it is (setFrame then shows the new clip). On failure, or for
+    // a .skel model, returns false and changes nothing.
+    bool replaceClip(skel::Clip clip, skel::Diagnostic* diag = nullptr);
+
     std::size_t jointCount() const { return m_joints.size(); }
     std::size_t boneCount() const { return m_joints.empty() ? 0 : m_joints.size() - 1; }
     bool empty() const { return m_joints.empty(); }

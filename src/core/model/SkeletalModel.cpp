@@ -679,6 +679,29 @@ bool SkeletalModel::storePose(int frame, skel::Diagnostic* diag) {
     return true;
 }
 
+bool SkeletalModel::replaceClip(skel::Clip clip, skel::Diagnostic* diag) {
+    skel::Diagnostic local;
+    skel::Diagnostic& d = diag ? *diag : local;
+    if (m_format != Format::kBvh || m_joints.empty()) {
+        return skel::fail(&d, m_source, 0, "only a BVH figure's motion can be replaced");
+    }
+    if (clip.frameCount < 1) {
+        return skel::fail(&d, m_source, 0, "a motion must keep at least one frame");
+    }
+    skel::SkelData shape;  // What validateClip reads: the joints' channels.
+    shape.names.resize(m_joints.size());
+    std::size_t channels = 0;
+    for (const Joint* j : m_joints) {
+        shape.channels.push_back(j->channels);
+        channels += j->channels.count;
+    }
+    if (!validateClip(shape, clip, channels, m_source, d)) {
+        return false;
+    }
+    m_clip = std::move(clip);
+    return true;
+}
+
 void SkeletalModel::setTime(double seconds) {
     if (m_clip.empty() || !std::isfinite(seconds)) {
         return;

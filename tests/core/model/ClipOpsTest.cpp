@@ -153,3 +153,30 @@ TEST(ClipOps, ResamplingSamplesAsTheViewerDoes) {
         }
     }
 }
+
+TEST(ClipOps, ReplaceClipTakesAnEditedClipAndRefusesABadOne) {
+    SkeletalModel model;
+    skeltest::loadFile(model, skeltest::bvhPath("walk01_zxy.bvh"));
+    skel::Clip c = model.clip();
+    ASSERT_EQ(skel::trimClip(c, 3, 9), "");
+    skel::reverseClip(c);
+    skel::Diagnostic d;
+    ASSERT_TRUE(model.replaceClip(c, &d)) << d.str();
+    EXPECT_EQ(model.clip().values, c.values);
+    skel::Clip bad = c;
+    bad.values[5] = std::nanf("");
+    EXPECT_FALSE(model.replaceClip(bad, &d));
+    bad = c;
+    bad.channelCount += 1;
+    EXPECT_FALSE(model.replaceClip(bad, &d));
+    bad = c;
+    bad.frameTime = 0.0;
+    EXPECT_FALSE(model.replaceClip(bad, &d));
+    skel::Clip none;
+    none.channelCount = c.channelCount;
+    EXPECT_FALSE(model.replaceClip(none, &d));
+    EXPECT_EQ(model.clip().values, c.values);  // Every refusal changed nothing.
+    SkeletalModel figure;
+    skeltest::loadFile(figure, skeltest::dataPath("human.skel"));
+    EXPECT_FALSE(figure.replaceClip(c, &d));
+}
