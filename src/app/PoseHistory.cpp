@@ -57,6 +57,13 @@ bool PoseHistory::redo(Pose& current) {
     return move(m_redo, m_undo, current, m_bytes);
 }
 
+void PoseHistory::clearRedo() {
+    for (const Step& s : m_redo) {
+        m_bytes -= bytes(s.pose);
+    }
+    m_redo.clear();
+}
+
 void PoseHistory::clear() {
     m_undo.clear();
     m_redo.clear();

@@ -38,6 +38,8 @@ class PoseHistory {
     std::size_t undoSteps() const { return m_undo.size(); }
     std::size_t redoSteps() const { return m_redo.size(); }
     void clear();
+    // Drops the redo steps (a change kept elsewhere, a clip's, was made).
+    void clearRedo();
 
   private:
     struct Step {

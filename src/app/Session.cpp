@@ -55,6 +55,7 @@ bool Session::openSkeleton(const std::string& path) {
 // and player, nothing selected.
 bool Session::adoptSkeleton(const std::string& path) {
     m_history.clear();
+    m_edits.clear();
     m_selected = -1;
     m_player.setClip(m_model.clip().frameCount, m_model.clip().frameTime);
     m_shownTime = 0.0;
@@ -111,11 +112,12 @@ void Session::prepareEdit() {
         m_player.pause();
     }
     showFrame();
+    beginRangeEdit();
 }
 
 void Session::changed() {
     if (m_player.hasClip()) {
-        m_model.storePose(m_player.frame());
+        storeEdit();
     }
     m_unsaved = true;
     ++m_version;
@@ -129,7 +131,7 @@ bool Session::openPose(const std::string& path) {
     if (!m_model.loadPose(path.c_str(), &d, &warnings)) {
         return failWith(d);
     }
-    m_history.record(before, m_model.pose(), editFrame());
+    recordChange(before);
     changed();
     m_unsaved = m_player.hasClip();  // Without a clip the pose is the file's now.
     std::string text = "Applied pose " + path +
@@ -196,7 +198,7 @@ bool Session::setJoint(int joint, const glm::vec3& degrees) {
         tell(d.message, true);
         return false;
     }
-    m_history.record(before, m_model.pose(), editFrame());
+    recordChange(before);
     changed();
     return true;
 }
@@ -211,7 +213,7 @@ void Session::resetAll() {
     prepareEdit();
     const Pose before = m_model.pose();
     if (applyPose(restPose(m_model.jointCount()))) {
-        m_history.record(before, m_model.pose(), editFrame());
+        recordChange(before);
         tell(m_player.hasClip()
                  ? "Every joint at rest in frame " + std::to_string(m_player.frame()) + "."
                  : std::string("Every joint at rest."),
@@ -221,7 +223,9 @@ void Session::resetAll() {
 
 void Session::beginEdit() {
     prepareEdit();
-    m_history.begin(m_model.pose(), editFrame());
+    if (!m_edits.rangeEdit) {
+        m_history.begin(m_model.pose(), editFrame());
+    }
 }
 
 void Session::editJoint(int joint, const glm::vec3& degrees) {
@@ -248,17 +252,20 @@ bool Session::mirror(MirrorMode mode) {
     if (!applyPose(mirrored)) {
         return false;
     }
-    m_history.record(before, m_model.pose(), editFrame());
+    recordChange(before);
     tell(std::string(mirrorDone(mode)) + " (" + m_symmetry.describe() + ").", false);
     return true;
 }
 
 void Session::endEdit() {
-    m_history.end(m_model.pose());
+    endChange();
 }
 
 // Undo and redo go back to the frame the step changed, then swap poses.
 bool Session::step(bool undo) {
+    if (stepClip(undo)) {
+        return true;
+    }
     const int frame = undo ? m_history.undoFrame() : m_history.redoFrame();
     const bool any = undo ? m_history.undoSteps() > 0 : m_history.redoSteps() > 0;
     if (!any) {
@@ -269,6 +276,7 @@ bool Session::step(bool undo) {
         m_player.seek(frame);
     }
     prepareEdit();
+    m_edits.rangeEdit = false;  // A pose step goes back into its own frame.
     Pose pose = m_model.pose();
     undo ? m_history.undo(pose) : m_history.redo(pose);
     applyPose(pose);

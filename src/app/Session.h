@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/MotionEdits.h"
 #include "app/Player.h"
 #include "app/PoseHistory.h"
 #include "skeleton/model/SkeletalModel.h"
@@ -75,6 +76,30 @@ class Session {
     // symmetry says so and changes nothing.
     bool mirror(MirrorMode mode);
 
+    // ---- Motion beyond one frame (SessionMotion.cpp; docs/editing.md).
+    // The timeline's range (frames, both included, clamped to the clip and
+    // put in order), eased by easeIn/easeOut frames. While the current frame
+    // is inside it, every pose change (a slider, a drag, IK, c, mirror, a
+    // reset, a pose file) goes into the range as one undo step; outside it,
+    // or with no range, into the current frame only.
+    void setRange(int first, int last);
+    void setEases(int easeIn, int easeOut);
+    void clearRange();
+    const MotionEdits& motionEdits() const { return m_edits; }
+    // Keys the pose at the current frame (posing/Keys.h: over the clip as a
+    // layer). A figure without motion first gets a clip of kNewClipFrames
+    // frames at rest, shaped as BVH export shapes it; its undo history then
+    // starts anew. Moving and deleting a key re-applies the keys to the clip
+    // they were made over (MotionEdits.h says what happens to other edits).
+    bool keyPose();
+    bool deleteKey(int frame);
+    bool moveKey(int from, int to);
+    // Clip operations, each one undo step: trim to the range (which is then
+    // cleared), reverse, resample to `fps` (as the viewer samples).
+    bool trimToRange();
+    bool reverseMotion();
+    bool resampleMotion(double fps);
+
     bool undo();
     bool redo();
     const PoseHistory& history() const { return m_history; }
@@ -102,6 +127,17 @@ class Session {
     void prepareEdit();
     void changed();
     bool step(bool undo);
+    // The hooks of the range and keys into every change (SessionMotion.cpp).
+    void beginRangeEdit();
+    void storeEdit();
+    void recordChange(const Pose& before);
+    void endChange();
+    void pushRangeStep();
+    bool stepClip(bool undo);
+    bool changeClip(Clip clip, const std::string& what);
+    bool changeKeys(KeySet keys, const std::string& what);
+    void showClip();
+    bool startMotionFromRest();
 
     SkeletalModel m_model;
     PoseHistory m_history;
@@ -111,6 +147,7 @@ class Session {
     bool m_unsaved = false;
     std::vector<std::string> m_recent;
     Symmetry m_symmetry;
+    MotionEdits m_edits;
     int m_selected = -1;
     std::string m_message;
     bool m_error = false;
