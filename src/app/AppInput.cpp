@@ -98,6 +98,9 @@ bool App::performPose(const Command& c) {
         case Action::kResetPose:
             m_session.resetAll();  // The loop says the session's message.
             break;
+        case Action::kKeyPose:
+            m_session.keyPose();
+            break;
         case Action::kStartIk:
         case Action::kStartTwist:
             m_session.beginEdit();

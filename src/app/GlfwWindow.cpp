@@ -59,6 +59,8 @@ Key keyOf(int key) {
             return Key::kG;
         case GLFW_KEY_H:
             return Key::kH;
+        case GLFW_KEY_K:
+            return Key::kK;
         case GLFW_KEY_M:
             return Key::kM;
         case GLFW_KEY_P:

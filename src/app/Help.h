@@ -25,6 +25,7 @@ inline constexpr const char* kControlsHelp =
     "  p      print the current pose to stdout in .pose format\n"
     "  s      save a screenshot PNG of the view (the path is printed)\n"
     "  0      reset the pose (every joint to rest; a clip: this frame)\n"
+    "  k      key the pose at this frame (a figure without motion gets a clip)\n"
     "  m      mirror the pose left -> right; Shift+M right -> left; Ctrl+M swap sides\n"
     "  Ctrl+Z undo a pose change; Ctrl+Shift+Z or Ctrl+Y redo\n"
     "  Shift+H hide or show the panel\n"

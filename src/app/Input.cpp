@@ -73,6 +73,8 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
             return act(mods.shift ? Action::kMirrorRightToLeft : Action::kMirrorLeftToRight);
         case Key::k0:
             return act(Action::kResetPose);
+        case Key::kK:
+            return act(Action::kKeyPose);
         case Key::kH:
             return act(mods.shift ? Action::kTogglePanel : Action::kToggleHelp);
         default:

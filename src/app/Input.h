@@ -47,6 +47,7 @@ enum class Key {
     kF,
     kG,
     kH,
+    kK,
     kM,
     kP,
     kR,
@@ -89,6 +90,7 @@ enum class Action {
     kMirrorRightToLeft,
     kMirrorFlip,
     kResetPose,
+    kKeyPose,  // K: key the pose at the current frame.
     // The clip.
     kTogglePlay,
     kStep,  // By `amount` frames.

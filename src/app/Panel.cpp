@@ -148,6 +148,7 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
         player.seek(frame);
     }
     trace("frame-slider");
+    timelineMarks(session, m_motionPanel);
     ImGui::Text("frame %d / %d   %.2f / %.2f s", player.frame(), last, player.time(),
                 last * player.frameTime());
     trace("frame-counter");
@@ -486,6 +487,11 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     }
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
         fileSection(session);
+    }
+    const bool editMotion = ImGui::CollapsingHeader("Edit motion");
+    trace("edit-motion");
+    if (editMotion) {
+        motionEditSection(session, m_motionPanel, [this](const char* name) { trace(name); });
     }
     if (ImGui::CollapsingHeader("View")) {
         viewSection(options, actions, session.player().hasClip());

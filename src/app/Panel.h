@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/Layout.h"
+#include "app/MotionPanel.h"
 #include "app/Picking.h"
 #include "app/Session.h"
 
@@ -78,6 +79,7 @@ class Panel {
     bool m_trace;
     std::map<std::string, std::string> m_traced;
     int m_tracedFrame = -1;
+    MotionPanelState m_motionPanel;
     int m_tracedJoint = -1;  // And the sliders' joint and angles.
     glm::vec3 m_tracedAngles{0.0f};
     std::string m_openPath;

@@ -24,8 +24,8 @@ const Mods kAlt{false, false, true};
 
 const std::vector<Key> kEveryKey = {Key::kOther, Key::kEscape, Key::kEnter, Key::kSpace, Key::kLeft,
                                     Key::kRight, Key::kHome,   Key::kEnd,   Key::k0,     Key::kC,
-                                    Key::kF,     Key::kG,      Key::kH,     Key::kM,     Key::kP,
-                                    Key::kR,     Key::kS,      Key::kY,     Key::kZ};
+                                    Key::kF,     Key::kG,      Key::kH,     Key::kK,     Key::kM,
+                                    Key::kP,     Key::kR,      Key::kS,     Key::kY,     Key::kZ};
 
 Action pressKey(Input& in, Key key, Mods mods = kNoMods, const KeyContext& c = {}) {
     return in.key(key, KeyEvent::kPress, mods, c).action;
@@ -75,6 +75,7 @@ TEST(InputKeys, EachDocumentedKey) {
     EXPECT_EQ(pressKey(in, Key::kM), Action::kMirrorLeftToRight);
     EXPECT_EQ(pressKey(in, Key::kM, kShift), Action::kMirrorRightToLeft);
     EXPECT_EQ(pressKey(in, Key::k0), Action::kResetPose);
+    EXPECT_EQ(pressKey(in, Key::kK), Action::kKeyPose);
     EXPECT_EQ(pressKey(in, Key::kH), Action::kToggleHelp);
     EXPECT_EQ(pressKey(in, Key::kH, kShift), Action::kTogglePanel);
     EXPECT_EQ(pressKey(in, Key::kOther), Action::kNone);

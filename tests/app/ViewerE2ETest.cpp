@@ -782,3 +782,104 @@ TEST_F(ViewerE2E, MirrorFromThePanelFlipsThePoseAndUndoes) {
     viewer->drain(200);
     expectMatches(wave, screenshot(), "undo");
 }
+
+// --- Editing motion over frames (issue 41) -----------------------------------
+
+namespace {
+
+// The number after `tag` in the viewer's output from `from` on (-1: none).
+int numberAfter(const std::string& out, const std::string& tag, std::size_t from = 0) {
+    const std::size_t at = out.find(tag, from);
+    return at == std::string::npos ? -1 : std::stoi(out.substr(at + tag.size()));
+}
+
+}  // namespace
+
+// Shift-drag on the timeline marks a range; a reset inside it goes into the
+// range with its eases, and the saved motion differs from the clip in those
+// frames and only those.
+TEST_F(ViewerE2E, ARangeEditChangesTheFramesOfTheRangeOnly) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos);
+    const glm::ivec2 slider = widget("frame-slider");
+    std::size_t mark = viewer->output().size();
+    drag(slider - glm::ivec2(60, 0), slider - glm::ivec2(20, 0), "Shift_L");
+    ASSERT_NE(viewer->waitFor("Edits go into frames ", mark), std::string::npos)
+        << viewer->output().substr(mark);
+    viewer->drain(200);
+    const std::string out = viewer->output();
+    const std::size_t said = out.rfind("Edits go into frames ");
+    const int first = numberAfter(out, "Edits go into frames ", said);
+    const int last = numberAfter(out, " to ", said);
+    ASSERT_LT(first + 100, last) << out.substr(said);
+    // Into the range, off its ends.
+    mark = viewer->output().size();
+    for (int k = 0; k < 3; ++k) {
+        key("shift+Left");
+    }
+    viewer->drain(200);
+    const int frame =
+        numberAfter(viewer->output(), "state: frame ", viewer->output().rfind("state: frame "));
+    ASSERT_GE(frame, first);
+    ASSERT_LE(frame, last);
+    key("0");
+    ASSERT_NE(viewer->waitFor("Every joint at rest", mark), std::string::npos);
+    const std::string saved = skeltest::tmpPath("range-edit.bvh");
+    click(widget("motion-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + saved + "'");
+    hold("Return");
+    click(widget("save-motion"));
+    ASSERT_NE(viewer->waitFor("Saved the motion"), std::string::npos) << viewer->output();
+    SkeletalModel before, after;
+    ASSERT_TRUE(before.loadSkeleton(kCmu.c_str()));
+    ASSERT_TRUE(after.loadSkeleton(saved.c_str()));
+    const skel::Clip& a = before.clip();
+    const skel::Clip& b = after.clip();
+    ASSERT_EQ(a.frameCount, b.frameCount);
+    const int ease = 10;  // The panel's default ease lengths.
+    for (int f = 0; f < a.frameCount; ++f) {
+        const bool same = std::equal(a.frame(f), a.frame(f) + a.channelCount, b.frame(f));
+        ASSERT_EQ(same, f < first - ease || f > last + ease) << "frame " << f;
+    }
+}
+
+// K keys the built-in figure's pose at frame 0 (it gets a clip), a second
+// key at frame 20; frame 10 plays back halfway between them.
+TEST_F(ViewerE2E, AKeyedPosePlaysBackInterpolated) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    key("c");
+    answer("Enter a joint index", "3 0 0 -60");
+    ASSERT_NE(viewer->waitFor("Joint 3 set to 0 0 -60."), std::string::npos);
+    std::size_t mark = viewer->output().size();
+    key("k");
+    ASSERT_NE(viewer->waitFor("Keyed the pose at frame 0", mark), std::string::npos)
+        << viewer->output().substr(mark);
+    key("shift+Right");
+    key("shift+Right");
+    ASSERT_NE(viewer->waitFor("state: frame 20\n", mark), std::string::npos);
+    key("c");
+    answer("Enter a joint index", "joint3 0 0 20");
+    ASSERT_NE(viewer->waitFor("set to 0 0 20."), std::string::npos) << viewer->output();
+    mark = viewer->output().size();
+    key("k");
+    ASSERT_NE(viewer->waitFor("Keyed the pose at frame 20 (2 keys)", mark), std::string::npos)
+        << viewer->output().substr(mark);
+    key("shift+Left");
+    ASSERT_NE(viewer->waitFor("state: frame 10\n", mark), std::string::npos);
+    mark = viewer->output().size();
+    key("p");
+    const std::string tag = "  # joint3\n";
+    const std::size_t after = viewer->waitFor(tag, mark);  // Just past the tag.
+    ASSERT_NE(after, std::string::npos) << viewer->output().substr(mark);
+    const std::size_t line = after - tag.size();
+    const std::string out = viewer->output();
+    const std::string row =
+        out.substr(out.rfind('\n', line - 1) + 1, line - out.rfind('\n', line - 1) - 1);
+    std::istringstream in(row);
+    int index = 0;
+    float x = 1, y = 1, z = 0;
+    in >> index >> x >> y >> z;
+    EXPECT_NEAR(z, -20.0f, 0.01f) << row;
+    EXPECT_NEAR(x, 0.0f, 0.01f) << row;
+}
