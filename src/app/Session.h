@@ -6,8 +6,9 @@
 //
 // A model with a clip is played by the session's Player. Paused, the model
 // shows the player's frame exactly and every pose change is stored into that
-// frame (SkeletalModel::storePose), so playback and "Save motion" show and
-// write the edited clip; an edit while playing pauses first.
+// frame (SkeletalModel::storePose), or into the timeline's range (below),
+// so playback and "Save motion" show and write the edited clip; an edit
+// while playing pauses first.
 #pragma once
 
 #include <cstdint>
