@@ -1,6 +1,6 @@
 // convert's clip operations: --range A:B (trim to frames A..B, both
 // included), --reverse, --fps N (resample as the viewer samples), in that
-// order, on the clip convert writes (skel/model/ClipOps.h does the work).
+// order, on the clip convert writes (skeleton/model/ClipOps.h does the work).
 //
 // parseClipOptions checks what can be checked before anything is read (the
 // range's syntax, an empty or reversed range, a rate not above 0);

@@ -41,9 +41,8 @@ void reverseClip(Clip& clip);
 // within 1e-9 frames of an old frame copies that frame exactly, so
 // resampling to the clip's own rate gives it back. The new clip runs to the
 // last moment not after the old one's end (at least one frame); frameTime is
-// 1 / fps. Refused: fps not above 0 or not finite ("--fps 0 ..." style
-// wording is the caller's: the reason says "rate 0 ..."), a result past
-// kMaxFrames, a clip not of the layout.
+// 1 / fps. Refused: fps not above 0 or not finite ("rate 0 is not above 0
+// frames a second"), a result past kMaxFrames, a clip not of the layout.
 std::string resampleClip(const ClipLayout& layout, double fps, Clip& clip);
 
 }  // namespace skel

@@ -72,6 +72,13 @@ inline glm::dquat rowRotation(const skel::ClipLayout& layout, const float* row, 
     return glm::normalize(glm::dquat(glm::dmat3(skel::rotationDegrees(layout[j], degrees))));
 }
 
+// True when a joint has all three rotation channels (so that any rotation is
+// exact in its channels; with one or two, a rotation is projected).
+inline bool threeRotations(const skel::ChannelList& c) {
+    return c.has(skel::Channel::kXrotation) && c.has(skel::Channel::kYrotation) &&
+           c.has(skel::Channel::kZrotation);
+}
+
 // The angle between two rotations, in degrees.
 inline double angleBetween(const glm::dquat& a, const glm::dquat& b) {
     const double d = std::min(1.0, std::abs(glm::dot(a, b)));

@@ -19,12 +19,9 @@ using skel::ClipLayout;
 using skel::KeySet;
 using skeltest::angleBetween;
 using skeltest::rowRotation;
+using skeltest::threeRotations;
 
 namespace {
-
-bool threeRotations(const skel::ChannelList& c) {
-    return c.has(Channel::kXrotation) && c.has(Channel::kYrotation) && c.has(Channel::kZrotation);
-}
 
 // A pose's row in the layout BVH export gives the model (its one frame).
 std::vector<float> exportedRow(const SkeletalModel& model, skel::SkelData& data) {

@@ -17,6 +17,7 @@ using skel::ClipLayout;
 using skel::EditRange;
 using skeltest::angleBetween;
 using skeltest::rowRotation;
+using skeltest::threeRotations;
 
 namespace {
 
@@ -42,11 +43,6 @@ EditRange randomRange(std::mt19937& rng, int frameCount) {
     r.easeIn = static_cast<int>(rng() % 12);
     r.easeOut = static_cast<int>(rng() % 12);
     return r;
-}
-
-// True when joint j has all three rotation channels (any rotation is exact).
-bool threeRotations(const skel::ChannelList& c) {
-    return c.has(Channel::kXrotation) && c.has(Channel::kYrotation) && c.has(Channel::kZrotation);
 }
 
 bool sameRow(const skel::Clip& a, const skel::Clip& b, int f) {
