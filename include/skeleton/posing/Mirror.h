@@ -67,8 +67,9 @@ enum class MirrorMode { kLeftToRight, kRightToLeft, kFlip };
 // is the reflection of its partner's rotation, R' = M R_partner M with
 // M = I - 2 n n^T (rest frames are world-aligned in .skel and BVH), in the
 // joint's own channels and order, nearestRotationDegrees of its current
-// values, each angle then wrapped into (-180, 180] (wrapDegrees). kFlip swaps both sides and mirrors on-plane joints; kLeftToRight
-// copies the left side onto the right (left and on-plane joints keep theirs);
+// values, each angle then wrapped into (-180, 180] (wrapDegrees). kFlip
+// swaps both sides and mirrors on-plane joints; kLeftToRight copies the left
+// side onto the right (left and on-plane joints keep theirs);
 // kRightToLeft the reverse. Unpaired joints keep theirs. Position channels
 // are not part of a pose, so the flipped figure is the original reflected
 // across the plane through the root's current position. Returns false (diag
