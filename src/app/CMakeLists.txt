@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(skeleton_app_logic STATIC ViewControls.cpp PosePrompt.cpp StdinReader.cpp Picking.cpp
-                                      JointDrag.cpp PoseHistory.cpp Session.cpp Player.cpp Layout.cpp
+                                      JointDrag.cpp PoseHistory.cpp Session.cpp SessionMotion.cpp Player.cpp Layout.cpp
                                       Framing.cpp Input.cpp FrameSchedule.cpp)
 target_include_directories(skeleton_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_app_logic PUBLIC skeleton_render_math Threads::Threads)
@@ -16,7 +16,7 @@ skeleton_warnings(skeleton_app_logic)
 # The window: the App, its GLFW edge and the Dear ImGui panel (Debian's libimgui.a,
 # with its GLFW and OpenGL3 backends).
 add_executable(skeleton main.cpp App.cpp AppView.cpp AppInput.cpp GlfwWindow.cpp Startup.cpp
-                        Terminal.cpp Screenshot.cpp Panel.cpp)
+                        Terminal.cpp Screenshot.cpp Panel.cpp MotionPanel.cpp)
 target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image glfw
                                        PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})
 skeleton_warnings(skeleton)
