@@ -7,8 +7,8 @@ packages=(
     build-essential cmake pkg-config
     libglm-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
     libglfw3-dev libosmesa6-dev libstb-dev zlib1g-dev libimgui-dev python3-glad
-    # FFmpeg's libraries, for render's .mp4 and .mkv (src/video)
-    libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
+    # FFmpeg's libraries, for render's .mp4 and .mkv and their sound (src/video)
+    libavformat-dev libavcodec-dev libswscale-dev libavutil-dev libswresample-dev
     # assimp: the peer of bench/bench_bvh.cpp's BVH load
     libassimp-dev
     xvfb xdotool imagemagick clang-format clang libclang-rt-14-dev

@@ -193,6 +193,12 @@ void declareRender(CLI::App& command, Args& args) {
                        "clip)");
     command.add_option("--quality", args.video.quality,
                        "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
+    command.add_option("--audio", args.video.audio,
+                       "Video: a sound file (WAV, or anything FFmpeg reads), as AAC, cut or "
+                       "padded with silence to the motion's length");
+    command.add_option("--audio-offset", args.video.audioOffset,
+                       "Video: the video time in seconds at which the sound starts; negative "
+                       "skips its beginning (default 0)");
 }
 
 // The renderer, ready, with the size checked against what it can draw.
@@ -376,6 +382,8 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
     encoding.height = settings.height;
     encoding.rate = plan.rate;
     encoding.crf = options.crf;
+    encoding.audioPath = options.audio;
+    encoding.audioOffset = options.audioOffset;
     Diagnostic diag;
     if (!writer.open(output, encoding, diag)) {
         std::cerr << diag.str() << '\n';
@@ -418,8 +426,10 @@ std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& k
         }
         return "";
     }
-    if (!args.video.fps.empty() || !args.video.timeRange.empty() || !args.video.quality.empty()) {
-        return "--fps, --time-range and --quality are for a video: give -o OUT.mp4 or OUT.mkv";
+    if (!args.video.fps.empty() || !args.video.timeRange.empty() || !args.video.quality.empty() ||
+        !args.video.audio.empty() || !args.video.audioOffset.empty()) {
+        return "--fps, --time-range, --quality, --audio and --audio-offset are for a video: give "
+               "-o OUT.mp4 or OUT.mkv";
     }
     if (sequence && isStandardOutput(args.output)) {
         return "--frames writes one PNG a frame: --output must be a folder";

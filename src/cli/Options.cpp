@@ -162,6 +162,15 @@ std::string parseVideo(const VideoText& text, VideoOptions& out) {
                    std::to_string(video::kMaxCrf) + " (worst)";
         }
     }
+    if (!text.audioOffset.empty()) {
+        const auto max = static_cast<float>(kMaxAudioOffset);
+        if (const Parsed p = parseNumbers(text.audioOffset, 1, -max, max, v); p != Parsed::Good) {
+            return message("--audio-offset", text.audioOffset, p,
+                           "seconds, from -" + shortText(max) + " to " + shortText(max));
+        }
+        out.audioOffset = v[0];
+    }
+    out.audio = text.audio;
     return "";
 }
 

@@ -61,12 +61,14 @@ struct Moment {
     render::UpAxis up = render::UpAxis::kY;
 };
 
-// render's video options as typed (--fps, --time-range, --quality), and
-// checked. They apply to a .mp4 or .mkv output only.
+// render's video options as typed (--fps, --time-range, --quality, --audio,
+// --audio-offset), and checked. They apply to a .mp4 or .mkv output only.
 struct VideoText {
     std::string fps;
     std::string timeRange;
     std::string quality;
+    std::string audio;
+    std::string audioOffset;
 };
 
 struct VideoOptions {
@@ -75,11 +77,15 @@ struct VideoOptions {
     double start = 0.0;  // hasRange: seconds from the first frame
     double end = 0.0;    // hasRange: included when a frame falls on it
     int crf = video::kDefaultCrf;
+    std::string audio;         // A sound file, or "" for none.
+    double audioOffset = 0.0;  // The video time of the sound's start, in seconds.
 };
 
 // The default --fps is the clip's rate, capped here (a 120 fps capture makes
 // a 60 fps video of the same length).
 inline constexpr double kMaxDefaultFps = 60.0;
+// --audio-offset: a day either way, in seconds.
+inline constexpr double kMaxAudioOffset = 86400.0;
 // --fps: from 1 to this.
 inline constexpr double kMaxFps = 240.0;
 

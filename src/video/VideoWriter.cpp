@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include "skeleton/formats/Files.h"
+#include "video/AudioTrack.h"
+#include "video/AvError.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -26,14 +28,6 @@ namespace {
 
 constexpr const char* kEncoderName = "libx264";
 constexpr int kIoBufferBytes = 1 << 16;
-
-std::string avErrorText(int err) {
-    char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-    if (av_strerror(err, buf, sizeof buf) != 0) {
-        return "libav error " + std::to_string(err);
-    }
-    return buf;
-}
 
 // Within 0.01% of `target`.
 bool closeTo(double fps, double target) {
@@ -72,6 +66,7 @@ struct VideoWriter::Impl {
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
     SwsContext* scaler = nullptr;
+    std::unique_ptr<AudioTrack> audio;  // With Settings::audioPath; its stream is `format`'s.
     std::int64_t next = 0;  // The next frame's number, its pts in the codec's time base.
     bool ioFailed = false;  // A write to the file failed: ioError says why.
     Diagnostic ioError;
@@ -87,6 +82,7 @@ struct VideoWriter::Impl {
             av_freep(&io->buffer);  // libav may have replaced the one given.
             avio_context_free(&io);
         }
+        audio.reset();
         stream = nullptr;
         avcodec_free_context(&codec);
         avformat_free_context(format);
@@ -102,6 +98,27 @@ struct VideoWriter::Impl {
             return false;
         }
         return fail(&diag, path, 0, what + ": " + avErrorText(err));
+    }
+
+    // The video's length so far: `next` frames.
+    double seconds() const {
+        return static_cast<double>(next) * settings.rate.den / settings.rate.num;
+    }
+
+    // The audio track failed: its message, or the write under it.
+    bool audioFailed(Diagnostic& diag) {
+        if (ioFailed) {
+            diag = ioError;
+        }
+        return false;
+    }
+
+    bool openAudio(Diagnostic& diag) {
+        if (settings.audioPath.empty()) {
+            return true;
+        }
+        audio = std::make_unique<AudioTrack>();
+        return audio->open(settings.audioPath, settings.audioOffset, format, path, diag);
     }
 
     static int writeBytes(void* opaque, std::uint8_t* bytes, int size) {
@@ -292,7 +309,8 @@ bool VideoWriter::open(const std::string& path, const Settings& settings, Diagno
         err = AVERROR(ENOMEM);
     }
     const bool ok = (err >= 0 || w.failed(diag, "cannot set up the muxer", err)) &&
-                    w.openEncoder(diag) && w.openMuxer(diag) && w.openFrame(diag);
+                    w.openEncoder(diag) && w.openAudio(diag) && w.openMuxer(diag) &&
+                    w.openFrame(diag);
     if (!ok) {
         w.release();
     }
@@ -315,7 +333,8 @@ bool VideoWriter::write(const std::uint8_t* rgba, Diagnostic& diag) {
         return w.failed(diag, "cannot convert the frame to YUV", AVERROR(EINVAL));
     }
     w.frame->pts = w.next++;
-    return w.send(w.frame, diag);
+    return w.send(w.frame, diag) &&
+           (!w.audio || w.audio->encodeUntil(w.seconds(), diag) || w.audioFailed(diag));
 }
 
 bool VideoWriter::finish(Diagnostic& diag) {
@@ -323,7 +342,8 @@ bool VideoWriter::finish(Diagnostic& diag) {
     if (!w.frame) {
         return fail(&diag, w.path, 0, "cannot encode the video: it is not open");
     }
-    bool ok = w.send(nullptr, diag);
+    bool ok = w.send(nullptr, diag) &&
+              (!w.audio || w.audio->finish(w.seconds(), diag) || w.audioFailed(diag));
     if (ok) {
         const int err = av_write_trailer(w.format);
         ok = err >= 0 || w.failed(diag, "cannot finish the video", err);

@@ -1,6 +1,7 @@
 // VideoWriter: RGBA frames of one size to an H.264 video, .mp4 or .mkv, with
-// FFmpeg's libraries (libavformat, libavcodec, libswscale). It knows nothing
-// of GL or of what the frames show.
+// FFmpeg's libraries (libavformat, libavcodec, libswscale), with an optional
+// AAC sound track (AudioTrack.h). It knows nothing of GL or of what the
+// frames show.
 //
 // The file is written by skel::OutputFile's rules (Files.h): into a
 // temporary file beside the target, renamed over it only when finish()
@@ -47,6 +48,11 @@ struct Settings {
     int height = 0;
     Rate rate;
     int crf = kDefaultCrf;
+    // A sound track (AudioTrack.h): any file libavformat reads, as AAC, its
+    // sample 0 at video time audioOffset seconds, cut or padded with silence
+    // to the video's length. "" for none.
+    std::string audioPath;
+    double audioOffset = 0.0;
 };
 
 // True when the installed libavcodec has the H.264 encoder this writer uses.

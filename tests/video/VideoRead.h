@@ -3,7 +3,9 @@
 // decoded and counted, and the frames asked for as RGBA images.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,6 +15,8 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/channel_layout.h>
+#include <libswresample/swresample.h>
 #include <libswscale/swscale.h>
 }
 
@@ -105,6 +109,94 @@ inline VideoInfo readVideo(const std::string& path, const std::set<int>& keep = 
     avcodec_free_context(&codec);
     avformat_close_input(&format);
     return info;
+}
+
+struct AudioInfo {
+    std::string error;  // "" when the audio stream decoded to the end.
+    std::string codec;  // "aac"
+    int sampleRate = 0;
+    int channels = 0;
+    double duration = 0.0;       // The stream's, in seconds (-1: not stated).
+    std::vector<float> samples;  // Decoded, mixed down to one channel by libswresample.
+};
+
+// The audio stream of `path`, decoded (the encoder's priming dropped, as
+// players drop it).
+inline AudioInfo readAudio(const std::string& path) {
+    AudioInfo info;
+    AVFormatContext* format = nullptr;
+    if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) {
+        info.error = "cannot open " + path;
+        return info;
+    }
+    const AVCodec* decoder = nullptr;
+    const int index = avformat_find_stream_info(format, nullptr) < 0
+                          ? -1
+                          : av_find_best_stream(format, AVMEDIA_TYPE_AUDIO, -1, -1, &decoder, 0);
+    AVCodecContext* codec = nullptr;
+    SwrContext* swr = nullptr;
+    if (index < 0 || !decoder) {
+        info.error = "no audio stream in " + path;
+    } else {
+        const AVStream* stream = format->streams[index];
+        info.codec = avcodec_get_name(stream->codecpar->codec_id);
+        info.sampleRate = stream->codecpar->sample_rate;
+        info.channels = stream->codecpar->ch_layout.nb_channels;
+        info.duration = stream->duration == AV_NOPTS_VALUE
+                            ? -1.0
+                            : static_cast<double>(stream->duration) * av_q2d(stream->time_base);
+        codec = avcodec_alloc_context3(decoder);
+        avcodec_parameters_to_context(codec, stream->codecpar);
+        AVChannelLayout mono = AV_CHANNEL_LAYOUT_MONO;
+        if (avcodec_open2(codec, decoder, nullptr) < 0 ||
+            swr_alloc_set_opts2(&swr, &mono, AV_SAMPLE_FMT_FLT, info.sampleRate, &codec->ch_layout,
+                                codec->sample_fmt, codec->sample_rate, 0, nullptr) < 0 ||
+            swr_init(swr) < 0) {
+            info.error = "cannot open the audio decoder";
+        }
+    }
+    AVPacket* packet = av_packet_alloc();
+    AVFrame* frame = av_frame_alloc();
+    const auto drain = [&] {
+        while (avcodec_receive_frame(codec, frame) == 0) {
+            const std::size_t at = info.samples.size();
+            info.samples.resize(at + static_cast<std::size_t>(frame->nb_samples));
+            auto* out = reinterpret_cast<std::uint8_t*>(info.samples.data() + at);
+            const int n = swr_convert(swr, &out, frame->nb_samples,
+                                      const_cast<const std::uint8_t**>(frame->extended_data),
+                                      frame->nb_samples);
+            info.samples.resize(at + static_cast<std::size_t>(std::max(n, 0)));
+        }
+    };
+    while (info.error.empty() && av_read_frame(format, packet) >= 0) {
+        if (packet->stream_index == index && avcodec_send_packet(codec, packet) < 0) {
+            info.error = "cannot decode an audio packet";
+        }
+        av_packet_unref(packet);
+        drain();
+    }
+    if (info.error.empty()) {
+        avcodec_send_packet(codec, nullptr);
+        drain();
+    }
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    swr_free(&swr);
+    avcodec_free_context(&codec);
+    avformat_close_input(&format);
+    return info;
+}
+
+// The root mean square of samples [from, to) seconds of `audio`.
+inline double rms(const AudioInfo& audio, double from, double to) {
+    const auto first = static_cast<std::size_t>(std::max(0.0, from * audio.sampleRate));
+    const auto last = std::min(audio.samples.size(),
+                               static_cast<std::size_t>(std::max(0.0, to * audio.sampleRate)));
+    double sum = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+        sum += double(audio.samples[i]) * audio.samples[i];
+    }
+    return last > first ? std::sqrt(sum / static_cast<double>(last - first)) : 0.0;
 }
 
 // Peak signal-to-noise ratio of the RGB channels, in dB (infinity when equal).
