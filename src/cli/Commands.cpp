@@ -193,6 +193,7 @@ void declareRender(CLI::App& command, Args& args) {
                        "clip)");
     command.add_option("--quality", args.video.quality,
                        "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
+    declareEach(command, args.each);
     command.add_option("--audio", args.video.audio,
                        "Video: a sound file (WAV, or anything FFmpeg reads), as AAC, cut or "
                        "padded with silence to the motion's length");
@@ -444,6 +445,9 @@ std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& k
 }
 
 int runRender(const Args& args) {
+    if (!args.each.files.empty() || !args.each.video.empty()) {
+        return runEach(args, runRender);  // Which runs this again for each file.
+    }
     Moment moment;
     RenderSettings settings;
     VideoOptions videoOptions;

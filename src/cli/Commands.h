@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/EachRender.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
 #include "cli/StatsCommand.h"
@@ -24,6 +25,7 @@ struct Args {
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
+    EachText each;              // render --each, --video
 };
 
 struct Command {
