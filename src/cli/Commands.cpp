@@ -194,6 +194,8 @@ void declareRender(CLI::App& command, Args& args) {
     command.add_option("--quality", args.video.quality,
                        "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
     declareEach(command, args.each);
+    command.add_option("--format", args.video.format,
+                       "With -o -: png (the default), or a video stream, mp4 (fragmented) or mkv");
     command.add_option("--audio", args.video.audio,
                        "Video: a sound file (WAV, or anything FFmpeg reads), as AAC, cut or "
                        "padded with silence to the motion's length");
@@ -377,8 +379,8 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
     const InterruptGuard interrupt;  // From here a signal removes the temporary file.
     video::VideoWriter writer;
     video::Settings encoding;
-    encoding.container =
-        extensionOf(output) == "mkv" ? video::Container::kMkv : video::Container::kMp4;
+    encoding.container = outputFormat(output, options.format) == "mkv" ? video::Container::kMkv
+                                                                       : video::Container::kMp4;
     encoding.width = settings.width;
     encoding.height = settings.height;
     encoding.rate = plan.rate;
@@ -402,6 +404,9 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
         }
         return kExitInput;
     }
+    if (isStandardOutput(output)) {
+        return 0;  // The stream is standard output.
+    }
     std::cout << output << ": " << counted(static_cast<std::size_t>(plan.frames), "frame") << " at "
               << g(plan.rate.fps()) << " fps, "
               << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
@@ -413,7 +418,10 @@ enum class RenderOutput { kPng, kFolder, kVideo };
 // What render writes, by --output's extension and --frames: "" or the usage
 // message.
 std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& kind) {
-    const std::string ext = extensionOf(args.output);
+    if (const std::string why = checkFormat(args.output, args.video.format); !why.empty()) {
+        return why;
+    }
+    const std::string ext = outputFormat(args.output, args.video.format);
     const bool sequence = moment.kind == Moment::Kind::kSequence;
     if (ext == "mp4" || ext == "mkv") {
         kind = RenderOutput::kVideo;
@@ -469,9 +477,10 @@ int runRender(const Args& args) {
               std::to_string(settings.width + settings.width % 2) + "x" +
               std::to_string(settings.height + settings.height % 2) + ")";
     }
-    if (why.empty() && kind == RenderOutput::kPng && isStandardOutput(args.output) &&
+    if (why.empty() && kind != RenderOutput::kFolder && isStandardOutput(args.output) &&
         ::isatty(STDOUT_FILENO)) {
-        why = "will not write a PNG to a terminal: redirect standard output";
+        why = std::string("will not write a ") + (kind == RenderOutput::kPng ? "PNG" : "video") +
+              " to a terminal: redirect standard output";
     }
     if (!why.empty()) {
         return usageError(why, "render");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "headless/OffscreenRender.h"
+#include "skeleton/formats/Files.h"
 
 namespace skel::cli {
 
@@ -171,6 +172,24 @@ std::string parseVideo(const VideoText& text, VideoOptions& out) {
         out.audioOffset = v[0];
     }
     out.audio = text.audio;
+    out.format = text.format;
+    return "";
+}
+
+std::string outputFormat(const std::string& output, const std::string& format) {
+    return isStandardOutput(output) && !format.empty() ? format : extensionOf(output);
+}
+
+std::string checkFormat(const std::string& output, const std::string& format) {
+    if (format.empty()) {
+        return "";
+    }
+    if (!isStandardOutput(output)) {
+        return "--format is for -o - (standard output): a file's format is its extension";
+    }
+    if (format != "png" && format != "mp4" && format != "mkv") {
+        return "--format '" + format + "' is not one render writes: expected png, mp4 or mkv";
+    }
     return "";
 }
 

@@ -69,6 +69,7 @@ struct VideoText {
     std::string quality;
     std::string audio;
     std::string audioOffset;
+    std::string format;  // --format, for -o -
 };
 
 struct VideoOptions {
@@ -79,6 +80,7 @@ struct VideoOptions {
     int crf = video::kDefaultCrf;
     std::string audio;         // A sound file, or "" for none.
     double audioOffset = 0.0;  // The video time of the sound's start, in seconds.
+    std::string format;        // --format as typed ("" for none).
 };
 
 // The default --fps is the clip's rate, capped here (a 120 fps capture makes
@@ -95,6 +97,15 @@ std::string parseVideo(const VideoText& text, VideoOptions& out);
 // The extension of the last component of `path`, lower case and without
 // its dot ("mp4" for "out/Walk.MP4"); "" when it has none.
 std::string extensionOf(const std::string& path);
+
+// What render writes to `output`: `format` (--format: png, mp4 or mkv) for
+// standard output when given, else the output's extension (""; for
+// standard output a PNG).
+std::string outputFormat(const std::string& output, const std::string& format);
+
+// The usage message of a --format (only for standard output, and only png,
+// mp4 or mkv), or "".
+std::string checkFormat(const std::string& output, const std::string& format);
 
 // Checks the moment's options as text. "" when good, else the usage message.
 std::string parseMoment(const MomentText& text, Moment& out);

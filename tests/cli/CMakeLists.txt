@@ -23,6 +23,7 @@ target_compile_definitions(test_cli_stats PRIVATE SKELETON_CLI="$<TARGET_FILE:sk
 add_dependencies(test_cli_stats skeleton-cli)
 skeleton_test(test_cli_logic JsonNumberTest.cpp UsageTest.cpp
               LIBS skeleton_cli_logic nlohmann_json::nlohmann_json)
-skeleton_test(test_cli_video CliVideoTest.cpp CliAudioTest.cpp CliEachTest.cpp LIBS skeleton_image PkgConfig::LIBAV)
+skeleton_test(test_cli_video CliVideoTest.cpp CliAudioTest.cpp CliEachTest.cpp
+              CliVideoOutputTest.cpp LIBS skeleton_image PkgConfig::LIBAV)
 target_compile_definitions(test_cli_video PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_video skeleton-cli)
