@@ -42,6 +42,9 @@ std::unique_ptr<App> App::create(Session session, const AppSettings& settings,
 }
 
 double App::sleepSeconds(double now) const {
+    if (m_recorder.progress().active) {
+        return 0.0;  // A frame each pass until it ends.
+    }
     return m_frames.sleepSeconds(now, m_session.player().playing());
 }
 
@@ -55,7 +58,7 @@ void App::update(double now) {
 }
 
 bool App::frameDue() const {
-    return m_frames.due(m_session.player().playing());
+    return m_recorder.progress().active || m_frames.due(m_session.player().playing());
 }
 
 void App::resize(glm::vec2 window, glm::ivec2 framebuffer) {
@@ -96,6 +99,7 @@ void App::buildUi() {
         frameFigure();
     }
     m_quit = m_quit || overlay.quit;
+    updateRecording(actions.record);
     // A button's effect shows in the widgets above it only in the next pass.
     m_frames.passBuilt(m_session.version() != m_versionAtPass ||
                        m_session.loads() != m_loadsAtPass || actions.refit || actions.frame);
@@ -112,7 +116,9 @@ bool App::render() {
     const bool screenshot = m_wantScreenshot && hasView;
     m_wantScreenshot = false;
     if (hasView) {
+        recordFrame(true);
         drawView(view, screenshot && !m_options.labelsInScreenshots);
+        recordFrame(false);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, m_framebuffer.x, m_framebuffer.y);

@@ -32,6 +32,7 @@
 #include "app/Panel.h"
 #include "app/Picking.h"
 #include "app/PosePrompt.h"
+#include "app/Recorder.h"
 #include "app/Session.h"
 #include "app/StdinReader.h"
 #include "app/ViewControls.h"
@@ -131,6 +132,11 @@ class App {
     render::LineList guideLines() const;
     void drawView(const PixelRect& view, bool screenshot);
 
+    // Record (AppRecord.cpp).
+    void toggleRecording();
+    void updateRecording(const RecordRequest& request);
+    void recordFrame(bool before);
+
     // Input's effects (AppInput.cpp).
     void perform(const Command& c);
     bool performPose(const Command& c);
@@ -159,6 +165,7 @@ class App {
     std::string m_screenshotDir;
     int m_screenshots = 0;
     bool m_wantScreenshot = false;
+    Recorder m_recorder;
 
     IkDrag m_ik;
     int m_hovered = -1;

@@ -214,6 +214,9 @@ void App::performWindow(const Command& c) {
         case Action::kScreenshot:
             m_wantScreenshot = true;
             break;
+        case Action::kToggleRecord:
+            toggleRecording();
+            break;
         case Action::kResetView:
             reframe(FitTo::kOnLoad);
             break;

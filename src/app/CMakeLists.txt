@@ -16,8 +16,10 @@ skeleton_warnings(skeleton_app_logic)
 # The window: the App, its GLFW edge and the Dear ImGui panel (Debian's libimgui.a,
 # with its GLFW and OpenGL3 backends).
 add_executable(skeleton main.cpp App.cpp AppView.cpp AppInput.cpp GlfwWindow.cpp Startup.cpp
-                        Terminal.cpp Screenshot.cpp Panel.cpp)
-target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image glfw
+                        Terminal.cpp Screenshot.cpp Panel.cpp AppRecord.cpp Recorder.cpp
+                        RecordPanel.cpp)
+target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image
+                                       skeleton_video glfw
                                        PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})
 skeleton_warnings(skeleton)
 install(TARGETS skeleton RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -67,6 +67,8 @@ Key keyOf(int key) {
             return Key::kR;
         case GLFW_KEY_S:
             return Key::kS;
+        case GLFW_KEY_V:
+            return Key::kV;
         case GLFW_KEY_Y:
             return Key::kY;
         case GLFW_KEY_Z:

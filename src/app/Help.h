@@ -24,6 +24,7 @@ inline constexpr const char* kControlsHelp =
     "         name) and angles X Y Z in degrees (R = Rz*Ry*Rx for .skel)\n"
     "  p      print the current pose to stdout in .pose format\n"
     "  s      save a screenshot PNG of the view (the path is printed)\n"
+    "  v      record an MP4 of the view playing the clip, first to last frame (v again cancels)\n"
     "  0      reset the pose (every joint to rest; a clip: this frame)\n"
     "  m      mirror the pose left -> right; Shift+M right -> left; Ctrl+M swap sides\n"
     "  Ctrl+Z undo a pose change; Ctrl+Shift+Z or Ctrl+Y redo\n"

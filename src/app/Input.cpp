@@ -63,6 +63,8 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
             return act(context.promptWaiting ? Action::kPrintPoseBesidePrompt : Action::kPrintPose);
         case Key::kS:
             return act(Action::kScreenshot);
+        case Key::kV:
+            return act(Action::kToggleRecord);
         case Key::kR:
             return act(Action::kResetView);
         case Key::kG:

@@ -51,6 +51,7 @@ enum class Key {
     kP,
     kR,
     kS,
+    kV,
     kY,
     kZ,
 };
@@ -75,6 +76,7 @@ enum class Action {
     kCloseHelp,
     kTogglePanel,
     kScreenshot,
+    kToggleRecord,  // 'v': start a video of the clip, or cancel the one recording.
     kResetView,
     kFrame,
     kToggleGround,

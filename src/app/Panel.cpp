@@ -480,6 +480,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     if (session.player().hasClip() &&
         ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
         motionSection(session, options);
+        actions.record = recordControls(m_record);
     }
     if (ImGui::CollapsingHeader("Pose", ImGuiTreeNodeFlags_DefaultOpen)) {
         poseSection(session, options);

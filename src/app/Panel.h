@@ -8,6 +8,7 @@
 
 #include "app/Layout.h"
 #include "app/Picking.h"
+#include "app/RecordPanel.h"
 #include "app/Session.h"
 
 namespace skel::app {
@@ -32,9 +33,10 @@ struct ViewOptions {
 
 // What the panel asks the window to do this frame.
 struct PanelActions {
-    bool frame = false;  // Frame the figure, as 'f' does.
-    bool refit = false;  // The up axis changed: frame anew.
-    bool quit = false;   // Confirmed in the quit dialog.
+    bool frame = false;    // Frame the figure, as 'f' does.
+    bool refit = false;    // The up axis changed: frame anew.
+    bool quit = false;     // Confirmed in the quit dialog.
+    RecordRequest record;  // The Record control (RecordPanel.h).
 };
 
 class Panel {
@@ -47,6 +49,9 @@ class Panel {
     // sliders' values ("state: joint J angles X Y Z") whenever they change. Off unless
     // SKELETON_TRACE_UI is set.
     explicit Panel(bool traceLayout) : m_trace(traceLayout) {}
+
+    // What the Record control shows from now on.
+    void setRecording(const RecordProgress& progress) { m_record = progress; }
 
     // Builds the panel in `area` inside the current ImGui frame. `waiting`
     // is what the terminal prompt waits for ("" when it does not).
@@ -76,6 +81,7 @@ class Panel {
     void trace(const char* name);
 
     bool m_trace;
+    RecordProgress m_record;
     std::map<std::string, std::string> m_traced;
     int m_tracedFrame = -1;
     int m_tracedJoint = -1;  // And the sliders' joint and angles.

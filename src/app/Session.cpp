@@ -101,6 +101,15 @@ void Session::showFrame() {
     ++m_version;
 }
 
+void Session::showTime(double seconds) {
+    if (!m_player.hasClip() || seconds == m_shownTime) {
+        return;
+    }
+    m_model.setTime(seconds);
+    m_shownTime = seconds;
+    ++m_version;
+}
+
 void Session::tick(double wallSeconds) {
     m_player.advance(wallSeconds);
     showFrame();

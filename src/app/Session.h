@@ -54,6 +54,9 @@ class Session {
     // Moves playback on by `wallSeconds` of the wall clock and shows it.
     void tick(double wallSeconds);
     void showFrame();
+    // Shows the clip at `seconds` (interpolated), the player left where it
+    // is: a recording's frames. The next showFrame() shows the player's again.
+    void showTime(double seconds);
     // The clip frame that edits change: the player's; -1 without a clip.
     int editFrame() const { return m_player.hasClip() ? m_player.frame() : -1; }
 

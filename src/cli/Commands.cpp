@@ -8,13 +8,13 @@
 #include <cstring>
 #include <iostream>
 
-#include "cli/FrameWriter.h"
 #include "cli/Interrupt.h"
 #include "cli/JsonDump.h"
 #include "cli/Progress.h"
 #include "cli/Usage.h"
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
+#include "image/FrameWriter.h"
 #include "image/Image.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"

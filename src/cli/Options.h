@@ -85,7 +85,7 @@ struct VideoOptions {
 
 // The default --fps is the clip's rate, capped here (a 120 fps capture makes
 // a 60 fps video of the same length).
-inline constexpr double kMaxDefaultFps = 60.0;
+inline constexpr double kMaxDefaultFps = video::kMaxDefaultFps;
 // --audio-offset: a day either way, in seconds.
 inline constexpr double kMaxAudioOffset = 86400.0;
 // --fps: from 1 to this.

@@ -60,9 +60,7 @@ std::string planVideo(const Clip& clip, const Moment& moment, const VideoOptions
         start = std::min(start, end);
     }
     plan.start = start;
-    // Every frame time start + k / rate up to the end; a frame within 1/10000
-    // of a frame of the end is in (the options are read as floats).
-    plan.frames = static_cast<std::int64_t>(std::floor((end - start) * plan.rate.fps() + 1e-4)) + 1;
+    plan.frames = video::framesBetween(start, end, plan.rate);
     return "";
 }
 

@@ -49,6 +49,10 @@ Rate rateFor(double fps) {
     return q.num > 0 && q.den > 0 ? Rate{q.num, q.den} : Rate{};
 }
 
+std::int64_t framesBetween(double start, double end, Rate rate) {
+    return static_cast<std::int64_t>(std::floor((end - start) * rate.fps() + 1e-4)) + 1;
+}
+
 bool haveH264Encoder() {
     return avcodec_find_encoder_by_name(kEncoderName) != nullptr;
 }

@@ -37,6 +37,15 @@ struct Rate {
 // else the nearest fraction with both terms at most 1000000.
 Rate rateFor(double fps);
 
+// A clip's video rate by default: its own, capped here (a 120 fps capture
+// makes a 60 fps video of the same length). The CLI's and the window's.
+inline constexpr double kMaxDefaultFps = 60.0;
+
+// How many frames start + k / rate (k = 0, 1, ...) there are up to `end`
+// (end >= start): a frame within 1/10000 of a frame of the end is in, as
+// options read as floats may miss it by that much.
+std::int64_t framesBetween(double start, double end, Rate rate);
+
 inline constexpr int kDefaultCrf = 20;  // Visually near lossless for these flat pictures.
 inline constexpr int kMinCrf = 0;       // Lossless.
 inline constexpr int kMaxCrf = 51;      // x264's worst.

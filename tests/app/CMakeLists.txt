@@ -9,7 +9,8 @@ find_program(XVFB_EXECUTABLE Xvfb REQUIRED)
 find_program(XDOTOOL_EXECUTABLE xdotool REQUIRED)
 find_program(IMPORT_EXECUTABLE import REQUIRED)
 add_executable(test_viewer_e2e ViewerE2ETest.cpp)
-target_link_libraries(test_viewer_e2e PRIVATE skeleton_headless skeleton_app_logic GTest::gtest_main)
+target_link_libraries(test_viewer_e2e PRIVATE skeleton_headless skeleton_app_logic PkgConfig::LIBAV
+                                              GTest::gtest_main)
 target_include_directories(test_viewer_e2e PRIVATE ${SKELETON_TESTS_DIR})
 target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -2,6 +2,7 @@
 // (a private Xvfb), driven by xdotool like a person, its pictures compared
 // with the headless goldens of the same model and view.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "app/Picking.h"
 #include "headless/OffscreenRender.h"
 #include "skeleton/posing/Mirror.h"
+#include "video/VideoRead.h"
 
 using namespace std::chrono_literals;
 using skeltest::Viewer;
@@ -781,4 +783,88 @@ TEST_F(ViewerE2E, MirrorFromThePanelFlipsThePoseAndUndoes) {
     key("ctrl+z");
     viewer->drain(200);
     expectMatches(wave, screenshot(), "undo");
+}
+
+// --- Record ----------------------------------------------------------------
+
+namespace {
+
+// Every `step`th of the first `frames` frames of `file`, as a BVH file of
+// their own at 1 / step of its rate.
+std::string everyNth(const std::string& file, int frames, int step, const std::string& name) {
+    std::istringstream in(skeltest::readAll(file));
+    std::string out;
+    int seen = -1;  // -1: still in the hierarchy.
+    for (std::string line; std::getline(in, line) && seen < frames;) {
+        if (line.rfind("Frames:", 0) == 0) {
+            line = "Frames: " + std::to_string((frames + step - 1) / step);
+        } else if (line.rfind("Frame Time:", 0) == 0) {
+            char text[64];
+            std::snprintf(text, sizeof text, "Frame Time: %.9g", step * std::stod(line.substr(11)));
+            line = text;
+            seen = 0;
+        } else if (seen >= 0 && seen++ % step != 0) {
+            continue;
+        }
+        out += line + "\n";
+    }
+    return skeltest::writeTmp(name, out);
+}
+
+}  // namespace
+
+// 'v' records what the view shows while the clip plays from its first to its
+// last frame, at motion time: the video is skeleton-cli render's of the same
+// view. 'v' again cancels a recording and leaves nothing.
+TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
+    // Four seconds of the walk at 15 fps (60 frames), far enough for the
+    // camera to follow the figure, as the CLI frames each frame.
+    const std::string clip = everyNth(kCmu, 480, 8, "walk-15fps.bvh");
+    const std::string dir = skeltest::tmpPath("videos");
+    std::filesystem::remove_all(dir);  // An earlier run's.
+    std::filesystem::create_directories(dir);
+    start({clip, "--screenshot-dir", dir});
+    key("g");  // The ground grid off: the CLI draws none.
+    viewer->drain(200);
+    std::size_t mark = viewer->output().size();
+    key("v");
+    ASSERT_NE(viewer->waitFor("recording: ", mark), std::string::npos) << viewer->output();
+    const std::size_t at = viewer->waitFor("video: ", mark, 60s);
+    ASSERT_NE(at, std::string::npos) << viewer->output().substr(mark);
+    const std::string said = viewer->output().substr(at, viewer->waitFor("\n", at) - 1 - at);
+    const std::string path = said.substr(0, said.rfind(": "));
+
+    const std::string cli = skeltest::tmpPath("cli.mp4");
+    const std::string command =
+        std::string(SKELETON_CLI) + " render '" + clip + "' -o '" + cli + "' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const skeltest::VideoInfo recorded = skeltest::readVideo(path, {0, 30, 59});
+    const skeltest::VideoInfo expected = skeltest::readVideo(cli, {0, 30, 59});
+    ASSERT_EQ(recorded.error, "");
+    EXPECT_EQ(recorded.frames, expected.frames);
+    EXPECT_EQ(said.substr(path.size()),
+              ": " + std::to_string(expected.frames) + " frames at 15 fps");
+    EXPECT_EQ(recorded.width, 800);
+    EXPECT_EQ(recorded.height, 600);
+    EXPECT_NEAR(recorded.fps, 15.0, 1e-6);
+    ASSERT_EQ(recorded.kept.size(), expected.kept.size());
+    for (std::size_t i = 0; i < recorded.kept.size(); ++i) {
+        EXPECT_GE(skeltest::psnr(recorded.kept[i], expected.kept[i]), 35.0) << "frame "
+                                                                            << (i == 0   ? 0
+                                                                                : i == 1 ? 30
+                                                                                         : 59);
+    }
+
+    // Started and cancelled: nothing but the first video in the folder.
+    mark = viewer->output().size();
+    key("v");
+    ASSERT_NE(viewer->waitFor("recording: ", mark), std::string::npos);
+    key("v");
+    ASSERT_NE(viewer->waitFor("recording cancelled", mark), std::string::npos)
+        << viewer->output().substr(mark);
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        files.push_back(entry.path().string());
+    }
+    EXPECT_EQ(files, std::vector<std::string>{path});
 }

@@ -1,8 +1,8 @@
-#include "cli/FrameWriter.h"
+#include "image/FrameWriter.h"
 
 #include <utility>
 
-namespace skel::cli {
+namespace skel {
 
 FrameWriter::FrameWriter() : FrameWriter(writePng) {}
 
@@ -60,4 +60,4 @@ void FrameWriter::run() {
     }
 }
 
-}  // namespace skel::cli
+}  // namespace skel

@@ -14,7 +14,7 @@
 #include "image/Image.h"
 #include "skeleton/formats/Diagnostic.h"
 
-namespace skel::cli {
+namespace skel {
 
 class FrameWriter {
   public:
@@ -55,4 +55,4 @@ class FrameWriter {
     std::thread m_thread;
 };
 
-}  // namespace skel::cli
+}  // namespace skel
