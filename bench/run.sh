@@ -54,6 +54,16 @@ node bench/three_bvh.mjs "$three_dir" 5 "${bvh[@]}" >"$out/three.json"
 "$b/bench_bvh" --memory "$clip" >"$out/clip_memory.json"
 # Frame sequences against a process per frame.
 /usr/bin/python3 bench/sequence.py "$cli" "$cmu" "$tmp/frames" >"$out/sequence.json"
+# Videos against PNGs + ffmpeg, --each against one after another, and the
+# peak memory of the 20,000-frame clip's video. ffmpeg (the peer's encoder)
+# is for this script only, so it is installed here rather than by deps.sh.
+if ! command -v ffmpeg >/dev/null; then
+    echo "bench: installing ffmpeg with apt-get for the PNG + ffmpeg peer" >&2
+    sudo_=(); [ "$(id -u)" -ne 0 ] && sudo_=(sudo)
+    DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq --no-install-recommends ffmpeg >/dev/null
+fi
+mkdir -p "$tmp/video"
+/usr/bin/python3 bench/video.py "$cli" "$cmu" "$clip" "$tmp/video" >"$out/video.json"
 # The window's own frame, playing the CMU clip with the panel shown.
 bash bench/viewer_frame.sh build/bench/src/app/skeleton "$cmu" >"$out/viewer.json"
 

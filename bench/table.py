@@ -169,6 +169,21 @@ rows.append(("  the viewer's own frame, panel shown, playing it (median), vs tha
              f"{viewer['median_ms'] / p38['real_time']:.2f}", "<= 2",
              "met" if viewer["median_ms"] <= 2 * p38["real_time"] else "NOT met"))
 
+video = load("video.json")
+pipeline = video["png_render_seconds"] + video["ffmpeg_seconds"]
+rows.append((f"render -o OUT.mp4, CMU frames 0:2751:4 ({video['frames']}), 800x600, vs "
+             "render --frames to PNGs + ffmpeg -c:v libx264",
+             f"{video['mp4_fps']:.0f} frames/s", f"{video['pipeline_fps']:.0f}", "",
+             f"{pipeline / video['mp4_seconds']:.1f}x", ">= 2x",
+             "met" if pipeline >= 2 * video["mp4_seconds"] else "NOT met"))
+rows.append((f"render --each over {video['each_copies']} copies (400x300) vs one after another",
+             f"{video['each_seconds']:.1f} s", f"{video['serial_seconds']:.1f}", "",
+             f"{video['serial_seconds'] / video['each_seconds']:.2f}x", ">= 1.7x",
+             "met" if video["serial_seconds"] >= 1.7 * video["each_seconds"] else "NOT met"))
+rows.append((f"peak RSS of a 20,000-frame clip's video ({video['long_clip_video_frames']} frames "
+             "at 30 fps, 800x600)", f"{video['long_clip_peak_rss_bytes'] / 1e6:.0f} MB", "", "",
+             "", "", ""))
+
 header = ("figure", "project", "peer / baseline", "floor", "ratio", "target", "")
 widths = [max(len(str(x[i])) for x in rows + [header]) for i in range(len(header))]
 for line in [header] + rows:
