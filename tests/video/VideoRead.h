@@ -53,6 +53,26 @@ inline skel::Image toRgba(const AVFrame* frame) {
     return image;
 }
 
+// Sends every packet of stream `index` to `codec`, then the end of it,
+// calling `drain` after each to take the frames decoded: "" or the error.
+template <class Drain>
+std::string decodeStream(AVFormatContext* format, int index, AVCodecContext* codec,
+                         AVPacket* packet, Drain drain) {
+    std::string error;
+    while (error.empty() && av_read_frame(format, packet) >= 0) {
+        if (packet->stream_index == index && avcodec_send_packet(codec, packet) < 0) {
+            error = "cannot decode a packet of stream " + std::to_string(index);
+        }
+        av_packet_unref(packet);
+        drain();
+    }
+    if (error.empty()) {
+        avcodec_send_packet(codec, nullptr);
+        drain();
+    }
+    return error;
+}
+
 inline VideoInfo readVideo(const std::string& path, const std::set<int>& keep = {}) {
     VideoInfo info;
     AVFormatContext* format = nullptr;
@@ -93,16 +113,8 @@ inline VideoInfo readVideo(const std::string& path, const std::set<int>& keep = 
             ++info.frames;
         }
     };
-    while (info.error.empty() && av_read_frame(format, packet) >= 0) {
-        if (packet->stream_index == index && avcodec_send_packet(codec, packet) < 0) {
-            info.error = "cannot decode a packet";
-        }
-        av_packet_unref(packet);
-        drain();
-    }
     if (info.error.empty()) {
-        avcodec_send_packet(codec, nullptr);
-        drain();
+        info.error = decodeStream(format, index, codec, packet, drain);
     }
     av_frame_free(&frame);
     av_packet_free(&packet);
@@ -168,16 +180,8 @@ inline AudioInfo readAudio(const std::string& path) {
             info.samples.resize(at + static_cast<std::size_t>(std::max(n, 0)));
         }
     };
-    while (info.error.empty() && av_read_frame(format, packet) >= 0) {
-        if (packet->stream_index == index && avcodec_send_packet(codec, packet) < 0) {
-            info.error = "cannot decode an audio packet";
-        }
-        av_packet_unref(packet);
-        drain();
-    }
     if (info.error.empty()) {
-        avcodec_send_packet(codec, nullptr);
-        drain();
+        info.error = decodeStream(format, index, codec, packet, drain);
     }
     av_frame_free(&frame);
     av_packet_free(&packet);
