@@ -16,6 +16,7 @@ import time
 
 import bpy
 import io_anim_bvh
+from bpy_extras.io_utils import axis_conversion
 from mathutils import Matrix, Vector
 
 args = sys.argv[sys.argv.index("--") + 1:]
@@ -36,15 +37,22 @@ from bvh_patched import import_bvh  # noqa: E402
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 start = time.perf_counter()
-import_bvh.load(bpy.context, bvh, global_scale=0.056444, frame_start=1,
-                update_scene_duration=True, report=print)
+# As the File > Import > BVH operator calls it: Y up, -Z forward, unit scale.
+import_bvh.load(bpy.context, bvh, global_matrix=axis_conversion(from_forward="-Z",
+                                                                from_up="Y").to_4x4(),
+                frame_start=1, update_scene_duration=True, report=print)
 imported = time.perf_counter() - start
 armature = next(o for o in scene.objects if o.type == "ARMATURE")
 
 # A sphere per joint (at each bone's head and each leaf's tail) and a
 # cylinder per bone, parented to the bones, made at the rest pose.
+scene.frame_set(1)
+heads = [armature.matrix_world @ b.head for b in armature.pose.bones]  # Framed on frame 1.
 armature.data.pose_position = "REST"
 bpy.context.view_layer.update()
+low = Vector([min(h[i] for h in heads) for i in range(3)])
+high = Vector([max(h[i] for h in heads) for i in range(3)])
+centre, size = (low + high) / 2, max(high - low)
 
 
 def parent_to(obj, bone):
@@ -62,24 +70,25 @@ def parent_to(obj, bone):
 for bone in armature.data.bones:
     head = armature.matrix_world @ bone.head_local
     tail = armature.matrix_world @ bone.tail_local
-    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.03, location=head, segments=16, ring_count=8)
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.02 * size, location=head, segments=16, ring_count=8)
     parent_to(bpy.context.object, bone)
     if not bone.children:
-        bpy.ops.mesh.primitive_uv_sphere_add(radius=0.03, location=tail, segments=16, ring_count=8)
+        bpy.ops.mesh.primitive_uv_sphere_add(radius=0.02 * size, location=tail, segments=16, ring_count=8)
         parent_to(bpy.context.object, bone)
     length = (tail - head).length
     if length > 1e-6:
         direction = (tail - head).normalized()
-        bpy.ops.mesh.primitive_cylinder_add(radius=0.015, depth=length, vertices=12,
-                                            location=(head + tail) / 2)
+        bpy.ops.mesh.primitive_cylinder_add(radius=0.01 * size, depth=length, vertices=12)
         cylinder = bpy.context.object
-        cylinder.rotation_mode = "QUATERNION"
-        cylinder.rotation_quaternion = Vector((0, 0, 1)).rotation_difference(direction)
+        turn = Vector((0, 0, 1)).rotation_difference(direction).to_matrix().to_4x4()
+        cylinder.matrix_world = Matrix.Translation((head + tail) / 2) @ turn
         parent_to(cylinder, bone)
 armature.data.pose_position = "POSE"
 
 # A camera that sees the walk, a Workbench render to H.264.
-bpy.ops.object.camera_add(location=(0, -9, 1.2), rotation=(1.5, 0, 0))
+# Looking along +y at the figure's rest box, far enough for the walk.
+bpy.ops.object.camera_add(location=centre + Vector((0, -4 * size, 0)),
+                          rotation=(1.5708, 0, 0))
 scene.camera = bpy.context.object
 scene.render.engine = "BLENDER_WORKBENCH"
 scene.render.resolution_x, scene.render.resolution_y = 800, 600

@@ -57,13 +57,21 @@ node bench/three_bvh.mjs "$three_dir" 5 "${bvh[@]}" >"$out/three.json"
 # Videos against PNGs + ffmpeg, --each against one after another, and the
 # peak memory of the 20,000-frame clip's video. ffmpeg (the peer's encoder)
 # is for this script only, so it is installed here rather than by deps.sh.
+sudo_=()
+if [ "$(id -u)" -ne 0 ]; then sudo_=(sudo); fi
 if ! command -v ffmpeg >/dev/null; then
     echo "bench: installing ffmpeg with apt-get for the PNG + ffmpeg peer" >&2
-    sudo_=(); [ "$(id -u)" -ne 0 ] && sudo_=(sudo)
     DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq --no-install-recommends ffmpeg >/dev/null
 fi
 mkdir -p "$tmp/video"
 /usr/bin/python3 bench/video.py "$cli" "$cmu" "$clip" "$tmp/video" >"$out/video.json"
+# Blender 3.4.1 (Debian's) rendering the same frames, for this script only.
+if ! command -v blender >/dev/null; then
+    echo "bench: installing blender with apt-get for the Blender peer" >&2
+    DEBIAN_FRONTEND=noninteractive "${sudo_[@]}" apt-get install -y -qq --no-install-recommends blender >/dev/null
+fi
+blender -b --factory-startup --python-exit-code 1 -P bench/blender_peer.py -- \
+    "$cmu" "$tmp/video/blender.mp4" 4 2>/dev/null | grep '^{' >"$out/blender.json"
 # The window's own frame, playing the CMU clip with the panel shown.
 bash bench/viewer_frame.sh build/bench/src/app/skeleton "$cmu" >"$out/viewer.json"
 

@@ -176,6 +176,12 @@ rows.append((f"render -o OUT.mp4, CMU frames 0:2751:4 ({video['frames']}), 800x6
              f"{video['mp4_fps']:.0f} frames/s", f"{video['pipeline_fps']:.0f}", "",
              f"{pipeline / video['mp4_seconds']:.1f}x", ">= 2x",
              "met" if pipeline >= 2 * video["mp4_seconds"] else "NOT met"))
+blender = load("blender.json")
+blender_fps = blender["frames"] / (blender["import_seconds"] + blender["render_seconds"])
+rows.append((f"  vs Blender 3.4.1: import + Workbench render of {blender['frames']} frames to H.264",
+             f"{video['mp4_fps']:.0f} frames/s", f"{blender_fps:.1f}", "",
+             f"{video['mp4_fps'] / blender_fps:.0f}x", ">= 30x",
+             "met" if video["mp4_fps"] >= 30 * blender_fps else "NOT met"))
 rows.append((f"render --each over {video['each_copies']} copies (400x300) vs one after another",
              f"{video['each_seconds']:.1f} s", f"{video['serial_seconds']:.1f}", "",
              f"{video['serial_seconds'] / video['each_seconds']:.2f}x", ">= 1.7x",
