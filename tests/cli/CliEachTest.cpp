@@ -41,6 +41,7 @@ TEST(CliEach, OneBadFileAmongGoodOnesFailsAloneAndNamesItself) {
     const std::string bad = skeltest::writeTmp("bad.take.bvh", "HIERARCHY\nROOT\n");
     const std::string missing = skeltest::tmpPath("missing.bvh");
     const std::string out = skeltest::tmpPath("videos");
+    fs::remove_all(out);
     const CliRun r = cli("render --each " + walk + " " + bad + " " + tiny + " " + missing +
                          " --size 64x48 --fps 12 -o " + out);
     EXPECT_EQ(r.status, 1);
@@ -64,6 +65,7 @@ TEST(CliEach, OneBadFileAmongGoodOnesFailsAloneAndNamesItself) {
 TEST(CliEach, PngWritesEachFilesPictureOrFolderOfFrames) {
     const std::string walk = bvhPath("walk01_zxy.bvh");
     const std::string out = skeltest::tmpPath("pictures");
+    fs::remove_all(out);  // An earlier run's.
     const std::string each = "render --each " + walk + " " + bvhPath("cmu_01_01_zyx.bvh") +
                              " --size 64x48 --video png -o " + out;
     ASSERT_EQ(cli(each).status, 0);
