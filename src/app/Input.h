@@ -52,6 +52,7 @@ enum class Key {
     kP,
     kR,
     kS,
+    kV,
     kY,
     kZ,
 };
@@ -76,6 +77,7 @@ enum class Action {
     kCloseHelp,
     kTogglePanel,
     kScreenshot,
+    kToggleRecord,  // 'v': start a video of the clip, or cancel the one recording.
     kResetView,
     kFrame,
     kToggleGround,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/ClipOptions.h"
+#include "cli/EachRender.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
 #include "cli/StatsCommand.h"
@@ -26,6 +27,7 @@ struct Args {
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
     ClipText clip;              // convert --range, --reverse, --fps
+    EachText each;              // render --each, --video
 };
 
 struct Command {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "headless/OffscreenRender.h"
+#include "skeleton/formats/Files.h"
 
 namespace skel::cli {
 
@@ -161,6 +162,33 @@ std::string parseVideo(const VideoText& text, VideoOptions& out) {
                    "number from " + std::to_string(video::kMinCrf) + " (lossless) to " +
                    std::to_string(video::kMaxCrf) + " (worst)";
         }
+    }
+    if (!text.audioOffset.empty()) {
+        const auto max = static_cast<float>(kMaxAudioOffset);
+        if (const Parsed p = parseNumbers(text.audioOffset, 1, -max, max, v); p != Parsed::Good) {
+            return message("--audio-offset", text.audioOffset, p,
+                           "seconds, from -" + shortText(max) + " to " + shortText(max));
+        }
+        out.audioOffset = v[0];
+    }
+    out.audio = text.audio;
+    out.format = text.format;
+    return "";
+}
+
+std::string outputFormat(const std::string& output, const std::string& format) {
+    return isStandardOutput(output) && !format.empty() ? format : extensionOf(output);
+}
+
+std::string checkFormat(const std::string& output, const std::string& format) {
+    if (format.empty()) {
+        return "";
+    }
+    if (!isStandardOutput(output)) {
+        return "--format is for -o - (standard output): a file's format is its extension";
+    }
+    if (format != "png" && format != "mp4" && format != "mkv") {
+        return "--format '" + format + "' is not one render writes: expected png, mp4 or mkv";
     }
     return "";
 }

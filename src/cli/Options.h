@@ -61,12 +61,15 @@ struct Moment {
     render::UpAxis up = render::UpAxis::kY;
 };
 
-// render's video options as typed (--fps, --time-range, --quality), and
-// checked. They apply to a .mp4 or .mkv output only.
+// render's video options as typed (--fps, --time-range, --quality, --audio,
+// --audio-offset), and checked. They apply to a .mp4 or .mkv output only.
 struct VideoText {
     std::string fps;
     std::string timeRange;
     std::string quality;
+    std::string audio;
+    std::string audioOffset;
+    std::string format;  // --format, for -o -
 };
 
 struct VideoOptions {
@@ -75,11 +78,16 @@ struct VideoOptions {
     double start = 0.0;  // hasRange: seconds from the first frame
     double end = 0.0;    // hasRange: included when a frame falls on it
     int crf = video::kDefaultCrf;
+    std::string audio;         // A sound file, or "" for none.
+    double audioOffset = 0.0;  // The video time of the sound's start, in seconds.
+    std::string format;        // --format as typed ("" for none).
 };
 
 // The default --fps is the clip's rate, capped here (a 120 fps capture makes
 // a 60 fps video of the same length).
-inline constexpr double kMaxDefaultFps = 60.0;
+inline constexpr double kMaxDefaultFps = video::kMaxDefaultFps;
+// --audio-offset: a day either way, in seconds.
+inline constexpr double kMaxAudioOffset = 86400.0;
 // --fps: from 1 to this.
 inline constexpr double kMaxFps = 240.0;
 
@@ -89,6 +97,15 @@ std::string parseVideo(const VideoText& text, VideoOptions& out);
 // The extension of the last component of `path`, lower case and without
 // its dot ("mp4" for "out/Walk.MP4"); "" when it has none.
 std::string extensionOf(const std::string& path);
+
+// What render writes to `output`: `format` (--format: png, mp4 or mkv) for
+// standard output when given, else the output's extension (""; for
+// standard output a PNG).
+std::string outputFormat(const std::string& output, const std::string& format);
+
+// The usage message of a --format (only for standard output, and only png,
+// mp4 or mkv), or "".
+std::string checkFormat(const std::string& output, const std::string& format);
 
 // Checks the moment's options as text. "" when good, else the usage message.
 std::string parseMoment(const MomentText& text, Moment& out);

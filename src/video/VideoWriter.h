@@ -1,6 +1,7 @@
 // VideoWriter: RGBA frames of one size to an H.264 video, .mp4 or .mkv, with
-// FFmpeg's libraries (libavformat, libavcodec, libswscale). It knows nothing
-// of GL or of what the frames show.
+// FFmpeg's libraries (libavformat, libavcodec, libswscale), with an optional
+// AAC sound track (AudioTrack.h). It knows nothing of GL or of what the
+// frames show.
 //
 // The file is written by skel::OutputFile's rules (Files.h): into a
 // temporary file beside the target, renamed over it only when finish()
@@ -36,6 +37,15 @@ struct Rate {
 // else the nearest fraction with both terms at most 1000000.
 Rate rateFor(double fps);
 
+// A clip's video rate by default: its own, capped here (a 120 fps capture
+// makes a 60 fps video of the same length). The CLI's and the window's.
+inline constexpr double kMaxDefaultFps = 60.0;
+
+// How many frames start + k / rate (k = 0, 1, ...) there are up to `end`
+// (end >= start): a frame within 1/10000 of a frame of the end is in, as
+// options read as floats may miss it by that much.
+std::int64_t framesBetween(double start, double end, Rate rate);
+
 inline constexpr int kDefaultCrf = 20;  // Visually near lossless for these flat pictures.
 inline constexpr int kMinCrf = 0;       // Lossless.
 inline constexpr int kMaxCrf = 51;      // x264's worst.
@@ -47,6 +57,11 @@ struct Settings {
     int height = 0;
     Rate rate;
     int crf = kDefaultCrf;
+    // A sound track (AudioTrack.h): any file libavformat reads, as AAC, its
+    // sample 0 at video time audioOffset seconds, cut or padded with silence
+    // to the video's length. "" for none.
+    std::string audioPath;
+    double audioOffset = 0.0;
 };
 
 // True when the installed libavcodec has the H.264 encoder this writer uses.
