@@ -26,6 +26,10 @@ include(cmake/Warnings.cmake)
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+# tinygltf (Debian's libtinygltf-dev), header only as the core uses it: one
+# translation unit of the core compiles it (src/core/formats/TinyGltf.cpp),
+# with nlohmann-json from Debian and its image loading off.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # One target per room (docs/architecture.md: core -> render -> front ends).
 add_subdirectory(src/core)

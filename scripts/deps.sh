@@ -11,6 +11,8 @@ packages=(
     libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
     # assimp: the peer of bench/bench_bvh.cpp's BVH load
     libassimp-dev
+    # tinygltf: the glTF 2.0 reader of the core (header only, as we use it)
+    libtinygltf-dev
     xvfb xdotool imagemagick clang-format clang libclang-rt-14-dev
 )
 # node and npm, for three.js in the tests: the machine's own when it has

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "skeleton/formats/Diagnostic.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/formats/Pose.h"
 #include "skeleton/formats/SkelData.h"
 #include "skeleton/model/Clip.h"
@@ -51,13 +52,20 @@ class SkeletalModel {
     ~SkeletalModel() = default;
 
     // Loads a skeleton file, replacing the current skeleton: BVH when the text
-    // starts with HIERARCHY (after an optional BOM and blank lines), .skel
-    // otherwise. The pose is the rest pose, or the clip's frame 0, and the
-    // matrices are computed. On failure returns false, fills *diag and leaves
-    // the model exactly as it was. The file is read as Files.h reads inputs
+    // starts with HIERARCHY (after an optional BOM and blank lines), glTF when
+    // it is a GLB or a JSON object (skel::isGltfText; read with default
+    // skel::GltfOptions), .skel otherwise. The pose is the rest pose, or the clip's frame 0, and
+    // the matrices are computed. On failure returns false, fills *diag and leaves the model exactly
+    // as it was. The file is read as Files.h reads inputs
     // ("-" is standard input, named <stdin>); a .skel file no further than
     // its first bad line.
     bool loadSkeleton(const char* filename, skel::Diagnostic* diag = nullptr);
+    // The same, with the choices skel::GltfOptions makes for a glTF file
+    // (which skin, which animation, which rate); other formats ignore them. With a .bvh, .gltf or
+    // .glb name and content that fits no format, the message names that format
+    // (skel::contentFitsNoFormat).
+    bool loadSkeleton(const char* filename, const skel::GltfOptions& gltf,
+                      skel::Diagnostic* diag = nullptr);
 
     // The same for text already in memory; `name` is used in messages.
     bool loadSkeletonFromText(std::string_view text, std::string_view name,

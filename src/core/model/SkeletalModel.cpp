@@ -9,6 +9,8 @@
 #include "formats/InputReader.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Files.h"
+#include "skeleton/formats/Formats.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/formats/SkelFile.h"
 #include "skeleton/model/JointNames.h"
 
@@ -68,14 +70,18 @@ bool parseText(std::string_view text, std::string_view name, skel::SkelData& dat
     if (skel::isBvhText(text)) {
         return skel::parseBvh(text, name, data, clip, diag, &warnings);
     }
+    if (skel::isGltfText(text)) {
+        return skel::parseGltf(text, name, "", skel::GltfOptions{}, data, clip, diag);
+    }
     clip = skel::Clip{};
     return skel::parseSkel(text, name, data, diag);
 }
 
 // Reads and parses the input `path` by its format (see loadSkeleton), as it
 // is read: a bad line stops the reading there.
-bool readAndParse(const std::string& path, const std::string& name, skel::SkelData& data,
-                  skel::Clip& clip, std::vector<std::string>& warnings, Diagnostic& diag) {
+bool readAndParse(const std::string& path, const std::string& name, const skel::GltfOptions& gltf,
+                  skel::SkelData& data, skel::Clip& clip, std::vector<std::string>& warnings,
+                  Diagnostic& diag) {
     skel::InputReader in;
     if (!in.open(path, skel::kMaxFileBytes, diag)) {
         return false;
@@ -88,7 +94,7 @@ bool readAndParse(const std::string& path, const std::string& name, skel::SkelDa
             return false;
         }
         head.append(chunk);
-    } while (!chunk.empty() && !skel::isBvhTextKnown(head));
+    } while (!chunk.empty() && !(skel::isBvhTextKnown(head) && skel::isGltfTextKnown(head)));
     if (skel::isBvhText(head)) {
         skel::BvhParser parser(name, in.sizeHint());
         if (!parser.feed(head, diag)) {
@@ -100,6 +106,19 @@ bool readAndParse(const std::string& path, const std::string& name, skel::SkelDa
             }
         }
         return parser.finish(data, clip, diag, &warnings);
+    }
+    if (skel::isGltfText(head)) {
+        // tinygltf reads whole texts: the rest, within the same limit.
+        while (!chunk.empty()) {
+            if (!in.read(chunk, diag)) {
+                return false;
+            }
+            head.append(chunk);
+        }
+        return skel::parseGltf(head, name, skel::gltfBaseDir(path), gltf, data, clip, diag);
+    }
+    if (skel::contentFitsNoFormat(path, head, name, diag)) {
+        return false;
     }
     clip = skel::Clip{};
     skel::SkelParser parser(name);
@@ -307,6 +326,11 @@ void SkeletalModel::swap(SkeletalModel& other) noexcept {
 }
 
 bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
+    return loadSkeleton(filename, skel::GltfOptions{}, diag);
+}
+
+bool SkeletalModel::loadSkeleton(const char* filename, const skel::GltfOptions& gltf,
+                                 skel::Diagnostic* diag) {
     skel::Diagnostic local;
     skel::Diagnostic& d = diag ? *diag : local;
     if (!filename) {
@@ -316,7 +340,7 @@ bool SkeletalModel::loadSkeleton(const char* filename, skel::Diagnostic* diag) {
     skel::Clip clip;
     std::vector<std::string> warnings;
     const std::string name = skel::inputName(filename);
-    if (!readAndParse(filename, name, data, clip, warnings, d) ||
+    if (!readAndParse(filename, name, gltf, data, clip, warnings, d) ||
         !loadSkeletonData(std::move(data), std::move(clip), name, &d)) {
         return false;
     }

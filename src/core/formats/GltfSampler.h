@@ -1,0 +1,38 @@
+// GltfSampler: one glTF 2.0 animation sampler, evaluated as the
+// specification's appendix says, with no tinygltf in it.
+//
+// A Track holds a sampler's key times (strictly increasing, finite) and its
+// output values, `width` numbers a key (3 for translation and scale, 4 for
+// a rotation quaternion x, y, z, w); for CUBICSPLINE three such groups a key,
+// in-tangent, value, out-tangent. sampleTrack evaluates it at any time:
+//   - before the first key and after the last, the first and last value
+//     (clamped);
+//   - STEP: the value of the last key at or before t;
+//   - LINEAR: linear interpolation; for rotations the spherical one (slerp
+//     along the shorter arc, as the specification's reference does);
+//   - CUBICSPLINE: the cubic Hermite spline through the two keys' values,
+//     with the first key's out-tangent and the second's in-tangent scaled by
+//     the interval's length;
+//   - a rotation comes out normalised (CUBICSPLINE and LINEAR near-parallel
+//     quaternions need it; for unit keys STEP and slerp keep unit length).
+// The caller validates the track (readGltf does, naming the sampler).
+#pragma once
+
+#include <vector>
+
+namespace skel::gltf {
+
+enum class Interpolation { kLinear, kStep, kCubicSpline };
+
+struct Track {
+    Interpolation interpolation = Interpolation::kLinear;
+    int width = 3;               // Numbers in one value: 3, or 4 for a rotation.
+    bool rotation = false;       // A unit quaternion (x, y, z, w): slerp, normalised.
+    std::vector<double> times;   // At least one key, strictly increasing.
+    std::vector<double> values;  // times.size() * width, or 3 times that for CUBICSPLINE.
+};
+
+// Writes the track's value at time t into out[0 .. width).
+void sampleTrack(const Track& track, double t, double* out);
+
+}  // namespace skel::gltf
