@@ -19,6 +19,7 @@
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"
 #include "skeleton/formats/Files.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/model/Bounds.h"
 #include "skeleton/posing/Mirror.h"
 #include "video/VideoWriter.h"
@@ -30,10 +31,31 @@ namespace {
 // ---- Options shared by several commands.
 
 constexpr const char* kFileHelp =
-    "Skeleton file (.skel or .bvh, told apart by content), or - for standard input";
+    "Skeleton file (.skel, .bvh, .gltf or .glb, told apart by content), or - for standard input";
 
-// FILE: required, or else the built-in figure when left out.
+}  // namespace
+
+void addGltfOptions(CLI::App& command, Args& args) {
+    command
+        .add_option("--skin", args.inputs.gltf.skin,
+                    "glTF: the skin whose joints are the skeleton, from 0 (default: the first "
+                    "the animation moves)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--animation", args.inputs.gltf.animation,
+                       "glTF: the animation, by index from 0 or by name (default: the first)");
+    command
+        .add_option("--rate", args.inputs.gltf.rate,
+                    "glTF: frames per second when the keys are not evenly spaced, up to 1000 "
+                    "(default 30)")
+        ->check(CLI::Range(1e-3, kGltfMaxRate));
+}
+
+namespace {
+
+// FILE: required, or else the built-in figure when left out; and a glTF
+// FILE's choices.
 void addFile(CLI::App& command, Args& args, bool required) {
+    addGltfOptions(command, args);
     if (required) {
         command.add_option("FILE", args.inputs.skelPath, kFileHelp)->required();
     } else {
@@ -107,6 +129,49 @@ std::string g(double v) {
 
 // ---- check [FILE]: a summary line and a symmetry line.
 
+// For a glTF file (not standard input, read once), the line of what it
+// holds: its skins and animations, which of them was read, the end joints.
+bool printGltfSummary(const Inputs& in, const SkeletalModel& model) {
+    if (in.skelPath.empty() || in.skelPath == "-") {
+        return true;
+    }
+    GltfSummary summary;
+    Diagnostic diag;
+    if (!readGltfSummary(in.skelPath, in.gltf, summary, diag)) {
+        if (!diag.message.empty()) {
+            std::cerr << diag.str() << '\n';
+        }
+        return diag.message.empty();
+    }
+    const auto quoted = [](const std::string& name, std::size_t i) {
+        return name.empty() ? "#" + std::to_string(i) : "#" + std::to_string(i) + " '" + name + "'";
+    };
+    std::cout << model.sourceName() << ": glTF: " << counted(summary.skins.size(), "skin");
+    for (std::size_t s = 0; s < summary.skins.size(); ++s) {
+        std::cout << (s ? ", " : " (") << quoted(summary.skins[s], s)
+                  << (static_cast<int>(s) == summary.skin ? " read" : "")
+                  << (s + 1 == summary.skins.size() ? ")" : "");
+    }
+    std::cout << (summary.skin < 0 ? ", the scene's node tree read" : "") << "; "
+              << counted(summary.animations.size(), "animation");
+    for (std::size_t a = 0; a < summary.animations.size(); ++a) {
+        std::cout << (a ? ", " : " (") << quoted(summary.animations[a].name, a) << ' '
+                  << g(summary.animations[a].duration) << " s"
+                  << (static_cast<int>(a) == summary.animation ? " read" : "")
+                  << (a + 1 == summary.animations.size() ? ")" : "");
+    }
+    std::size_t ends = 0;
+    for (std::size_t j = 0; j < model.jointCount(); ++j) {
+        ends += model.joint(j).children.empty() ? 1 : 0;
+    }
+    std::cout << "; " << counted(ends, "end joint") << "; frames "
+              << (summary.animation < 0 ? "of the rest pose"
+                  : summary.keyRate     ? "at the keys' own rate"
+                                        : "at --rate (the keys are uneven)")
+              << '\n';
+    return true;
+}
+
 void declareCheck(CLI::App& command, Args& args) {
     addFile(command, args, false);
 }
@@ -136,7 +201,11 @@ int runCheck(const Args& args) {
                   << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime) << " fps), "
                   << g(clip.duration()) << " s";
     }
-    std::cout << '\n' << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
+    std::cout << '\n';
+    if (!printGltfSummary(args.inputs, model)) {
+        return kExitInput;
+    }
+    std::cout << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
     return 0;
 }
 

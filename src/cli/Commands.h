@@ -33,6 +33,10 @@ struct Command {
     int (*run)(const Args& args);
 };
 
+// A glTF FILE's choices, --skin, --animation and --rate, into args.inputs.gltf
+// (every command that reads a FILE declares them).
+void addGltfOptions(CLI::App& command, Args& args);
+
 // check, dump, render, convert, mirror and stats, in the order --help lists them.
 const std::vector<Command>& commands();
 

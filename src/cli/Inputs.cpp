@@ -23,7 +23,7 @@ bool loadSkeletonInput(const Inputs& in, SkeletalModel& model) {
     if (in.skelPath.empty()) {
         ok = model.loadSkeletonFromText(defaultSkeletonText(), kDefaultSkeletonName, &diag);
     } else {
-        ok = model.loadSkeleton(in.skelPath.c_str(), &diag);
+        ok = model.loadSkeleton(in.skelPath.c_str(), in.gltf, &diag);
     }
     if (!ok) {
         std::cerr << diag.str() << '\n';
@@ -80,7 +80,12 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
 }
 
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model) {
-    return loadSkeletonInput(in, model) && applyMoment(moment, model) && loadPoseInput(in, model);
+    Inputs exact = in;
+    if (moment.kind == Moment::Kind::kTime) {
+        exact.gltf.exactTime = moment.time;
+    }
+    return loadSkeletonInput(exact, model) && applyMoment(moment, model) &&
+           loadPoseInput(in, model);
 }
 
 }  // namespace skel::cli

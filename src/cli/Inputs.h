@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/Options.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/model/SkeletalModel.h"
 
 namespace skel::cli {
@@ -16,6 +17,7 @@ namespace skel::cli {
 struct Inputs {
     std::string skelPath;
     std::string posePath;
+    GltfOptions gltf;  // --skin, --animation, --rate (a glTF FILE's choices)
 };
 
 // The usage error of the two paths (both "-"), or "".
@@ -31,7 +33,9 @@ bool applyMoment(const Moment& moment, SkeletalModel& model);
 // Applies the pose file, if any, after the moment.
 bool loadPoseInput(const Inputs& in, SkeletalModel& model);
 
-// The skeleton, at the moment asked for, with the pose applied.
+// The skeleton, at the moment asked for, with the pose applied. A --time
+// moment of a glTF file is made one of its clip's frames (GltfOptions::
+// exactTime), so that it is sampled exactly.
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model);
 
 }  // namespace skel::cli

@@ -105,6 +105,7 @@ void declareStats(CLI::App& command, Args& args) {
         .add_option("FILE", args.inputs.skelPath,
                     "BVH file with motion (told apart by content), or - for standard input")
         ->required();
+    addGltfOptions(command, args);
     command.add_option("--up", args.moment.up, "The figure's up axis, y or z")
         ->capture_default_str();
     command.add_option("--ground", args.stats.ground,

@@ -93,6 +93,12 @@ bool parseGltf(std::string_view bytes, std::string_view fileName, const std::str
                const GltfOptions& options, SkelData& out, Clip& clip, Diagnostic& diag,
                GltfSummary* summary = nullptr);
 
+// parseGltf on the input `path` (read as Files.h reads inputs, within
+// kMaxFileBytes) for its summary alone. False with diag filled when it cannot
+// be read, and false with an empty diag.message when it is no glTF.
+bool readGltfSummary(const std::string& path, const GltfOptions& options, GltfSummary& summary,
+                     Diagnostic& diag);
+
 // The folder part of a path, for parseGltf's baseDir ("" when there is none).
 std::string gltfBaseDir(const std::string& path);
 

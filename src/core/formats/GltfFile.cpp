@@ -12,6 +12,7 @@
 
 #include "formats/GltfAccess.h"
 #include "formats/GltfSampler.h"
+#include "skeleton/formats/Files.h"
 #include "skeleton/model/Channels.h"
 
 namespace skel {
@@ -752,6 +753,26 @@ bool parseGltf(std::string_view bytes, std::string_view fileName, const std::str
     }
     Reader reader(model, fileName, diag);
     return reader.read(options, out, clip, summary);
+}
+
+}  // namespace skel
+
+namespace skel {
+
+bool readGltfSummary(const std::string& path, const GltfOptions& options, GltfSummary& summary,
+                     Diagnostic& diag) {
+    std::string bytes;
+    if (!readFile(path, kMaxFileBytes, bytes, diag)) {
+        return false;
+    }
+    if (!isGltfText(bytes)) {
+        diag = Diagnostic{};
+        return false;
+    }
+    SkelData data;
+    Clip clip;
+    return parseGltf(bytes, inputName(path), gltfBaseDir(path), options, data, clip, diag,
+                     &summary);
 }
 
 }  // namespace skel
