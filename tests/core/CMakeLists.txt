@@ -23,3 +23,7 @@ skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
 skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# glTF (issue 40): files written at test time with tinygltf's writer, hand-
+# computed samplers, and the Khronos sample files of tests/data/gltf/.
+skeleton_test(test_gltf_file formats/GltfFileTest.cpp LIBS skeleton::core skeleton_tinygltf)
+target_compile_definitions(test_gltf_file PRIVATE SKELETON_GLTF_DIR="${SKELETON_TESTS_DIR}/data/gltf")

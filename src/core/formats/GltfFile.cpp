@@ -524,21 +524,26 @@ bool Reader::readTracks() {
 // one grid, else 1/rate; adjusted so that exactTime is a frame.
 bool Reader::makeGrid(const GltfOptions& options) {
     const double rate = options.rate > 0.0 ? options.rate : kGltfDefaultRate;
+    // The grid: the least gap between keys; every key must lie on it.
     double step = 0.0;
-    bool even = !m_tracks.empty();
     for (const Track& track : m_tracks) {
-        const std::size_t n = track.times.size();
-        if (n < 2) {
-            continue;
+        for (std::size_t k = 1; k < track.times.size(); ++k) {
+            const double gap = track.times[k] - track.times[k - 1];
+            step = step == 0.0 ? gap : std::min(step, gap);
         }
-        const double d = (track.times.back() - track.times.front()) / static_cast<double>(n - 1);
-        for (std::size_t k = 1; k < n && even; ++k) {
-            even = std::abs(track.times[k] - track.times[k - 1] - d) <= 1e-3 * d;
+    }
+    // Even: each track's keys equally spaced, and every key on the grid.
+    bool even = step > 0.0;
+    for (std::size_t i = 0; i < m_tracks.size() && even; ++i) {
+        const std::vector<double>& times = m_tracks[i].times;
+        const double d = times.size() < 2 ? step
+                                          : (times.back() - times.front()) /
+                                                static_cast<double>(times.size() - 1);
+        for (std::size_t k = 0; k < times.size() && even; ++k) {
+            const double onGrid = (times[k] - m_start) / step;
+            even = std::abs(onGrid - std::round(onGrid)) <= 1e-3 &&
+                   (k == 0 || std::abs(times[k] - times[k - 1] - d) <= 1e-3 * d);
         }
-        step = step == 0.0 ? d : step;
-        const double phase = (track.times.front() - m_start) / step;
-        even = even && std::abs(d - step) <= 1e-3 * step &&
-               std::abs(phase - std::round(phase)) <= 1e-3;
     }
     m_keyRate = even && step > 0.0;
     m_frameTime = m_keyRate ? step : 1.0 / rate;
@@ -552,7 +557,10 @@ bool Reader::makeGrid(const GltfOptions& options) {
         }
         m_frameTime = dt;
     }
-    const double frames = span > 0.0 ? std::ceil(span / m_frameTime - 1e-6) + 1.0 : 1.0;
+    // On the keys' grid the last key is a frame; else the frames reach past it.
+    const double frames = !(span > 0.0)           ? 1.0
+                          : m_keyRate && t <= 0.0 ? std::round(span / m_frameTime) + 1.0
+                                                  : std::ceil(span / m_frameTime - 1e-6) + 1.0;
     const std::size_t values = static_cast<std::size_t>(6) * m_jointNode.size();
     if (!(frames <= kMaxFrames) ||
         frames * static_cast<double>(values) > static_cast<double>(kMaxClipValues)) {
@@ -689,7 +697,12 @@ bool Reader::read(const GltfOptions& options, SkelData& out, Clip& clip, GltfSum
         return false;
     }
     for (int f = 0; f < m_frames; ++f) {
-        if (!sampleFrame(m_start + f * m_frameTime, false, motion.frame(f), previous)) {
+        // A frame that float key times miss by their rounding is on the key
+        // (a STEP takes its value): a millionth of a frame, and a float's
+        // relative precision, later.
+        const double t = m_start + f * m_frameTime;
+        const double onKey = t + 1e-6 * m_frameTime + 2e-7 * std::abs(t);
+        if (!sampleFrame(onKey, false, motion.frame(f), previous)) {
             return false;
         }
     }

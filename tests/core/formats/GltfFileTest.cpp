@@ -1,0 +1,408 @@
+// The glTF reader: files written at test time with tinygltf's writer, each
+// with positions worked out by hand; the samplers by hand; a property over
+// random node trees; the errors; the Khronos sample files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <random>
+
+#include "GltfBuilder.h"
+#include "TestUtil.h"
+#include "formats/GltfSampler.h"
+#include "skeleton/formats/GltfFile.h"
+#include "skeleton/model/SkeletalModel.h"
+
+namespace {
+
+using skeltest::GltfBuilder;
+
+const float kS45 = static_cast<float>(std::sqrt(0.5));
+
+bool load(SkeletalModel& model, const std::string& bytes, const skel::GltfOptions& options,
+          skel::Diagnostic& diag, skel::GltfSummary* summary = nullptr) {
+    skel::SkelData data;
+    skel::Clip clip;
+    return skel::parseGltf(bytes, "t.gltf", "", options, data, clip, diag, summary) &&
+           model.loadSkeletonData(std::move(data), std::move(clip), "t.gltf", &diag);
+}
+
+void loadOk(SkeletalModel& model, const std::string& bytes, const skel::GltfOptions& options = {}) {
+    skel::Diagnostic diag;
+    ASSERT_TRUE(load(model, bytes, options, diag)) << diag.str();
+}
+
+std::string errorOf(const std::string& bytes, const skel::GltfOptions& options = {}) {
+    SkeletalModel model;
+    skel::Diagnostic diag;
+    EXPECT_FALSE(load(model, bytes, options, diag));
+    return diag.str();
+}
+
+glm::vec3 at(const SkeletalModel& model, const std::string& name) {
+    const int j = model.findJoint(name);
+    EXPECT_GE(j, 0) << name;
+    return j < 0 ? glm::vec3(NAN) : glm::vec3(model.jointMatList[static_cast<std::size_t>(j)][3]);
+}
+
+#define EXPECT_NEAR3(a, b)                    \
+    do {                                      \
+        const glm::vec3 a_ = (a), b_ = (b);   \
+        EXPECT_NEAR(a_.x, b_.x, 1e-4f) << #a; \
+        EXPECT_NEAR(a_.y, b_.y, 1e-4f) << #a; \
+        EXPECT_NEAR(a_.z, b_.z, 1e-4f) << #a; \
+    } while (0)
+
+// hips (joint, at (1,0,0), scale 2) > between (no joint, at (0,1,0), 90
+// degrees about z) > arm (joint, at (1,0,0)) > hand (joint, at (0,0,3));
+// and a mesh node under hips that is no joint.
+GltfBuilder chain() {
+    GltfBuilder b;
+    const int hips = b.node("hips", {1, 0, 0});
+    b.at(hips).scale = {2, 2, 2};
+    const int between = b.node("between", {0, 1, 0}, hips);
+    b.at(between).rotation = {0, 0, kS45, kS45};
+    const int arm = b.node("arm", {1, 0, 0}, between);
+    b.node("hand", {0, 0, 3}, arm);
+    b.node("mesh", {5, 5, 5}, hips);
+    b.skin({hips, arm, 3});
+    return b;
+}
+
+// a (root at the origin) > b (at (1,0,0)), the scene's node tree.
+GltfBuilder pair() {
+    GltfBuilder b;
+    const int a = b.node("a", {0, 0, 0});
+    b.node("b", {1, 0, 0}, a);
+    b.animation("move");
+    return b;
+}
+
+}  // namespace
+
+// ---- The samplers, by hand.
+
+TEST(GltfSampler, LinearUnevenKeysAndClamping) {
+    skel::gltf::Track t;
+    t.times = {1, 2, 5};
+    t.values = {0, 0, 0, 2, 0, 0, 2, 0, 6};
+    double v[3];
+    skel::gltf::sampleTrack(t, 1.5, v);
+    EXPECT_DOUBLE_EQ(v[0], 1.0);
+    skel::gltf::sampleTrack(t, 4.0, v);  // 2/3 of the way from 2 to 5.
+    EXPECT_DOUBLE_EQ(v[0], 2.0);
+    EXPECT_NEAR(v[2], 4.0, 1e-12);
+    skel::gltf::sampleTrack(t, 0.0, v);  // Before the first key.
+    EXPECT_DOUBLE_EQ(v[0], 0.0);
+    skel::gltf::sampleTrack(t, 9.0, v);  // After the last.
+    EXPECT_DOUBLE_EQ(v[2], 6.0);
+}
+
+TEST(GltfSampler, StepHoldsTheKeyBefore) {
+    skel::gltf::Track t;
+    t.interpolation = skel::gltf::Interpolation::kStep;
+    t.times = {0, 1};
+    t.values = {1, 2, 3, 4, 5, 6};
+    double v[3];
+    skel::gltf::sampleTrack(t, 0.999, v);
+    EXPECT_EQ(v[0], 1.0);
+    skel::gltf::sampleTrack(t, 1.0, v);
+    EXPECT_EQ(v[0], 4.0);
+}
+
+TEST(GltfSampler, CubicSplineIsHermiteWithScaledTangents) {
+    // Keys at 0 and 2: value 0 with out-tangent 1, then value 1 with in-tangent
+    // 0. At s = 1/2: h10 * dt * 1 + h01 * 1 = 0.125 * 2 + 0.5 = 0.75.
+    skel::gltf::Track t;
+    t.interpolation = skel::gltf::Interpolation::kCubicSpline;
+    t.times = {0, 2};
+    t.values = {9, 9, 9, 0, 0, 0, 1, 0, 0,  // in (unused), value, out
+                0, 0, 0, 1, 0, 0, 9, 9, 9};
+    double v[3];
+    skel::gltf::sampleTrack(t, 1.0, v);
+    EXPECT_DOUBLE_EQ(v[0], 0.75);
+    skel::gltf::sampleTrack(t, 3.0, v);  // Clamped to the value, not a tangent.
+    EXPECT_DOUBLE_EQ(v[0], 1.0);
+}
+
+TEST(GltfSampler, RotationsSlerpTheShorterArcAndCubicIsNormalised) {
+    const double s = std::sqrt(0.5);
+    skel::gltf::Track t;
+    t.rotation = true;
+    t.width = 4;
+    t.times = {0, 1};
+    t.values = {0, 0, 0, 1, 0, 0, -s, -s};  // 90 degrees about z, written negated.
+    double q[4];
+    skel::gltf::sampleTrack(t, 0.5, q);  // 45 degrees, not 135.
+    EXPECT_NEAR(std::abs(q[2]), std::sin(M_PI / 8), 1e-12);
+    EXPECT_NEAR(std::abs(q[3]), std::cos(M_PI / 8), 1e-12);
+    t.interpolation = skel::gltf::Interpolation::kCubicSpline;
+    t.values = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, s, s, 0, 0, 0, 0};
+    skel::gltf::sampleTrack(t, 0.5, q);  // Halfway sum, normalised: 45 degrees.
+    EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-12);
+    EXPECT_NEAR(q[3], std::cos(M_PI / 8), 1e-12);
+}
+
+// ---- Skeletons.
+
+TEST(GltfFile, SkinJointsWithANonJointNodeBetweenAndScale) {
+    SkeletalModel m;
+    GltfBuilder b = chain();
+    loadOk(m, b.write());
+    ASSERT_EQ(m.jointCount(), 3u);
+    EXPECT_EQ(m.jointName(0), "hips");
+    EXPECT_EQ(m.jointName(1), "arm");
+    EXPECT_EQ(m.parent(1), 0);
+    EXPECT_EQ(m.parent(2), 1);
+    // hips (1,0,0); between (1,0,0) + 2 (0,1,0); arm + 2 Rz90 (1,0,0); hand + 2 Rz90 (0,0,3).
+    EXPECT_NEAR3(at(m, "hips"), glm::vec3(1, 0, 0));
+    EXPECT_NEAR3(at(m, "arm"), glm::vec3(1, 4, 0));
+    EXPECT_NEAR3(at(m, "hand"), glm::vec3(1, 4, 6));
+    EXPECT_EQ(m.clip().frameCount, 1);  // The rest pose, as one frame.
+}
+
+TEST(GltfFile, GlbAndABinBesideTheGltfReadTheSame) {
+    GltfBuilder b = chain();  // With a buffer: an animation that keeps the rest.
+    b.channel(b.animation("still"), 2, "rotation", "LINEAR", {0, 1}, {0, 0, 0, 1, 0, 0, 0, 1});
+    SkeletalModel glb;
+    loadOk(glb, b.write(true));
+    EXPECT_NEAR3(at(glb, "hand"), glm::vec3(1, 4, 6));
+    const std::string path = skeltest::tmpPath("chain.gltf");
+    ASSERT_TRUE(b.writeWithBin(path, "chain.bin"));
+    SkeletalModel beside;
+    skel::Diagnostic diag;
+    ASSERT_TRUE(beside.loadSkeleton(path.c_str(), &diag)) << diag.str();
+    EXPECT_NEAR3(at(beside, "hand"), glm::vec3(1, 4, 6));
+    std::remove(skeltest::tmpPath("chain.bin").c_str());
+    EXPECT_FALSE(beside.loadSkeleton(path.c_str(), &diag));
+    EXPECT_NE(diag.str().find("chain.bin"), std::string::npos) << diag.str();
+    EXPECT_EQ(diag.str().rfind(path + ": error: ", 0), 0u) << diag.str();
+}
+
+TEST(GltfFile, NoSkinsIsTheNodeTreeWithOneRootAddedAboveSeveral) {
+    GltfBuilder b;
+    b.node("", {0, 1, 0});
+    const int m = b.node("m", {0, 0, 0});
+    b.at(m).matrix = {3, 0, 0, 0, 0, 3, 0, 0, 0, 0, 3, 0, 0, 2, 0, 1};  // T(0,2,0) S(3)
+    b.at(m).translation.clear();
+    b.node("c", {1, 0, 0}, m);
+    SkeletalModel model;
+    loadOk(model, b.write());
+    ASSERT_EQ(model.jointCount(), 4u);
+    EXPECT_EQ(model.jointName(0), "root");
+    EXPECT_EQ(model.jointName(1), "node0");
+    EXPECT_NEAR3(at(model, "node0"), glm::vec3(0, 1, 0));
+    EXPECT_NEAR3(at(model, "c"), glm::vec3(3, 2, 0));
+}
+
+TEST(GltfFile, TheSkinDefaultsToTheOneTheAnimationMoves) {
+    GltfBuilder b;
+    const int a = b.node("a", {0, 0, 0});
+    const int c = b.node("c", {0, 1, 0}, a);
+    const int d = b.node("d", {5, 0, 0});
+    const int e = b.node("e", {0, 2, 0}, d);
+    b.skin({a, c}, "first");
+    b.skin({d, e}, "second");
+    b.channel(b.animation("wave"), c, "translation", "LINEAR", {0, 1}, {0, 1, 0, 0, 2, 0});
+    b.channel(b.animation("run"), e, "translation", "LINEAR", {0, 0.5f}, {0, 2, 0, 0, 3, 0});
+    const std::string file = b.write();
+    skel::GltfOptions o;
+    SkeletalModel m;
+    skel::Diagnostic diag;
+    skel::GltfSummary summary;
+    ASSERT_TRUE(load(m, file, o, diag, &summary)) << diag.str();
+    EXPECT_EQ(m.jointName(0), "a");
+    ASSERT_EQ(summary.skins.size(), 2u);
+    EXPECT_EQ(summary.skins[1], "second");
+    ASSERT_EQ(summary.animations.size(), 2u);
+    EXPECT_EQ(summary.animations[1].name, "run");
+    EXPECT_DOUBLE_EQ(summary.animations[1].duration, 0.5);
+    o.animation = "run";
+    loadOk(m, file, o);
+    EXPECT_EQ(m.jointName(0), "d");
+    EXPECT_DOUBLE_EQ(m.clip().duration(), 0.5);
+    o.animation = "0";
+    o.skin = 1;
+    loadOk(m, file, o);
+    EXPECT_EQ(m.jointName(0), "d");
+    EXPECT_NE(errorOf(file, {-1, "walk"}).find("no animation is named 'walk'"), std::string::npos);
+    EXPECT_NE(errorOf(file, {2, ""}).find("--skin 2 is out of range"), std::string::npos);
+    EXPECT_NE(errorOf(file, {-1, "2"}).find("--animation 2 is out of range"), std::string::npos);
+}
+
+// ---- Motion.
+
+TEST(GltfFile, LinearUnevenKeysAtTheRateAndExactAtAnyTime) {
+    GltfBuilder b = pair();
+    b.channel(0, 1, "translation", "LINEAR", {0, 1, 3}, {1, 0, 0, 3, 0, 0, 3, 0, 4});
+    const std::string file = b.write();
+    SkeletalModel m;
+    loadOk(m, file);
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 1.0 / 30);  // Uneven keys: the default rate.
+    EXPECT_EQ(m.clip().frameCount, 91);
+    ASSERT_TRUE(m.setFrame(15));  // 0.5 s
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(2, 0, 0));
+    ASSERT_TRUE(m.setFrame(90));
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(3, 0, 4));
+    skel::GltfOptions o;
+    o.rate = 4;
+    loadOk(m, file, o);
+    EXPECT_EQ(m.clip().frameCount, 13);
+    o.exactTime = 2.37;  // Between frames of any rate: made a frame.
+    loadOk(m, file, o);
+    m.setTime(2.37);
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(3, 0, 2.74f));
+}
+
+TEST(GltfFile, EvenKeysGiveTheirOwnRateFromTheFirstKey) {
+    GltfBuilder b = pair();
+    const float f = 1.0f / 24;
+    b.channel(0, 1, "translation", "LINEAR", {1 + f, 1 + 2 * f, 1 + 3 * f},
+              {1, 0, 0, 2, 0, 0, 4, 0, 0});
+    b.channel(0, 0, "rotation", "STEP", {1 + f, 1 + 3 * f}, {0, 0, 0, 1, 0, 0, kS45, kS45});
+    SkeletalModel m;
+    loadOk(m, b.write());
+    EXPECT_NEAR(m.clip().frameTime, 1.0 / 24, 1e-6);
+    EXPECT_EQ(m.clip().frameCount, 3);
+    ASSERT_TRUE(m.setFrame(1));  // STEP: still unrotated.
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(2, 0, 0));
+    ASSERT_TRUE(m.setFrame(2));  // Rotated 90 degrees about z.
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(0, 4, 0));
+}
+
+TEST(GltfFile, CubicSplineTranslationAndRotation) {
+    GltfBuilder b = pair();
+    b.channel(0, 1, "translation", "CUBICSPLINE", {0, 2},
+              {0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0});
+    b.channel(0, 0, "rotation", "CUBICSPLINE", {0, 2},
+              {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, kS45, kS45, 0, 0, 0, 0});
+    skel::GltfOptions o;
+    o.exactTime = 1.0;
+    SkeletalModel m;
+    loadOk(m, b.write(), o);
+    m.setTime(1.0);  // b at 0.75 along x, turned 45 degrees about z.
+    const float c = 0.75f * kS45;
+    EXPECT_NEAR3(at(m, "b"), glm::vec3(c, c, 0));
+}
+
+// The rule: every joint is where the product of its nodes' matrices puts it,
+// for random trees of TRS and matrix nodes with non-uniform scale, some of
+// them joints.
+TEST(GltfFile, PropertyJointsAreAtTheirWorldMatrices) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int round = 0; round < 20; ++round) {
+        GltfBuilder b;
+        std::vector<glm::dmat4> world;
+        std::vector<int> joints;
+        for (int i = 0; i < 30; ++i) {
+            const int parent = i == 0 ? -1 : static_cast<int>(rng() % static_cast<unsigned>(i));
+            const glm::vec3 t(u(rng), u(rng), u(rng));
+            const glm::quat q = glm::normalize(glm::quat(u(rng), u(rng), u(rng), u(rng)));
+            const glm::vec3 s(1.5f + u(rng), 1.5f + u(rng), 1.5f + u(rng));
+            b.node("n" + std::to_string(i), {t.x, t.y, t.z}, parent);
+            b.at(i).rotation = {q.x, q.y, q.z, q.w};
+            b.at(i).scale = {s.x, s.y, s.z};
+            const glm::dmat4 local = glm::translate(glm::dmat4(1.0), glm::dvec3(t)) *
+                                     glm::mat4_cast(glm::dquat(q)) *
+                                     glm::scale(glm::dmat4(1.0), glm::dvec3(s));
+            world.push_back(parent < 0 ? local : world[static_cast<std::size_t>(parent)] * local);
+            if (i == 0 || rng() % 2) {
+                joints.push_back(i);
+            }
+        }
+        b.skin(joints);
+        SkeletalModel m;
+        loadOk(m, b.write());
+        ASSERT_EQ(m.jointCount(), joints.size());
+        for (const int j : joints) {
+            const glm::vec3 want(world[static_cast<std::size_t>(j)][3]);
+            const glm::vec3 got = at(m, "n" + std::to_string(j));
+            EXPECT_LT(glm::length(got - want), 1e-4f * (1 + glm::length(want)))
+                << round << " " << j;
+        }
+    }
+}
+
+// ---- Errors: FILE: error: WHAT, naming what is at fault.
+
+TEST(GltfFile, ErrorsNameTheNodeAccessorOrSampler) {
+    {
+        GltfBuilder b = pair();
+        b.channel(0, 1, "translation", "LINEAR", {0, 1}, {1, 0, 0, 2, 0, 0, 3, 0, 0});
+        EXPECT_EQ(errorOf(b.write()),
+                  "t.gltf: error: sampler 0 of animation 0 has 2 key times but 3 output values "
+                  "(LINEAR needs 2)");
+    }
+    {
+        GltfBuilder b = pair();
+        b.channel(0, 1, "translation", "LINEAR", {0, NAN}, {1, 0, 0, 2, 0, 0});
+        EXPECT_NE(errorOf(b.write()).find("sampler 0 of animation 0, its input: accessor 0 holds "
+                                          "a non-finite value (element 1)"),
+                  std::string::npos);
+    }
+    {
+        GltfBuilder b = pair();
+        b.channel(0, 1, "translation", "LINEAR", {0, 1}, {1, 0, 0, 2, 0, 0});
+        b.model.accessors[1].count = 1000;
+        EXPECT_NE(errorOf(b.write()).find("accessor 1: its 1000 elements run past the end of "
+                                          "bufferView 1"),
+                  std::string::npos);
+    }
+    {
+        GltfBuilder b = pair();
+        b.channel(0, 1, "translation", "LINEAR", {1, 0}, {1, 0, 0, 2, 0, 0});
+        EXPECT_NE(errorOf(b.write()).find("its key times do not increase"), std::string::npos);
+    }
+    {
+        GltfBuilder b = pair();
+        const int x = b.node("x", {0, 0, 0}, 1);
+        b.model.nodes[static_cast<std::size_t>(x)].children.push_back(1);  // b > x > b
+        b.model.nodes[0].children.clear();
+        EXPECT_NE(errorOf(b.write()).find("is in a cycle of the node tree"), std::string::npos);
+    }
+    {
+        GltfBuilder b = pair();
+        b.node("x", {0, 0, 0}, 0);
+        b.model.nodes[2].children.push_back(1);  // b under a and under x
+        EXPECT_NE(errorOf(b.write()).find("node 1 (b) has two parents (nodes 0 and 2)"),
+                  std::string::npos);
+    }
+    {
+        GltfBuilder b = pair();
+        b.model.buffers[0].data.clear();
+        b.channel(0, 1, "translation", "LINEAR", {0, 1}, {1, 0, 0, 2, 0, 0});
+        b.model.bufferViews[0].buffer = 3;
+        EXPECT_NE(errorOf(b.write()).find("buffer"), std::string::npos);
+    }
+    EXPECT_EQ(errorOf("{\"asset\": {\"version\": \"2.0\"}}"),
+              "t.gltf: error: the scene has no nodes: there is no skeleton to show");
+    EXPECT_NE(errorOf("glTF\x02").find("not read as glTF"), std::string::npos);
+}
+
+TEST(GltfFile, ContentDecidesAndAnExtensionNamesItsFormatWhenNothingFits) {
+    EXPECT_TRUE(skel::isGltfText("glTF\x02\x00"));
+    EXPECT_TRUE(skel::isGltfText("\xEF\xBB\xBF \n{\"asset\""));
+    EXPECT_FALSE(skel::isGltfText("HIERARCHY"));
+    EXPECT_FALSE(skel::isGltfTextKnown("gl"));
+    EXPECT_FALSE(skel::isGltfTextKnown("  \n"));
+    EXPECT_TRUE(skel::isGltfTextKnown("0 0 0 -1"));
+    SkeletalModel m;
+    skel::Diagnostic diag;
+    const std::string bvh = skeltest::writeTmp("walk.bvh", "0 0 0 -1\n");
+    EXPECT_FALSE(m.loadSkeleton(bvh.c_str(), &diag));
+    EXPECT_EQ(diag.str(), bvh +
+                              ":1: error: not a BVH file: its first line '0 0 0 -1' lacks the "
+                              "word HIERARCHY that a BVH file starts with");
+    const std::string empty = skeltest::writeTmp("empty.glb", "");
+    EXPECT_FALSE(m.loadSkeleton(empty.c_str(), &diag));
+    EXPECT_NE(diag.str().find(empty + ": error: the file is empty: a glTF file"),
+              std::string::npos);
+    const std::string skel = skeltest::writeTmp("fine.gltf.skel", "0 0 0 -1\n");
+    EXPECT_TRUE(m.loadSkeleton(skel.c_str(), &diag)) << diag.str();  // .skel: as before.
+    GltfBuilder b = chain();
+    const std::string named = skeltest::writeTmp("chain.dat", b.write(true));
+    EXPECT_TRUE(m.loadSkeleton(named.c_str(), &diag)) << diag.str();  // By content.
+}
