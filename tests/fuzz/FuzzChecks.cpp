@@ -11,6 +11,7 @@
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/DefaultSkeleton.h"
 #include "skeleton/formats/Export.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/formats/SkelFile.h"
 #include "skeleton/model/SkeletalModel.h"
 
@@ -360,6 +361,45 @@ void checkBvhInput(const std::uint8_t* data, std::size_t size) {
                        model.boneMatList == converted.boneMatList,
                    "convert -> load changed frame %d", f);
     }
+}
+
+void checkGltfInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+    skel::SkelData out;
+    skel::Clip clip;
+    out.names = {"kept"};
+    clip.frameCount = 7;
+    skel::Diagnostic d;
+    // A folder that does not exist: URIs of files read nothing.
+    if (!skel::parseGltf(bytes, "fuzz.gltf", "/nonexistent-fuzz-folder/", skel::GltfOptions{}, out,
+                         clip, d)) {
+        FUZZ_CHECK(d.file == "fuzz.gltf" && d.line == 0 && !d.message.empty(), "%s",
+                   d.str().c_str());
+        FUZZ_CHECK(out.names.size() == 1 && out.names[0] == "kept" && clip.frameCount == 7,
+                   "a rejection changed the records: %s", d.str().c_str());
+        return;
+    }
+    const std::size_t n = out.size();
+    FUZZ_CHECK(n > 0 && out.names.size() == n && out.offsets.size() == n &&
+                   out.channels.size() == n && out.root == 0,
+               "inconsistent records for %zu joints", n);
+    for (std::size_t j = 1; j < n; ++j) {
+        FUZZ_CHECK(out.parents[j] >= 0 && static_cast<std::size_t>(out.parents[j]) < j,
+                   "joint %zu's parent %d is not before it", j, out.parents[j]);
+    }
+    FUZZ_CHECK(clip.channelCount == static_cast<int>(6 * n) && clip.frameCount >= 1 &&
+                   clip.values.size() == static_cast<std::size_t>(clip.frameCount) * 6 * n,
+               "a clip of %d frames of %d channels for %zu joints", clip.frameCount,
+               clip.channelCount, n);
+    FUZZ_CHECK(std::all_of(clip.values.begin(), clip.values.end(),
+                           [](float v) { return std::isfinite(v); }),
+               "non-finite clip value");
+    const double duration = clip.duration();
+    SkeletalModel model;
+    FUZZ_CHECK(model.loadSkeletonData(std::move(out), std::move(clip), "fuzz.gltf", &d), "%s",
+               d.str().c_str());
+    model.setTime(duration * 0.37);
+    FUZZ_CHECK(finite(model.jointMatList) && finite(model.boneMatList), "non-finite matrix");
 }
 
 }  // namespace skelfuzz

@@ -28,4 +28,11 @@ void checkPoseInput(const std::uint8_t* data, std::size_t size);
 // fed the text in pieces says the same as parseBvh of the whole text.
 void checkBvhInput(const std::uint8_t* data, std::size_t size);
 
+// A glTF file (.gltf text or .glb bytes; no file beside it is read): either
+// rejected with a FILE: message, leaving the records and clip passed in
+// exactly as they were, or accepted with consistent records (one entry per
+// joint, parents first, six channels a joint, frameCount * channelCount
+// finite values) that a model loads with finite matrices at any time.
+void checkGltfInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace skelfuzz

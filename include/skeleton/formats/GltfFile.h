@@ -35,7 +35,8 @@
 // Content decides: isGltfText. Buffers are read from data URIs, from the
 // GLB's binary chunk, or from files beside the .gltf (baseDir; regular files
 // only, within kMaxFileBytes). Images are never decoded (external ones never
-// read). Limits: kMaxJoints, kMaxDepth, kMaxFrames, kMaxClipValues, and
+// read). Limits: kMaxJoints, kMaxDepth, kMaxFrames, kMaxClipValues,
+// kMaxGltfSamples, and
 // kMaxCoordinate for every world position.
 #pragma once
 
@@ -61,6 +62,10 @@ struct GltfOptions {
 inline constexpr double kGltfDefaultRate = 30.0;
 // The --rate range.
 inline constexpr double kGltfMaxRate = 1000.0;
+// Most joint samples (joints times frames) one animation is resampled into:
+// the work a small file can ask for is bounded (8 million is a 100-joint
+// capture of 22 minutes at 60 fps).
+inline constexpr double kMaxGltfSamples = 8e6;
 
 // What a glTF file holds, for `check`.
 struct GltfSummary {

@@ -109,7 +109,9 @@ bool loadModel(std::string_view bytes, const std::string& baseDir, tinygltf::Mod
                                         static_cast<unsigned int>(json.size()), baseDir);
     }
     if (!ok) {
-        why = "not read as glTF: " + oneLine(err);
+        // tinygltf names the file, not what needed it; images are never read.
+        const bool missing = err.find("File not found") != std::string::npos;
+        why = (missing ? "a buffer's file is missing: " : "not read as glTF: ") + oneLine(err);
     }
     return ok;
 }

@@ -563,11 +563,14 @@ bool Reader::makeGrid(const GltfOptions& options) {
                                                   : std::ceil(span / m_frameTime - 1e-6) + 1.0;
     const std::size_t values = static_cast<std::size_t>(6) * m_jointNode.size();
     if (!(frames <= kMaxFrames) ||
-        frames * static_cast<double>(values) > static_cast<double>(kMaxClipValues)) {
-        return fail("animation " + std::to_string(m_animation) + " would take " +
-                    std::to_string(static_cast<long long>(std::min(frames, 1e18))) + " frames of " +
-                    std::to_string(values) + " values at " + std::to_string(1.0 / m_frameTime) +
-                    " fps, more than the limits (kMaxFrames, kMaxClipValues): give a lower --rate");
+        frames * static_cast<double>(values) > static_cast<double>(kMaxClipValues) ||
+        frames * static_cast<double>(m_jointNode.size()) > kMaxGltfSamples) {
+        return fail(
+            "animation " + std::to_string(m_animation) + " would take " +
+            std::to_string(static_cast<long long>(std::min(frames, 1e18))) + " frames of " +
+            std::to_string(values) + " values at " + std::to_string(1.0 / m_frameTime) +
+            " fps, more than the limits (kMaxFrames, kMaxClipValues, kMaxGltfSamples): give a "
+            "lower --rate");
     }
     m_frames = static_cast<int>(frames);
     return true;
