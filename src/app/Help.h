@@ -13,7 +13,7 @@ inline constexpr const char* kControlsHelp =
     "  Alt + left drag      drag a joint and its limb follows (IK; panel: IK drag\n"
     "                       for a plain drag); scroll while dragging: a longer or\n"
     "                       shorter chain\n"
-    "  drop a file          open a .skel or .bvh file, or apply a .pose file\n"
+    "  drop a file          open a .skel, .bvh, .gltf or .glb file, or apply a .pose file\n"
     "Keys (in the window):\n"
     "  Space  play or pause the motion\n"
     "  Left / Right   one frame back / on (with Shift: ten); Home / End: first / last\n"

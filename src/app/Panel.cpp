@@ -76,8 +76,8 @@ void Panel::trace(const char* name) {
 
 void Panel::fileSection(Session& session) {
     ImGui::SetNextItemWidth(-60.0f);
-    const bool enter = ImGui::InputTextWithHint("##open-path", ".skel or .bvh file", &m_openPath,
-                                                ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ImGui::InputTextWithHint("##open-path", ".skel, .bvh or .gltf/.glb file",
+                                                &m_openPath, ImGuiInputTextFlags_EnterReturnsTrue);
     trace("open-path");
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) {

@@ -143,13 +143,15 @@ bool Session::openPose(const std::string& path) {
 }
 
 bool Session::openFile(const std::string& path) {
-    if (endsWith(path, ".skel") || endsWith(path, ".bvh") || endsWith(path, ".BVH")) {
+    if (endsWith(path, ".skel") || endsWith(path, ".bvh") || endsWith(path, ".BVH") ||
+        endsWith(path, ".gltf") || endsWith(path, ".glb") || endsWith(path, ".GLTF") ||
+        endsWith(path, ".GLB")) {
         return openSkeleton(path);
     }
     if (endsWith(path, ".pose")) {
         return openPose(path);
     }
-    tell(path + ": error: not a .skel, .bvh or .pose file; nothing was loaded", true);
+    tell(path + ": error: not a .skel, .bvh, .gltf, .glb or .pose file; nothing was loaded", true);
     return false;
 }
 

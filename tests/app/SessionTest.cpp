@@ -32,7 +32,7 @@ TEST(Session, DroppedOrLoadedBadFilesChangeNothing) {
     EXPECT_FALSE(s.openFile(badPose));
     EXPECT_NE(s.message().find(badPose + ":2: error: joint index 99"), std::string::npos);
     EXPECT_FALSE(s.openFile(other));
-    EXPECT_NE(s.message().find("not a .skel, .bvh or .pose file"), std::string::npos);
+    EXPECT_NE(s.message().find("not a .skel, .bvh, .gltf, .glb or .pose file"), std::string::npos);
     EXPECT_FALSE(s.openFile(skeltest::tmpPath("missing.skel")));
     EXPECT_EQ(s.model().jointMatList, joints);
     EXPECT_EQ(s.model().pose(), pose);
@@ -54,6 +54,14 @@ TEST(Session, GoodFilesLoadAndPoseFilesAreUndoable) {
     EXPECT_EQ(s.model().jointCount(), 40u);
     EXPECT_EQ(s.selected(), -1);
     EXPECT_EQ(s.history().undoSteps(), 0u);
+    // A dropped glTF file (here a node tree without buffers).
+    const std::string gltf = skeltest::writeTmp(
+        "figure.GLTF",
+        R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [)"
+        R"({"name": "hips", "children": [1]}, {"name": "knee", "translation": [0, -1, 0]}]})");
+    ASSERT_TRUE(s.openFile(gltf)) << s.message();
+    EXPECT_EQ(s.model().jointCount(), 2u);
+    EXPECT_EQ(s.model().jointName(1), "knee");
 }
 
 TEST(Session, SliderGestureIsOneStepAndResetsAreSteps) {
