@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "CliRun.h"
+#include "GltfBuilder.h"
 #include "image/Image.h"
 
 using skeltest::bvhPath;
@@ -231,3 +232,74 @@ TEST(CliBvh, AConvertedSkelReadsTheSameInThreeJs) {
     }
 }
 #endif
+
+// ---- glTF through every command (issue 40); the reader's rules are in
+// tests/core/formats/GltfFileTest.cpp.
+
+namespace {
+
+// hips > knee, knee sliding along x by LINEAR keys at uneven times; a second
+// animation "rest" that moves nothing.
+std::string writeGltf() {
+    skeltest::GltfBuilder b;
+    const int hips = b.node("hips", {0, 1, 0});
+    const int knee = b.node("knee", {0, -1, 0}, hips);
+    b.node("foot", {0, -1, 0}, knee);
+    b.skin({hips, knee, 2}, "legs");
+    b.channel(b.animation("slide"), knee, "translation", "LINEAR", {0, 0.25f, 1},
+              {0, -1, 0, 1, -1, 0, 1, -1, 0});
+    b.channel(b.animation("rest"), knee, "translation", "STEP", {0}, {0, -1, 0});
+    return skeltest::writeTmp("legs.glb", b.write(true));
+}
+
+}  // namespace
+
+TEST(CliGltf, CheckDumpConvertAndStatsReadIt) {
+    const std::string file = writeGltf();
+    const CliRun check = cli("check " + file);
+    ASSERT_EQ(check.status, 0) << check.err;
+    EXPECT_NE(check.out.find(file + ": 3 joints, 2 bones, depth 2, root joint 0 (hips)"),
+              std::string::npos)
+        << check.out;
+    EXPECT_NE(check.out.find(file + ": glTF: 1 skin (#0 'legs' read); 2 animations (#0 'slide' 1 "
+                                    "s read, #1 'rest' 0 s); 1 end joint; frames at --rate (the "
+                                    "keys are uneven)\n"),
+              std::string::npos)
+        << check.out;
+    // --time is exact between the frames of any rate: 0.1 s is 0.4 of the way.
+    const CliRun dump = cli("dump " + file + " --time 0.1 --rate 7");
+    ASSERT_EQ(dump.status, 0) << dump.err;
+    const auto knee = nlohmann::json::parse(dump.out)["joints"][1]["world"];
+    EXPECT_NEAR(knee[12].get<double>(), 0.4, 1e-6);
+    EXPECT_NEAR(knee[13].get<double>(), 0.0, 1e-6);
+    const CliRun rest = cli("dump " + file + " --animation rest --frame 0");
+    ASSERT_EQ(rest.status, 0) << rest.err;
+    EXPECT_NEAR(nlohmann::json::parse(rest.out)["joints"][1]["world"][12].get<double>(), 0.0, 1e-6);
+    const CliRun bad = cli("dump " + file + " --animation walk");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_EQ(bad.err,
+              file + ": error: no animation is named 'walk' (the file's: 'slide', 'rest')\n");
+    const CliRun bvh = cli("convert " + file + " -o -");
+    ASSERT_EQ(bvh.status, 0) << bvh.err;
+    EXPECT_EQ(bvh.out.rfind("HIERARCHY", 0), 0u);
+    EXPECT_NE(bvh.out.find("JOINT knee"), std::string::npos);
+    const CliRun stats = cli("stats " + file + " --animation slide --json");
+    EXPECT_EQ(stats.status, 0) << stats.err;
+}
+
+TEST(CliGltf, RenderAndMirrorReadIt) {
+    const std::string file = writeGltf();
+    const std::string png = skeltest::tmpPath("legs.png");
+    const CliRun render = cli("render " + file + " --time 0.5 --size 64x48 -o " + png);
+    ASSERT_EQ(render.status, 0) << render.err;
+    EXPECT_TRUE(std::filesystem::file_size(png) > 0);
+    // Two legs, for a mirror plane: a scene without skins.
+    skeltest::GltfBuilder b;
+    const int hips = b.node("hips", {0, 1, 0});
+    b.node("left", {0.2, -1, 0}, hips);
+    b.node("right", {-0.2, -1, 0}, hips);
+    const std::string legs = skeltest::writeTmp("two-legs.gltf", b.write());
+    const CliRun mirror = cli("mirror " + legs + " -o -");
+    EXPECT_EQ(mirror.status, 0) << mirror.err;
+    EXPECT_NE(mirror.out.find("pose for"), std::string::npos) << mirror.out;
+}
