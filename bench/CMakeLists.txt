@@ -31,3 +31,9 @@ target_link_libraries(bench_stats PRIVATE skeleton::core benchmark::benchmark)
 target_compile_definitions(bench_stats PRIVATE
     SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
 skeleton_warnings(bench_stats)
+# glTF load against assimp's (issue 40), on a file it writes with tinygltf.
+add_executable(bench_gltf bench_gltf.cpp)
+target_link_libraries(bench_gltf PRIVATE skeleton::core skeleton_tinygltf assimp::assimp
+                                         benchmark::benchmark)
+target_include_directories(bench_gltf PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+skeleton_warnings(bench_gltf)

@@ -73,7 +73,18 @@ std::string nodeLabel(const tinygltf::Model& m, int node) {
 // The nearest rotation to m (its polar factor), one axis flipped first when
 // m mirrors; the identity when m is degenerate (a zero scale).
 glm::dmat3 nearestRotation(glm::dmat3 m) {
+    // Already a rotation (no scale anywhere above): itself.
+    const glm::dmat3 gram = glm::transpose(m) * m;
+    double off = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            off = std::max(off, std::abs(gram[c][r] - (c == r ? 1.0 : 0.0)));
+        }
+    }
     double det = glm::determinant(m);
+    if (off < 1e-12 && det > 0.0) {
+        return m;
+    }
     if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) {
         return glm::dmat3(1.0);
     }
