@@ -3,6 +3,10 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -91,8 +95,43 @@ bool isGlb(std::string_view bytes) {
     return bytes.substr(0, 4) == "glTF";
 }
 
+namespace {
+
+// The JSON text of a file: a GLB's first chunk (when its header says so), or
+// the whole text.
+std::string_view jsonOf(std::string_view bytes) {
+    if (!isGlb(bytes) || bytes.size() < 20) {
+        return bytes;
+    }
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    return bytes.substr(20, length);
+}
+
+}  // namespace
+
+bool checkJsonSize(std::string_view bytes, std::string& why) {
+    const std::string_view json = jsonOf(bytes);
+    if (json.size() > kMaxGltfJsonBytes) {
+        why = "its JSON is " + counted(json.size(), "byte") + ", more than the limit of " +
+              counted(kMaxGltfJsonBytes, "byte") +
+              " (keep the buffers in .bin files or the GLB's binary chunk)";
+        return false;
+    }
+    const std::size_t objects = static_cast<std::size_t>(std::count(json.begin(), json.end(), '{'));
+    if (objects > kMaxGltfObjects) {
+        why = "its JSON has " + counted(objects, "object") + ", more than the limit of " +
+              std::to_string(kMaxGltfObjects);
+        return false;
+    }
+    return true;
+}
+
 bool loadModel(std::string_view bytes, const std::string& baseDir, tinygltf::Model& model,
                std::string& why) {
+    if (!checkJsonSize(bytes, why)) {
+        return false;
+    }
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skipImage, nullptr);
     loader.SetFsCallbacks({fileExists, expandPath, readWholeFile, writeNothing, nullptr});

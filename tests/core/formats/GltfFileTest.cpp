@@ -380,6 +380,14 @@ TEST(GltfFile, ErrorsNameTheNodeAccessorOrSampler) {
     EXPECT_EQ(errorOf("{\"asset\": {\"version\": \"2.0\"}}"),
               "t.gltf: error: the scene has no nodes: there is no skeleton to show");
     EXPECT_NE(errorOf("glTF\x02").find("not read as glTF"), std::string::npos);
+    // Memory grows with the JSON's objects: bounded before tinygltf parses.
+    std::string many = "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [";
+    for (int i = 0; i < 2'000'001; ++i) {
+        many += "{},";
+    }
+    many += "{}]}";
+    EXPECT_EQ(errorOf(many),
+              "t.gltf: error: its JSON has 2000004 objects, more than the limit of 2000000");
 }
 
 TEST(GltfFile, ContentDecidesAndAnExtensionNamesItsFormatWhenNothingFits) {
