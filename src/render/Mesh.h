@@ -1,35 +1,20 @@
-// Mesh: the sphere drawn at each joint and the cylinder drawn for each bone,
-// generated as plain vertex and index arrays (no GL), so they are tested by
-// exact counts and by every vertex lying on the surface.
+// Mesh: the sphere drawn at each joint and the cylinder drawn for each bone
+// (the core's Shapes.h: plain vertex and index arrays, no GL), and the level
+// of detail the renderer picks for them.
 #pragma once
 
 #include <array>
-#include <cstdint>
-#include <glm/vec3.hpp>
-#include <vector>
+
+#include "skeleton/model/Shapes.h"
 
 namespace skel::render {
 
-struct Vertex {
-    glm::vec3 position;
-    glm::vec3 normal;  // Unit length, pointing out of the solid.
-};
-
-// Indexed triangles, counter-clockwise seen from outside (back faces cull).
-struct MeshData {
-    std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;
-};
-
-// Unit sphere (radius 1, centre at the origin) in `slices` around the z axis
-// and `stacks` from pole to pole (slices >= 3, stacks >= 2).
-// Vertices: (stacks + 1) * (slices + 1); triangles: 2 * slices * (stacks - 1).
-MeshData makeSphere(int slices, int stacks);
-
-// The assignment's unit cylinder: radius 1, height 1, centred at the origin,
-// axis z (from z = -0.5 to z = 0.5), closed by two caps (slices >= 3).
-// Vertices: 4 * slices + 6; triangles: 4 * slices.
-MeshData makeCylinder(int slices);
+// The joint sphere and bone cylinder are the core's (skeleton/model/Shapes.h),
+// which the glTF writer shares.
+using Vertex = skel::MeshVertex;
+using skel::makeCylinder;
+using skel::makeSphere;
+using skel::MeshData;
 
 // Detail that follows on-screen size: a circle of radius r pixels drawn as an
 // n-gon strays r * (1 - cos(pi / n)) from the true outline. The renderer
