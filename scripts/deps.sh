@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
     build-essential cmake pkg-config
     libglm-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+    # tinygltf (header only, as upstream ships it): glTF in src/core/formats
+    libtinygltf-dev
     libglfw3-dev libosmesa6-dev libstb-dev zlib1g-dev libimgui-dev python3-glad
     # FFmpeg's libraries, for render's .mp4 and .mkv (src/video)
     libavformat-dev libavcodec-dev libswscale-dev libavutil-dev

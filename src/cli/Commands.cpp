@@ -19,6 +19,7 @@
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"
 #include "skeleton/formats/Files.h"
+#include "skeleton/formats/GltfExport.h"
 #include "skeleton/model/Bounds.h"
 #include "skeleton/posing/Mirror.h"
 #include "video/VideoWriter.h"
@@ -473,11 +474,13 @@ int runRender(const Args& args) {
     return renderImage(args.inputs, moment, args.output, settings);
 }
 
-// ---- convert FILE -o OUT.bvh: a BVH file of the model, written atomically.
+// ---- convert FILE -o OUT.bvh|OUT.glb|OUT.gltf: a BVH or glTF file of the
+// model, written atomically.
 
 void declareConvert(CLI::App& command, Args& args) {
     addFile(command, args, true);
-    addOutput(command, args, "BVH file to write, or - for standard output");
+    addOutput(command, args,
+              "File to write: .bvh (or - for standard output), or glTF 2.0 as .glb or .gltf");
     addPose(command, args);
     addFrame(command, args);
     // The README lists it, to be refused with its reason.
@@ -491,8 +494,11 @@ int runConvert(const Args& args) {
         args.moment.time.empty()
             ? checkWithOutput(args, moment)
             : "--time picks a moment between frames, which a BVH frame cannot hold: give --frame";
-    const std::string why =
-        picked.empty() ? checkExtension(args.output, "convert", "bvh", ".bvh") : picked;
+    const std::string ext = extensionOf(args.output);
+    const bool gltf = (ext == "glb" || ext == "gltf") && !isStandardOutput(args.output);
+    const std::string why = !picked.empty() || gltf ? picked
+                                                    : checkExtension(args.output, "convert", "bvh",
+                                                                     ".bvh, .glb or .gltf");
     if (!why.empty()) {
         return usageError(why, "convert");
     }
@@ -502,12 +508,23 @@ int runConvert(const Args& args) {
     }
     // A BVH goes out as read, unless a pose or a moment picks one frame.
     const bool oneFrame = !args.inputs.posePath.empty() || moment.kind != Moment::Kind::kFirstFrame;
-    SkelData data;
-    Clip clip;
-    exportRecords(model, oneFrame ? ExportMotion::kCurrentPose : ExportMotion::kAsLoaded, data,
-                  clip);
+    const ExportMotion motion = oneFrame ? ExportMotion::kCurrentPose : ExportMotion::kAsLoaded;
     Diagnostic diag;
-    if (!writeFileAtomically(args.output, formatBvh(data, clip), diag)) {
+    std::string bytes;
+    if (gltf) {
+        const GltfContainer container =
+            ext == "glb" ? GltfContainer::kBinary : GltfContainer::kText;
+        if (!formatGltf(model, motion, container, args.output, bytes, diag)) {
+            std::cerr << diag.str() << '\n';
+            return kExitInput;
+        }
+    } else {
+        SkelData data;
+        Clip clip;
+        exportRecords(model, motion, data, clip);
+        bytes = formatBvh(data, clip);
+    }
+    if (!writeFileAtomically(args.output, bytes, diag)) {
         std::cerr << diag.str() << '\n';
         return kExitInput;
     }
@@ -584,8 +601,9 @@ const std::vector<Command>& commands() {
          "needed); prints what it wrote",
          declareRender, runRender},
         {"convert",
-         "Write the skeleton and its motion as BVH: a .bvh as read, a .skel (or a --pose or "
-         "--frame) as one frame",
+         "Write the skeleton and its motion as BVH, or as glTF 2.0 (.glb, .gltf: joints, "
+         "animation, skin and a figure mesh): a .bvh as read, a .skel (or a --pose or --frame) "
+         "as one frame",
          declareConvert, runConvert},
         {"mirror",
          "Write the pose mirrored across the figure's symmetry plane (found from its rest "

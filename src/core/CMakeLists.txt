@@ -1,9 +1,9 @@
 # skeleton_core: the pure core, in four rooms (no OpenGL, no window):
-#   formats/   text scanning, .skel, BVH, .pose, export records, file I/O policy
-#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, bounds
+#   formats/   text scanning, .skel, BVH, .pose, export records, glTF, file I/O policy
+#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, bounds, shapes
 #   posing/    IK, mirror
 #   analysis/  a clip's positions, and the statistics of its motion
-# Pure C++ and GLM.
+# Pure C++ and GLM, and tinygltf (with nlohmann-json) for glTF.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
 add_custom_command(
@@ -13,6 +13,20 @@ add_custom_command(
     DEPENDS ${default_skel} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
 
+# tinygltf from Debian's libtinygltf-dev, used as the header it is upstream:
+# formats/TinyGltf.cpp compiles its implementation once (Debian's shared
+# libtinygltf is not linked). skeleton_tinygltf carries the header, its JSON
+# library and its settings to the core and to tests that read what the core
+# writes: no images decoded or encoded (stb stays out; the header's inline
+# code must see the same settings in every unit).
+find_package(TinyGLTF 2.7 CONFIG REQUIRED)
+add_library(skeleton_tinygltf INTERFACE)
+target_include_directories(skeleton_tinygltf SYSTEM INTERFACE
+    $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(skeleton_tinygltf INTERFACE nlohmann_json::nlohmann_json)
+target_compile_definitions(skeleton_tinygltf INTERFACE TINYGLTF_NO_STB_IMAGE
+                                                     TINYGLTF_NO_STB_IMAGE_WRITE)
+
 add_library(skeleton_core STATIC
     analysis/ClipPositions.cpp
     analysis/Stats.cpp
@@ -20,15 +34,18 @@ add_library(skeleton_core STATIC
     formats/Diagnostic.cpp
     formats/Export.cpp
     formats/Fields.cpp
+    formats/GltfExport.cpp
     formats/Files.cpp
     formats/LineFeed.cpp
     formats/Pose.cpp
     formats/SkelData.cpp
     formats/SkelFile.cpp
+    formats/TinyGltf.cpp
     model/Bounds.cpp
     model/Channels.cpp
     model/JointNames.cpp
     model/MatrixStack.cpp
+    model/Shapes.cpp
     model/SkeletalModel.cpp
     posing/Ik.cpp
     posing/Mirror.cpp
@@ -36,5 +53,5 @@ add_library(skeleton_core STATIC
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skeleton_core PUBLIC glm::glm)
+target_link_libraries(skeleton_core PUBLIC glm::glm PRIVATE skeleton_tinygltf)
 skeleton_warnings(skeleton_core)

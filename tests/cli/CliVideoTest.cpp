@@ -124,9 +124,9 @@ TEST(CliVideo, BadOptionsAreOneLineAndWriteNothing) {
              {render + "--frames 0:10 --fps 30 -o " + mp4, ""},
              {render + "--fps 30 -o " + skeltest::tmpPath("x.png"), ""},
              {render + "--frames 0:10 -o " + skeltest::tmpPath("x.png"), ""},
-             {"convert " + cmu + " -o " + skeltest::tmpPath("x.glb"),
-              "--output '" + skeltest::tmpPath("x.glb") +
-                  "' has an extension convert does not write (.glb): expected .bvh"},
+             {"convert " + cmu + " -o " + skeltest::tmpPath("x.obj"),
+              "--output '" + skeltest::tmpPath("x.obj") +
+                  "' has an extension convert does not write (.obj): expected .bvh, .glb or .gltf"},
              {"mirror " + cmu + " -o " + skeltest::tmpPath("x.txt"), ""},
          }) {
         const CliRun r = cli(args);
