@@ -21,8 +21,8 @@ add_custom_command(
 # code must see the same settings in every unit).
 find_package(TinyGLTF 2.7 CONFIG REQUIRED)
 add_library(skeleton_tinygltf INTERFACE)
-target_include_directories(skeleton_tinygltf SYSTEM INTERFACE
-    $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
+get_target_property(tinygltf_include TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(skeleton_tinygltf SYSTEM INTERFACE ${tinygltf_include})
 target_link_libraries(skeleton_tinygltf INTERFACE nlohmann_json::nlohmann_json)
 target_compile_definitions(skeleton_tinygltf INTERFACE TINYGLTF_NO_STB_IMAGE
                                                      TINYGLTF_NO_STB_IMAGE_WRITE)

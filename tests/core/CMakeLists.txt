@@ -23,3 +23,5 @@ skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
 skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# The glTF writer (issue 40), read back with tinygltf and played by the test.
+skeleton_test(test_gltf_export formats/GltfExportTest.cpp LIBS skeleton::core skeleton_tinygltf)
