@@ -33,6 +33,9 @@ jobs=$(nproc)
 # three.js from npm, outside the source tree: its BVHLoader reads what
 # convert writes (test_cli_bvh). The version is pinned.
 three_dir=$(bash scripts/three.sh)
+# The Khronos glTF Validator from npm, the same way: it checks what convert
+# writes as glTF (test_cli_gltf). The version is pinned.
+validator_dir=$(bash scripts/gltf-validator.sh)
 
 echo "== format check (clang-format --dry-run --Werror)"
 git ls-files -- '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
@@ -40,12 +43,13 @@ git ls-files -- '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 echo "== build and test (preset ci; the benchmarks built too)"
 # Warnings are errors in the benchmarks as in the rest of this tree. The bench
 # preset leaves them warnings, for builds with other compilers.
-cmake --preset ci -DSKELETON_THREE_DIR="$three_dir" -DSKELETON_BENCH=ON
+cmake --preset ci -DSKELETON_THREE_DIR="$three_dir" -DSKELETON_GLTF_VALIDATOR_DIR="$validator_dir" \
+    -DSKELETON_BENCH=ON
 cmake --build --preset ci -j"$jobs"
 ctest --preset ci -j"$jobs" -LE '^e2e$' -E '^CliRender\.TheLargestSizeRenders$'
 
 echo "== build and test with sanitizers (preset asan)"
-cmake --preset asan -DSKELETON_THREE_DIR="$three_dir"
+cmake --preset asan -DSKELETON_THREE_DIR="$three_dir" -DSKELETON_GLTF_VALIDATOR_DIR="$validator_dir"
 cmake --build --preset asan -j"$jobs"
 # ASan's stack frames are about three times a release build's: the deepest
 # skeleton allowed (16,384 levels, about 4.5 MB of the 8 MB main-thread stack

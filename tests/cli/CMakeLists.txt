@@ -26,3 +26,22 @@ skeleton_test(test_cli_logic JsonNumberTest.cpp UsageTest.cpp
 skeleton_test(test_cli_video CliVideoTest.cpp LIBS skeleton_image PkgConfig::LIBAV)
 target_compile_definitions(test_cli_video PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_video skeleton-cli)
+# convert to glTF (issue 40): its files and errors, and with the Khronos glTF
+# Validator (SKELETON_GLTF_VALIDATOR_DIR, installed from npm outside the source
+# tree by scripts/gltf-validator.sh) and three.js's GLTFLoader.
+skeleton_test(test_cli_gltf CliGltfTest.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_gltf PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
+add_dependencies(test_cli_gltf skeleton-cli)
+set(SKELETON_GLTF_VALIDATOR_DIR "" CACHE PATH
+    "Folder with node_modules/gltf-validator, for the glTF validator test")
+if(SKELETON_GLTF_VALIDATOR_DIR)
+    find_program(SKELETON_NODE node REQUIRED)
+    target_compile_definitions(test_cli_gltf PRIVATE
+        SKELETON_GLTF_VALIDATOR_DIR="${SKELETON_GLTF_VALIDATOR_DIR}" SKELETON_NODE="${SKELETON_NODE}"
+        SKELETON_GLTF_VALIDATE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf_validate.mjs")
+endif()
+if(SKELETON_THREE_DIR)
+    target_compile_definitions(test_cli_gltf PRIVATE SKELETON_THREE_DIR="${SKELETON_THREE_DIR}"
+        SKELETON_NODE="${SKELETON_NODE}"
+        SKELETON_THREE_GLTF_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/three_gltf_positions.mjs")
+endif()

@@ -19,9 +19,13 @@ gltf.scene.traverse((o) => { if (o.isSkinnedMesh) skinned = o; });
 if (!skinned) throw new Error('no skinned mesh');
 if (gltf.animations.length !== 1) throw new Error(`${gltf.animations.length} animations`);
 const mixer = new THREE.AnimationMixer(gltf.scene);
-mixer.clipAction(gltf.animations[0]).play();
+const action = mixer.clipAction(gltf.animations[0]);
+action.setLoop(THREE.LoopOnce);  // Hold the last key at the end, not wrap to the first.
+action.clampWhenFinished = true;
+action.play();
 const p = new THREE.Vector3();
 for (const t of times) {
+    action.reset();  // A finished LoopOnce action would not play again.
     mixer.setTime(Number(t));
     gltf.scene.updateMatrixWorld(true);
     for (const bone of skinned.skeleton.bones) {
