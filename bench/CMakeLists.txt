@@ -31,3 +31,9 @@ target_link_libraries(bench_stats PRIVATE skeleton::core benchmark::benchmark)
 target_compile_definitions(bench_stats PRIVATE
     SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
 skeleton_warnings(bench_stats)
+# Writing the CMU clip as glTF (issue 40): convert's work without the process.
+add_executable(bench_gltf_write bench_gltf_write.cpp)
+target_link_libraries(bench_gltf_write PRIVATE skeleton::core benchmark::benchmark)
+target_compile_definitions(bench_gltf_write PRIVATE
+    SKELETON_CMU_BVH="${PROJECT_SOURCE_DIR}/tests/data/bvh/cmu_01_01_zyx.bvh")
+skeleton_warnings(bench_gltf_write)

@@ -12,7 +12,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <ostream>
+#include <streambuf>
 
 #include "skeleton/model/Bounds.h"
 #include "skeleton/model/Shapes.h"
@@ -293,6 +294,28 @@ void addFigure(const SkelData& data, const std::vector<glm::vec3>& rest, float s
     model.nodes.push_back(std::move(node));
 }
 
+// A stream that appends to a string reserved for the whole asset, so that
+// tinygltf's output is written once, not grown and then copied out.
+class StringSink : public std::streambuf {
+  public:
+    explicit StringSink(std::string& out) : m_out(out) {}
+
+  protected:
+    int_type overflow(int_type c) override {
+        if (!traits_type::eq_int_type(c, traits_type::eof())) {
+            m_out.push_back(traits_type::to_char_type(c));
+        }
+        return traits_type::not_eof(c);
+    }
+    std::streamsize xsputn(const char* s, std::streamsize n) override {
+        m_out.append(s, static_cast<std::size_t>(n));
+        return n;
+    }
+
+  private:
+    std::string& m_out;
+};
+
 // The first joint whose name JSON cannot hold (not UTF-8), or -1.
 int badName(const SkelData& data) {
     for (std::size_t k = 0; k < data.size(); ++k) {
@@ -350,14 +373,19 @@ bool formatGltf(const SkeletalModel& model, ExportMotion motion, GltfContainer c
     gltf.scenes.push_back(std::move(scene));
     gltf.defaultScene = 0;
 
-    std::ostringstream stream;
-    tinygltf::TinyGLTF writer;
+    std::string bytes;
     const bool binary = container == GltfContainer::kBinary;
+    // The JSON is small beside the buffer, which base64 makes 4/3 as long.
+    bytes.reserve((binary ? assembler.size() : assembler.size() / 3 * 4) + 64 * 1024 +
+                  gltf.accessors.size() * 256);
+    StringSink sink(bytes);
+    std::ostream stream(&sink);
+    tinygltf::TinyGLTF writer;
     if (!writer.WriteGltfSceneToStream(&gltf, stream, !binary, binary) ||
-        (binary && stream.tellp() > std::streamoff{std::numeric_limits<std::uint32_t>::max()})) {
+        (binary && bytes.size() > std::numeric_limits<std::uint32_t>::max())) {
         return fail(&diag, name, 0, "the glTF asset is larger than a GLB's 4 GiB");
     }
-    out = stream.str();
+    out = std::move(bytes);
     return true;
 }
 
