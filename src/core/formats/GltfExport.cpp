@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstring>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <limits>
@@ -221,7 +220,11 @@ struct FigureArrays {
     // `piece` placed by `place`, every vertex weighted 1 to `joint`.
     void append(const MeshData& piece, const glm::mat4& place, int joint) {
         const auto base = static_cast<std::uint32_t>(positions.size() / 3);
-        const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(place));
+        // `place` scales along orthogonal axes (a sphere's radius; a bone's
+        // radius across and length along): normals turn with its unit axes.
+        const glm::mat3 normalMatrix(glm::normalize(glm::vec3(place[0])),
+                                     glm::normalize(glm::vec3(place[1])),
+                                     glm::normalize(glm::vec3(place[2])));
         for (const MeshVertex& v : piece.vertices) {
             const glm::vec3 p(place * glm::vec4(v.position, 1.0f));
             const glm::vec3 n = glm::normalize(normalMatrix * v.normal);
