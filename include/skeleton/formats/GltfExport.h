@@ -25,6 +25,7 @@
 // Units and axes are the model's (BVH is y-up as glTF is).
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "skeleton/formats/Diagnostic.h"
