@@ -1,9 +1,9 @@
 # skeleton_core: the pure core, in four rooms (no OpenGL, no window):
 #   formats/   text scanning, .skel, BVH, glTF, .pose, export records, file I/O policy
-#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, clip operations, bounds
+#   model/     Joint, SkeletalModel, MatrixStack, channels, clips, clip operations, bounds, shapes
 #   posing/    IK, mirror, edits over a range (layers), keys
 #   analysis/  a clip's positions, and the statistics of its motion
-# Pure C++ and GLM (and tinygltf, inside formats/).
+# Pure C++ and GLM, and tinygltf (with nlohmann-json) for glTF.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
 add_custom_command(
@@ -12,6 +12,21 @@ add_custom_command(
             -DSYMBOL=defaultSkeletonText -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
     DEPENDS ${default_skel} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
     COMMENT "Embedding data/human.skel as the built-in default skeleton")
+
+# tinygltf from Debian's libtinygltf-dev, used as the header it is upstream:
+# formats/TinyGltf.cpp compiles its implementation once (Debian's shared
+# libtinygltf is not linked). skeleton_tinygltf carries the header, its JSON
+# library and its settings to the core and to tests that read what the core
+# writes: no images decoded or encoded (stb stays out; the header's inline
+# code must see the same settings in every unit).
+find_package(TinyGLTF 2.7 CONFIG REQUIRED)
+add_library(skeleton_tinygltf INTERFACE)
+get_target_property(tinygltf_include TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(skeleton_tinygltf SYSTEM INTERFACE ${tinygltf_include})
+target_link_libraries(skeleton_tinygltf INTERFACE nlohmann_json::nlohmann_json)
+# No external image files are read either.
+target_compile_definitions(skeleton_tinygltf INTERFACE TINYGLTF_NO_STB_IMAGE
+                           TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 
 add_library(skeleton_core STATIC
     analysis/ClipPositions.cpp
@@ -22,6 +37,7 @@ add_library(skeleton_core STATIC
     formats/Fields.cpp
     formats/Formats.cpp
     formats/GltfAccess.cpp
+    formats/GltfExport.cpp
     formats/GltfFile.cpp
     formats/GltfSampler.cpp
     formats/Files.cpp
@@ -35,6 +51,7 @@ add_library(skeleton_core STATIC
     model/ClipOps.cpp
     model/JointNames.cpp
     model/MatrixStack.cpp
+    model/Shapes.cpp
     model/SkeletalModel.cpp
     posing/Ik.cpp
     posing/Keys.cpp
@@ -45,13 +62,5 @@ add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skeleton_core PUBLIC glm::glm)
-# tinygltf's header, with the macros every file that includes it must share
-# (the tests that write glTF files include it too): no image decoding or
-# encoding (we draw no meshes), no external image files read.
-add_library(skeleton_tinygltf INTERFACE)
-target_include_directories(skeleton_tinygltf SYSTEM INTERFACE ${TINYGLTF_INCLUDE_DIR})
-target_compile_definitions(skeleton_tinygltf INTERFACE TINYGLTF_NO_STB_IMAGE
-                           TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
-target_link_libraries(skeleton_tinygltf INTERFACE nlohmann_json::nlohmann_json)
 target_link_libraries(skeleton_core PRIVATE skeleton_tinygltf)
 skeleton_warnings(skeleton_core)
