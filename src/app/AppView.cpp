@@ -118,7 +118,7 @@ render::LineList App::guideLines() const {
     const SkeletalModel& m = m_session.model();
     const float unit = 1.0f / m_framing.fit.scale;
     if (m_options.ground && !m.empty()) {
-        appendGround(lines, m_framing, rootOf(m));
+        render::appendGround(lines, groundOf(m_framing), rootOf(m));
     }
     if (m_options.worldAxes) {
         render::appendAxes(lines, 0.25f * unit);

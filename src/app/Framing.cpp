@@ -50,8 +50,9 @@ Framing frameModel(const SkeletalModel& model, render::UpAxis up, FitTo what) {
         f.centre[vertical] = clip.center()[vertical];  // The ground stays where it is.
     }
     f.fit = render::fitToAssignmentFigure(f.size, f.centre, up);
-    f.ground = std::min(clip.empty() ? 0.0f : clip.min[vertical], now.min[vertical]);
-    f.extent = std::max(largestSide(clip), largestSide(now));
+    const render::Ground ground = render::groundUnder(clip, now, f.fit.scale, vertical);
+    f.ground = ground.height;
+    f.extent = ground.extent;
     return f;
 }
 
@@ -92,21 +93,8 @@ bool hasRootMotion(const SkeletalModel& model, render::UpAxis up) {
     return largestSide(path) > 0.1f * figure;
 }
 
-void appendGround(render::LineList& out, const Framing& framing, const glm::vec3& root) {
-    const float spacing = 0.1f / framing.fit.scale;
-    if (!(spacing > 0.0f) || !std::isfinite(spacing)) {
-        return;
-    }
-    const int vertical = upIndex(framing.up);
-    // Enough cells to cover the clip's path from wherever the root is.
-    const int cells =
-        std::clamp(2 * static_cast<int>(std::ceil(framing.extent / spacing)) + 4, 20, 400);
-    glm::vec3 centre = root;
-    for (int k = 0; k < 3; ++k) {
-        centre[k] = std::round(centre[k] / spacing) * spacing;
-    }
-    const float lift = 0.02f * spacing;  // Just under the feet, never through them.
-    render::appendGrid(out, centre, framing.ground - lift, cells - cells % 2, spacing, vertical);
+render::Ground groundOf(const Framing& framing) {
+    return render::Ground{upIndex(framing.up), framing.ground, framing.extent, framing.fit.scale};
 }
 
 }  // namespace skel::app

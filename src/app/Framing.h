@@ -42,10 +42,9 @@ render::Fit followFigure(const Framing& framing, const SkeletalModel& model);
 // the figure's size: such clips are followed by default.
 bool hasRootMotion(const SkeletalModel& model, render::UpAxis up);
 
-// The ground grid under `root`, sized to the figure: cells a tenth of the
-// assignment's unit after the fit, covering the clip's path, on whole cells
-// so that the lines stay still in the world as the root moves.
-void appendGround(render::LineList& out, const Framing& framing, const glm::vec3& root);
+// The ground the figure was framed on (render::groundUnder of the clip and
+// the pose it was framed in), for render::appendGround under its root.
+render::Ground groundOf(const Framing& framing);
 
 // 1 for y, 2 for z.
 inline int upIndex(render::UpAxis up) {

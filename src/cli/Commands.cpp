@@ -12,6 +12,7 @@
 #include "cli/Interrupt.h"
 #include "cli/JsonDump.h"
 #include "cli/Progress.h"
+#include "cli/StrobeRender.h"
 #include "cli/Usage.h"
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
@@ -193,6 +194,7 @@ void declareRender(CLI::App& command, Args& args) {
                        "clip)");
     command.add_option("--quality", args.video.quality,
                        "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
+    declarePictureOptions(command, args.picture);
 }
 
 // The renderer, ready, with the size checked against what it can draw.
@@ -210,34 +212,29 @@ int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& s
     return 0;
 }
 
-// One frame, framed by the clip's box `clip` (render::fitFor).
-// Prints the error and returns false on failure.
-bool renderFrame(headless::OffscreenRenderer& renderer, const SkeletalModel& model,
-                 render::UpAxis up, const Bounds& clip, const RenderSettings& settings,
-                 Image& image) {
-    std::string error;
-    const render::Fit fit = render::fitFor(model, up, clip);
-    if (!renderer.render(model, settings.view, settings.width, settings.height, render::Style{},
-                         image, &error, -1, &fit)) {
-        std::cerr << "skeleton-cli: error: " << error << '\n';
-        return false;
-    }
-    return true;
-}
-
-// One PNG of the model at the moment asked for.
-int renderImage(const Inputs& in, const Moment& moment, const std::string& output,
-                const RenderSettings& settings) {
+// One PNG of the model at the moment asked for, or of its strobe.
+int renderImage(const Inputs& in, const Moment& moment, const PictureChoice& pictures,
+                const std::string& output, const RenderSettings& settings) {
     SkeletalModel model;
-    if (!loadInputs(in, moment, model)) {
+    PictureSetup setup;
+    if (!loadSkeletonInput(in, model)) {
         return kExitInput;
     }
+    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+        return status;
+    }
+    if (!applyMoment(moment, model) || !loadPoseInput(in, model)) {
+        return kExitInput;
+    }
+    const Pose pose = model.pose();  // Each figure of a strobe gets it.
     headless::OffscreenRenderer renderer;
     if (const int status = startRenderer(renderer, settings)) {
         return status;
     }
     Image image;
-    if (!renderFrame(renderer, model, moment.up, clipBounds(model), settings, image)) {
+    if (!drawPicture(renderer, model, setup, clipBounds(model), settings,
+                     pictureTime(setup, moment, model.clip()), image,
+                     in.posePath.empty() ? nullptr : &pose)) {
         return kExitInput;
     }
     Diagnostic diag;
@@ -251,10 +248,17 @@ int renderImage(const Inputs& in, const Moment& moment, const std::string& outpu
 // One PNG a frame, DIR/frame_00000.png and on, numbered by frame. One
 // context renders every frame while a second thread encodes and writes the
 // one before.
-int renderSequence(const Inputs& in, const Moment& moment, const std::string& dir,
-                   const RenderSettings& settings) {
+int renderSequence(const Inputs& in, const Moment& moment, const PictureChoice& pictures,
+                   const std::string& dir, const RenderSettings& settings) {
     SkeletalModel model;
-    if (!loadSkeletonInput(in, model) || !loadPoseInput(in, model)) {
+    PictureSetup setup;
+    if (!loadSkeletonInput(in, model)) {
+        return kExitInput;
+    }
+    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+        return status;
+    }
+    if (!loadPoseInput(in, model)) {
         return kExitInput;
     }
     const Pose pose = model.pose();
@@ -282,7 +286,8 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
             }
         }
         Image image;
-        if (!renderFrame(renderer, model, moment.up, clip, settings, image)) {
+        if (!drawPicture(renderer, model, setup, clip, settings, f * model.clip().frameTime,
+                         image)) {
             return kExitInput;
         }
         char name[32];
@@ -306,7 +311,7 @@ int renderSequence(const Inputs& in, const Moment& moment, const std::string& di
 // Renders every frame of `plan` into `writer`, on this thread, while a
 // second one encodes the frame before. Stops early when a signal arrives.
 // Prints the error and returns false on failure.
-bool encodeFrames(SkeletalModel& model, const Inputs& in, const Moment& moment,
+bool encodeFrames(SkeletalModel& model, const Inputs& in, const PictureSetup& setup,
                   const VideoPlan& plan, headless::OffscreenRenderer& renderer,
                   const RenderSettings& settings, video::VideoWriter& writer,
                   const InterruptGuard& interrupt) {
@@ -317,18 +322,22 @@ bool encodeFrames(SkeletalModel& model, const Inputs& in, const Moment& moment,
         return writer.write(image.rgba.data(), d);
     });
     for (std::int64_t k = 0; k < plan.frames && interrupt.signal() == 0; ++k) {
+        double now = 0.0;
         if (!model.clip().empty()) {
             if (plan.byFrame) {
-                model.setFrame(plan.first + static_cast<int>(k) * plan.step);  // Checked.
+                const int frame = plan.first + static_cast<int>(k) * plan.step;
+                model.setFrame(frame);  // Checked.
+                now = frame * model.clip().frameTime;
             } else {
-                model.setTime(plan.timeOf(k));
+                now = plan.timeOf(k);
+                model.setTime(now);
             }
             if (!in.posePath.empty()) {
                 model.applyPose(pose);
             }
         }
         Image image;
-        if (!renderFrame(renderer, model, moment.up, clip, settings, image)) {
+        if (!drawPicture(renderer, model, setup, clip, settings, now, image)) {
             return false;
         }
         if (!encoder.write("", std::move(image))) {
@@ -347,9 +356,17 @@ bool encodeFrames(SkeletalModel& model, const Inputs& in, const Moment& moment,
 // A video of the motion (VideoPlan.h says which moments), written
 // atomically: a failure or a signal leaves nothing at `output`.
 int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& options,
-                const std::string& output, const RenderSettings& settings) {
+                const PictureChoice& pictures, const std::string& output,
+                const RenderSettings& settings) {
     SkeletalModel model;
-    if (!loadSkeletonInput(in, model) || !loadPoseInput(in, model)) {
+    PictureSetup setup;
+    if (!loadSkeletonInput(in, model)) {
+        return kExitInput;
+    }
+    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+        return status;
+    }
+    if (!loadPoseInput(in, model)) {
         return kExitInput;
     }
     VideoPlan plan;
@@ -382,7 +399,7 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
         return kExitInput;
     }
     const bool encoded =
-        encodeFrames(model, in, moment, plan, renderer, settings, writer, interrupt);
+        encodeFrames(model, in, setup, plan, renderer, settings, writer, interrupt);
     if (interrupt.signal() != 0) {
         writer.discard();
         interrupt.endAsSignalled();
@@ -437,13 +454,20 @@ int runRender(const Args& args) {
     Moment moment;
     RenderSettings settings;
     VideoOptions videoOptions;
+    PictureChoice pictures;
     RenderOutput kind = RenderOutput::kPng;
     std::string why = checkWithOutput(args, moment);
     if (why.empty()) {
         why = parseRender(args.render, settings);
     }
     if (why.empty()) {
+        why = parsePictures(args.picture, pictures);
+    }
+    if (why.empty()) {
         why = renderOutput(args, moment, kind);
+    }
+    if (why.empty()) {
+        why = checkPictureUse(pictures, moment, kind == RenderOutput::kPng);
     }
     if (why.empty() && kind == RenderOutput::kVideo) {
         why = parseVideo(args.video, videoOptions);
@@ -464,13 +488,13 @@ int runRender(const Args& args) {
     }
     switch (kind) {
         case RenderOutput::kVideo:
-            return renderVideo(args.inputs, moment, videoOptions, args.output, settings);
+            return renderVideo(args.inputs, moment, videoOptions, pictures, args.output, settings);
         case RenderOutput::kFolder:
-            return renderSequence(args.inputs, moment, args.output, settings);
+            return renderSequence(args.inputs, moment, pictures, args.output, settings);
         case RenderOutput::kPng:
             break;
     }
-    return renderImage(args.inputs, moment, args.output, settings);
+    return renderImage(args.inputs, moment, pictures, args.output, settings);
 }
 
 // ---- convert FILE -o OUT.bvh: a BVH file of the model, written atomically.

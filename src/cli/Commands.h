@@ -10,6 +10,7 @@
 
 #include "cli/Inputs.h"
 #include "cli/Options.h"
+#include "cli/PictureOptions.h"
 #include "cli/StatsCommand.h"
 
 namespace skel::cli {
@@ -24,6 +25,7 @@ struct Args {
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
+    PictureText picture;        // render's --ground, --strobe, --trail, --contacts
 };
 
 struct Command {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cli/Options.h"
 #include "skeleton/model/SkeletalModel.h"
@@ -33,5 +34,11 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model);
 
 // The skeleton, at the moment asked for, with the pose applied.
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model);
+
+// `text`, joint names separated by commas, as joints of the model (for
+// `option`, e.g. --feet): "" when each names one joint, else the usage
+// message naming the first that does not.
+std::string namedJoints(const char* option, const std::string& text, const SkeletalModel& model,
+                        std::vector<int>& out);
 
 }  // namespace skel::cli

@@ -1,5 +1,8 @@
 #include "render/Lines.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace skel::render {
 
 namespace {
@@ -25,6 +28,34 @@ void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float 
         out.push_back(point(-half, o));
         out.push_back(point(half, o));
     }
+}
+
+Ground groundUnder(const Bounds& clip, const Bounds& now, float fitScale, int up) {
+    const auto largestSide = [](const Bounds& b) {
+        const glm::vec3 s = b.size();
+        return std::max({s.x, s.y, s.z});
+    };
+    Ground g;
+    g.up = up;
+    g.scale = fitScale;
+    g.height = std::min(clip.empty() ? 0.0f : clip.min[up], now.empty() ? 0.0f : now.min[up]);
+    g.extent = std::max(largestSide(clip), largestSide(now));
+    return g;
+}
+
+void appendGround(LineList& out, const Ground& ground, const glm::vec3& centre) {
+    const float spacing = 0.1f / ground.scale;
+    if (!(spacing > 0.0f) || !std::isfinite(spacing)) {
+        return;
+    }
+    const int cells =
+        std::clamp(2 * static_cast<int>(std::ceil(ground.extent / spacing)) + 4, 20, 400);
+    glm::vec3 snapped = centre;
+    for (int k = 0; k < 3; ++k) {
+        snapped[k] = std::round(snapped[k] / spacing) * spacing;
+    }
+    const float lift = 0.02f * spacing;  // Just under the feet, never through them.
+    appendGrid(out, snapped, ground.height - lift, cells - cells % 2, spacing, ground.up);
 }
 
 void appendAxes(LineList& out, float length) {

@@ -7,6 +7,8 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "skeleton/model/Bounds.h"
+
 namespace skel::render {
 
 struct LineVertex {
@@ -22,6 +24,29 @@ using LineList = std::vector<LineVertex>;
 // a side: 2 * (cells + 1) segments.
 void appendGrid(LineList& out, glm::vec3 centre, float height, int cells, float spacing,
                 int up = 1);
+
+// The ground a figure stands on, in its model units: the plane where
+// coordinate `up` (1: y, 2: z) equals `height`, wide enough for `extent`
+// (the largest side of what the figure moves over), its cells a tenth of
+// the assignment's unit after a fit of `scale`.
+struct Ground {
+    int up = 1;
+    float height = 0.0f;
+    float extent = 1.0f;
+    float scale = 1.0f;
+};
+
+// The ground of a clip whose joints' box over every frame is `clip` and now
+// is `now`: under the lowest joint of either, as wide as the larger box.
+// The window and skeleton-cli render both draw this one.
+Ground groundUnder(const Bounds& clip, const Bounds& now, float fitScale, int up);
+
+// The ground's grid under `centre`: whole cells, so that its lines stay
+// still in the world as the centre moves, enough of them (20 to 400 a side)
+// to cover `extent` from wherever the centre is, just under `height` so
+// that feet on the ground are never cut by it. Nothing for a scale that is
+// not positive and finite.
+void appendGround(LineList& out, const Ground& ground, const glm::vec3& centre);
 
 // The world axes at the origin, x red, y green, z blue: 3 segments.
 void appendAxes(LineList& out, float length);

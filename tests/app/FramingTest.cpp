@@ -116,7 +116,8 @@ TEST(Framing, TheGroundLiesUnderTheFeetOnTheUpAxisPlane) {
         EXPECT_FLOAT_EQ(f.ground, skel::clipBounds(m).min[vertical]);
         skel::render::LineList lines;
         ASSERT_TRUE(m.setFrame(700));
-        skel::app::appendGround(lines, f, glm::vec3(m.jointMatList[m.rootIndex()][3]));
+        skel::render::appendGround(lines, skel::app::groundOf(f),
+                                   glm::vec3(m.jointMatList[m.rootIndex()][3]));
         ASSERT_GE(lines.size(), 4u * 21u);
         ASSERT_EQ(lines.size() % 4, 0u);
         const float spacing = 0.1f / f.fit.scale;

@@ -591,8 +591,7 @@ skel::Image cliFrame(const std::string& file, int frame) {
 TEST_F(ViewerE2E, APlayedClipPausesAndStepsToTheFramesTheCliRenders) {
     start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
     ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos) << viewer->output();
-    key("g");  // The ground grid off: the CLI draws none.
-    viewer->drain(200);
+    viewer->drain(200);  // The ground as the CLI draws it: the same default, the same grid.
     expectMatches(cliFrame(kCmu, 0), screenshot(), "frame 0 as loaded");
     const skel::Image start = screenshot();
     std::size_t mark = viewer->output().size();
@@ -627,7 +626,6 @@ TEST_F(ViewerE2E, APlayedClipPausesAndStepsToTheFramesTheCliRenders) {
 // Dragging the timeline's slider scrubs: the figure follows while dragging.
 TEST_F(ViewerE2E, TheFrameSliderScrubsTheClip) {
     start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
-    key("g");
     const glm::ivec2 slider = widget("frame-slider");
     const std::size_t mark = viewer->output().size();
     const glm::ivec2 from = slider - glm::ivec2(100, 0);

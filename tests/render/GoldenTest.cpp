@@ -10,6 +10,7 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
+#include "render/Picture.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"
 
@@ -162,15 +163,30 @@ SkeletalModel loadMotionCase(const MotionCase& c) {
 
 class MotionGolden : public ::testing::TestWithParam<MotionCase> {};
 
-TEST_P(MotionGolden, MatchesTheCommittedImage) {
-    const MotionCase& c = GetParam();
-    const SkeletalModel m = loadMotionCase(c);
+// The picture skeleton-cli render draws of frame `frame` (a strobe: its
+// own frames) with `options` (render::composePicture, as the command calls it).
+Image renderPicture(SkeletalModel& m, const render::PictureOptions& options, glm::vec3 rotate,
+                    int frame) {
+    const render::MotionSamples motion = render::sampleMotion(m, options);
+    m.setFrame(frame);
+    const double now =
+        options.strobe.empty() ? frame * m.clip().frameTime : options.strobe.back().time;
+    render::Picture picture;
+    render::composePicture(m, options, &motion, skel::clipBounds(m),
+                           render::viewFromEuler(rotate, 1.0f), kWidth, kHeight, now, picture);
     Image actual;
     std::string error;
-    ASSERT_TRUE(skeltest::sharedRenderer().render(m, render::viewFromEuler(c.rotate, 1.0f), kWidth,
-                                                  kHeight, render::Style{}, actual, &error))
+    EXPECT_TRUE(skeltest::sharedRenderer().draw(picture.frame, render::Style{}, actual, &error))
         << error;
-    expectMatchesGolden(c.name, actual);
+    return actual;
+}
+
+TEST_P(MotionGolden, MatchesTheCommittedImage) {
+    const MotionCase& c = GetParam();
+    SkeletalModel m = loadMotionCase(c);
+    render::PictureOptions options;
+    options.ground = render::groundByDefault(m);  // What render draws by default: the ground.
+    expectMatchesGolden(c.name, renderPicture(m, options, c.rotate, c.frame));
 }
 
 INSTANTIATE_TEST_SUITE_P(Motion, MotionGolden, ::testing::ValuesIn(kMotionCases),
@@ -181,6 +197,47 @@ INSTANTIATE_TEST_SUITE_P(Motion, MotionGolden, ::testing::ValuesIn(kMotionCases)
                              }
                              return n;
                          });
+
+// The pictures of a motion on the CMU walk: a strobe spread along x, the
+// trails of a hand and a foot, and the footprints.
+struct PictureCase {
+    const char* name;
+    int frame;
+    glm::vec3 rotate;
+    render::PictureOptions options;
+};
+
+PictureCase strobeCase() {
+    PictureCase c{"cmu-strobe-spread", 0, {15, -25, 0}, {}};
+    c.options.strobe = render::planStrobe(1400, 1640, 40, 1.0 / 120.0, render::kDefaultFade, 12.0f,
+                                          render::kSkeletonColour, c.options.background);
+    return c;
+}
+
+PictureCase trailCase() {
+    PictureCase c{"cmu-trail", 900, {20, -60, 0}, {}};
+    c.options.trails = {23, 12};  // LeftHand, RightToeBase's End Site (checked below).
+    c.options.trailWindow = 2.0;
+    return c;
+}
+
+PictureCase footprintCase() {
+    PictureCase c{"cmu-footprints", 900, {35, -60, 0}, {}};
+    c.options.footprints = true;
+    return c;
+}
+
+TEST(PictureGolden, MatchTheCommittedImages) {
+    for (const PictureCase& c : {strobeCase(), trailCase(), footprintCase()}) {
+        SCOPED_TRACE(c.name);
+        SkeletalModel m;
+        Diagnostic d;
+        ASSERT_TRUE(m.loadSkeleton(skeltest::bvhPath("cmu_01_01_zyx.bvh").c_str(), &d)) << d.str();
+        ASSERT_EQ(m.jointName(23), "LeftHand");
+        ASSERT_EQ(m.jointName(12), "RightToeBase_End");
+        expectMatchesGolden(c.name, renderPicture(m, c.options, c.rotate, c.frame));
+    }
+}
 
 // The tolerance must not hide real changes: turning one joint by 5 degrees,
 // or moving the camera a little, fails the comparison...
