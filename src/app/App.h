@@ -36,6 +36,7 @@
 #include "app/StdinReader.h"
 #include "app/ViewControls.h"
 #include "render/Lines.h"
+#include "render/Picture.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
 
@@ -128,8 +129,12 @@ class App {
     void reframe(FitTo what);
     void frameFigure();
     void adoptOpenModel();
-    render::LineList guideLines() const;
+    render::LineList guideLines(bool ground = true) const;
     void drawView(const PixelRect& view, bool screenshot);
+
+    // The pictures of a motion (AppPictures.cpp).
+    bool drawsPicture() const;
+    void composeView(render::Picture& picture, const PixelRect& view);
 
     // Input's effects (AppInput.cpp).
     void perform(const Command& c);
@@ -167,6 +172,13 @@ class App {
     Framing m_framing;
     std::uint64_t m_framedLoad = ~std::uint64_t{0};
     std::vector<std::uint8_t> m_endSites;  // Per joint: not pickable.
+    // Trails' and footprints' samples of the open clip, and what they were
+    // made for; the onion skin's fit and pivot as last drawn (picking uses them).
+    render::MotionSamples m_motion;
+    std::uint64_t m_motionLoad = ~std::uint64_t{0};
+    bool m_motionFootprints = false;
+    std::optional<render::Fit> m_pictureFit;
+    glm::vec3 m_picturePivot{0.0f};
     Layout m_layout;
     glm::vec2 m_windowSize{0.0f};
     glm::ivec2 m_framebuffer{0};

@@ -25,11 +25,17 @@ render::UpAxis App::up() const {
 // The fit the figure is drawn with now: the framing's, or one that follows
 // the figure as it moves.
 render::Fit App::fit() const {
+    if (m_pictureFit) {
+        return *m_pictureFit;  // The onion skin's, as drawn.
+    }
     return m_options.follow ? followFigure(m_framing, m_session.model()) : m_framing.fit;
 }
 
 // What the view turns about: the root after the fit.
 glm::vec3 App::pivot() const {
+    if (m_pictureFit) {
+        return m_picturePivot;
+    }
     return glm::vec3(fit().matrix * glm::vec4(rootOf(m_session.model()), 1.0f));
 }
 
@@ -113,11 +119,11 @@ void App::adoptOpenModel() {
 
 // The guide lines the panel's toggles ask for, in model units (the fit
 // draws them with the figure).
-render::LineList App::guideLines() const {
+render::LineList App::guideLines(bool ground) const {
     render::LineList lines;
     const SkeletalModel& m = m_session.model();
     const float unit = 1.0f / m_framing.fit.scale;
-    if (m_options.ground && !m.empty()) {
+    if (m_options.ground && ground && !m.empty()) {
         render::appendGround(lines, groundOf(m_framing), rootOf(m));
     }
     if (m_options.worldAxes) {
@@ -149,6 +155,14 @@ void App::drawView(const PixelRect& view, bool screenshot) {
     frame.height = view.height;
     frame.lines = lines.data();
     frame.lineCount = lines.size();
+    render::Picture picture;
+    if (drawsPicture()) {
+        composeView(picture, view);
+        picture.frame.figures.back().highlightJoint = m_session.selected();
+        frame = picture.frame;
+    } else {
+        m_pictureFit.reset();
+    }
     render::Style style;
     style.showJoints = m_options.joints;
     style.showBones = m_options.bones;

@@ -16,7 +16,8 @@ skeleton_warnings(skeleton_app_logic)
 # The window: the App, its GLFW edge and the Dear ImGui panel (Debian's libimgui.a,
 # with its GLFW and OpenGL3 backends).
 add_executable(skeleton main.cpp App.cpp AppView.cpp AppInput.cpp GlfwWindow.cpp Startup.cpp
-                        Terminal.cpp Screenshot.cpp Panel.cpp)
+                        Terminal.cpp Screenshot.cpp Panel.cpp MotionPanel.cpp
+                        AppPictures.cpp)
 target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image glfw
                                        PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})
 skeleton_warnings(skeleton)

@@ -176,6 +176,9 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
     ImGui::SameLine();
     ImGui::Checkbox("Follow root", &options.follow);
     trace("follow");
+    motionPicturesSection(
+        options.pictures, true,
+        [](void* panel, const char* name) { static_cast<Panel*>(panel)->trace(name); }, this);
     session.showFrame();
 }
 

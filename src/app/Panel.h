@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/Layout.h"
+#include "app/MotionPictures.h"
 #include "app/Picking.h"
 #include "app/Session.h"
 
@@ -28,6 +29,7 @@ struct ViewOptions {
     bool help = false;                 // 'h' shows the controls in the window.
     bool ikDrag = false;               // A plain left drag on a joint is an IK drag.
     int ikBones = 0;                   // Bones an IK drag moves; 0: up to the nearest branch.
+    MotionPictures pictures;           // Onion skin, trails, footprints.
 };
 
 // What the panel asks the window to do this frame.

@@ -101,6 +101,18 @@ void Session::showFrame() {
     ++m_version;
 }
 
+void Session::sampleOther(const std::function<void(SkeletalModel&)>& sample) {
+    sample(m_model);
+    if (!m_player.hasClip()) {
+        return;
+    }
+    if (m_player.playing() && !m_exactFrames) {
+        m_model.setTime(m_shownTime);
+    } else {
+        m_model.setFrame(m_player.frame());
+    }
+}
+
 void Session::tick(double wallSeconds) {
     m_player.advance(wallSeconds);
     showFrame();

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ class Session {
     // Moves playback on by `wallSeconds` of the wall clock and shows it.
     void tick(double wallSeconds);
     void showFrame();
+    // Lets `sample` pose the model at other moments of its clip (the onion
+    // skin's ghosts, the trails' positions), then shows the session's moment
+    // again exactly as before (edits are stored in the clip); the version
+    // does not change.
+    void sampleOther(const std::function<void(SkeletalModel&)>& sample);
     // The clip frame that edits change: the player's; -1 without a clip.
     int editFrame() const { return m_player.hasClip() ? m_player.frame() : -1; }
 

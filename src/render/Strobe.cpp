@@ -32,10 +32,11 @@ std::vector<StrobeFigure> planStrobe(int first, int last, int step, double frame
     return plan;
 }
 
-std::vector<StrobeFigure> planOnionSkin(int current, int frames, int count, int step,
+std::vector<StrobeFigure> planOnionSkin(int current, int frames, int before, int after, int step,
                                         double frameTime, float fade, const glm::vec3& colour,
                                         const glm::vec3& background) {
     std::vector<StrobeFigure> plan;
+    const int most = std::max(before, after);
     const auto add = [&](int frame, int distance) {
         if (frame < 0 || frame >= frames) {
             return;
@@ -43,15 +44,15 @@ std::vector<StrobeFigure> planOnionSkin(int current, int frames, int count, int 
         StrobeFigure s;
         s.time = static_cast<double>(frame) * frameTime;
         const float amount =
-            count > 0 ? fade * static_cast<float>(distance) / static_cast<float>(count) : 0.0f;
+            most > 0 ? fade * static_cast<float>(distance) / static_cast<float>(most) : 0.0f;
         s.colour = fadeTowards(colour, background, amount);
         plan.push_back(s);
     };
     step = std::max(step, 1);
-    for (int d = count; d >= 1; --d) {
+    for (int d = before; d >= 1; --d) {
         add(current - d * step, d);
     }
-    for (int d = 1; d <= count; ++d) {
+    for (int d = 1; d <= after; ++d) {
         add(current + d * step, d);
     }
     add(current, 0);

@@ -42,12 +42,13 @@ std::vector<StrobeFigure> planStrobe(int first, int last, int step, double frame
                                      float spread, const glm::vec3& colour,
                                      const glm::vec3& background);
 
-// The onion skin of frame `current` of a clip of `frames` frames: `count`
-// ghosts before it and `count` after, `step` frames apart (those inside the
-// clip), each blended towards the background by fade * distance / count
-// (distance 1..count in ghosts), then the current frame in `colour`, drawn
-// last. Ghosts are in time order.
-std::vector<StrobeFigure> planOnionSkin(int current, int frames, int count, int step,
+// The onion skin of frame `current` of a clip of `frames` frames: `before`
+// ghosts before it and `after` after, `step` frames apart (those inside
+// the clip), each blended towards the background by fade * distance / the
+// larger count (distance 1.. in ghosts), then the current frame in
+// `colour`, drawn last. Ghosts before are in time order, then those after.
+// With no ghosts after, this is planStrobe of the same frames.
+std::vector<StrobeFigure> planOnionSkin(int current, int frames, int before, int after, int step,
                                         double frameTime, float fade, const glm::vec3& colour,
                                         const glm::vec3& background);
 

@@ -623,6 +623,41 @@ TEST_F(ViewerE2E, APlayedClipPausesAndStepsToTheFramesTheCliRenders) {
     ASSERT_NE(viewer->waitFor("state: frame 0\n", mark), std::string::npos);
 }
 
+// The onion skin is drawn as render --strobe draws: with three ghosts
+// before the frame every 10 frames and none after, the view is the CLI's
+// strobe of those frames. Trails and footprints add to the picture.
+TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos) << viewer->output();
+    const std::size_t mark = viewer->output().size();
+    key("End");
+    ASSERT_NE(viewer->waitFor("state: frame 2751\n", mark), std::string::npos);
+    click(widget("onion-skin"));
+    // Ctrl+click types a slider's value: no ghosts after the frame.
+    const glm::ivec2 after = widget("onion-after");
+    xdo("keydown ctrl mousemove --window " + window + " " + std::to_string(after.x) + " " +
+        std::to_string(after.y) + " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1 keyup ctrl");
+    viewer->drain(150);
+    hold("ctrl+a");
+    xdo("type --delay 5 '0'");
+    hold("Return");
+    viewer->drain(200);
+    const std::string out = skeltest::tmpPath("cli-strobe.png");
+    const std::string command = std::string(SKELETON_CLI) + " render '" + kCmu +
+                                "' --strobe 2721:2751:10 -o '" + out + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    skel::Image strobe;
+    skel::Diagnostic d;
+    ASSERT_TRUE(skel::readPng(out, strobe, d)) << d.str();
+    const skel::Image onion = screenshot();
+    expectMatches(strobe, onion, "the onion skin");
+    expectDiffers(cliFrame(kCmu, 2751), onion, "the ghosts are drawn");
+    click(widget("footprints"));
+    click(widget("trail-end-sites"));
+    viewer->drain(200);
+    expectDiffers(onion, screenshot(), "trails and footprints drawn");
+}
+
 // Dragging the timeline's slider scrubs: the figure follows while dragging.
 TEST_F(ViewerE2E, TheFrameSliderScrubsTheClip) {
     start({kCmu, "--screenshot-dir", skeltest::tmpDir()});

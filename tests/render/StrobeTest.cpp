@@ -52,7 +52,7 @@ TEST(Strobe, PlanFollowsTheRangeTheFadeAndTheSpread) {
 
 // N ghosts each side inside the clip, faded by distance, the current frame last.
 TEST(Strobe, OnionSkinFadesWithDistanceAndStaysInTheClip) {
-    const auto plan = planOnionSkin(10, 100, 3, 4, 1.0, 0.9f, kColour, kBack);
+    const auto plan = planOnionSkin(10, 100, 3, 3, 4, 1.0, 0.9f, kColour, kBack);
     const double times[] = {2, 6, 14, 18, 22, 10};  // Frame -2 is before the clip.
     const float fades[] = {0.6f, 0.3f, 0.3f, 0.6f, 0.9f, 0.0f};
     ASSERT_EQ(plan.size(), 6u);
@@ -60,13 +60,21 @@ TEST(Strobe, OnionSkinFadesWithDistanceAndStaysInTheClip) {
         EXPECT_DOUBLE_EQ(plan[i].time, times[i]);
         EXPECT_NEAR(faded(plan[i].colour), fades[i], 1e-6f);
     }
-    const auto clipped = planOnionSkin(1, 100, 3, 4, 1.0, 0.9f, kColour, kBack);
+    const auto clipped = planOnionSkin(1, 100, 3, 3, 4, 1.0, 0.9f, kColour, kBack);
     ASSERT_EQ(clipped.size(), 4u);  // Nothing before frame 0.
     EXPECT_DOUBLE_EQ(clipped[0].time, 5.0);
     EXPECT_NEAR(faded(clipped[0].colour), 0.3f, 1e-6f);
     EXPECT_NEAR(faded(clipped[2].colour), 0.9f, 1e-6f);
     EXPECT_EQ(clipped.back().colour, kColour);
     EXPECT_DOUBLE_EQ(clipped.back().time, 1.0);
+    // No ghosts after: the strobe of the same frames, colour for colour.
+    const auto before = planOnionSkin(50, 100, 4, 0, 5, 0.5, 0.7f, kColour, kBack);
+    const auto strobe = planStrobe(30, 50, 5, 0.5, 0.7f, 0.0f, kColour, kBack);
+    ASSERT_EQ(before.size(), strobe.size());
+    for (std::size_t i = 0; i < strobe.size(); ++i) {
+        EXPECT_DOUBLE_EQ(before[i].time, strobe[i].time);
+        EXPECT_LT(glm::length(before[i].colour - strobe[i].colour), 1e-6f);
+    }
 }
 
 // Posing copies each frame's matrices, moved by the offset; the fit holds
