@@ -22,6 +22,7 @@
 #include "BenchModels.h"
 #include "headless/OffscreenRender.h"
 #include "render/Mesh.h"
+#include "render/Picture.h"
 #include "render/RenderTarget.h"
 #include "render/Shader.h"
 #include "skeleton/formats/DefaultSkeleton.h"
@@ -212,8 +213,45 @@ void Baseline(benchmark::State& state) {
     perFrame(state);
 }
 
+// A strobe image (render --strobe) of `range(0)` frames of the CMU walk,
+// every 10th from frame 1000 (1: frame 1000 alone, as render --frame draws
+// it), with the ground: posing every figure, composing the picture,
+// drawing it and reading it back. Issue 39 asks 100 frames at most 3x one.
+void Strobe(benchmark::State& state) {
+    static SkeletalModel walk;
+    if (walk.empty() && !walk.loadSkeleton(SKELETON_CMU_BVH)) {
+        std::fprintf(stderr, "bench_render: cannot load %s\n", SKELETON_CMU_BVH);
+        std::exit(1);
+    }
+    const int figures = int(state.range(0));
+    render::PictureOptions options;
+    if (figures > 1) {
+        options.strobe = render::planStrobe(1000, 1000 + 10 * (figures - 1), 10,
+                                            walk.clip().frameTime, render::kDefaultFade, 0.0f,
+                                            render::kSkeletonColour, options.background);
+    }
+    const skel::Bounds clip = skel::clipBounds(walk);
+    Image image;
+    std::string error;
+    const auto once = [&] {
+        if (figures == 1) {
+            walk.setFrame(1000);
+        }
+        render::Picture picture;
+        render::composePicture(walk, options, nullptr, clip, {}, kW, kH, 1000.0 / 120.0, picture);
+        offscreen().draw(picture.frame, render::Style{}, image, &error);
+    };
+    once();  // Untimed: the set-up and the first draw's JIT.
+    for (auto _ : state) {
+        once();
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    perFrame(state);
+}
+
 }  // namespace
 
+BENCHMARK(Strobe)->Arg(1)->Arg(100)->Unit(benchmark::kMillisecond)->MinTime(0.5)->UseRealTime();
 BENCHMARK(Project)
     ->Arg(13)
     ->Arg(kCmuJoints)

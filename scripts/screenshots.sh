@@ -21,6 +21,14 @@ shot human-wave human.skel human-wave.pose --rotate 0,-35,0
 shot quadruped quadruped.skel quadruped-sit.pose --zoom 1.3
 shot hand hand.skel hand-fist.pose --zoom 1.5 --rotate 0,-30,0
 shot snake snake.skel snake-coil.pose
+# Pictures of a motion: a strobe spread along x, and footprints with the toes' trails.
+cmu=tests/data/bvh/cmu_01_01_zyx.bvh
+"$cli" render "$cmu" --strobe 1400:1640:40 --spread 14 --rotate 12,-20,0 --zoom 1.7 --pan 0,0.25 \
+    -o screenshots/strobe.png
+"$cli" render "$cmu" --frame 1500 --contacts --trail LeftToeBase_End,RightToeBase_End:3 \
+    --rotate 45,0,0 -o screenshots/footprints.png
+# screenshots/onion-trails.png is the window's view ('s') in the onion-skin window test
+# (ViewerE2E.TheOnionSkinIsTheCliStrobeOfTheSameFrames), with trails of the End Sites.
 
 # A real window under a private Xvfb, for the README: the panel in use, and
 # the posed figure turned by a mouse drag, captured from the X server.

@@ -52,6 +52,9 @@ void placeFigures(SkeletalModel& model, const PictureOptions& options, const Bou
     out.strobe = poseStrobe(model, options.strobe, pose);
     frame.figures = out.strobe.figures();
     frame.fit = strobeFit(model, options.up, clip, out.strobe);
+    // Each figure as thick for its size as one figure alone (Frame::fit's
+    // scale sets the thickness), however far the strobe's fit zooms out.
+    frame.fit.scale = fitFor(model, options.up, clip).scale;
     groundCentre = rootOf(model) + options.strobe.back().offset;
     drawn = out.strobe.box;
     const glm::vec3 middle = frame.figures.size() == 1 ? groundCentre : drawn.center();

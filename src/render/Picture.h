@@ -56,7 +56,9 @@ struct Picture {
 // applied when given, seen through `view` at width x height. The fit is
 // render::fitFor (the clip's box `clip`), or strobeFit for a strobe; the
 // pivot is the root after it (a strobe of several: the middle of what it
-// draws). The ground (when asked) lies under the root (a strobe: the last
+// draws). A strobe's figures are drawn as thick for their size as one
+// figure alone: the frame's fit.scale (which sets the thickness and the
+// ground's cells) is fitFor's, its matrix strobeFit's. The ground (when asked) lies under the root (a strobe: the last
 // figure's) as groundUnder of `clip` and what is drawn makes it; trails
 // and footprints come from `motion` (which may be null when neither is
 // asked for). A strobe leaves the model at its last entry's time; the
