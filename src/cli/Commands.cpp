@@ -217,14 +217,8 @@ int renderImage(const Inputs& in, const Moment& moment, const PictureChoice& pic
                 const std::string& output, const RenderSettings& settings) {
     SkeletalModel model;
     PictureSetup setup;
-    if (!loadSkeletonInput(in, model)) {
-        return kExitInput;
-    }
-    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+    if (const int status = loadForPictures(in, pictures, moment.up, &moment, model, setup)) {
         return status;
-    }
-    if (!applyMoment(moment, model) || !loadPoseInput(in, model)) {
-        return kExitInput;
     }
     const Pose pose = model.pose();  // Each figure of a strobe gets it.
     headless::OffscreenRenderer renderer;
@@ -252,14 +246,8 @@ int renderSequence(const Inputs& in, const Moment& moment, const PictureChoice& 
                    const std::string& dir, const RenderSettings& settings) {
     SkeletalModel model;
     PictureSetup setup;
-    if (!loadSkeletonInput(in, model)) {
-        return kExitInput;
-    }
-    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+    if (const int status = loadForPictures(in, pictures, moment.up, nullptr, model, setup)) {
         return status;
-    }
-    if (!loadPoseInput(in, model)) {
-        return kExitInput;
     }
     const Pose pose = model.pose();
     if (const std::string why = checkFrames(model.clip(), moment); !why.empty()) {
@@ -360,14 +348,8 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
                 const RenderSettings& settings) {
     SkeletalModel model;
     PictureSetup setup;
-    if (!loadSkeletonInput(in, model)) {
-        return kExitInput;
-    }
-    if (const int status = preparePictures(pictures, model, moment.up, setup)) {
+    if (const int status = loadForPictures(in, pictures, moment.up, nullptr, model, setup)) {
         return status;
-    }
-    if (!loadPoseInput(in, model)) {
-        return kExitInput;
     }
     VideoPlan plan;
     if (const std::string why = planVideo(model.clip(), moment, options, plan); !why.empty()) {

@@ -67,18 +67,20 @@ std::string parseTrail(const std::string& s, PictureChoice& out) {
 void declarePictureOptions(CLI::App& command, PictureText& text) {
     command.add_flag("--ground", text.ground, "Draw the ground grid (the default for clips)");
     command.add_flag("--no-ground", text.noGround, "Draw no ground grid");
-    command.add_option("--strobe", text.strobe,
-                       "Frames FIRST:LAST:STEP drawn into one image, in time order, the older "
-                       "fainter");
+    text.strobeOption =
+        command.add_option("--strobe", text.strobe,
+                           "Frames FIRST:LAST:STEP drawn into one image, in time order, the older "
+                           "fainter");
     command.add_option("--spread", text.spread,
                        "Strobe: each figure this much further along the ground's x than the one "
                        "before, in the figure's units (default 0)");
     command.add_option("--fade", text.fade,
                        "Strobe: how far the oldest figure is blended towards the background, 0 "
                        "to 1 (default 0.7)");
-    command.add_option("--trail", text.trail,
-                       "Joints' paths, NAMES[:SECONDS]: names separated by commas, over SECONDS "
-                       "before and after the frame (default: the whole clip)");
+    text.trailOption = command.add_option(
+        "--trail", text.trail,
+        "Joints' paths, NAMES[:SECONDS]: names separated by commas, over SECONDS "
+        "before and after the frame (default: the whole clip)");
     command.add_flag("--contacts", text.contacts,
                      "Footprints on the ground where a foot is in contact (as stats finds them)");
 }
@@ -88,6 +90,15 @@ std::string parsePictures(const PictureText& text, PictureChoice& out) {
         return "--ground and --no-ground contradict each other: give one of them";
     }
     out.ground = text.ground ? 1 : text.noGround ? 0 : -1;
+    const auto emptied = [](const CLI::Option* o, const std::string& value) {
+        return o && o->count() > 0 && value.empty();
+    };
+    if (emptied(text.strobeOption, text.strobe)) {
+        return "--strobe '' is empty: expected FIRST:LAST:STEP, frame numbers (e.g. 0:600:60)";
+    }
+    if (emptied(text.trailOption, text.trail)) {
+        return "--trail '' is empty: expected NAMES[:SECONDS] (e.g. LeftFoot)";
+    }
     if (!text.strobe.empty()) {
         if (const std::string why = parseStrobe(text.strobe, out); !why.empty()) {
             return why;

@@ -21,6 +21,9 @@ struct PictureText {
     std::string fade;
     std::string trail;
     bool contacts = false;
+    // Whether --strobe and --trail were given (an empty value is refused).
+    const CLI::Option* strobeOption = nullptr;
+    const CLI::Option* trailOption = nullptr;
 };
 
 // Checked, before the model is read.

@@ -21,6 +21,20 @@ int preparePictures(const PictureChoice& choice, SkeletalModel& model, render::U
     return 0;
 }
 
+int loadForPictures(const Inputs& in, const PictureChoice& choice, render::UpAxis up,
+                    const Moment* moment, SkeletalModel& model, PictureSetup& out) {
+    if (!loadSkeletonInput(in, model)) {
+        return kExitInput;
+    }
+    if (const int status = preparePictures(choice, model, up, out)) {
+        return status;
+    }
+    if ((moment && !applyMoment(*moment, model)) || !loadPoseInput(in, model)) {
+        return kExitInput;
+    }
+    return 0;
+}
+
 bool drawPicture(headless::OffscreenRenderer& renderer, SkeletalModel& model,
                  const PictureSetup& setup, const Bounds& clip, const RenderSettings& settings,
                  double now, Image& image, const Pose* pose) {

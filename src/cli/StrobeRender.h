@@ -29,6 +29,12 @@ struct PictureSetup {
 int preparePictures(const PictureChoice& choice, SkeletalModel& model, render::UpAxis up,
                     PictureSetup& out);
 
+// Reads the skeleton, prepares its pictures (preparePictures), samples
+// `moment` when given (not a sequence), then applies the pose file, if
+// any. Prints the error and returns its exit status, or 0.
+int loadForPictures(const Inputs& in, const PictureChoice& choice, render::UpAxis up,
+                    const Moment* moment, SkeletalModel& model, PictureSetup& out);
+
 // The model as it stands at `now` seconds (or the setup's strobe, each
 // figure with `pose` applied when given) in one image, framed by the clip's
 // box `clip`. Prints the error and returns false on failure.

@@ -80,6 +80,8 @@ TEST(CliPicture, BadValuesAreUsageErrorsNamingThem) {
         const char* named;
     } cases[] = {
         {" --strobe 0:100:0", "'0:100:0': STEP is 0"},
+        {" --strobe ''", "--strobe '' is empty"},
+        {" --trail ''", "--trail '' is empty"},
         {" --strobe 100:10:5", "'100:10:5' is reversed"},
         {" --strobe 10:20", "'10:20' is invalid"},
         {" --strobe x:20:1", "'x:20:1' is invalid"},
