@@ -24,7 +24,6 @@ struct MotionPictures {
 // The Motion section's part for them: checkboxes, sliders and the trail's
 // choice, shown for a clip only. `trace` names each widget for the window
 // tests (Panel::trace).
-class Panel;
 void motionPicturesSection(MotionPictures& pictures, bool hasClip,
                            void (*trace)(void* panel, const char* name), void* panel);
 

@@ -58,11 +58,12 @@ struct Picture {
 // pivot is the root after it (a strobe of several: the middle of what it
 // draws). A strobe's figures are drawn as thick for their size as one
 // figure alone: the frame's fit.scale (which sets the thickness and the
-// ground's cells) is fitFor's, its matrix strobeFit's. The ground (when asked) lies under the root (a strobe: the last
-// figure's) as groundUnder of `clip` and what is drawn makes it; trails
-// and footprints come from `motion` (which may be null when neither is
-// asked for). A strobe leaves the model at its last entry's time; the
-// picture points into `model` when there is no strobe.
+// ground's cells) is fitFor's, its matrix strobeFit's. The ground (when
+// asked) lies under the root (a strobe: the last figure's) as groundUnder
+// of `clip` and what is drawn makes it; trails and footprints come from
+// `motion` (which may be null when neither is asked for). A strobe leaves
+// the model at its last entry's time; the picture points into `model` when
+// there is no strobe.
 void composePicture(SkeletalModel& model, const PictureOptions& options,
                     const MotionSamples* motion, const Bounds& clip, const ViewState& view,
                     int width, int height, double now, Picture& out, const Pose* pose = nullptr);
