@@ -37,6 +37,7 @@
 #include "app/StdinReader.h"
 #include "app/ViewControls.h"
 #include "render/Lines.h"
+#include "render/Picture.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
 
@@ -129,13 +130,16 @@ class App {
     void reframe(FitTo what);
     void frameFigure();
     void adoptOpenModel();
-    render::LineList guideLines() const;
+    render::LineList guideLines(bool ground = true) const;
     void drawView(const PixelRect& view, bool screenshot);
 
     // Record (AppRecord.cpp).
     void toggleRecording();
     void updateRecording(const RecordRequest& request);
     void recordFrame(bool before);
+    // The pictures of a motion (AppPictures.cpp).
+    bool drawsPicture() const;
+    void composeView(render::Picture& picture, const PixelRect& view);
 
     // Input's effects (AppInput.cpp).
     void perform(const Command& c);
@@ -174,6 +178,13 @@ class App {
     Framing m_framing;
     std::uint64_t m_framedLoad = ~std::uint64_t{0};
     std::vector<std::uint8_t> m_endSites;  // Per joint: not pickable.
+    // Trails' and footprints' samples of the open clip, and what they were
+    // made for; the onion skin's fit and pivot as last drawn (picking uses them).
+    render::MotionSamples m_motion;
+    std::uint64_t m_motionLoad = ~std::uint64_t{0};
+    bool m_motionFootprints = false;
+    std::optional<render::Fit> m_pictureFit;
+    glm::vec3 m_picturePivot{0.0f};
     Layout m_layout;
     glm::vec2 m_windowSize{0.0f};
     glm::ivec2 m_framebuffer{0};

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,11 @@ class Session {
     // Shows the clip at `seconds` (interpolated), the player left where it
     // is: a recording's frames. The next showFrame() shows the player's again.
     void showTime(double seconds);
+    // Lets `sample` pose the model at other moments of its clip (the onion
+    // skin's ghosts, the trails' positions), then shows the session's moment
+    // again exactly as before (edits are stored in the clip); the version
+    // does not change.
+    void sampleOther(const std::function<void(SkeletalModel&)>& sample);
     // The clip frame that edits change: the player's; -1 without a clip.
     int editFrame() const { return m_player.hasClip() ? m_player.frame() : -1; }
 

@@ -12,6 +12,7 @@
 #include "cli/EachRender.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
+#include "cli/PictureOptions.h"
 #include "cli/StatsCommand.h"
 
 namespace skel::cli {
@@ -28,6 +29,7 @@ struct Args {
     StatsText stats;            // stats' options
     ClipText clip;              // convert --range, --reverse, --fps
     EachText each;              // render --each, --video
+    PictureText picture;        // render's --ground, --strobe, --trail, --contacts
 };
 
 struct Command {
