@@ -3,6 +3,7 @@
 #   model/     Joint, SkeletalModel, MatrixStack, channels, clips, bounds
 #   posing/    IK, mirror
 #   analysis/  a clip's positions, and the statistics of its motion
+#   scene/     several characters on one timeline and ground (issue 37)
 # Pure C++ and GLM.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
@@ -32,6 +33,8 @@ add_library(skeleton_core STATIC
     model/SkeletalModel.cpp
     posing/Ik.cpp
     posing/Mirror.cpp
+    scene/Scene.cpp
+    scene/SceneLayout.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -23,3 +23,5 @@ skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
 skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# The scene of characters (issue 37): time, scale, names, colours, layouts.
+skeleton_test(test_scene scene/SceneTest.cpp LIBS skeleton::core)
