@@ -16,6 +16,7 @@ add_custom_command(
 
 add_library(skeleton_core STATIC
     analysis/ClipPositions.cpp
+    analysis/Compare.cpp
     analysis/Stats.cpp
     formats/BvhFile.cpp
     formats/Diagnostic.cpp

@@ -22,6 +22,7 @@ skeleton_test(test_line_feed formats/LineFeedTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
-skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# And compare (issue 37): how far apart two clips are, on exact cases.
+skeleton_test(test_stats analysis/StatsTest.cpp analysis/CompareTest.cpp LIBS skeleton::core)
 # The scene of characters (issue 37): time, scale, names, colours, layouts.
 skeleton_test(test_scene scene/SceneTest.cpp LIBS skeleton::core)
