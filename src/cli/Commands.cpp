@@ -595,6 +595,10 @@ const std::vector<Command>& commands() {
          "Print the numbers of a motion: foot contacts and skating, ground penetration, jitter, "
          "bone length drift, the root's path",
          declareStats, runStats},
+        {"compare",
+         "Print how far apart two clips are: per joint the mean and largest position distance "
+         "and the mean rotation difference, and the MPJPE",
+         declareCompare, runCompare},
     };
     return table;
 }

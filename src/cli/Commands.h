@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/CompareCommand.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
 #include "cli/StatsCommand.h"
@@ -24,6 +25,7 @@ struct Args {
     std::string output;         // -o, --output
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
+    CompareText compare;        // compare's files and options
 };
 
 struct Command {
@@ -33,7 +35,8 @@ struct Command {
     int (*run)(const Args& args);
 };
 
-// check, dump, render, convert, mirror and stats, in the order --help lists them.
+// check, dump, render, convert, mirror, stats and compare, in the order --help
+// lists them.
 const std::vector<Command>& commands();
 
 }  // namespace skel::cli

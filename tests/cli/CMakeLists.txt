@@ -17,8 +17,9 @@ endif()
 skeleton_test(test_cli_mirror CliMirrorTest.cpp)
 target_compile_definitions(test_cli_mirror PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_mirror skeleton-cli)
-# stats (issue 39): its JSON and text reports and its bad inputs.
-skeleton_test(test_cli_stats CliStatsTest.cpp LIBS nlohmann_json::nlohmann_json)
+# stats (issue 39): its JSON and text reports and its bad inputs; and
+# compare's (issue 37).
+skeleton_test(test_cli_stats CliStatsTest.cpp CliCompareTest.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli_stats PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>")
 add_dependencies(test_cli_stats skeleton-cli)
 skeleton_test(test_cli_logic JsonNumberTest.cpp UsageTest.cpp
