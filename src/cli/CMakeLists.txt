@@ -8,7 +8,8 @@ target_link_libraries(skeleton_cli_logic PUBLIC skeleton::core CLI11::CLI11
                                          PRIVATE nlohmann_json::nlohmann_json)
 skeleton_warnings(skeleton_cli_logic)
 add_executable(skeleton-cli main.cpp Commands.cpp Inputs.cpp Options.cpp FrameWriter.cpp
-               Interrupt.cpp Progress.cpp VideoPlan.cpp StatsCommand.cpp CompareCommand.cpp)
+               Interrupt.cpp Progress.cpp VideoPlan.cpp StatsCommand.cpp CompareCommand.cpp
+               SceneRender.cpp)
 target_include_directories(skeleton-cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # FrameWriter's thread.
 target_link_libraries(skeleton-cli PRIVATE skeleton_cli_logic skeleton_headless skeleton_video

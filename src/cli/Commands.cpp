@@ -12,6 +12,7 @@
 #include "cli/Interrupt.h"
 #include "cli/JsonDump.h"
 #include "cli/Progress.h"
+#include "cli/SceneRender.h"
 #include "cli/Usage.h"
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
@@ -108,16 +109,16 @@ std::string g(double v) {
 // ---- check [FILE]: a summary line and a symmetry line.
 
 void declareCheck(CLI::App& command, Args& args) {
-    addFile(command, args, false);
+    command.add_option("FILE", args.files,
+                       std::string(kFileHelp) +
+                           "; several are checked one by one (default: the built-in 13-joint "
+                           "human figure)");
 }
 
-int runCheck(const Args& args) {
-    Moment moment;
-    if (const std::string why = checkCommon(args, moment); !why.empty()) {
-        return usageError(why, "check");
-    }
+// One file's block: its two lines, or its error.
+int checkFile(const Inputs& in) {
     SkeletalModel model;
-    if (!loadSkeletonInput(args.inputs, model)) {
+    if (!loadSkeletonInput(in, model)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
@@ -138,6 +139,20 @@ int runCheck(const Args& args) {
     }
     std::cout << '\n' << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
     return 0;
+}
+
+// Every file, even after one fails; exit 1 when any did.
+int runCheck(const Args& args) {
+    if (std::count(args.files.begin(), args.files.end(), "-") > 1) {
+        return usageError("FILE '-' is given more than once: standard input can be read once",
+                          "check");
+    }
+    int status = 0;
+    for (std::size_t i = 0; i < std::max<std::size_t>(args.files.size(), 1); ++i) {
+        std::cout.flush();  // Each block before the next one's errors.
+        status = std::max(status, checkFile(Inputs{args.files.empty() ? "" : args.files[i], ""}));
+    }
+    return status;
 }
 
 // ---- dump [FILE]: the world matrices as JSON.
@@ -168,7 +183,15 @@ int runDump(const Args& args) {
 // ---- render [FILE] -o OUT.png, or --frames A:B[:STEP] -o DIR.
 
 void declareRender(CLI::App& command, Args& args) {
-    addFile(command, args, false);
+    command.add_option("FILE", args.files,
+                       std::string(kFileHelp) +
+                           "; several make a scene, one figure each in its colour (default: the "
+                           "built-in 13-joint human figure)");
+    command
+        .add_option("--layout", args.layout,
+                    "Several files: overlay (each where its motion puts it), row (side by side "
+                    "along x) or grid")
+        ->capture_default_str();
     addOutput(command, args,
               "File to write, its format by its extension: .png (the default, and for -, "
               "standard output), or a video, .mp4 or .mkv (H.264); with --frames, a folder of "
@@ -195,8 +218,8 @@ void declareRender(CLI::App& command, Args& args) {
                        "Video: x264's CRF, 0 (lossless) to 51 (worst); default 20");
 }
 
-// The renderer, ready, with the size checked against what it can draw.
-// Prints the error and returns its exit status, or 0.
+}  // namespace
+
 int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& settings) {
     std::string error;
     if (!renderer.init(&error)) {
@@ -209,6 +232,8 @@ int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& s
     }
     return 0;
 }
+
+namespace {
 
 // One frame, framed by the clip's box `clip` (render::fitFor).
 // Prints the error and returns false on failure.
@@ -433,7 +458,9 @@ std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& k
     return sequence ? "" : checkExtension(args.output, "render", "png", ".png, .mp4 or .mkv");
 }
 
-int runRender(const Args& args) {
+int runRender(const Args& given) {
+    Args args = given;  // One FILE is render's own; several, a scene (SceneRender.h).
+    args.inputs.skelPath = given.files.size() == 1 ? given.files[0] : "";
     Moment moment;
     RenderSettings settings;
     VideoOptions videoOptions;
@@ -461,6 +488,13 @@ int runRender(const Args& args) {
     }
     if (!why.empty()) {
         return usageError(why, "render");
+    }
+    if (args.files.size() > 1) {
+        return renderScene({args.files, args.layout, args.inputs.posePath, moment,
+                            kind == RenderOutput::kVideo    ? SceneOutput::kVideo
+                            : kind == RenderOutput::kFolder ? SceneOutput::kFolder
+                                                            : SceneOutput::kPng,
+                            videoOptions, args.output, settings});
     }
     switch (kind) {
         case RenderOutput::kVideo:

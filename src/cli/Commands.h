@@ -26,6 +26,10 @@ struct Args {
     std::string mode = "flip";  // mirror --mode
     StatsText stats;            // stats' options
     CompareText compare;        // compare's files and options
+
+    // check's and render's FILE...: several make a scene (render --layout).
+    std::vector<std::string> files;
+    std::string layout = "overlay";
 };
 
 struct Command {

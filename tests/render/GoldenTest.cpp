@@ -10,6 +10,7 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
+#include "render/SceneFrame.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"
 
@@ -246,4 +247,92 @@ TEST(GoldenFiles, DifferentSizeNeverMatches) {
     Image a{2, 2, std::vector<std::uint8_t>(16, 0)};
     Image b{2, 1, std::vector<std::uint8_t>(8, 0)};
     EXPECT_FALSE(skeltest::compareImages(a, b).matches());
+}
+
+// Scenes (issue 37): several real clips in one picture, drawn as `render A
+// B --layout L --time T` draws them, and a scene of one character drawing
+// exactly the pixels of the model alone.
+namespace {
+
+struct SceneCase {
+    const char* name;
+    std::vector<const char*> files;  // skeltest::bvhPath names
+    SceneLayout layout;
+    double time;
+    glm::vec3 rotate;
+};
+
+const SceneCase kSceneCases[] = {
+    {"scene-overlay",
+     {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh"},
+     SceneLayout::kOverlay,
+     0.5,
+     {0, -30, 0}},
+    {"scene-row", {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh"}, SceneLayout::kRow, 1.0, {10, -20, 0}},
+};
+
+Image renderScene(const Scene& scene, const render::ViewState& view) {
+    const render::Frame frame = render::sceneFrame(scene, view, kWidth, kHeight,
+                                                   render::sceneFit(scene, render::UpAxis::kY));
+    Image image;
+    std::string error;
+    EXPECT_TRUE(skeltest::sharedRenderer().draw(frame, render::Style{}, image, &error)) << error;
+    return image;
+}
+
+class SceneGolden : public ::testing::TestWithParam<SceneCase> {};
+
+}  // namespace
+
+TEST_P(SceneGolden, MatchesTheCommittedImage) {
+    const SceneCase& c = GetParam();
+    Scene scene;
+    for (const char* file : c.files) {
+        SkeletalModel m;
+        Diagnostic d;
+        ASSERT_TRUE(m.loadSkeleton(skeltest::bvhPath(file).c_str(), &d)) << d.str();
+        scene.add(std::move(m), file);
+    }
+    scene.arrange(c.layout, 1);
+    scene.setTime(c.time);
+    expectMatchesGolden(c.name, renderScene(scene, render::viewFromEuler(c.rotate, 1.0f)));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden, ::testing::ValuesIn(kSceneCases),
+                         [](const ::testing::TestParamInfo<SceneCase>& param) {
+                             std::string n = param.param.name;
+                             for (char& ch : n) {
+                                 ch = ch == '-' ? '_' : ch;
+                             }
+                             return n;
+                         });
+
+// A scene of one character, in any layout, is the model drawn alone, pixel
+// for pixel: .skel models posed, BVH clips on a frame and between frames.
+TEST(SceneOfOne, DrawsExactlyTheSamePixelsAsTheModelAlone) {
+    for (const GoldenCase& c : kCases) {
+        Scene scene;
+        scene.add(loadCase(c), c.skel);
+        scene.arrange(SceneLayout::kRow, 1);
+        const render::ViewState view = render::viewFromEuler(c.rotate, c.zoom);
+        const Image alone = renderCase(skeltest::sharedRenderer(), c, scene[0].model);
+        EXPECT_EQ(renderScene(scene, view).rgba, alone.rgba) << c.name;
+    }
+    for (const MotionCase& c : kMotionCases) {
+        Scene scene;
+        scene.add(loadMotionCase(c), c.file);
+        scene.arrange(SceneLayout::kGrid, 1);
+        const double t =
+            c.frame * scene[0].model.clip().frameTime + 0.3 * scene[0].model.clip().frameTime;
+        for (const double time : {c.frame * scene[0].model.clip().frameTime, t}) {
+            scene.setTime(time);
+            const render::ViewState view = render::viewFromEuler(c.rotate, 1.0f);
+            Image alone;
+            std::string error;
+            ASSERT_TRUE(skeltest::sharedRenderer().render(scene[0].model, view, kWidth, kHeight,
+                                                          render::Style{}, alone, &error))
+                << error;
+            EXPECT_EQ(renderScene(scene, view).rgba, alone.rgba) << c.name << " at " << time;
+        }
+    }
 }

@@ -9,7 +9,7 @@
 // every figure is drawn as thick as one alone). With a scale of 1 and no
 // placement they equal the model's matrices exactly.
 //
-// Scale (docs/scene.md): a figure's span is skeletonSpan; the first
+// Scale: a figure's span is skeletonSpan; the first
 // character's scale is 1 and every other one's is span(first) / span(it), so
 // figures in inches, centimetres and metres stand at a comparable size in
 // the first one's units, and two clips of one rig get exactly the same scale.
@@ -46,12 +46,14 @@ const std::array<glm::vec3, kPaletteSize>& characterPalette();
 // for 0, then characterPalette() in turn.
 glm::vec3 characterColour(std::size_t index);
 
-// The figure's span: the longest path along its bones between two joints,
-// each bone as long as its rest OFFSET, measured below its top joint: the
-// first joint from the root with two or more children (the root when none
-// has), so that a reference root above the hips (a chain of single
-// children, whose offsets position channels replace) does not count. Only
-// the skeleton is read, never a pose. 0 for a model of one joint.
+// The figure's span: the largest side of the box around its rest pose
+// (skel::restPositions: every rotation zero, every offset as in the file)
+// from its top joint down. The top joint is the first joint from the root
+// with two or more children (the root when none has), so that a reference
+// root above the hips (a chain of single children, whose offsets position
+// channels replace) does not count. A figure standing, in a T-pose or lying
+// along an axis at rest measures about its height; only the skeleton is
+// read, never a pose or a frame. 0 for a model of one joint.
 double skeletonSpan(const SkeletalModel& model);
 
 // The name `path` is shown under: its file name without the folder and the

@@ -22,22 +22,11 @@ glm::vec3 characterColour(std::size_t index) {
 
 namespace {
 
-// The longest path down from `joint` along its bones, and the longest path
-// between two joints of its subtree (in `diameter`).
-double longestDown(const Joint& joint, double& diameter) {
-    double best = 0.0;
-    double second = 0.0;
+void addSubtree(const Joint& joint, const std::vector<glm::vec3>& rest, Bounds& box) {
+    box.add(rest[static_cast<std::size_t>(joint.index)]);
     for (const Joint* child : joint.children) {
-        const double down = longestDown(*child, diameter) + glm::length(child->offset);
-        if (down > best) {
-            second = best;
-            best = down;
-        } else if (down > second) {
-            second = down;
-        }
+        addSubtree(*child, rest, box);
     }
-    diameter = std::max(diameter, best + second);
-    return best;
 }
 
 }  // namespace
@@ -54,9 +43,10 @@ double skeletonSpan(const SkeletalModel& model) {
         }
         j = j->children.empty() ? nullptr : j->children[0];
     }
-    double diameter = 0.0;
-    longestDown(*top, diameter);
-    return diameter;
+    Bounds box;
+    addSubtree(*top, restPositions(model), box);
+    const glm::vec3 size = box.size();
+    return std::max({size.x, size.y, size.z});
 }
 
 std::string displayName(std::string_view path, const std::vector<std::string>& taken) {

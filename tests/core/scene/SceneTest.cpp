@@ -118,10 +118,12 @@ TEST(SceneTime, SamplesWithTheModelsOwnInterpolation) {
 
 // ---- Scale.
 
-TEST(SceneScale, SpanIsTheLongestPathAlongTheBonesBelowTheTopJoint) {
-    // Leg end to chest end: 5 + 1 + 3 + 4 = 13 (leg to leg is 12).
-    EXPECT_NEAR(skeletonSpan(load(walker(2, 0.1, 0, 0))), 13.0, 1e-9);
-    EXPECT_NEAR(skeletonSpan(load(walker(2, 0.1, 0, 0, 2.54))), 13.0 * 2.54, 1e-5);
+TEST(SceneScale, SpanIsTheLargestSideOfTheRestBoxBelowTheTopJoint) {
+    // From the legs' ends (y -5) to the chest's (y 7); x only -1 to 1. The
+    // motion (moving, turning) does not count.
+    EXPECT_NEAR(skeletonSpan(load(walker(2, 0.1, 0, 0))), 12.0, 1e-9);
+    EXPECT_NEAR(skeletonSpan(load(walker(4, 0.1, 3, 50))), 12.0, 1e-9);
+    EXPECT_NEAR(skeletonSpan(load(walker(2, 0.1, 0, 0, 2.54))), 12.0 * 2.54, 1e-5);
     // A reference root far above the hips, as Bandai-Namco's: not counted.
     const std::string reference =
         "HIERARCHY\nROOT joint_Root\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
@@ -132,15 +134,13 @@ TEST(SceneScale, SpanIsTheLongestPathAlongTheBonesBelowTheTopJoint) {
         "  JOINT B\n  {\n   OFFSET 0 -4 0\n   CHANNELS 1 Zrotation\n   End Site\n   {\n"
         "    OFFSET 3 0 0\n   }\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n"
         "0 0 0 0 0 0 0 0 0 0 0\n";
-    EXPECT_NEAR(skeletonSpan(load(reference)), 3.0 + 7.0, 1e-6);
+    EXPECT_NEAR(skeletonSpan(load(reference)), 7.0, 1e-6);  // B's y -4 to A's end's 3
     // A chain without branches: all of it (the snake's 40 joints).
     SkeletalModel snake;
     skeltest::loadFile(snake, skeltest::dataPath("snake.skel"));
-    double chain = 0.0;
-    for (int j = 0; j < static_cast<int>(snake.jointCount()); ++j) {
-        chain += j == snake.rootIndex() ? 0.0 : glm::length(snake.offset(j));
-    }
-    EXPECT_NEAR(skeletonSpan(snake), chain, 1e-5);
+    const glm::vec3 size = restBounds(snake).size();
+    EXPECT_NEAR(skeletonSpan(snake), std::max({size.x, size.y, size.z}), 1e-6);
+    EXPECT_GT(skeletonSpan(snake), 0.5);
 }
 
 TEST(SceneScale, OneRigGetsExactlyOneScaleAndOtherUnitsMatchTheFirst) {
@@ -380,4 +380,27 @@ TEST(SceneLayouts, RandomFiguresNeverOverlapOnAnyFrame) {
             }
         }
     }
+}
+
+// Real figures in centimetres, inches, metres and CMU's units, one standing
+// at rest, some in a T-pose, one lying along x: scaled, their first frames
+// stand at about the same size (25.5 +- 1.1 in CMU's units; the generated
+// Bandai-Namco stand-in is 19.8, bowing already in its first frame).
+TEST(SceneScale, RealFiguresInOtherUnitsStandAtAComparableSize) {
+    Scene scene;
+    for (const char* name : {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh", "mocapbank_crlf_zxy.bvh",
+                             "mixamo_colon_names_zyx.bvh", "pfnn_rest_crlf_zyx.bvh",
+                             "pymo_walk_xyz_rootoffset.bvh", skeltest::kGeneratedBow}) {
+        SkeletalModel m;
+        skeltest::loadFile(m, skeltest::bvhPath(name));
+        scene.add(std::move(m), name);
+    }
+    float lo = 1e30f, hi = 0.0f;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const glm::vec3 size = scene.firstFrameBox(i).size();
+        const float side = std::max({size.x, size.y, size.z});
+        lo = std::min(lo, side);
+        hi = std::max(hi, side);
+    }
+    EXPECT_LT(hi / lo, 1.4f);
 }

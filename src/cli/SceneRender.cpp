@@ -1,0 +1,267 @@
+#include "cli/SceneRender.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/FrameWriter.h"
+#include "cli/Inputs.h"
+#include "cli/Interrupt.h"
+#include "cli/Progress.h"
+#include "cli/Usage.h"
+#include "cli/VideoPlan.h"
+#include "headless/OffscreenRender.h"
+#include "render/SceneFrame.h"
+#include "skeleton/formats/Files.h"
+#include "video/VideoWriter.h"
+
+namespace skel::cli {
+
+std::string parseLayout(const std::string& text, SceneLayout& out) {
+    if (text == "overlay") {
+        out = SceneLayout::kOverlay;
+    } else if (text == "row") {
+        out = SceneLayout::kRow;
+    } else if (text == "grid") {
+        out = SceneLayout::kGrid;
+    } else {
+        return "--layout '" + text + "' is invalid: expected overlay, row or grid";
+    }
+    return "";
+}
+
+bool loadScene(const std::vector<std::string>& files, Scene& scene) {
+    for (const std::string& path : files) {
+        SkeletalModel model;
+        if (!loadSkeletonInput(Inputs{path, ""}, model)) {
+            return false;
+        }
+        scene.add(std::move(model), path);
+    }
+    return true;
+}
+
+namespace {
+
+std::string g(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+// The scene's timeline as a clip of the first file's rate, for the frame
+// checks and video plans of one clip (VideoPlan.h): frame k is at k times
+// the first file's frame time, up to the scene's end.
+Clip timeline(const Scene& scene) {
+    Clip c;
+    c.frameTime = scene[0].model.clip().frameTime;
+    c.frameCount = static_cast<int>(std::floor(scene.duration() / c.frameTime + 1e-6)) + 1;
+    return c;
+}
+
+// "" when the moment is in the scene, else the error.
+std::string checkMoment(const Scene& scene, const Clip& line, const Moment& m) {
+    const std::string span = "the scene lasts " + g(scene.duration()) + " s, " +
+                             counted(static_cast<std::size_t>(line.frameCount), "frame") + " at " +
+                             scene[0].name + "'s rate (0.." + std::to_string(line.frameCount - 1) +
+                             ")";
+    if ((m.kind == Moment::Kind::kFrame || m.kind == Moment::Kind::kSequence) &&
+        (m.kind == Moment::Kind::kFrame ? m.frame : m.last) >= line.frameCount) {
+        return (m.kind == Moment::Kind::kFrame
+                    ? "frame " + std::to_string(m.frame)
+                    : "--frames " + std::to_string(m.frame) + ":" + std::to_string(m.last)) +
+               " is out of range: " + span;
+    }
+    if (m.kind == Moment::Kind::kTime && !(m.time <= scene.duration() + line.frameTime / 2)) {
+        return "time " + g(m.time) + " s is out of range: " + span;
+    }
+    return "";
+}
+
+// Scene time of the moment (not a sequence).
+double momentTime(const Clip& line, const Moment& m) {
+    return m.kind == Moment::Kind::kTime    ? m.time
+           : m.kind == Moment::Kind::kFrame ? m.frame * line.frameTime
+                                            : 0.0;
+}
+
+// Draws the scene as it stands; prints the error and returns false on failure.
+bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene,
+               const RenderSettings& settings, render::UpAxis up, Image& image) {
+    const render::Fit fit = render::sceneFit(scene, up);
+    const render::Frame frame =
+        render::sceneFrame(scene, settings.view, settings.width, settings.height, fit);
+    std::string error;
+    if (!renderer.draw(frame, render::Style{}, image, &error)) {
+        std::cerr << "skeleton-cli: error: " << error << '\n';
+        return false;
+    }
+    return true;
+}
+
+int writeImage(Scene& scene, const SceneJob& job, const Clip& line,
+               headless::OffscreenRenderer& renderer) {
+    scene.setTime(momentTime(line, job.moment));
+    Image image;
+    Diagnostic diag;
+    if (!drawScene(renderer, scene, job.settings, job.moment.up, image)) {
+        return kExitInput;
+    }
+    if (!writePng(job.path, image, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    if (!isStandardOutput(job.path)) {
+        std::cout << job.path << '\n';
+    }
+    return 0;
+}
+
+int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
+                  headless::OffscreenRenderer& renderer) {
+    Diagnostic diag;
+    if (!makeOutputDirectory(job.path, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    FrameWriter writer;
+    const Moment& m = job.moment;
+    int written = 0;
+    for (int f = m.frame;; f += m.step) {
+        scene.setTime(f * line.frameTime);
+        Image image;
+        if (!drawScene(renderer, scene, job.settings, m.up, image)) {
+            return kExitInput;
+        }
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", f);
+        if (!writer.write(joinPath(job.path, name), std::move(image))) {
+            break;
+        }
+        ++written;
+        if (m.last - f < m.step) {
+            break;
+        }
+    }
+    if (!writer.finish(diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    std::cout << job.path << ": " << counted(static_cast<std::size_t>(written), "frame") << '\n';
+    return 0;
+}
+
+// Every frame of the plan into the encoder; false on failure (printed).
+bool encodeScene(Scene& scene, const SceneJob& job, const Clip& line, const VideoPlan& plan,
+                 headless::OffscreenRenderer& renderer, video::VideoWriter& writer,
+                 const InterruptGuard& interrupt) {
+    Progress progress(plan.frames);
+    FrameWriter encoder([&writer](const std::string&, const Image& image, Diagnostic& d) {
+        return writer.write(image.rgba.data(), d);
+    });
+    for (std::int64_t k = 0; k < plan.frames && interrupt.signal() == 0; ++k) {
+        scene.setTime(plan.byFrame
+                          ? (plan.first + static_cast<double>(k) * plan.step) * line.frameTime
+                          : plan.timeOf(k));
+        Image image;
+        if (!drawScene(renderer, scene, job.settings, job.moment.up, image)) {
+            return false;
+        }
+        if (!encoder.write("", std::move(image))) {
+            break;
+        }
+        progress.update(k + 1);
+    }
+    Diagnostic diag;
+    if (!encoder.finish(diag)) {
+        std::cerr << diag.str() << '\n';
+        return false;
+    }
+    return true;
+}
+
+int writeVideo(Scene& scene, const SceneJob& job, const Clip& line,
+               headless::OffscreenRenderer& renderer) {
+    VideoPlan plan;
+    if (const std::string why = planVideo(line, job.moment, job.video, plan); !why.empty()) {
+        std::cerr << "skeleton-cli: error: " << why << '\n';
+        return kExitInput;
+    }
+    const InterruptGuard interrupt;  // From here a signal removes the temporary file.
+    video::VideoWriter writer;
+    video::Settings encoding;
+    encoding.container =
+        extensionOf(job.path) == "mkv" ? video::Container::kMkv : video::Container::kMp4;
+    encoding.width = job.settings.width;
+    encoding.height = job.settings.height;
+    encoding.rate = plan.rate;
+    encoding.crf = job.video.crf;
+    Diagnostic diag;
+    if (!writer.open(job.path, encoding, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    const bool encoded = encodeScene(scene, job, line, plan, renderer, writer, interrupt);
+    if (interrupt.signal() != 0) {
+        writer.discard();
+        interrupt.endAsSignalled();
+    }
+    if (!encoded || !writer.finish(diag)) {
+        if (encoded) {
+            std::cerr << diag.str() << '\n';
+        }
+        return kExitInput;
+    }
+    std::cout << job.path << ": " << counted(static_cast<std::size_t>(plan.frames), "frame")
+              << " at " << g(plan.rate.fps()) << " fps, "
+              << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
+    return 0;
+}
+
+}  // namespace
+
+int renderScene(const SceneJob& job) {
+    SceneLayout layout = SceneLayout::kOverlay;
+    std::string why = parseLayout(job.layout, layout);
+    if (why.empty() && !job.posePath.empty()) {
+        why = "--pose applies to one file: give one FILE with --pose";
+    }
+    if (why.empty() && std::count(job.files.begin(), job.files.end(), "-") > 1) {
+        why = "FILE '-' is given more than once: standard input can be read once";
+    }
+    if (!why.empty()) {
+        return usageError(why, "render");
+    }
+    Scene scene;
+    if (!loadScene(job.files, scene)) {
+        return kExitInput;
+    }
+    scene.arrange(layout, job.moment.up == render::UpAxis::kZ ? 2 : 1);
+    const Clip line = timeline(scene);
+    if (const std::string bad = checkMoment(scene, line, job.moment); !bad.empty()) {
+        std::cerr << "skeleton-cli: error: " << bad << '\n';
+        return kExitInput;
+    }
+    if (job.output == SceneOutput::kVideo && !video::haveH264Encoder()) {
+        std::cerr << "skeleton-cli: error: the installed libavcodec has no H.264 encoder "
+                     "(libx264): cannot write "
+                  << job.path << '\n';
+        return kExitInput;
+    }
+    headless::OffscreenRenderer renderer;
+    if (const int status = startRenderer(renderer, job.settings)) {
+        return status;
+    }
+    switch (job.output) {
+        case SceneOutput::kVideo:
+            return writeVideo(scene, job, line, renderer);
+        case SceneOutput::kFolder:
+            return writeSequence(scene, job, line, renderer);
+        case SceneOutput::kPng:
+            break;
+    }
+    return writeImage(scene, job, line, renderer);
+}
+
+}  // namespace skel::cli

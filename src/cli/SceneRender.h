@@ -1,0 +1,51 @@
+// `skeleton-cli render A.bvh B.bvh ...`: a scene of several files
+// (skeleton/scene/Scene.h), laid out by --layout, drawn one figure per
+// file in its colour (render/SceneFrame.h), to a PNG, a folder of PNGs or
+// a video, as render draws one file.
+//
+// Time is scene time: --time T is T seconds into the scene, --frame N and
+// --frames count frames at the first file's rate (frame N is N times its
+// frame time), over the scene's span (the clip that ends last). Every file
+// is loaded before anything is drawn: one that fails is its usual message,
+// exit 1, and nothing is written. One file keeps render's own path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/Options.h"
+#include "headless/OffscreenRender.h"
+#include "skeleton/scene/Scene.h"
+
+namespace skel::cli {
+
+// --layout as typed: "" or the usage message.
+std::string parseLayout(const std::string& text, SceneLayout& out);
+
+enum class SceneOutput { kPng, kFolder, kVideo };
+
+// What runRender checked, for a scene.
+struct SceneJob {
+    std::vector<std::string> files;
+    std::string layout;
+    std::string posePath;  // Refused: a pose is one file's.
+    Moment moment;
+    SceneOutput output = SceneOutput::kPng;
+    VideoOptions video;
+    std::string path;  // --output
+    RenderSettings settings;
+};
+
+// Renders the scene and prints what it wrote; the exit status.
+int renderScene(const SceneJob& job);
+
+// The renderer, ready, with the size checked against what it can draw
+// (Commands.cpp; both render paths start theirs with it). Prints the error
+// and returns its exit status, or 0.
+int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& settings);
+
+// Loads every file (at most one "-") as a character of `scene`, in order:
+// false, having printed the first failure, when any fails.
+bool loadScene(const std::vector<std::string>& files, Scene& scene);
+
+}  // namespace skel::cli
