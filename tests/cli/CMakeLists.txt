@@ -1,4 +1,4 @@
-skeleton_test(test_cli CliTest.cpp LIBS skeleton_image nlohmann_json::nlohmann_json)
+skeleton_test(test_cli CliTest.cpp CliSceneTest.cpp LIBS skeleton_image nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
     SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(test_cli skeleton-cli)

@@ -96,19 +96,20 @@ TEST(CliUsage, HelpAndUsageErrors) {
     }
     const std::pair<const char*, const char*> cases[] = {
         {"",
-         "skeleton-cli: error: a command is required: check, dump, render, convert, mirror or "
-         "stats (see 'skeleton-cli --help')\n"},
+         "skeleton-cli: error: a command is required: check, dump, render, convert, mirror, "
+         "stats or compare (see 'skeleton-cli --help')\n"},
         {"frobnicate",
          "skeleton-cli: error: unknown command 'frobnicate': expected check, dump, "
-         "render, convert, mirror or stats (see 'skeleton-cli --help')\n"},
+         "render, convert, mirror, stats or compare (see 'skeleton-cli --help')\n"},
         {"check --bogus",
          "skeleton-cli: error: unexpected argument '--bogus' (see 'skeleton-cli "
          "check --help')\n"},
         {"dump --pose",
          "skeleton-cli: error: --pose needs a value (see 'skeleton-cli dump "
          "--help')\n"},
-        {"check a b",
-         "skeleton-cli: error: unexpected argument 'b' (see 'skeleton-cli check "
+        // check and render take several files; dump one.
+        {"dump a b",
+         "skeleton-cli: error: unexpected argument 'b' (see 'skeleton-cli dump "
          "--help')\n"},
         {"dump - --pose -",
          "skeleton-cli: error: FILE and --pose cannot both be '-': standard "
@@ -127,10 +128,10 @@ TEST(CliUsage, ParseErrorsNameTheOptionAndKeepTheWordsInOrder) {
     const std::string skel = skeltest::dataPath("human.skel");
     const std::string out = skeltest::tmpPath("never.bvh");
     const std::pair<std::string, std::string> cases[] = {
-        {"check a b c", "unexpected arguments 'b c' (see 'skeleton-cli check --help')"},
-        {"check -- a b", "unexpected argument 'b' (see 'skeleton-cli check --help')"},
-        {"check " + skel + " --frame 1",
-         "unexpected arguments '--frame 1' (see 'skeleton-cli check --help')"},
+        {"dump a b c", "unexpected arguments 'b c' (see 'skeleton-cli dump --help')"},
+        {"dump -- a b", "unexpected argument 'b' (see 'skeleton-cli dump --help')"},
+        {"stats " + skel + " --frame 1",
+         "unexpected arguments '--frame 1' (see 'skeleton-cli stats --help')"},
         {"-x check", "unexpected argument '-x' (see 'skeleton-cli check --help')"},
         {"convert " + skel + " -o " + out + " --frames 1:2",
          "unexpected arguments '--frames 1:2' (see 'skeleton-cli convert --help')"},

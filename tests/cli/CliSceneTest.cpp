@@ -1,0 +1,123 @@
+// render and check with several files (issue 37): the scene's PNG is the
+// golden the renderer draws, --frame counts the first file's frames,
+// sequences and videos, and every bad input among several files.
+#include <filesystem>
+
+#include "CliRun.h"
+#include "ImageCompare.h"
+#include "TestUtil.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCmu = "cmu_01_01_zyx.bvh";  // 2752 frames at 120 fps, 22.93 s
+const std::string kWalk = "walk01_zxy.bvh";    // 101 frames at 24 fps, 4.17 s
+
+std::string both() {
+    return skeltest::bvhPath(kCmu) + " " + skeltest::bvhPath(kWalk);
+}
+
+skel::Image readImage(const std::string& path) {
+    skel::Image image;
+    skel::Diagnostic d;
+    EXPECT_TRUE(skel::readPng(path, image, d)) << d.str();
+    return image;
+}
+
+}  // namespace
+
+TEST(CliScene, RowAndOverlayAreTheGoldenPictures) {
+    const struct {
+        const char* args;
+        const char* golden;
+    } cases[] = {{" --layout row --time 1 --rotate 10,-20,0", "scene-row"},
+                 {" --time 0.5 --rotate 0,-30,0", "scene-overlay"}};
+    for (const auto& c : cases) {
+        const std::string out = skeltest::tmpPath(std::string(c.golden) + ".png");
+        const CliRun r = cli("render " + both() + c.args + " -o " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.out, out + "\n");
+        EXPECT_EQ(r.err, "");
+        const skel::Image golden =
+            readImage(std::string(SKELETON_GOLDEN_DIR) + "/" + c.golden + ".png");
+        EXPECT_TRUE(skeltest::compareImages(golden, readImage(out)).matches()) << c.golden;
+    }
+}
+
+// --frame N is N / the first file's rate: frame 180 of CMU's 120 fps is
+// 1.5 s for the 24 fps walk too (its frame 36), as --time 1.5 shows it.
+TEST(CliScene, FrameCountsTheFirstFilesFrames) {
+    const std::string byFrame = skeltest::tmpPath("frame.png");
+    const std::string byTime = skeltest::tmpPath("time.png");
+    const std::string other = skeltest::tmpPath("other.png");
+    ASSERT_EQ(cli("render " + both() + " --layout row --frame 180 -o " + byFrame).status, 0);
+    ASSERT_EQ(cli("render " + both() + " --layout row --time 1.5 -o " + byTime).status, 0);
+    ASSERT_EQ(cli("render " + both() + " --layout row --time 1.6 -o " + other).status, 0);
+    // CMU's frame time is 0.0083333 s: frame 180 is 1.499994 s, a hair off.
+    EXPECT_TRUE(skeltest::compareImages(readImage(byTime), readImage(byFrame)).matches());
+    EXPECT_FALSE(skeltest::compareImages(readImage(other), readImage(byFrame)).matches());
+    // The scene lasts as long as its longest clip, CMU's.
+    const CliRun r = cli("render " + both() + " --frame 2752 -o " + other);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err,
+              "skeleton-cli: error: frame 2752 is out of range: the scene lasts 22.9249 s, 2752 "
+              "frames at cmu_01_01_zyx's rate (0..2751)\n")
+        << r.err;
+}
+
+TEST(CliScene, SequencesAndVideos) {
+    const std::string dir = skeltest::tmpPath("frames");
+    CliRun r = cli("render " + both() + " --frames 600:610:5 --size 160x120 -o " + dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, dir + ": 3 frames\n");
+    for (const char* name : {"frame_00600.png", "frame_00605.png", "frame_00610.png"}) {
+        EXPECT_TRUE(fs::exists(dir + "/" + name)) << name;
+    }
+    const std::string video = skeltest::tmpPath("scene.mp4");
+    r = cli("render " + both() + " --layout grid --time-range 4:4.5 --fps 10 --size 160x120 -o " +
+            video);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, video + ": 6 frames at 10 fps, 0.6 s\n");
+    EXPECT_TRUE(fs::file_size(video) > 0);
+}
+
+TEST(CliScene, BadInputAmongSeveralWritesNothing) {
+    const std::string out = skeltest::tmpPath("never.png");
+    const std::string missing = skeltest::tmpPath("missing.bvh");
+    const std::string bad =
+        skeltest::writeTmp("bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 x 0\n");
+    for (const std::string& file : {missing, bad}) {
+        const CliRun r = cli("render " + both() + " " + file + " -o " + out);
+        EXPECT_EQ(r.status, 1);
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err.rfind(file + ":", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    EXPECT_EQ(
+        cli("render " + both() + " " + bad + " --frames 0:1 -o " + skeltest::tmpPath("d")).status,
+        1);
+    EXPECT_FALSE(fs::exists(skeltest::tmpPath("d")));
+    EXPECT_TRUE(isUsageError(cli("render " + both() + " --layout diagonal -o " + out)));
+    EXPECT_TRUE(isUsageError(cli("render " + both() + " --pose " +
+                                 skeltest::dataPath("poses/human-wave.pose") + " -o " + out)));
+    EXPECT_TRUE(isUsageError(cli("render - - -o " + out)));
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// check: a block per file, every file checked, exit 1 when any failed.
+TEST(CliScene, CheckChecksEveryFile) {
+    const std::string bad =
+        skeltest::writeTmp("bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 x 0\n");
+    const std::string human = skeltest::dataPath("human.skel");
+    const std::string cmu = skeltest::bvhPath(kCmu);
+    const CliRun one = cli("check " + cmu);
+    ASSERT_EQ(one.status, 0);
+    const CliRun r = cli("check " + human + " " + bad + " " + cmu);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.out, cli("check " + human).out + one.out);
+    EXPECT_EQ(r.err.rfind(bad + ":4:", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(cli("check " + human + " " + cmu).status, 0);
+}
