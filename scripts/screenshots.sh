@@ -21,6 +21,10 @@ shot human-wave human.skel human-wave.pose --rotate 0,-35,0
 shot quadruped quadruped.skel quadruped-sit.pose --zoom 1.3
 shot hand hand.skel hand-fist.pose --zoom 1.5 --rotate 0,-30,0
 shot snake snake.skel snake-coil.pose
+# Two clips at once (issue 37): side by side, and overlaid where they walk.
+clips="tests/data/bvh/cmu_01_01_zyx.bvh tests/data/bvh/walk01_zxy.bvh"
+"$cli" render $clips --layout row --time 1 --rotate 10,-20,0 -o screenshots/scene-row.png
+"$cli" render $clips --layout overlay --time 0.5 --rotate 0,-30,0 -o screenshots/scene-overlay.png
 
 # A real window under a private Xvfb, for the README: the panel in use, and
 # the posed figure turned by a mouse drag, captured from the X server.
