@@ -192,6 +192,9 @@ void declareRender(CLI::App& command, Args& args) {
                     "Several files: overlay (each where its motion puts it), row (side by side "
                     "along x) or grid")
         ->capture_default_str();
+    command.add_option("--colours", args.colours,
+                       "Several files: their colours in order, RRGGBB hex separated by commas "
+                       "(default: green, then the Okabe-Ito colours)");
     addOutput(command, args,
               "File to write, its format by its extension: .png (the default, and for -, "
               "standard output), or a video, .mp4 or .mkv (H.264); with --frames, a folder of "
@@ -490,7 +493,7 @@ int runRender(const Args& given) {
         return usageError(why, "render");
     }
     if (args.files.size() > 1) {
-        return renderScene({args.files, args.layout, args.inputs.posePath, moment,
+        return renderScene({args.files, args.layout, args.colours, args.inputs.posePath, moment,
                             kind == RenderOutput::kVideo    ? SceneOutput::kVideo
                             : kind == RenderOutput::kFolder ? SceneOutput::kFolder
                                                             : SceneOutput::kPng,

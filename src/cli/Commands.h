@@ -30,6 +30,7 @@ struct Args {
     // check's and render's FILE...: several make a scene (render --layout).
     std::vector<std::string> files;
     std::string layout = "overlay";
+    std::string colours;  // render --colours, one per file
 };
 
 struct Command {

@@ -7,7 +7,6 @@
 #include "cli/Commands.h"
 #include "cli/CompareReport.h"
 #include "cli/Usage.h"
-#include "skeleton/model/JointNames.h"
 #include "skeleton/scene/Scene.h"
 
 namespace skel::cli {
@@ -24,34 +23,6 @@ std::string parseAlign(const std::string& text, Align& out) {
         out = Align::kFirst;
     } else {
         return "--align '" + text + "' is invalid: expected none, root or first";
-    }
-    return "";
-}
-
-// --joints' names as joints of A: "" when each names one joint, else the
-// usage message naming the first that does not.
-std::string namedJoints(const std::string& text, const SkeletalModel& model,
-                        std::vector<int>& out) {
-    std::vector<std::string_view> names;
-    for (std::size_t j = 0; j < model.jointCount(); ++j) {
-        names.push_back(model.jointName(static_cast<int>(j)));
-    }
-    const JointNames lookup(std::move(names));
-    std::string_view rest(text);
-    while (!text.empty()) {
-        const std::size_t comma = rest.find(',');
-        const std::string name(rest.substr(0, comma));
-        const NameMatch match = lookup.find(name);
-        if (!match.unique()) {
-            return "--joints '" + text +
-                   "': " + (match.found() ? "several joints" : std::string("no joint")) + " of " +
-                   model.sourceName() + (match.found() ? " are" : " is") + " called '" + name + "'";
-        }
-        out.push_back(match.first);
-        if (comma == std::string_view::npos) {
-            break;
-        }
-        rest.remove_prefix(comma + 1);
     }
     return "";
 }
@@ -101,7 +72,7 @@ int runCompare(const Args& args) {
         return kExitInput;
     }
     std::vector<int> joints;
-    if (const std::string bad = namedJoints(t.joints, a, joints); !bad.empty()) {
+    if (const std::string bad = namedJoints("--joints", t.joints, a, joints); !bad.empty()) {
         return usageError(bad, "compare");
     }
     JointMatch match;

@@ -2,11 +2,13 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 #include <vector>
 
 #include "skeleton/formats/DefaultSkeleton.h"
 #include "skeleton/formats/Files.h"
 #include "skeleton/formats/Pose.h"
+#include "skeleton/model/JointNames.h"
 
 namespace skel::cli {
 
@@ -77,6 +79,36 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
         std::cerr << warning << '\n';
     }
     return true;
+}
+
+std::string namedJoints(const std::string& option, const std::string& text,
+                        const SkeletalModel& model, std::vector<int>& out) {
+    std::vector<std::string_view> names;
+    for (std::size_t j = 0; j < model.jointCount(); ++j) {
+        names.push_back(model.jointName(static_cast<int>(j)));
+    }
+    const JointNames lookup(std::move(names));
+    std::string_view rest(text);
+    while (!text.empty()) {
+        const std::size_t comma = rest.find(',');
+        const std::string name(rest.substr(0, comma));
+        const NameMatch match = lookup.find(name);
+        if (!match.found()) {
+            return option + " '" + text + "': no joint of " + model.sourceName() + " is called '" +
+                   name + "'";
+        }
+        if (!match.unique()) {
+            return option + " '" + text + "': several joints of " + model.sourceName() +
+                   " are called '" + name + "' (" + std::to_string(match.first) + " and " +
+                   std::to_string(match.second) + ")";
+        }
+        out.push_back(match.first);
+        if (comma == std::string_view::npos) {
+            break;
+        }
+        rest.remove_prefix(comma + 1);
+    }
+    return "";
 }
 
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "cli/Options.h"
 #include "skeleton/model/SkeletalModel.h"
@@ -30,6 +31,13 @@ bool applyMoment(const Moment& moment, SkeletalModel& model);
 
 // Applies the pose file, if any, after the moment.
 bool loadPoseInput(const Inputs& in, SkeletalModel& model);
+
+// The joints a comma-separated list of names (`option`'s value, e.g.
+// stats --feet, compare --joints) names in `model`, in order: "" when each
+// names exactly one joint, else the usage message naming the first that
+// does not ("--feet 'a,b': no joint of FILE is called 'b'").
+std::string namedJoints(const std::string& option, const std::string& text,
+                        const SkeletalModel& model, std::vector<int>& out);
 
 // The skeleton, at the moment asked for, with the pose applied.
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model);

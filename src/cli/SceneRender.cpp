@@ -1,6 +1,7 @@
 #include "cli/SceneRender.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -27,6 +28,34 @@ std::string parseLayout(const std::string& text, SceneLayout& out) {
         out = SceneLayout::kGrid;
     } else {
         return "--layout '" + text + "' is invalid: expected overlay, row or grid";
+    }
+    return "";
+}
+
+std::string parseColours(const std::string& text, std::size_t files, std::vector<glm::vec3>& out) {
+    out.clear();
+    const std::string expected =
+        "' is invalid: expected RRGGBB hex colours separated by commas, "
+        "at most one per file (e.g. 0072B2,CC79A7)";
+    std::size_t start = 0;
+    while (!text.empty()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        std::string_view word(text.data() + start, comma - start);
+        if (!word.empty() && word[0] == '#') {
+            word.remove_prefix(1);
+        }
+        unsigned value = 0;
+        const auto r = std::from_chars(word.data(), word.data() + word.size(), value, 16);
+        if (word.size() != 6 || r.ptr != word.data() + word.size() || out.size() == files) {
+            return "--colours '" + text + expected;
+        }
+        out.emplace_back(static_cast<float>(value >> 16 & 255u) / 255.0f,
+                         static_cast<float>(value >> 8 & 255u) / 255.0f,
+                         static_cast<float>(value & 255u) / 255.0f);
+        if (comma == text.size()) {
+            break;
+        }
+        start = comma + 1;
     }
     return "";
 }
@@ -223,7 +252,11 @@ int writeVideo(Scene& scene, const SceneJob& job, const Clip& line,
 
 int renderScene(const SceneJob& job) {
     SceneLayout layout = SceneLayout::kOverlay;
+    std::vector<glm::vec3> colours;
     std::string why = parseLayout(job.layout, layout);
+    if (why.empty()) {
+        why = parseColours(job.colours, job.files.size(), colours);
+    }
     if (why.empty() && !job.posePath.empty()) {
         why = "--pose applies to one file: give one FILE with --pose";
     }
@@ -236,6 +269,9 @@ int renderScene(const SceneJob& job) {
     Scene scene;
     if (!loadScene(job.files, scene)) {
         return kExitInput;
+    }
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+        scene[i].colour = colours[i];
     }
     scene.arrange(layout, job.moment.up == render::UpAxis::kZ ? 2 : 1);
     const Clip line = timeline(scene);

@@ -22,12 +22,17 @@ namespace skel::cli {
 // --layout as typed: "" or the usage message.
 std::string parseLayout(const std::string& text, SceneLayout& out);
 
+// --colours as typed: one RRGGBB hex colour (an optional leading #) per
+// file, comma-separated, at most `files` of them; "" or the usage message.
+std::string parseColours(const std::string& text, std::size_t files, std::vector<glm::vec3>& out);
+
 enum class SceneOutput { kPng, kFolder, kVideo };
 
 // What runRender checked, for a scene.
 struct SceneJob {
     std::vector<std::string> files;
     std::string layout;
+    std::string colours;   // --colours: RRGGBB,... in file order ("": the scene's)
     std::string posePath;  // Refused: a pose is one file's.
     Moment moment;
     SceneOutput output = SceneOutput::kPng;

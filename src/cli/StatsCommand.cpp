@@ -12,7 +12,6 @@
 #include "cli/StatsReport.h"
 #include "cli/Usage.h"
 #include "skeleton/analysis/Stats.h"
-#include "skeleton/model/JointNames.h"
 
 namespace skel::cli {
 
@@ -67,37 +66,6 @@ std::string parseOptions(const Args& args, StatsOptions& options) {
     return why;
 }
 
-// --feet's names as joints of the model: "" when each names one joint, else
-// the usage message naming the first that does not.
-std::string namedFeet(const std::string& text, const SkeletalModel& model, std::vector<int>& out) {
-    std::vector<std::string_view> names;
-    for (std::size_t j = 0; j < model.jointCount(); ++j) {
-        names.push_back(model.jointName(static_cast<int>(j)));
-    }
-    const JointNames lookup(std::move(names));
-    std::string_view rest(text);
-    while (!text.empty()) {
-        const std::size_t comma = rest.find(',');
-        const std::string name(rest.substr(0, comma));
-        const NameMatch match = lookup.find(name);
-        if (!match.found()) {
-            return "--feet '" + text + "': no joint of " + model.sourceName() + " is called '" +
-                   name + "'";
-        }
-        if (!match.unique()) {
-            return "--feet '" + text + "': several joints of " + model.sourceName() +
-                   " are called '" + name + "' (" + std::to_string(match.first) + " and " +
-                   std::to_string(match.second) + ")";
-        }
-        out.push_back(match.first);
-        if (comma == std::string_view::npos) {
-            break;
-        }
-        rest.remove_prefix(comma + 1);
-    }
-    return "";
-}
-
 }  // namespace
 
 void declareStats(CLI::App& command, Args& args) {
@@ -135,7 +103,8 @@ int runStats(const Args& args) {
                   << ": error: no motion to measure: stats needs a BVH file with frames\n";
         return kExitInput;
     }
-    if (const std::string why = namedFeet(args.stats.feet, model, options.feet); !why.empty()) {
+    if (const std::string why = namedJoints("--feet", args.stats.feet, model, options.feet);
+        !why.empty()) {
         return usageError(why, "stats");
     }
     MotionStats stats;

@@ -47,6 +47,19 @@ TEST(CliScene, RowAndOverlayAreTheGoldenPictures) {
 
 // --frame N is N / the first file's rate: frame 180 of CMU's 120 fps is
 // 1.5 s for the 24 fps walk too (its frame 36), as --time 1.5 shows it.
+// --colours sets each file's colour: the second figure in pure red.
+TEST(CliScene, ColoursAreSetPerFile) {
+    const std::string out = skeltest::tmpPath("red.png");
+    ASSERT_EQ(cli("render " + both() + " --colours 99FF99,#ff0000 --layout row -o " + out).status,
+              0);
+    const skel::Image image = readImage(out);
+    std::size_t red = 0;
+    for (std::size_t p = 0; p + 3 < image.rgba.size(); p += 4) {
+        red += image.rgba[p] > 150 && image.rgba[p + 1] < 60 && image.rgba[p + 2] < 60;
+    }
+    EXPECT_GT(red, 1000u);
+}
+
 TEST(CliScene, FrameCountsTheFirstFilesFrames) {
     const std::string byFrame = skeltest::tmpPath("frame.png");
     const std::string byTime = skeltest::tmpPath("time.png");
@@ -103,6 +116,10 @@ TEST(CliScene, BadInputAmongSeveralWritesNothing) {
     EXPECT_TRUE(isUsageError(cli("render " + both() + " --pose " +
                                  skeltest::dataPath("poses/human-wave.pose") + " -o " + out)));
     EXPECT_TRUE(isUsageError(cli("render - - -o " + out)));
+    for (const char* colours : {"12345", "GG0000", "ff0000,00ff00,0000ff", "ff0000,"}) {
+        EXPECT_TRUE(isUsageError(cli("render " + both() + " --colours " + colours + " -o " + out)))
+            << colours;
+    }
     EXPECT_FALSE(fs::exists(out));
 }
 
