@@ -492,7 +492,7 @@ int runRender(const Args& given) {
     if (!why.empty()) {
         return usageError(why, "render");
     }
-    if (args.files.size() > 1) {
+    if (args.files.size() > 1 || !args.colours.empty()) {
         return renderScene({args.files, args.layout, args.colours, args.inputs.posePath, moment,
                             kind == RenderOutput::kVideo    ? SceneOutput::kVideo
                             : kind == RenderOutput::kFolder ? SceneOutput::kFolder

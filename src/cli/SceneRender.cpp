@@ -255,10 +255,10 @@ int renderScene(const SceneJob& job) {
     std::vector<glm::vec3> colours;
     std::string why = parseLayout(job.layout, layout);
     if (why.empty()) {
-        why = parseColours(job.colours, job.files.size(), colours);
+        why = parseColours(job.colours, std::max<std::size_t>(job.files.size(), 1), colours);
     }
     if (why.empty() && !job.posePath.empty()) {
-        why = "--pose applies to one file: give one FILE with --pose";
+        why = "--pose applies to one file drawn alone: give one FILE, without --colours";
     }
     if (why.empty() && std::count(job.files.begin(), job.files.end(), "-") > 1) {
         why = "FILE '-' is given more than once: standard input can be read once";
@@ -267,7 +267,7 @@ int renderScene(const SceneJob& job) {
         return usageError(why, "render");
     }
     Scene scene;
-    if (!loadScene(job.files, scene)) {
+    if (!loadScene(job.files.empty() ? std::vector<std::string>{""} : job.files, scene)) {
         return kExitInput;
     }
     for (std::size_t i = 0; i < colours.size(); ++i) {

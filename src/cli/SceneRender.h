@@ -7,7 +7,8 @@
 // --frames count frames at the first file's rate (frame N is N times its
 // frame time), over the scene's span (the clip that ends last). Every file
 // is loaded before anything is drawn: one that fails is its usual message,
-// exit 1, and nothing is written. One file keeps render's own path.
+// exit 1, and nothing is written. One file keeps render's own path, unless
+// --colours asks for its colour (none: the built-in figure).
 #pragma once
 
 #include <string>

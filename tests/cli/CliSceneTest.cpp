@@ -58,6 +58,19 @@ TEST(CliScene, ColoursAreSetPerFile) {
         red += image.rgba[p] > 150 && image.rgba[p + 1] < 60 && image.rgba[p + 2] < 60;
     }
     EXPECT_GT(red, 1000u);
+    // One file, or the built-in figure, in a colour of its own.
+    for (const std::string& file : {skeltest::bvhPath(kWalk), std::string()}) {
+        ASSERT_EQ(cli("render " + file + " --colours ff0000 -o " + out).status, 0) << file;
+        const skel::Image one = readImage(out);
+        std::size_t green = 0;
+        red = 0;
+        for (std::size_t p = 0; p + 3 < one.rgba.size(); p += 4) {
+            red += one.rgba[p] > 150 && one.rgba[p + 1] < 60 && one.rgba[p + 2] < 60;
+            green += one.rgba[p + 1] > 200 && one.rgba[p] < 180 && one.rgba[p + 2] < 180;
+        }
+        EXPECT_GT(red, 1000u) << file;
+        EXPECT_EQ(green, 0u) << file;
+    }
 }
 
 TEST(CliScene, FrameCountsTheFirstFilesFrames) {
