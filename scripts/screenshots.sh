@@ -29,6 +29,10 @@ cmu=tests/data/bvh/cmu_01_01_zyx.bvh
     --rotate 45,0,0 -o screenshots/footprints.png
 # screenshots/onion-trails.png is the window's view ('s') in the onion-skin window test
 # (ViewerE2E.TheOnionSkinIsTheCliStrobeOfTheSameFrames), with trails of the End Sites.
+# Two clips at once (issue 37): side by side, and overlaid where they walk.
+clips="tests/data/bvh/cmu_01_01_zyx.bvh tests/data/bvh/walk01_zxy.bvh"
+"$cli" render $clips --layout row --time 1 --rotate 10,-20,0 -o screenshots/scene-row.png
+"$cli" render $clips --layout overlay --time 0.5 --rotate 0,-30,0 -o screenshots/scene-overlay.png
 
 # A real window under a private Xvfb, for the README: the panel in use, and
 # the posed figure turned by a mouse drag, captured from the X server.

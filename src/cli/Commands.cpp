@@ -11,6 +11,7 @@
 #include "cli/Interrupt.h"
 #include "cli/JsonDump.h"
 #include "cli/Progress.h"
+#include "cli/SceneRender.h"
 #include "cli/StrobeRender.h"
 #include "cli/Usage.h"
 #include "cli/VideoPlan.h"
@@ -175,16 +176,16 @@ bool printGltfSummary(const Inputs& in, const SkeletalModel& model) {
 }
 
 void declareCheck(CLI::App& command, Args& args) {
-    addFile(command, args, false);
+    command.add_option("FILE", args.files,
+                       std::string(kFileHelp) +
+                           "; several are checked one by one (default: the built-in 13-joint "
+                           "human figure)");
 }
 
-int runCheck(const Args& args) {
-    Moment moment;
-    if (const std::string why = checkCommon(args, moment); !why.empty()) {
-        return usageError(why, "check");
-    }
+// One file's block: its two lines, or its error.
+int checkFile(const Inputs& in) {
     SkeletalModel model;
-    if (!loadSkeletonInput(args.inputs, model)) {
+    if (!loadSkeletonInput(in, model)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
@@ -209,6 +210,20 @@ int runCheck(const Args& args) {
     }
     std::cout << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
     return 0;
+}
+
+// Every file, even after one fails; exit 1 when any did.
+int runCheck(const Args& args) {
+    if (std::count(args.files.begin(), args.files.end(), "-") > 1) {
+        return usageError("FILE '-' is given more than once: standard input can be read once",
+                          "check");
+    }
+    int status = 0;
+    for (std::size_t i = 0; i < std::max<std::size_t>(args.files.size(), 1); ++i) {
+        std::cout.flush();  // Each block before the next one's errors.
+        status = std::max(status, checkFile(Inputs{args.files.empty() ? "" : args.files[i], ""}));
+    }
+    return status;
 }
 
 // ---- dump [FILE]: the world matrices as JSON.
@@ -239,7 +254,18 @@ int runDump(const Args& args) {
 // ---- render [FILE] -o OUT.png, or --frames A:B[:STEP] -o DIR.
 
 void declareRender(CLI::App& command, Args& args) {
-    addFile(command, args, false);
+    command.add_option("FILE", args.files,
+                       std::string(kFileHelp) +
+                           "; several make a scene, one figure each in its colour (default: the "
+                           "built-in 13-joint human figure)");
+    command
+        .add_option("--layout", args.layout,
+                    "Several files: overlay (each where its motion puts it), row (side by side "
+                    "along x) or grid")
+        ->capture_default_str();
+    command.add_option("--colours", args.colours,
+                       "Several files: their colours in order, RRGGBB hex separated by commas "
+                       "(default: green, then the Okabe-Ito colours)");
     addOutput(command, args,
               "File to write, its format by its extension: .png (the default, and for -, "
               "standard output), or a video, .mp4 or .mkv (H.264); with --frames, a folder of "
@@ -276,8 +302,8 @@ void declareRender(CLI::App& command, Args& args) {
     declarePictureOptions(command, args.picture);
 }
 
-// The renderer, ready, with the size checked against what it can draw.
-// Prints the error and returns its exit status, or 0.
+}  // namespace
+
 int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& settings) {
     std::string error;
     if (!renderer.init(&error)) {
@@ -290,6 +316,8 @@ int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& s
     }
     return 0;
 }
+
+namespace {
 
 // One PNG of the model at the moment asked for, or of its strobe.
 int renderImage(const Inputs& in, const Moment& moment, const PictureChoice& pictures,
@@ -521,10 +549,12 @@ std::string renderOutput(const Args& args, const Moment& moment, RenderOutput& k
     return sequence ? "" : checkExtension(args.output, "render", "png", ".png, .mp4 or .mkv");
 }
 
-int runRender(const Args& args) {
-    if (!args.each.files.empty() || !args.each.video.empty()) {
-        return runEach(args, runRender);  // Which runs this again for each file.
+int runRender(const Args& given) {
+    if (!given.each.files.empty() || !given.each.video.empty()) {
+        return runEach(given, runRender);  // Which runs this again for each file.
     }
+    Args args = given;  // One FILE is render's own; several, a scene (SceneRender.h).
+    args.inputs.skelPath = given.files.size() == 1 ? given.files[0] : "";
     Moment moment;
     RenderSettings settings;
     VideoOptions videoOptions;
@@ -560,6 +590,19 @@ int runRender(const Args& args) {
     }
     if (!why.empty()) {
         return usageError(why, "render");
+    }
+    if (args.files.size() > 1 || !args.colours.empty()) {
+        if (pictures.strobe || pictures.contacts || !pictures.trailNames.empty()) {
+            return usageError(
+                "--strobe, --trail and --contacts draw one file: give one, not a scene of " +
+                    std::to_string(args.files.size()),
+                "render");
+        }
+        return renderScene({args.files, args.layout, args.colours, args.inputs.posePath, moment,
+                            kind == RenderOutput::kVideo    ? SceneOutput::kVideo
+                            : kind == RenderOutput::kFolder ? SceneOutput::kFolder
+                                                            : SceneOutput::kPng,
+                            videoOptions, args.output, settings, pictures.ground});
     }
     switch (kind) {
         case RenderOutput::kVideo:
@@ -728,6 +771,10 @@ const std::vector<Command>& commands() {
          "Print the numbers of a motion: foot contacts and skating, ground penetration, jitter, "
          "bone length drift, the root's path",
          declareStats, runStats},
+        {"compare",
+         "Print how far apart two clips are: per joint the mean and largest position distance "
+         "and the mean rotation difference, and the MPJPE",
+         declareCompare, runCompare},
     };
     return table;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/ClipOptions.h"
+#include "cli/CompareCommand.h"
 #include "cli/EachRender.h"
 #include "cli/Inputs.h"
 #include "cli/Options.h"
@@ -30,6 +31,12 @@ struct Args {
     ClipText clip;              // convert --range, --reverse, --fps
     EachText each;              // render --each, --video
     PictureText picture;        // render's --ground, --strobe, --trail, --contacts
+    CompareText compare;        // compare's files and options
+
+    // check's and render's FILE...: several make a scene (render --layout).
+    std::vector<std::string> files;
+    std::string layout = "overlay";
+    std::string colours;  // render --colours, one per file
 };
 
 struct Command {
@@ -43,7 +50,8 @@ struct Command {
 // (every command that reads a FILE declares them).
 void addGltfOptions(CLI::App& command, Args& args);
 
-// check, dump, render, convert, mirror and stats, in the order --help lists them.
+// check, dump, render, convert, mirror, stats and compare, in the order --help
+// lists them.
 const std::vector<Command>& commands();
 
 }  // namespace skel::cli

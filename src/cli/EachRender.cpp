@@ -36,8 +36,8 @@ std::string stemOf(const std::string& file) {
 
 // The usage message of --each's own options, or "".
 std::string checkEach(const Args& args, const std::string& video, bool sequence) {
-    if (!args.inputs.skelPath.empty()) {
-        return "FILE '" + args.inputs.skelPath + "' and --each: give every file after --each";
+    if (!args.files.empty()) {
+        return "FILE '" + args.files.front() + "' and --each: give every file after --each";
     }
     if (video != "mp4" && video != "mkv" && video != "png") {
         return "--video '" + video + "' is not one render --each writes: expected mp4, mkv or png";
@@ -137,7 +137,7 @@ bool Scheduler::start(std::size_t index) {
         ::dup2(err[1], STDERR_FILENO);
         Args one = m_args;
         one.each = EachText{};
-        one.inputs.skelPath = file;
+        one.files = {file};
         one.output = eachOutput(m_args.output, file, m_video, m_sequence);
         const int status = m_runOne(one);
         std::cout.flush();

@@ -81,17 +81,8 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model) {
     return true;
 }
 
-bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model) {
-    Inputs exact = in;
-    if (moment.kind == Moment::Kind::kTime) {
-        exact.gltf.exactTime = moment.time;
-    }
-    return loadSkeletonInput(exact, model) && applyMoment(moment, model) &&
-           loadPoseInput(in, model);
-}
-
-std::string namedJoints(const char* option, const std::string& text, const SkeletalModel& model,
-                        std::vector<int>& out) {
+std::string namedJoints(const std::string& option, const std::string& text,
+                        const SkeletalModel& model, std::vector<int>& out) {
     std::vector<std::string_view> names;
     for (std::size_t j = 0; j < model.jointCount(); ++j) {
         names.push_back(model.jointName(static_cast<int>(j)));
@@ -103,13 +94,13 @@ std::string namedJoints(const char* option, const std::string& text, const Skele
         const std::string name(rest.substr(0, comma));
         const NameMatch match = lookup.find(name);
         if (!match.found()) {
-            return std::string(option) + " '" + text + "': no joint of " + model.sourceName() +
-                   " is called '" + name + "'";
+            return option + " '" + text + "': no joint of " + model.sourceName() + " is called '" +
+                   name + "'";
         }
         if (!match.unique()) {
-            return std::string(option) + " '" + text + "': several joints of " +
-                   model.sourceName() + " are called '" + name + "' (" +
-                   std::to_string(match.first) + " and " + std::to_string(match.second) + ")";
+            return option + " '" + text + "': several joints of " + model.sourceName() +
+                   " are called '" + name + "' (" + std::to_string(match.first) + " and " +
+                   std::to_string(match.second) + ")";
         }
         out.push_back(match.first);
         if (comma == std::string_view::npos) {
@@ -118,6 +109,15 @@ std::string namedJoints(const char* option, const std::string& text, const Skele
         rest.remove_prefix(comma + 1);
     }
     return "";
+}
+
+bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model) {
+    Inputs exact = in;
+    if (moment.kind == Moment::Kind::kTime) {
+        exact.gltf.exactTime = moment.time;
+    }
+    return loadSkeletonInput(exact, model) && applyMoment(moment, model) &&
+           loadPoseInput(in, model);
 }
 
 }  // namespace skel::cli

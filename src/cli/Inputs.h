@@ -34,15 +34,16 @@ bool applyMoment(const Moment& moment, SkeletalModel& model);
 // Applies the pose file, if any, after the moment.
 bool loadPoseInput(const Inputs& in, SkeletalModel& model);
 
+// The joints a comma-separated list of names (`option`'s value, e.g.
+// stats --feet, compare --joints) names in `model`, in order: "" when each
+// names exactly one joint, else the usage message naming the first that
+// does not ("--feet 'a,b': no joint of FILE is called 'b'").
+std::string namedJoints(const std::string& option, const std::string& text,
+                        const SkeletalModel& model, std::vector<int>& out);
+
 // The skeleton, at the moment asked for, with the pose applied. A --time
 // moment of a glTF file is made one of its clip's frames (GltfOptions::
 // exactTime), so that it is sampled exactly.
 bool loadInputs(const Inputs& in, const Moment& moment, SkeletalModel& model);
-
-// `text`, joint names separated by commas, as joints of the model (for
-// `option`, e.g. --feet): "" when each names one joint, else the usage
-// message naming the first that does not.
-std::string namedJoints(const char* option, const std::string& text, const SkeletalModel& model,
-                        std::vector<int>& out);
 
 }  // namespace skel::cli

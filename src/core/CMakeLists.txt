@@ -3,6 +3,7 @@
 #   model/     Joint, SkeletalModel, MatrixStack, channels, clips, clip operations, bounds, shapes
 #   posing/    IK, mirror, edits over a range (layers), keys
 #   analysis/  a clip's positions, and the statistics of its motion
+#   scene/     several characters on one timeline and ground (issue 37)
 # Pure C++ and GLM, and tinygltf (with nlohmann-json) for glTF.
 set(default_skel ${PROJECT_SOURCE_DIR}/data/human.skel)
 set(default_cpp ${CMAKE_CURRENT_BINARY_DIR}/DefaultSkeleton.cpp)
@@ -30,6 +31,7 @@ target_compile_definitions(skeleton_tinygltf INTERFACE TINYGLTF_NO_STB_IMAGE
 
 add_library(skeleton_core STATIC
     analysis/ClipPositions.cpp
+    analysis/Compare.cpp
     analysis/Stats.cpp
     formats/BvhFile.cpp
     formats/Diagnostic.cpp
@@ -57,6 +59,8 @@ add_library(skeleton_core STATIC
     posing/Keys.cpp
     posing/Layer.cpp
     posing/Mirror.cpp
+    scene/Scene.cpp
+    scene/SceneLayout.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)
 target_include_directories(skeleton_core PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -22,7 +22,10 @@ skeleton_test(test_line_feed formats/LineFeedTest.cpp LIBS skeleton::core)
 skeleton_test(test_skel_data formats/SkelDataTest.cpp LIBS skeleton::core)
 # The statistics of a motion (issue 39): synthetic clips with answers worked
 # out by hand, and the CMU clip.
-skeleton_test(test_stats analysis/StatsTest.cpp LIBS skeleton::core)
+# And compare (issue 37): how far apart two clips are, on exact cases.
+skeleton_test(test_stats analysis/StatsTest.cpp analysis/CompareTest.cpp LIBS skeleton::core)
+# The scene of characters (issue 37): time, scale, names, colours, layouts.
+skeleton_test(test_scene scene/SceneTest.cpp LIBS skeleton::core)
 # Edits over a range and keys (issue 41), on real and random clips.
 skeleton_test(test_layer posing/LayerTest.cpp posing/KeysTest.cpp LIBS skeleton::core)
 # glTF (issue 40): files written at test time with tinygltf's writer, hand-
