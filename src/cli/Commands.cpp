@@ -180,6 +180,7 @@ void declareCheck(CLI::App& command, Args& args) {
                        std::string(kFileHelp) +
                            "; several are checked one by one (default: the built-in 13-joint "
                            "human figure)");
+    addGltfOptions(command, args);
 }
 
 // One file's block: its two lines, or its error.
@@ -205,7 +206,7 @@ int checkFile(const Inputs& in) {
                   << g(clip.duration()) << " s";
     }
     std::cout << '\n';
-    if (!printGltfSummary(args.inputs, model)) {
+    if (!printGltfSummary(in, model)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
@@ -220,8 +221,10 @@ int runCheck(const Args& args) {
     }
     int status = 0;
     for (std::size_t i = 0; i < std::max<std::size_t>(args.files.size(), 1); ++i) {
-        std::cout.flush();  // Each block before the next one's errors.
-        status = std::max(status, checkFile(Inputs{args.files.empty() ? "" : args.files[i], ""}));
+        std::cout.flush();        // Each block before the next one's errors.
+        Inputs in = args.inputs;  // --skin, --animation and --rate, for each glTF file.
+        in.skelPath = args.files.empty() ? "" : args.files[i];
+        status = std::max(status, checkFile(in));
     }
     return status;
 }
@@ -266,6 +269,7 @@ void declareRender(CLI::App& command, Args& args) {
     command.add_option("--colours", args.colours,
                        "Several files: their colours in order, RRGGBB hex separated by commas "
                        "(default: green, then the Okabe-Ito colours)");
+    addGltfOptions(command, args);
     addOutput(command, args,
               "File to write, its format by its extension: .png (the default, and for -, "
               "standard output), or a video, .mp4 or .mkv (H.264); with --frames, a folder of "

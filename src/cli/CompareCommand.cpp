@@ -68,7 +68,7 @@ int runCompare(const Args& args) {
     }
     SkeletalModel a;
     SkeletalModel b;
-    if (!loadSkeletonInput(Inputs{t.a, ""}, a) || !loadSkeletonInput(Inputs{t.b, ""}, b)) {
+    if (!loadSkeletonInput(Inputs{t.a, "", {}}, a) || !loadSkeletonInput(Inputs{t.b, "", {}}, b)) {
         return kExitInput;
     }
     std::vector<int> joints;

@@ -64,7 +64,7 @@ std::string parseColours(const std::string& text, std::size_t files, std::vector
 bool loadScene(const std::vector<std::string>& files, Scene& scene) {
     for (const std::string& path : files) {
         SkeletalModel model;
-        if (!loadSkeletonInput(Inputs{path, ""}, model)) {
+        if (!loadSkeletonInput(Inputs{path, "", {}}, model)) {
             return false;
         }
         scene.add(std::move(model), path);
