@@ -31,6 +31,7 @@ add_library(skeleton_core STATIC
     model/MatrixStack.cpp
     model/SkeletalModel.cpp
     posing/Ik.cpp
+    posing/Limits.cpp
     posing/Mirror.cpp
     ${default_cpp})
 add_library(skeleton::core ALIAS skeleton_core)

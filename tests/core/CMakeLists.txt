@@ -15,7 +15,7 @@ skeleton_test(test_bvh_file formats/BvhFileTest.cpp LIBS skeleton::core)
 skeleton_test(test_bvh_model model/BvhModelTest.cpp LIBS skeleton::core)
 # IK, the Euler choice and mirroring (issue 32); the captured CMU figure.
 skeleton_test(test_euler model/EulerTest.cpp LIBS skeleton::core)
-skeleton_test(test_ik posing/IkTest.cpp LIBS skeleton::core)
+skeleton_test(test_ik posing/IkTest.cpp posing/LimitsTest.cpp LIBS skeleton::core)
 skeleton_test(test_mirror posing/MirrorTest.cpp LIBS skeleton::core)
 # The line feed and number reader of every text format, and the children table.
 skeleton_test(test_line_feed formats/LineFeedTest.cpp LIBS skeleton::core)

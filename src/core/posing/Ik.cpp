@@ -58,6 +58,12 @@ struct ChainState {
     std::vector<glm::mat3> rot;
     std::vector<glm::vec3> pos;
     glm::mat3 baseRot{1.0f};  // The chain root's parent's world rotation.
+    const JointLimits* limits = nullptr;
+
+    // Chain joint k's angles, as its limits allow.
+    glm::vec3 limited(const std::vector<int>& chain, std::size_t k, const glm::vec3& a) const {
+        return limits ? limits->clamp(chain[k], a) : a;
+    }
 
     // Recomputes from chain position `from` down.
     void forward(const SkeletalModel& model, const std::vector<int>& chain, std::size_t from) {
@@ -86,14 +92,30 @@ std::vector<int> ikChain(const SkeletalModel& model, int joint, int bones) {
     return chain;
 }
 
+bool isGirdle(const SkeletalModel& model, int joint) {
+    if (!validJoint(model, joint) || joint == model.rootIndex() ||
+        childCount(model, model.parent(joint)) < 2 || childCount(model, joint) != 1) {
+        return false;
+    }
+    const Joint& child = *model.joint(joint).children[0];
+    if (child.children.size() != 1) {
+        return false;
+    }
+    const float bone = glm::length(child.offset);
+    const float next = glm::length(child.children[0]->offset);
+    return bone < kGirdleRatio * next;
+}
+
 std::vector<int> defaultIkChain(const SkeletalModel& model, int joint) {
     if (!validJoint(model, joint) || joint == model.rootIndex()) {
         return {};
     }
     int bones = 1;
-    for (int top = model.parent(joint);
-         top != model.rootIndex() && childCount(model, model.parent(top)) == 1;
-         top = model.parent(top)) {
+    for (int top = model.parent(joint); top != model.rootIndex(); top = model.parent(top)) {
+        const int up = model.parent(top);
+        if (childCount(model, up) != 1 || isGirdle(model, up)) {
+            break;
+        }
         ++bones;
     }
     return ikChain(model, joint, bones);
@@ -196,7 +218,8 @@ void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int
         const std::size_t k = turned[p];
         const glm::mat3 local =
             deltas[p] * rotationDegrees(model.joint(chain[k]).channels, s.angles[k]);
-        s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
+        s.angles[k] = s.limited(
+            chain, k, nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]));
     }
     s.forward(model, chain, turned[0]);
     if (!(glm::length(s.pos[n - 1] - target) < errorBefore)) {
@@ -205,8 +228,9 @@ void dampedStep(ChainState& s, const SkeletalModel& model, const std::vector<int
     }
 }
 
-// The chain's state in the model's current pose.
-ChainState chainState(const SkeletalModel& model, const std::vector<int>& chain) {
+// The chain's state in the model's current pose, or with the chain's angles
+// of `from`.
+ChainState chainState(const SkeletalModel& model, const std::vector<int>& chain, const Pose* from) {
     const std::size_t n = chain.size();
     ChainState s;
     s.angles.resize(n);
@@ -214,7 +238,7 @@ ChainState chainState(const SkeletalModel& model, const std::vector<int>& chain)
     s.rot.resize(n);
     s.pos.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
-        s.angles[k] = model.jointAngles(chain[k]);
+        s.angles[k] = from ? from->angles[chain[k]] : model.jointAngles(chain[k]);
         s.translation[k] = glm::vec3(model.joint(chain[k]).transform[3]);
     }
     const int rootParent = model.parent(chain[0]);
@@ -260,20 +284,64 @@ void turnJoint(ChainState& s, const SkeletalModel& model, const std::vector<int>
                std::size_t k, const glm::mat3& delta) {
     const glm::mat3 parentRot = k == 0 ? s.baseRot : s.rot[k - 1];
     const glm::mat3 local = glm::transpose(parentRot) * delta * s.rot[k];
-    s.angles[k] = nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]);
+    s.angles[k] = s.limited(
+        chain, k, nearestRotationDegrees(model.joint(chain[k]).channels, local, s.angles[k]));
     s.forward(model, chain, k);
 }
 
-// One solver pass: FABRIK places the points, each turned joint, parents
+// `middle` swung about the line from `a` to `b` into the half-plane `pole`
+// points to (its distances to both kept); as it is when the pole, or its
+// distance from the line, is zero, or the pole lies along the line.
+glm::vec3 swungToPole(const glm::vec3& a, const glm::vec3& middle, const glm::vec3& b,
+                      const glm::vec3& pole) {
+    const glm::vec3 line = b - a;
+    const float l = glm::length(line);
+    if (!(l > 0.0f)) {
+        return middle;
+    }
+    const glm::vec3 axis = line / l;
+    const glm::vec3 v = middle - a;
+    const glm::vec3 along = axis * glm::dot(v, axis);
+    const float off = glm::length(v - along);
+    const glm::vec3 side = pole - axis * glm::dot(pole, axis);
+    const float sl = glm::length(side);
+    if (!(off > 0.0f) || !(sl > 1e-6f * glm::length(pole))) {
+        return middle;
+    }
+    return a + along + side * (off / sl);
+}
+
+// Turns a two-bone limb's first joint about the line from it to the end (so
+// the end stays where it is) until the middle lies in the pole's half-plane.
+void swivelToPole(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
+                  const std::vector<std::size_t>& turned, const glm::vec3& pole) {
+    const std::size_t first = turned[0], end = chain.size() - 1;
+    const glm::vec3 a = s.pos[first], middle = s.pos[turned[1]], b = s.pos[end];
+    const glm::vec3 want = swungToPole(a, middle, b, pole);
+    if (!(glm::length(b - a) > 0.0f) || want == middle) {
+        return;
+    }
+    const glm::vec3 axis = glm::normalize(b - a);
+    const glm::vec3 from = middle - a - axis * glm::dot(middle - a, axis);
+    const glm::vec3 to = want - a - axis * glm::dot(want - a, axis);
+    const float angle = std::atan2(glm::dot(glm::cross(from, to), axis), glm::dot(from, to));
+    turnJoint(s, model, chain, first, rotationAbout(axis * angle));
+}
+
+// One solver pass: FABRIK places the points, a two-bone limb's middle is
+// swung to the pole, each turned joint, parents
 // first, points at its next point from where it really is now, then one
 // damped least-squares step.
 void solverPass(ChainState& s, const SkeletalModel& model, const std::vector<int>& chain,
                 const Points& points, const std::vector<float>& length, const glm::vec3& target,
-                std::vector<glm::vec3>& q) {
+                const glm::vec3& pole, std::vector<glm::vec3>& q) {
     for (std::size_t p = 0; p < points.size(); ++p) {
         q[p] = s.pos[points[p]];
     }
     fabrikPass(q, length, target);
+    if (q.size() == 3) {
+        q[1] = swungToPole(q[0], q[1], q[2], pole);
+    }
     for (std::size_t p = 0; p + 1 < points.size(); ++p) {
         const std::size_t k = points.turned[p];
         const glm::vec3 now = s.pos[points[p + 1]] - s.pos[k];
@@ -286,16 +354,59 @@ void solverPass(ChainState& s, const SkeletalModel& model, const std::vector<int
     dampedStep(s, model, chain, points.turned, target);
 }
 
+// The options solveIk takes besides the chain and target (validateIk has
+// checked those).
+bool validateOptions(const SkeletalModel& model, const IkOptions& o, Diagnostic* diag) {
+    const std::string file = model.sourceName();
+    if (o.from) {
+        if (o.from->angles.size() != model.jointCount()) {
+            return fail(diag, file, 0,
+                        "IK start pose has " + counted(o.from->angles.size(), "joint") +
+                            ", the skeleton " + counted(model.jointCount(), "joint"));
+        }
+        for (const glm::vec3& a : o.from->angles) {
+            if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(a.z)) {
+                return fail(diag, file, 0, "IK start pose has an angle that is not finite");
+            }
+        }
+    }
+    if (!std::isfinite(o.pole.x) || !std::isfinite(o.pole.y) || !std::isfinite(o.pole.z)) {
+        return fail(diag, file, 0, "IK pole is not finite");
+    }
+    if (o.limits && !o.limits->empty() &&
+        (o.limits->min.size() != model.jointCount() ||
+         o.limits->max.size() != model.jointCount())) {
+        return fail(diag, file, 0, "IK limits are for another skeleton");
+    }
+    return true;
+}
+
 }  // namespace
 
 bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
              float tolerance, IkResult& out, Diagnostic* diag) {
-    if (!validateIk(model, chain, target, tolerance, diag)) {
+    IkOptions options;
+    options.tolerance = tolerance;
+    return solveIk(model, chain, target, options, out, diag);
+}
+
+bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const glm::vec3& target,
+             const IkOptions& options, IkResult& out, Diagnostic* diag) {
+    const float tolerance = options.tolerance;
+    if (!validateIk(model, chain, target, tolerance, diag) ||
+        !validateOptions(model, options, diag)) {
         return false;
     }
     const std::size_t n = chain.size();
-    ChainState s = chainState(model, chain);
+    ChainState s = chainState(model, chain, options.from);
     const std::vector<std::size_t> turned = turnedJoints(model, chain);
+    if (options.limits && !options.limits->empty()) {
+        s.limits = options.limits;
+        for (const std::size_t k : turned) {
+            s.angles[k] = s.limited(chain, k, s.angles[k]);
+        }
+        s.forward(model, chain, 0);
+    }
     const Points points{turned, n - 1};
     std::vector<float> length(points.size() - 1);
     for (std::size_t p = 0; p + 1 < points.size(); ++p) {
@@ -307,7 +418,7 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     int iterations = 0;
     std::vector<glm::vec3> q(points.size());
     while (!turned.empty() && bestError > tolerance && iterations < kMaxIkIterations) {
-        solverPass(s, model, chain, points, length, target, q);
+        solverPass(s, model, chain, points, length, target, options.pole, q);
         ++iterations;
         const float error = glm::length(s.pos[n - 1] - target);
         if (!(error < bestError - tolerance * 1e-3f)) {
@@ -321,6 +432,14 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
         bestError = error;
     }
 
+    if (turned.size() == 2 && glm::length(options.pole) > 0.0f) {
+        s.angles = best;
+        s.forward(model, chain, 0);
+        swivelToPole(s, model, chain, turned, options.pole);
+        best = s.angles;
+        bestError = glm::length(s.pos[n - 1] - target);
+    }
+
     IkResult result;
     result.pose = model.pose();
     for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -331,6 +450,73 @@ bool solveIk(const SkeletalModel& model, const std::vector<int>& chain, const gl
     result.error = bestError;
     out = std::move(result);
     return true;
+}
+
+namespace {
+
+// The three points a two-bone limb's solve moves (the two turned joints and
+// the end), world units; false for another chain.
+bool limbPoints(const SkeletalModel& model, const std::vector<int>& chain, glm::vec3 (&p)[3]) {
+    if (chain.size() < 2 || !validJoint(model, chain.back())) {
+        return false;
+    }
+    for (const int j : chain) {
+        if (!validJoint(model, j)) {
+            return false;
+        }
+    }
+    const std::vector<std::size_t> turned = turnedJoints(model, chain);
+    if (turned.size() != 2) {
+        return false;
+    }
+    p[0] = glm::vec3(model.jointMatList[chain[turned[0]]][3]);
+    p[1] = glm::vec3(model.jointMatList[chain[turned[1]]][3]);
+    p[2] = glm::vec3(model.jointMatList[chain.back()][3]);
+    return true;
+}
+
+}  // namespace
+
+glm::vec3 ikBendDirection(const SkeletalModel& model, const std::vector<int>& chain) {
+    glm::vec3 p[3];
+    if (!limbPoints(model, chain, p)) {
+        return glm::vec3(0.0f);
+    }
+    const glm::vec3 line = p[2] - p[0];
+    const float l = glm::length(line);
+    if (!(l > 0.0f)) {
+        return glm::vec3(0.0f);
+    }
+    const glm::vec3 axis = line / l;
+    const glm::vec3 v = p[1] - p[0];
+    const glm::vec3 off = v - axis * glm::dot(v, axis);
+    const float ol = glm::length(off);
+    // Straight within a thousandth of the limb: no side to keep.
+    return ol > 1e-3f * l ? off / ol : glm::vec3(0.0f);
+}
+
+IkDragStart beginIkDrag(const SkeletalModel& model, const std::vector<int>& chain,
+                        const IkDragStart* previous) {
+    const Pose now = model.pose();
+    if (previous && previous->chain == chain && previous->last == now &&
+        previous->from.angles.size() == now.angles.size()) {
+        return *previous;
+    }
+    IkDragStart start;
+    start.chain = chain;
+    start.from = now;
+    start.pole = ikBendDirection(model, chain);
+    start.last = now;
+    return start;
+}
+
+glm::vec3 turnIkPole(const SkeletalModel& model, const std::vector<int>& chain,
+                     const glm::vec3& pole, float radians) {
+    glm::vec3 p[3];
+    if (!limbPoints(model, chain, p) || !(glm::length(p[2] - p[0]) > 0.0f)) {
+        return pole;
+    }
+    return rotationAbout(glm::normalize(p[2] - p[0]) * radians) * pole;
 }
 
 }  // namespace skel

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 #include <random>
 #include <sstream>
@@ -397,4 +398,321 @@ TEST(IkSolve, AReachedTargetTakesNoPass) {
     EXPECT_TRUE(r.reached);
     EXPECT_EQ(r.iterations, 0);
     EXPECT_EQ(r.pose, model.pose());
+}
+
+// ---- Natural limbs: the chain rule over the real rigs, the pole, limits, loops.
+
+namespace {
+
+// A joint's name without a rig's prefix (mixamorig:LeftHand -> LeftHand).
+std::string baseName(const std::string& name) {
+    const std::size_t colon = name.rfind(':');
+    return colon == std::string::npos ? name : name.substr(colon + 1);
+}
+
+bool contains(const std::string& s, const char* word) {
+    return s.find(word) != std::string::npos;
+}
+
+// What the names of a rig call a girdle: a collar, a clavicle, CMU's hip
+// joint, or a "Shoulder" whose child is the "Arm" (CMU, mixamo, pymo, walk01;
+// mocapbank's LeftShoulder is the upper arm below its LeftCollar).
+bool namedGirdle(const SkeletalModel& m, int j) {
+    const std::string name = baseName(m.joint(j).name);
+    if (contains(name, "Collar") || contains(name, "Clavicle") || contains(name, "HipJoint")) {
+        return true;
+    }
+    const auto& kids = m.joint(j).children;
+    return contains(name, "Shoulder") && kids.size() == 1 && baseName(kids[0]->name).size() >= 3 &&
+           baseName(kids[0]->name).compare(baseName(kids[0]->name).size() - 3, 3, "Arm") == 0;
+}
+
+bool isLimbEnd(const SkeletalModel& m, int j) {
+    static const char* const kEnds[] = {"LeftHand", "RightHand", "LeftWrist", "RightWrist",
+                                        "LeftFoot", "RightFoot", "LeftAnkle", "RightAnkle"};
+    const std::string name = baseName(m.joint(j).name);
+    return std::find_if(std::begin(kEnds), std::end(kEnds),
+                        [&](const char* e) { return name == e; }) != std::end(kEnds);
+}
+
+std::vector<std::string> realRigs() {
+    std::vector<std::string> rigs;
+    for (const std::string& name : skeltest::everyBvhFile()) {
+        if (name.rfind("generated", 0) != 0) {
+            rigs.push_back(name);
+        }
+    }
+    return rigs;
+}
+
+}  // namespace
+
+// The names decide which joints are girdles; the geometric rule must find
+// every one of them, every hand and foot gets its two limb bones, and no
+// default chain turns a girdle (it may be a chain's root only when its own
+// child is dragged: that is the shoulder point itself).
+TEST(IkChain, RealRigsTurnTheLimbAndNeverTheGirdle) {
+    int limbs = 0, girdles = 0;
+    for (const std::string& rig : realRigs()) {
+        SkeletalModel m;
+        loadFile(m, bvhPath(rig));
+        for (int j = 0; j < static_cast<int>(m.jointCount()); ++j) {
+            const std::string at = rig + " " + m.joint(j).name;
+            if (namedGirdle(m, j)) {
+                ++girdles;
+                EXPECT_TRUE(skel::isGirdle(m, j)) << at;
+            }
+            const std::vector<int> chain = skel::defaultIkChain(m, j);
+            for (std::size_t k = 1; k < chain.size(); ++k) {
+                EXPECT_FALSE(namedGirdle(m, chain[k]) && k + 1 < chain.size()) << at;
+            }
+            if (!chain.empty() && chain.size() > 2) {
+                EXPECT_FALSE(namedGirdle(m, chain[0])) << at << ": the chain turns a girdle";
+            }
+            if (isLimbEnd(m, j)) {
+                ++limbs;
+                const int parent = m.parent(j);
+                EXPECT_EQ(chain, (std::vector<int>{m.parent(parent), parent, j})) << at;
+            }
+        }
+    }
+    EXPECT_GE(limbs, 20);  // Four limbs on each of the five human rigs at least.
+    EXPECT_GE(girdles, 10);
+}
+
+namespace {
+
+// The CMU figure at frame 120 (the frame), its left arm's chain.
+struct CmuArm {
+    SkeletalModel model;
+    std::vector<int> chain;
+    int hand = -1;
+
+    CmuArm() {
+        loadFile(model, bvhPath("cmu_01_01_zyx.bvh"));
+        model.setFrame(120);
+        hand = model.findJoint("LeftHand");
+        chain = skel::defaultIkChain(model, hand);
+    }
+};
+
+float armLength(const SkeletalModel& m, const std::vector<int>& chain) {
+    return glm::length(position(m, chain[1]) - position(m, chain[0])) +
+           glm::length(position(m, chain[2]) - position(m, chain[1]));
+}
+
+}  // namespace
+
+// With the pole of the pose before, the elbow stays on its side for every
+// target in reach; turned half round, it bends the other way.
+TEST(IkPole, TheElbowKeepsItsSide) {
+    CmuArm arm;
+    ASSERT_EQ(arm.chain.size(), 3u);
+    const glm::vec3 pole = skel::ikBendDirection(arm.model, arm.chain);
+    ASSERT_GT(glm::length(pole), 0.5f) << "frame 120's elbow is bent";
+    const glm::vec3 shoulder = position(arm.model, arm.chain[0]);
+    const float reach = armLength(arm.model, arm.chain);
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    SkeletalModel posed;
+    loadFile(posed, bvhPath("cmu_01_01_zyx.bvh"));
+    for (int t = 0; t < 60; ++t) {
+        glm::vec3 d(u(rng), u(rng), u(rng));
+        if (glm::length(d) < 0.2f) {
+            continue;
+        }
+        const glm::vec3 target =
+            shoulder + glm::normalize(d) * reach * (0.4f + 0.5f * std::abs(u(rng)));
+        for (const float turn : {0.0f, glm::pi<float>()}) {
+            skel::IkOptions o;
+            o.tolerance = toleranceOf(arm.model);
+            o.pole = skel::turnIkPole(arm.model, arm.chain, pole, turn);
+            IkResult r;
+            ASSERT_TRUE(skel::solveIk(arm.model, arm.chain, target, o, r));
+            EXPECT_TRUE(r.reached) << "target " << t << " error " << r.error;
+            posed.setFrame(120);
+            ASSERT_TRUE(posed.applyPose(r.pose));
+            const glm::vec3 bend = skel::ikBendDirection(posed, arm.chain);
+            // The side is the pole's, measured across the new shoulder-hand line.
+            const glm::vec3 axis = glm::normalize(target - shoulder);
+            const glm::vec3 side = o.pole - axis * glm::dot(o.pole, axis);
+            if (glm::length(side) > 0.1f && glm::length(bend) > 0.0f) {
+                EXPECT_GT(glm::dot(bend, glm::normalize(side)), 0.99f) << "target " << t;
+            }
+        }
+    }
+}
+
+// Limits clamp the result, and the limited joint never leaves them.
+TEST(IkLimits, TheResultStaysWithinTheLimits) {
+    CmuArm arm;
+    std::vector<skel::PoseJoint> joints;
+    for (std::size_t i = 0; i < arm.model.jointCount(); ++i) {
+        joints.push_back(
+            {arm.model.joint(i).name, arm.model.joint(i).channels, arm.model.joint(i).endSite});
+    }
+    skel::JointLimits limits;
+    skel::Diagnostic d;
+    ASSERT_TRUE(
+        skel::parseLimits("LeftForeArm x -20 20\nLeftForeArm y -20 20\nLeftForeArm z -20 "
+                          "20\nLeftArm z -30 30\n",
+                          "arm.limits", joints, limits, d))
+        << d.str();
+    const int elbow = arm.chain[1], upper = arm.chain[0];
+    const glm::vec3 shoulder = position(arm.model, upper);
+    const float reach = armLength(arm.model, arm.chain);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int t = 0; t < 40; ++t) {
+        const glm::vec3 target =
+            shoulder + glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + 0.01f) * reach * 0.7f;
+        skel::IkOptions o;
+        o.tolerance = toleranceOf(arm.model);
+        o.limits = &limits;
+        IkResult r;
+        ASSERT_TRUE(skel::solveIk(arm.model, arm.chain, target, o, r));
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_GE(r.pose.angles[elbow][a], -20.0f);
+            EXPECT_LE(r.pose.angles[elbow][a], 20.0f);
+        }
+        EXPECT_GE(r.pose.angles[upper].z, -30.0f);
+        EXPECT_LE(r.pose.angles[upper].z, 30.0f);
+    }
+}
+
+namespace {
+
+// Targets around a closed loop in the plane across the arm: `laps` times
+// round, `steps` a lap, ending where it began.
+std::vector<glm::vec3> loopTargets(const glm::vec3& start, float radius, int steps, int laps) {
+    std::vector<glm::vec3> out;
+    for (int i = 0; i <= steps * laps; ++i) {
+        const float a =
+            2.0f * glm::pi<float>() * static_cast<float>(i % steps) / static_cast<float>(steps);
+        out.push_back(start + radius * glm::vec3(std::sin(a), 1.0f - std::cos(a), 0.0f));
+    }
+    return out;
+}
+
+}  // namespace
+
+// A drag solves from the pose at its press: round a loop three times, the
+// arm comes back to the pose it started in, and each lap passes the same
+// poses.
+TEST(IkLoop, ADragRoundALoopReturnsToTheStartingPose) {
+    for (const char* rig : {"cmu_01_01_zyx.bvh", "mixamo_colon_names_zyx.bvh", "walk01_zxy.bvh"}) {
+        SkeletalModel m;
+        loadFile(m, bvhPath(rig));
+        m.setFrame(std::min(120, std::max(0, m.clip().frameCount - 1)));
+        const int hand = m.findJoint(std::string(rig).rfind("mixamo", 0) == 0 ? "mixamorig:LeftHand"
+                                                                              : "LeftHand");
+        ASSERT_GE(hand, 0) << rig;
+        const std::vector<int> chain = skel::defaultIkChain(m, hand);
+        const skel::Pose start = m.pose();
+        skel::IkOptions o;
+        o.tolerance = toleranceOf(m);
+        o.pole = skel::ikBendDirection(m, chain);
+        o.from = &start;
+        const std::vector<glm::vec3> targets =
+            loopTargets(position(m, hand), 0.15f * armLength(m, chain), 24, 3);
+        std::vector<skel::Pose> firstLap;
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            IkResult r;
+            ASSERT_TRUE(skel::solveIk(m, chain, targets[i], o, r));
+            ASSERT_TRUE(m.applyPose(r.pose));
+            if (i < 24) {
+                firstLap.push_back(r.pose);
+            } else {
+                for (const int j : chain) {
+                    EXPECT_TRUE(skeltest::near(r.pose.angles[j], firstLap[i % 24].angles[j], 1e-3f))
+                        << rig << " step " << i;
+                }
+            }
+        }
+        for (const int j : chain) {
+            EXPECT_TRUE(skeltest::near(m.jointAngles(j), start.angles[j], 1e-3f)) << rig;
+        }
+    }
+}
+
+// Many drags, each from where the last one left the arm, round the loop:
+// the hand and elbow come back to where they were, within 1% of the arm.
+TEST(IkLoop, RepeatedDragsRoundALoopReturnWithinATolerance) {
+    CmuArm arm;
+    SkeletalModel& m = arm.model;
+    const glm::vec3 elbowAt = position(m, arm.chain[1]), handAt = position(m, arm.hand);
+    const float reach = armLength(m, arm.chain);
+    const skel::Pose before = m.pose();
+    const glm::mat4 handWas = m.jointMatList[arm.hand];
+    const std::vector<glm::vec3> targets = loopTargets(handAt, 0.15f * reach, 24, 2);
+    skel::IkDragStart drag;
+    for (std::size_t i = 1; i < targets.size(); i += 4) {  // A drag of four steps.
+        drag = skel::beginIkDrag(m, arm.chain, i == 1 ? nullptr : &drag);
+        skel::IkOptions o;
+        o.tolerance = toleranceOf(m);
+        o.pole = drag.pole;
+        o.from = &drag.from;
+        for (std::size_t k = i; k < std::min(i + 4, targets.size()); ++k) {
+            IkResult r;
+            ASSERT_TRUE(skel::solveIk(m, arm.chain, targets[k], o, r));
+            ASSERT_TRUE(m.applyPose(r.pose));
+            drag.last = r.pose;
+        }
+    }
+    EXPECT_LE(glm::length(position(m, arm.hand) - handAt), 0.01f * reach);
+    EXPECT_LE(glm::length(position(m, arm.chain[1]) - elbowAt), 0.01f * reach);
+    for (const int j : arm.chain) {
+        EXPECT_TRUE(skeltest::near(m.jointAngles(j), before.angles[j], 1e-3f)) << j;
+    }
+    EXPECT_TRUE(skeltest::near(m.jointMatList[arm.hand], handWas, 1e-4f * reach));
+}
+
+// A drag after anything else moved the figure starts afresh, from the pose
+// and bend it finds; one of another chain too.
+TEST(IkLoop, ADragAfterAnotherChangeStartsAfresh) {
+    CmuArm arm;
+    SkeletalModel& m = arm.model;
+    skel::IkDragStart first = skel::beginIkDrag(m, arm.chain, nullptr);
+    EXPECT_EQ(first.from, m.pose());
+    EXPECT_EQ(first.pole, skel::ikBendDirection(m, arm.chain));
+    IkResult r;
+    ASSERT_TRUE(skel::solveIk(m, arm.chain, position(m, arm.hand) + glm::vec3(0.5f, 0.5f, 0.0f),
+                              toleranceOf(m), r));
+    ASSERT_TRUE(m.applyPose(r.pose));
+    first.last = r.pose;
+    EXPECT_EQ(skel::beginIkDrag(m, arm.chain, &first).from, first.from) << "continued";
+    skel::Pose moved = m.pose();
+    moved.angles[arm.chain[1]].x += 5.0f;
+    ASSERT_TRUE(m.applyPose(moved));
+    EXPECT_EQ(skel::beginIkDrag(m, arm.chain, &first).from, moved) << "the pose changed";
+    ASSERT_TRUE(m.applyPose(r.pose));
+    const std::vector<int> shorter(arm.chain.begin() + 1, arm.chain.end());
+    EXPECT_EQ(skel::beginIkDrag(m, shorter, &first).chain, shorter);
+    EXPECT_EQ(skel::beginIkDrag(m, shorter, &first).from, r.pose);
+}
+
+TEST(IkValidity, BadOptionsAreRefused) {
+    SkeletalModel model;
+    loadFile(model, skeltest::dataPath("human.skel"));
+    skel::Pose shortPose;
+    shortPose.angles.resize(3);
+    skel::Pose nanPose = model.pose();
+    nanPose.angles[4].y = std::nanf("");
+    skel::JointLimits otherLimits;
+    otherLimits.min.resize(2);
+    otherLimits.max.resize(2);
+    skel::IkOptions o[4];
+    o[0].from = &shortPose;
+    o[1].from = &nanPose;
+    o[2].pole = glm::vec3(0, INFINITY, 0);
+    o[3].limits = &otherLimits;
+    const char* const words[] = {"start pose has 3 joints", "not finite", "pole", "limits"};
+    for (int k = 0; k < 4; ++k) {
+        IkResult out;
+        out.iterations = 77;
+        skel::Diagnostic d;
+        EXPECT_FALSE(skel::solveIk(model, {3, 4, 5}, glm::vec3(0.1f), o[k], out, &d)) << words[k];
+        EXPECT_NE(d.message.find(words[k]), std::string::npos) << d.str();
+        EXPECT_EQ(out.iterations, 77) << "out was touched";
+    }
 }
