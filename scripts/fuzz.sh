@@ -12,9 +12,9 @@ seconds=${1:-60}
 cmake --preset fuzz >/dev/null
 # Only the fuzz targets and the core they link: the rest of the product is
 # compiled (warnings as errors) by the ci and asan passes.
-cmake --build --preset fuzz -j"$(nproc)" --target fuzz_skel fuzz_pose fuzz_bvh
+cmake --build --preset fuzz -j"$(nproc)" --target fuzz_skel fuzz_pose fuzz_bvh fuzz_limits
 
-for kind in skel pose bvh; do
+for kind in skel pose bvh limits; do
     work=build/fuzz/corpus/$kind
     mkdir -p "$work" build/fuzz/artifacts
     echo "== fuzz_$kind for ${seconds}s"

@@ -6,7 +6,7 @@ endif()
 
 # libFuzzer targets (the fuzz preset: clang, -fsanitize=fuzzer-no-link,address,undefined).
 if(SKELETON_FUZZ)
-    foreach(target fuzz_skel fuzz_pose fuzz_bvh)
+    foreach(target fuzz_skel fuzz_pose fuzz_bvh fuzz_limits)
         add_executable(${target} ${target}.cpp FuzzChecks.cpp)
         target_link_libraries(${target} PRIVATE skeleton::core)
         target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -20,7 +20,7 @@ namespace {
 using Check = void (*)(const std::uint8_t*, std::size_t);
 
 struct Folder {
-    const char* kind;  // skel, pose or bvh: the target, and the folder's name.
+    const char* kind;  // skel, pose, bvh or limits: the target, and the folder's name.
     const char* set;   // corpus or regressions.
     Check check;
     std::size_t minimum;  // Inputs the folder holds at least.
@@ -30,9 +30,11 @@ const Folder kFolders[] = {
     {"skel", "corpus", skelfuzz::checkSkelInput, 20},
     {"pose", "corpus", skelfuzz::checkPoseInput, 10},
     {"bvh", "corpus", skelfuzz::checkBvhInput, 20},
+    {"limits", "corpus", skelfuzz::checkLimitsInput, 10},
     {"skel", "regressions", skelfuzz::checkSkelInput, 1},
     {"pose", "regressions", skelfuzz::checkPoseInput, 1},
     {"bvh", "regressions", skelfuzz::checkBvhInput, 1},
+    {"limits", "regressions", skelfuzz::checkLimitsInput, 1},
 };
 
 const std::string kFuzzDir = SKELETON_FUZZ_DIR;

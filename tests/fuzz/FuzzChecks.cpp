@@ -13,6 +13,8 @@
 #include "skeleton/formats/Export.h"
 #include "skeleton/formats/SkelFile.h"
 #include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Ik.h"
+#include "skeleton/posing/Limits.h"
 
 namespace skelfuzz {
 
@@ -359,6 +361,51 @@ void checkBvhInput(const std::uint8_t* data, std::size_t size) {
         FUZZ_CHECK(model.jointMatList == converted.jointMatList &&
                        model.boneMatList == converted.boneMatList,
                    "convert -> load changed frame %d", f);
+    }
+}
+
+void checkLimitsInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    SkeletalModel model;
+    FUZZ_CHECK(model.loadSkeletonFromText(skel::defaultSkeletonText(), "human.skel"), "default");
+    std::vector<std::string> names;
+    std::vector<skel::PoseJoint> joints;
+    for (std::size_t i = 0; i < model.jointCount(); ++i) {
+        names.push_back(model.joint(i).name);
+    }
+    for (std::size_t i = 0; i < model.jointCount(); ++i) {
+        joints.push_back({names[i], model.joint(i).channels, model.joint(i).endSite});
+    }
+    skel::JointLimits limits;
+    limits.min.assign(2, glm::vec3(7.0f));
+    skel::Diagnostic d;
+    if (!skel::parseLimits(text, "fuzz.limits", joints, limits, d)) {
+        checkRejection(d, "fuzz.limits", text);
+        // Every error names a line, and a column but for a line over the length limit.
+        FUZZ_CHECK(d.line > 0 && (d.column > 0 || d.message.find("longer") != std::string::npos),
+                   "no line and column: %s", d.str().c_str());
+        FUZZ_CHECK(limits.min.size() == 2 && limits.max.empty() && limits.min[0] == glm::vec3(7.0f),
+                   "a failed parse changed the limits: %s", d.str().c_str());
+        return;
+    }
+    FUZZ_CHECK(limits.min.size() == model.jointCount() && limits.max.size() == model.jointCount(),
+               "%zu limits for %zu joints", limits.min.size(), model.jointCount());
+    for (std::size_t j = 0; j < limits.min.size(); ++j) {
+        for (int a = 0; a < 3; ++a) {
+            const float lo = limits.min[j][a], hi = limits.max[j][a];
+            FUZZ_CHECK(lo <= hi, "joint %zu axis %d: [%g, %g]", j, a, lo, hi);
+            FUZZ_CHECK((lo >= -360.0f && lo <= 360.0f) || lo == -INFINITY, "min %g", lo);
+            FUZZ_CHECK((hi >= -360.0f && hi <= 360.0f) || hi == INFINITY, "max %g", hi);
+        }
+    }
+    skel::IkOptions options;
+    options.limits = &limits;
+    skel::IkResult r;
+    const std::vector<int> arm = skel::defaultIkChain(model, 10);
+    FUZZ_CHECK(skel::solveIk(model, arm, glm::vec3(-0.3f, 0.4f, 0.2f), options, r), "solve");
+    for (std::size_t k = 0; k + 1 < arm.size(); ++k) {
+        const glm::vec3 a = r.pose.angles[arm[k]];
+        FUZZ_CHECK(limits.clamp(arm[k], a) == a, "joint %d outside its limits", arm[k]);
     }
 }
 

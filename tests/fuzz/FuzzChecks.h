@@ -28,4 +28,12 @@ void checkPoseInput(const std::uint8_t* data, std::size_t size);
 // fed the text in pieces says the same as parseBvh of the whole text.
 void checkBvhInput(const std::uint8_t* data, std::size_t size);
 
+// A .limits text for the built-in human: either rejected with a
+// FILE:LINE:COL message (a line of the input, a column on it; no column for
+// a line over the length limit) that leaves
+// the limits passed in as they were, or accepted with a [min, max] per joint
+// and axis, min <= max, each within [-360, 360] or unlimited; then an IK
+// solve of the arm with them keeps every turned joint inside its limits.
+void checkLimitsInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace skelfuzz
