@@ -38,6 +38,7 @@
 #include "render/Lines.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
+#include "skeleton/posing/Ik.h"
 
 namespace skel::app {
 
@@ -95,7 +96,7 @@ class App {
     void key(Key key, KeyEvent event, Mods mods);
     void leftButton(bool pressed, Mods mods);
     void cursorMoved(glm::vec2 position);
-    void scrolled(double steps);
+    void scrolled(double steps, Mods mods = {});
     void closeRequested();
     void openFiles(const std::vector<std::string>& paths);
     // Something the panel may show happened (a character typed, the window
@@ -111,6 +112,8 @@ class App {
         std::vector<int> chain;
         glm::vec3 anchor{0.0f};
         float tolerance = 1e-4f;
+        IkDragStart start;               // What it solves from (beginIkDrag), and its pole.
+        std::optional<render::Fit> fit;  // The view's fit, frozen while it lasts.
     };
 
     App(Session session, const AppSettings& settings, std::function<void()> wake);
@@ -143,6 +146,7 @@ class App {
     std::vector<int> ikChainFor(int joint, int bones) const;
     void solveIkDrag();
     void resizeIkChain(int change);
+    void turnIkPole(double steps);
     void twistSelectedJoint();
     void hover();
     void applyTerminalInput();
@@ -161,6 +165,7 @@ class App {
     bool m_wantScreenshot = false;
 
     IkDrag m_ik;
+    IkDragStart m_lastIk;  // The last IK drag's start, which the next may continue.
     int m_hovered = -1;
     // How the open model is framed, made when it is opened (or 'f' is
     // pressed), so that posing it never moves the view.

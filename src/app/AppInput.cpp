@@ -49,6 +49,8 @@ void App::leftButton(bool pressed, Mods mods) {
     context.hasSelection = m_session.selected() >= 0;
     const Command c = m_input.press(mods, context);
     if (c.action == Action::kStartIk) {
+        ik.start = beginIkDrag(m_session.model(), ik.chain, &m_lastIk);
+        ik.fit = fit();
         m_ik = std::move(ik);
         m_session.select(m_ik.joint);
     }
@@ -59,9 +61,9 @@ void App::cursorMoved(glm::vec2 position) {
     perform(m_input.move(position, overUi(position)));
 }
 
-void App::scrolled(double steps) {
+void App::scrolled(double steps, Mods mods) {
     m_frames.touch();
-    perform(m_input.scroll(steps, overUi(m_input.cursor())));
+    perform(m_input.scroll(steps, overUi(m_input.cursor()), mods));
 }
 
 void App::openFiles(const std::vector<std::string>& paths) {
@@ -104,6 +106,9 @@ bool App::performPose(const Command& c) {
             break;
         case Action::kEndIk:
         case Action::kEndTwist:
+            if (c.action == Action::kEndIk) {
+                m_lastIk = std::move(m_ik.start);
+            }
             m_ik = IkDrag{};
             m_session.endEdit();  // The whole drag: one undo step.
             break;
@@ -117,6 +122,9 @@ bool App::performPose(const Command& c) {
             break;
         case Action::kResizeIkChain:
             resizeIkChain(static_cast<int>(c.amount));
+            break;
+        case Action::kTurnIkPole:
+            turnIkPole(c.amount);
             break;
         default:
             return false;
@@ -294,10 +302,28 @@ App::IkDrag App::ikDragAt(glm::vec2 cursor) const {
 // Moves the IK drag's joint to the point under the cursor; the chain follows.
 void App::solveIkDrag() {
     const glm::vec3 target = pointUnderCursor(pickInput(), inView(m_input.cursor()), m_ik.anchor);
+    IkOptions options;
+    options.tolerance = m_ik.tolerance;
+    options.pole = m_ik.start.pole;
+    options.limits = &m_session.limits();
+    options.from = &m_ik.start.from;
     IkResult result;
-    if (solveIk(m_session.model(), m_ik.chain, target, m_ik.tolerance, result)) {
+    if (solveIk(m_session.model(), m_ik.chain, target, options, result)) {
         m_session.editPose(result.pose);
+        m_ik.start.last = m_session.model().pose();
     }
+}
+
+// Shift+wheel in an IK drag: the elbow (knee) swings round the line from
+// the shoulder (hip) to the hand (foot), 15 degrees a step.
+void App::turnIkPole(double steps) {
+    const SkeletalModel& m = m_session.model();
+    glm::vec3& pole = m_ik.start.pole;
+    if (glm::length(pole) <= 0.0f) {
+        pole = ikBendDirection(m, m_ik.chain);  // Straight at the press: bent now, perhaps.
+    }
+    pole = skel::turnIkPole(m, m_ik.chain, pole, static_cast<float>(steps) * glm::radians(15.0f));
+    solveIkDrag();
 }
 
 // A longer or shorter chain for this drag.
@@ -306,6 +332,7 @@ void App::resizeIkChain(int change) {
     std::vector<int> chain = ikChainFor(m_ik.joint, std::max(bones, 1));
     if (chain.size() >= 2) {
         m_ik.chain = std::move(chain);
+        m_ik.start = beginIkDrag(m_session.model(), m_ik.chain, nullptr);
         solveIkDrag();
     }
 }

@@ -25,6 +25,9 @@ render::UpAxis App::up() const {
 // The fit the figure is drawn with now: the framing's, or one that follows
 // the figure as it moves.
 render::Fit App::fit() const {
+    if (m_ik.fit) {
+        return *m_ik.fit;  // An IK drag: the figure does not slide under the cursor.
+    }
     return m_options.follow ? followFigure(m_framing, m_session.model()) : m_framing.fit;
 }
 

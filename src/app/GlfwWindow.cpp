@@ -106,7 +106,9 @@ void cursorPositionCallback(GLFWwindow* window, double x, double y) {
 }
 
 void scrollCallback(GLFWwindow* window, double /*dx*/, double dy) {
-    appOf(window).scrolled(dy);
+    const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    appOf(window).scrolled(dy, Mods{shift, false, false});
 }
 
 void dropCallback(GLFWwindow* window, int count, const char** paths) {

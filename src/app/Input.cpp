@@ -167,7 +167,10 @@ Command Input::move(glm::vec2 position, bool overUi) {
     return act(overUi ? Action::kLeaveView : Action::kHover);
 }
 
-Command Input::scroll(double steps, bool overUi) {
+Command Input::scroll(double steps, bool overUi, Mods mods) {
+    if (m_gesture == Gesture::kIk && mods.shift) {
+        return act(Action::kTurnIkPole, steps);
+    }
     if (m_gesture == Gesture::kIk) {
         return act(Action::kResizeIkChain, steps > 0 ? 1 : steps < 0 ? -1 : 0);
     }

@@ -26,7 +26,8 @@
 //   - else Shift: pan; else rotate, which is a click (select what is under
 //     the cursor) when it is released within kClickSlop of where it began.
 // Motion moves the drag that is on, or else hovers (off the panel). Scroll
-// lengthens or shortens an IK drag's chain, or else zooms (off the panel).
+// lengthens or shortens an IK drag's chain (with Shift: turns the side its
+// elbow or knee bends to), or else zooms (off the panel).
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -110,6 +111,7 @@ enum class Action {
     kLeaveView,      // ... or over the panel.
     kZoom,           // By `amount` scroll steps.
     kResizeIkChain,  // One bone more (`amount` 1), fewer (-1) or as many (0).
+    kTurnIkPole,     // Shift+scroll in an IK drag: turn the elbow's side by `amount` steps.
 };
 
 struct Command {
@@ -148,7 +150,7 @@ class Input {
     Command release();
     // `overUi` is for the new position.
     Command move(glm::vec2 position, bool overUi);
-    Command scroll(double steps, bool overUi);
+    Command scroll(double steps, bool overUi, Mods mods = {});
     // Where the cursor is at the start, before any motion.
     void setCursor(glm::vec2 position) { m_cursor = m_previous = position; }
 

@@ -59,6 +59,7 @@ bool Session::adoptSkeleton(const std::string& path) {
     m_player.setClip(m_model.clip().frameCount, m_model.clip().frameTime);
     m_shownTime = 0.0;
     m_symmetry = findSymmetry(m_model);
+    m_limits = JointLimits{};
     m_unsaved = false;
     ++m_version;
     ++m_loads;
@@ -149,8 +150,22 @@ bool Session::openFile(const std::string& path) {
     if (endsWith(path, ".pose")) {
         return openPose(path);
     }
-    tell(path + ": error: not a .skel, .bvh or .pose file; nothing was loaded", true);
+    if (endsWith(path, ".limits")) {
+        return openLimits(path);
+    }
+    tell(path + ": error: not a .skel, .bvh, .pose or .limits file; nothing was loaded", true);
     return false;
+}
+
+bool Session::openLimits(const std::string& path) {
+    Diagnostic d;
+    JointLimits limits;
+    if (!loadLimits(path, m_model, limits, d)) {
+        return failWith(d);
+    }
+    m_limits = std::move(limits);
+    tell("IK drags keep to the limits of " + path + ".", false);
+    return true;
 }
 
 bool Session::savePose(const std::string& path) {

@@ -17,6 +17,7 @@
 #include "app/Player.h"
 #include "app/PoseHistory.h"
 #include "skeleton/model/SkeletalModel.h"
+#include "skeleton/posing/Limits.h"
 #include "skeleton/posing/Mirror.h"
 
 namespace skel::app {
@@ -30,8 +31,13 @@ class Session {
     bool openSkeletonText(std::string_view text, std::string_view name);
     // Apply a .pose file as one undo step.
     bool openPose(const std::string& path);
-    // .skel, .bvh or .pose, by the file's extension (a dropped file, say).
+    // .skel, .bvh, .pose or .limits, by the file's extension (a dropped
+    // file, say).
     bool openFile(const std::string& path);
+    // IK limits (Limits.h) for the open skeleton, which IK drags keep to; a
+    // bad file changes nothing. Opening another skeleton clears them.
+    bool openLimits(const std::string& path);
+    const JointLimits& limits() const { return m_limits; }
     // Write the current pose (atomically).
     bool savePose(const std::string& path);
     // Write the model and its motion, edits included, as BVH (atomically): a
@@ -104,6 +110,7 @@ class Session {
     bool step(bool undo);
 
     SkeletalModel m_model;
+    JointLimits m_limits;
     PoseHistory m_history;
     Player m_player;
     bool m_exactFrames = false;

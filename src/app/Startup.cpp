@@ -23,6 +23,8 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
     cli.add_flag("--builtin", out.builtin,
                  "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
+    cli.add_option("--limits", out.limitsPath,
+                   "Joint limits (.limits: joint axis min max) that IK drags keep to");
     cli.add_option("--up", up, "The figure's up axis: y (default) or z")
         ->check(CLI::IsMember({"y", "z"}));
     cli.add_option("--screenshot-dir", out.settings.screenshotDir, "Folder for screenshots ('s')")
@@ -53,6 +55,10 @@ bool openAtStart(const StartOptions& start, Session& session) {
             return false;
         }
         askForSkeleton(session);
+    }
+    if (!start.limitsPath.empty() && !session.openLimits(start.limitsPath)) {
+        std::cerr << session.message() << '\n';
+        return false;
     }
     if (!start.posePath.empty() && !session.openPose(start.posePath)) {
         std::cerr << session.message() << '\n';

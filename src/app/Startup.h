@@ -12,6 +12,7 @@ namespace skel::app {
 struct StartOptions {
     std::string skelPath;  // Empty: ask on the terminal.
     std::string posePath;
+    std::string limitsPath;  // --limits: IK limits (.limits) for the figure.
     bool builtin = false;
     bool frameStats = false;
     AppSettings settings;

@@ -233,7 +233,11 @@ TEST(InputMouse, AltDragsAJointByIkAndElsewhereNothing) {
     EXPECT_EQ(in.scroll(3.0, false).amount, 1.0);
     EXPECT_EQ(in.scroll(-0.5, true).amount, -1.0) << "even over the panel";
     EXPECT_EQ(in.scroll(0.0, false).action, Action::kResizeIkChain);
+    const skel::app::Command turn = in.scroll(-2.0, false, kShift);
+    EXPECT_EQ(turn.action, Action::kTurnIkPole) << "Shift turns the elbow's side";
+    EXPECT_EQ(turn.amount, -2.0);
     EXPECT_EQ(in.release().action, Action::kEndIk);
+    EXPECT_EQ(in.scroll(1.0, false, kShift).action, Action::kZoom) << "no drag: Shift zooms";
     EXPECT_EQ(in.press(kAlt, plain()).action, Action::kNone);
     EXPECT_EQ(in.gesture(), Gesture::kNone);
     EXPECT_EQ(in.move({2, 2}, false).action, Action::kHover);

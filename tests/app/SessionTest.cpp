@@ -32,7 +32,7 @@ TEST(Session, DroppedOrLoadedBadFilesChangeNothing) {
     EXPECT_FALSE(s.openFile(badPose));
     EXPECT_NE(s.message().find(badPose + ":2: error: joint index 99"), std::string::npos);
     EXPECT_FALSE(s.openFile(other));
-    EXPECT_NE(s.message().find("not a .skel, .bvh or .pose file"), std::string::npos);
+    EXPECT_NE(s.message().find("not a .skel, .bvh, .pose or .limits file"), std::string::npos);
     EXPECT_FALSE(s.openFile(skeltest::tmpPath("missing.skel")));
     EXPECT_EQ(s.model().jointMatList, joints);
     EXPECT_EQ(s.model().pose(), pose);
@@ -232,4 +232,21 @@ TEST(SessionMotion, UnsavedMeansChangesThatNoFileHolds) {
     EXPECT_TRUE(c.unsaved()) << "the clip's edit is not in the pose file";
     ASSERT_TRUE(c.saveMotion(skeltest::tmpPath("unsaved-cmu.bvh")));
     EXPECT_FALSE(c.unsaved());
+}
+
+// A .limits file is for the open skeleton: a bad one changes nothing, a new
+// skeleton clears them.
+TEST(Session, LimitsFilesLoadAndANewSkeletonClearsThem) {
+    Session s = humanSession();
+    const std::string good = skeltest::writeTmp("arm.limits", "joint10 x -90 0\n");
+    const std::string bad = skeltest::writeTmp("bad.limits", "joint10 x -90 0\njoint10 q 0 1\n");
+    EXPECT_TRUE(s.limits().empty());
+    ASSERT_TRUE(s.openFile(good)) << s.message();
+    ASSERT_EQ(s.limits().max.size(), s.model().jointCount());
+    EXPECT_EQ(s.limits().max[10].x, 0.0f);
+    EXPECT_FALSE(s.openFile(bad));
+    EXPECT_EQ(s.message().rfind(bad + ":2:9: error: axis 'q'", 0), 0u) << s.message();
+    EXPECT_EQ(s.limits().max[10].x, 0.0f) << "the bad file changed the limits";
+    ASSERT_TRUE(s.openSkeleton(skeltest::dataPath("human.skel")));
+    EXPECT_TRUE(s.limits().empty());
 }
