@@ -18,9 +18,11 @@ struct ViewFrame {
 
 ViewFrame viewFrame(const PickInput& in) {
     ViewFrame f;
-    f.modelView = render::Camera::view() * render::modelMatrix(in.view, in.pivot) * in.fit.matrix;
-    f.focal =
-        0.5f * in.framebufferSize.y / std::tan(glm::radians(render::Camera::kFovYDegrees) * 0.5f);
+    const bool ortho = in.view.orthographic;
+    f.modelView =
+        render::Camera::view(ortho) * render::modelMatrix(in.view, in.pivot) * in.fit.matrix;
+    f.focal = 0.5f * in.framebufferSize.y /
+              std::tan(glm::radians(render::Camera::fovYDegrees(ortho)) * 0.5f);
     f.centre = in.framebufferSize * 0.5f;
     return f;
 }

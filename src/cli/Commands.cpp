@@ -186,6 +186,8 @@ void declareRender(CLI::App& command, Args& args) {
     command.add_option("--rotate", args.render.rotate, kRotateHelp)->capture_default_str();
     command.add_option("--zoom", args.render.zoom, kZoomHelp)->capture_default_str();
     command.add_option("--pan", args.render.pan, kPanHelp)->capture_default_str();
+    command.add_option("--view", args.render.view, kViewHelp);
+    command.add_flag("--ortho", args.render.ortho, kOrthoHelp);
     command.add_option("--fps", args.video.fps,
                        "Video: frames a second, 1 to 240 (default: the clip's rate, at most 60)");
     command.add_option("--time-range", args.video.timeRange,

@@ -226,6 +226,19 @@ std::string parseRender(const RenderText& text, RenderSettings& out) {
                        "X,Y in view units, each from -" + panLimit + " to " + panLimit);
     }
     out.view = render::viewFromEuler(glm::vec3(rotate[0], rotate[1], rotate[2]), zoom[0]);
+    if (!text.view.empty()) {
+        render::ViewPreset preset;
+        if (!render::viewPresetFromName(text.view, preset)) {
+            return "--view '" + text.view + "' is invalid: expected front, side or top";
+        }
+        if (text.rotate != RenderText{}.rotate) {
+            return "--view " + text.view + " and --rotate " + text.rotate +
+                   " both turn the view: give one";
+        }
+        out.view = render::presetView(preset, false);
+        out.view.zoom = zoom[0];
+    }
+    out.view.orthographic = text.ortho;
     out.view.pan = glm::vec2(pan[0], pan[1]);
     return "";
 }

@@ -24,6 +24,10 @@ inline constexpr const char* kSizeHelp =
 inline constexpr const char* kRotateHelp =
     "View rotation X,Y,Z about the root, each -360 to 360 degrees (R = Rz*Ry*Rx)";
 inline constexpr const char* kZoomHelp = "Scale about the root, 0.02 to 50 (1 = as loaded)";
+inline constexpr const char* kViewHelp =
+    "Camera preset front, side or top (the window's keys 1, 3, 7); instead of --rotate";
+inline constexpr const char* kOrthoHelp =
+    "Orthographic view (the window's key 5): sizes do not shrink with depth";
 inline constexpr const char* kPanHelp =
     "Screen-space translation X,Y in view units (model units at zoom 1), each -20 to 20";
 
@@ -33,6 +37,8 @@ struct RenderText {
     std::string rotate = "0,0,0";
     std::string zoom = "1";
     std::string pan = "0,0";
+    std::string view;    // --view front|side|top: a preset instead of --rotate.
+    bool ortho = false;  // --ortho: Camera's orthographic lens.
 };
 
 struct RenderSettings {

@@ -16,6 +16,51 @@ glm::mat4 Camera::projection(float aspect) {
     return glm::perspective(glm::radians(kFovYDegrees), aspect, kNear, kFar);
 }
 
+float Camera::eyeZ(bool orthographic) {
+    return orthographic ? kEyeZ * kOrthoDistance : kEyeZ;
+}
+
+float Camera::fovYDegrees(bool orthographic) {
+    if (!orthographic) {
+        return kFovYDegrees;
+    }
+    return glm::degrees(2.0f *
+                        std::atan(std::tan(glm::radians(kFovYDegrees) * 0.5f) / kOrthoDistance));
+}
+
+glm::mat4 Camera::view(bool orthographic) {
+    return glm::lookAt(glm::vec3(0.0f, 0.0f, eyeZ(orthographic)), glm::vec3(0.0f),
+                       glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+glm::mat4 Camera::projection(float aspect, bool orthographic) {
+    if (!orthographic) {
+        return projection(aspect);
+    }
+    // The same depths about the origin as the perspective's, seen from afar.
+    const float shift = eyeZ(true) - kEyeZ;
+    return glm::perspective(glm::radians(fovYDegrees(true)), aspect, kNear + shift, kFar + shift);
+}
+
+ViewState presetView(ViewPreset preset, bool orthographic) {
+    const glm::vec3 degrees = preset == ViewPreset::kSide  ? glm::vec3(0.0f, -90.0f, 0.0f)
+                              : preset == ViewPreset::kTop ? glm::vec3(90.0f, 0.0f, 0.0f)
+                                                           : glm::vec3(0.0f);
+    ViewState v = viewFromEuler(degrees, 1.0f);
+    v.orthographic = orthographic;
+    return v;
+}
+
+bool viewPresetFromName(std::string_view name, ViewPreset& out) {
+    if (name == "front" || name == "side" || name == "top") {
+        out = name == "front"  ? ViewPreset::kFront
+              : name == "side" ? ViewPreset::kSide
+                               : ViewPreset::kTop;
+        return true;
+    }
+    return false;
+}
+
 Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up) {
     constexpr float kHeight = 0.84f;
     const glm::vec3 kCentre(0.0f, -0.18f, 0.5f);
@@ -66,8 +111,9 @@ ViewState viewFromEuler(const glm::vec3& degrees, float zoom) {
 }
 
 float pixelsPerUnitAtPivot(const ViewState& view, const glm::vec3& pivot, int heightPx) {
-    const float depth = std::max(Camera::kEyeZ - pivot.z, Camera::kNear);
-    const float halfHeight = depth * std::tan(glm::radians(Camera::kFovYDegrees) * 0.5f);
+    const float depth = std::max(Camera::eyeZ(view.orthographic) - pivot.z, Camera::kNear);
+    const float halfHeight =
+        depth * std::tan(glm::radians(Camera::fovYDegrees(view.orthographic)) * 0.5f);
     return view.zoom * 0.5f * static_cast<float>(heightPx) / halfHeight;
 }
 

@@ -7,6 +7,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <string_view>
 
 #include "skeleton/model/Bounds.h"
 #include "skeleton/model/SkeletalModel.h"
@@ -25,6 +26,17 @@ struct Camera {
 
     static glm::mat4 view();
     static glm::mat4 projection(float aspect);
+
+    // The orthographic lens: the same view from kOrthoDistance times as far
+    // with a field as many times narrower, so the pivot's plane is framed
+    // exactly as before and a figure a unit deep changes its size by under
+    // 1% front to back (the ray-cast joints and bones need an eye at a
+    // point). Near and far bracket the same scene.
+    static constexpr float kOrthoDistance = 100.0f;
+    static float eyeZ(bool orthographic);
+    static float fovYDegrees(bool orthographic);
+    static glm::mat4 view(bool orthographic);
+    static glm::mat4 projection(float aspect, bool orthographic);
 };
 
 // What the mouse changes: a rotation and a uniform scale about the pivot (the
@@ -40,11 +52,25 @@ struct ViewState {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec2 pan{0.0f, 0.0f};
     float zoom = 1.0f;
+    bool orthographic = false;  // Camera's orthographic lens instead of its perspective.
 
     bool operator==(const ViewState& o) const {
-        return rotation == o.rotation && pan == o.pan && zoom == o.zoom;
+        return rotation == o.rotation && pan == o.pan && zoom == o.zoom &&
+               orthographic == o.orthographic;
     }
 };
+
+// The camera presets, as Blender's keypad 1, 3 and 7: the figure seen from
+// the front (the view at load), from its right side (turned -90 degrees
+// about the up axis: --rotate 0,-90,0) and from above (turned 90 degrees
+// about x: --rotate 90,0,0). The figure's front, right and up are those of
+// the fit (a Z-up figure is already stood up).
+enum class ViewPreset { kFront, kSide, kTop };
+
+// The preset's view: its rotation, no pan, zoom 1, the lens given.
+ViewState presetView(ViewPreset preset, bool orthographic);
+// "front", "side", "top"; false for another name.
+bool viewPresetFromName(std::string_view name, ViewPreset& out);
 
 // Where a figure's own units and up axis meet the assignment's view: the fit
 // matrix maps model space into the space the camera frames, `scale` is the

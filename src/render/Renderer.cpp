@@ -305,9 +305,9 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     }
 
     const float aspect = static_cast<float>(frame.width) / static_cast<float>(frame.height);
-    const glm::mat4 modelView =
-        Camera::view() * modelMatrix(frame.view, frame.pivot) * frame.fit.matrix;
-    const glm::mat4 projection = Camera::projection(aspect);
+    const glm::mat4 modelView = Camera::view(frame.view.orthographic) *
+                                modelMatrix(frame.view, frame.pivot) * frame.fit.matrix;
+    const glm::mat4 projection = Camera::projection(aspect, frame.view.orthographic);
     // Bone detail from the on-screen radius at the pivot's depth: one level
     // for all the bones.
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);

@@ -628,3 +628,42 @@ TEST(CliRender, TheLargestSizeRenders) {
     }
     EXPECT_GT(skeletonPixels, 1000u);
 }
+
+// --view's presets are the rotations the docs give them, --ortho is a
+// different picture of the same framing, and a bad or doubled view is a
+// usage error that writes nothing.
+TEST(CliRender, ViewPresetsAreTheirRotationsAndOrthoDiffers) {
+    const std::string skel = skeltest::dataPath("human.skel") + " --pose " +
+                             skeltest::dataPath("poses/human-kick.pose") + " --size 200x150";
+    const auto render = [&](const std::string& name, const std::string& options) {
+        const std::string out = skeltest::tmpPath(name);
+        const CliRun r = cli("render " + skel + " " + options + " -o " + out);
+        EXPECT_EQ(r.status, 0) << options << ": " << r.err;
+        skel::Image image;
+        skel::Diagnostic d;
+        EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
+        return image;
+    };
+    const skel::Image front = render("front.png", "--view front");
+    EXPECT_TRUE(skeltest::compareImages(render("default.png", ""), front).matches());
+    EXPECT_TRUE(skeltest::compareImages(render("rot-side.png", "--rotate 0,-90,0"),
+                                        render("side.png", "--view side"))
+                    .matches());
+    EXPECT_TRUE(skeltest::compareImages(render("rot-top.png", "--rotate 90,0,0"),
+                                        render("top.png", "--view top"))
+                    .matches());
+    EXPECT_FALSE(skeltest::compareImages(front, render("side2.png", "--view side")).matches());
+    EXPECT_FALSE(
+        skeltest::compareImages(front, render("ortho.png", "--view front --ortho")).matches());
+    const std::string never = skeltest::tmpPath("never-view.png");
+    const std::pair<const char*, const char*> bad[] = {
+        {"--view back", "--view 'back' is invalid: expected front, side or top"},
+        {"--view side --rotate 0,10,0", "--view side and --rotate 0,10,0 both turn the view"},
+    };
+    for (const auto& [options, words] : bad) {
+        const CliRun r = cli("render " + skel + " " + options + " -o " + never);
+        EXPECT_EQ(r.status, 2) << options;
+        EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(never)) << options;
+    }
+}

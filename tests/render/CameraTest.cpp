@@ -117,3 +117,53 @@ TEST(Fit, SkelModelsKeepTheAssignmentsViewAndBvhFiguresFit) {
     EXPECT_TRUE(skeltest::near(glm::vec3(fit.matrix * glm::vec4(500, 60, 0, 1)),
                                glm::vec3(0, -0.18f, 0.5f), 1e-5f));
 }
+
+// The presets turn the figure's +x (side) and +y (top) toward the eye.
+TEST(ViewPreset, FrontSideAndTopFaceTheirAxes) {
+    const auto toEye = [](ViewPreset p, const glm::vec3& axis) {
+        return glm::vec3(modelMatrix(presetView(p, false), glm::vec3(0)) * glm::vec4(axis, 0));
+    };
+    EXPECT_EQ(presetView(ViewPreset::kFront, false), ViewState{});
+    EXPECT_TRUE(skeltest::near(toEye(ViewPreset::kSide, {1, 0, 0}), {0, 0, 1}, 1e-6f));
+    EXPECT_TRUE(skeltest::near(toEye(ViewPreset::kSide, {0, 1, 0}), {0, 1, 0}, 1e-6f));
+    EXPECT_TRUE(skeltest::near(toEye(ViewPreset::kTop, {0, 1, 0}), {0, 0, 1}, 1e-6f));
+    EXPECT_TRUE(skeltest::near(toEye(ViewPreset::kTop, {0, 0, 1}), {0, -1, 0}, 1e-6f));
+    EXPECT_TRUE(presetView(ViewPreset::kTop, true).orthographic);
+    ViewPreset p = ViewPreset::kFront;
+    EXPECT_TRUE(viewPresetFromName("top", p));
+    EXPECT_EQ(p, ViewPreset::kTop);
+    EXPECT_TRUE(viewPresetFromName("side", p));
+    EXPECT_EQ(p, ViewPreset::kSide);
+    EXPECT_FALSE(viewPresetFromName("Side", p));
+    EXPECT_FALSE(viewPresetFromName("", p));
+    EXPECT_EQ(p, ViewPreset::kSide);
+}
+
+// The orthographic lens frames the origin's plane as the perspective does,
+// and a point a unit nearer is drawn under 1% larger (perspective: 2.5/1.5).
+TEST(Camera, TheOrthographicLensKeepsTheFramingAndFlattensDepth) {
+    const auto screen = [](bool ortho, const glm::vec3& p) {
+        const glm::vec4 clip =
+            Camera::projection(4.0f / 3.0f, ortho) * Camera::view(ortho) * glm::vec4(p, 1.0f);
+        return glm::vec2(clip) / clip.w;
+    };
+    for (const glm::vec3 p : {glm::vec3(0.3f, 0.2f, 0.0f), glm::vec3(-0.5f, 0.4f, 0.0f)}) {
+        const glm::vec2 a = screen(false, p), b = screen(true, p);
+        EXPECT_NEAR(a.x, b.x, 1e-4f);
+        EXPECT_NEAR(a.y, b.y, 1e-4f);
+        const float nearer = screen(true, p + glm::vec3(0, 0, 1)).x / b.x;
+        EXPECT_GT(nearer, 1.0f);
+        EXPECT_LT(nearer, 1.011f);
+        EXPECT_GT(screen(false, p + glm::vec3(0, 0, 1)).x / a.x, 1.6f);
+    }
+    // The same depths about the origin fit between near and far.
+    for (const float z : {2.0f, -40.0f}) {
+        const glm::vec4 clip =
+            Camera::projection(1.0f, true) * Camera::view(true) * glm::vec4(0, 0, z, 1);
+        EXPECT_LT(std::abs(clip.z / clip.w), 1.0f) << z;
+    }
+    ViewState v;
+    const float perspective = pixelsPerUnitAtPivot(v, glm::vec3(0), 600);
+    v.orthographic = true;
+    EXPECT_NEAR(pixelsPerUnitAtPivot(v, glm::vec3(0), 600), perspective, 1e-3f * perspective);
+}
