@@ -92,6 +92,10 @@ void App::buildUi() {
     if (actions.refit) {
         reframe(FitTo::kOnLoad);
     }
+    if (actions.preset >= 0) {
+        m_controls.showPreset(static_cast<render::ViewPreset>(actions.preset));
+    }
+    m_controls.setOrthographic(m_options.orthographic);
     if (actions.frame) {
         frameFigure();
     }

@@ -165,7 +165,8 @@ class App {
     bool m_wantScreenshot = false;
 
     IkDrag m_ik;
-    IkDragStart m_lastIk;  // The last IK drag's start, which the next may continue.
+    bool m_viewFocused = true;  // Keys act on the view (KeyContext::viewFocused).
+    IkDragStart m_lastIk;       // The last IK drag's start, which the next may continue.
     int m_hovered = -1;
     // How the open model is framed, made when it is opened (or 'f' is
     // pressed), so that posing it never moves the view.

@@ -19,6 +19,7 @@ void App::key(Key key, KeyEvent event, Mods mods) {
     m_frames.touch();  // Dear ImGui sees keys only in a frame built after them.
     KeyContext context;
     context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
+    context.viewFocused = m_viewFocused;
     context.unsaved = m_session.unsaved();
     context.helpShown = m_options.help;
     context.hasClip = m_session.player().hasClip();
@@ -40,6 +41,9 @@ void App::leftButton(bool pressed, Mods mods) {
     // The position of the last motion event, not the pointer's now: on X11
     // that asks the server, where the pointer may already have moved on.
     const glm::vec2 cursor = m_input.cursor();
+    // The view keeps the keys for a press in it or on a panel widget; a press
+    // that misses every widget (beside a text box, say) takes them away.
+    m_viewFocused = !overUi(cursor) || ImGui::IsAnyItemHovered();
     updateControlsWindow();
     IkDrag ik = ikDragAt(cursor);
     PressContext context;
@@ -224,6 +228,17 @@ void App::performWindow(const Command& c) {
             break;
         case Action::kResetView:
             reframe(FitTo::kOnLoad);
+            break;
+        case Action::kViewFront:
+        case Action::kViewSide:
+        case Action::kViewTop:
+            m_controls.showPreset(c.action == Action::kViewFront  ? render::ViewPreset::kFront
+                                  : c.action == Action::kViewSide ? render::ViewPreset::kSide
+                                                                  : render::ViewPreset::kTop);
+            break;
+        case Action::kToggleOrtho:
+            m_options.orthographic = !m_options.orthographic;
+            m_controls.setOrthographic(m_options.orthographic);
             break;
         case Action::kFrame:
             frameFigure();

@@ -51,6 +51,18 @@ Key keyOf(int key) {
             return Key::kEnd;
         case GLFW_KEY_0:
             return Key::k0;
+        case GLFW_KEY_1:
+        case GLFW_KEY_KP_1:
+            return Key::k1;
+        case GLFW_KEY_3:
+        case GLFW_KEY_KP_3:
+            return Key::k3;
+        case GLFW_KEY_5:
+        case GLFW_KEY_KP_5:
+            return Key::k5;
+        case GLFW_KEY_7:
+        case GLFW_KEY_KP_7:
+            return Key::k7;
         case GLFW_KEY_C:
             return Key::kC;
         case GLFW_KEY_F:

@@ -73,6 +73,14 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
             return act(mods.shift ? Action::kMirrorRightToLeft : Action::kMirrorLeftToRight);
         case Key::k0:
             return act(Action::kResetPose);
+        case Key::k1:
+            return act(Action::kViewFront);
+        case Key::k3:
+            return act(Action::kViewSide);
+        case Key::k7:
+            return act(Action::kViewTop);
+        case Key::k5:
+            return act(Action::kToggleOrtho);
         case Key::kH:
             return act(mods.shift ? Action::kTogglePanel : Action::kToggleHelp);
         default:
@@ -82,7 +90,7 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
 
 Command Input::key(Key key, KeyEvent event, Mods mods, const KeyContext& context) {
     const bool held = event == KeyEvent::kRepeat && (key == Key::kLeft || key == Key::kRight);
-    if ((event != KeyEvent::kPress && !held) || context.uiWantsKeyboard) {
+    if ((event != KeyEvent::kPress && !held) || context.uiWantsKeyboard || !context.viewFocused) {
         return act(Action::kNone);
     }
     if (m_askingToQuit) {

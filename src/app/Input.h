@@ -8,7 +8,8 @@
 //
 // Keys, in the order they are decided:
 //   - only presses count, and repeats of Left / Right (held: keep stepping);
-//     none while Dear ImGui wants the keyboard (a text field is focused);
+//     none while Dear ImGui wants the keyboard (a text field is focused),
+//     nor while the view has no focus (KeyContext::viewFocused);
 //   - while the quit question is open: Enter quits, Esc stays, nothing else;
 //   - with Ctrl: Z undo, Shift+Z or Y redo, M swap sides, nothing else;
 //   - with a clip: Space play / pause, Left / Right one frame (Shift: ten),
@@ -16,7 +17,8 @@
 //   - Esc closes the help when it is shown, else quits (asking first when
 //     there are unsaved changes); 'c' starts the terminal's prompt (or says
 //     that the terminal is closed); 'p' prints the pose (beside a waiting
-//     prompt, on a line of its own); s r g f m 0 h Shift+H as Help.h lists.
+//     prompt, on a line of its own); s r g f m 0 h Shift+H as Help.h lists;
+//     1, 3, 7 the front, side and top views, 5 the orthographic lens.
 //   A key does the same whether or not a drag is on.
 // The left button (other buttons do nothing):
 //   - a press over the panel, or while the quit question is open, is ignored;
@@ -44,6 +46,10 @@ enum class Key {
     kHome,
     kEnd,
     k0,
+    k1,
+    k3,
+    k5,
+    k7,
     kC,
     kF,
     kG,
@@ -78,6 +84,10 @@ enum class Action {
     kScreenshot,
     kResetView,
     kFrame,
+    kViewFront,  // Camera presets (keys 1, 3, 7) and the orthographic lens (5).
+    kViewSide,
+    kViewTop,
+    kToggleOrtho,
     kToggleGround,
     kStartPrompt,
     kPromptUnavailable,  // 'c' with standard input closed.
@@ -122,6 +132,9 @@ struct Command {
 // What the window knows when a key comes.
 struct KeyContext {
     bool uiWantsKeyboard = false;
+    // The 3-D view has the keys: at start, after a press in the view or on a
+    // panel widget; not after a press on the panel's background.
+    bool viewFocused = true;
     bool unsaved = false;
     bool helpShown = false;
     bool hasClip = false;

@@ -315,6 +315,24 @@ void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasCli
         ImGui::Checkbox("whole path", &options.fitPath);
     }
     ImGui::Checkbox("Labels in screenshots ('s')", &options.labelsInScreenshots);
+    viewButtons(options, actions);
+}
+
+// The camera presets and the lens, as keys 1, 3, 7 and 5.
+void Panel::viewButtons(ViewOptions& options, PanelActions& actions) {
+    ImGui::TextUnformatted("View:");
+    const char* const names[] = {"Front (1)", "Side (3)", "Top (7)"};
+    const char* const traced[] = {"view-front", "view-side", "view-top"};
+    for (int p = 0; p < 3; ++p) {
+        ImGui::SameLine();
+        if (ImGui::Button(names[p])) {
+            actions.preset = p;
+        }
+        trace(traced[p]);
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("Ortho (5)", &options.orthographic);
+    trace("ortho");
 }
 
 void Panel::jointTree(Session& session, const Joint* joint, int depth) {

@@ -28,6 +28,7 @@ struct ViewOptions {
     bool help = false;                 // 'h' shows the controls in the window.
     bool ikDrag = false;               // A plain left drag on a joint is an IK drag.
     int ikBones = 0;                   // Bones an IK drag moves; 0: up to the nearest branch.
+    bool orthographic = false;         // The camera's orthographic lens (key 5).
 };
 
 // What the panel asks the window to do this frame.
@@ -35,6 +36,7 @@ struct PanelActions {
     bool frame = false;  // Frame the figure, as 'f' does.
     bool refit = false;  // The up axis changed: frame anew.
     bool quit = false;   // Confirmed in the quit dialog.
+    int preset = -1;     // A View button: render::ViewPreset's value.
 };
 
 class Panel {
@@ -71,6 +73,7 @@ class Panel {
     void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);
     void viewSection(ViewOptions& options, PanelActions& actions, bool hasClip);
+    void viewButtons(ViewOptions& options, PanelActions& actions);
     void handSection(Session& session, ViewOptions& options);
     void jointTree(Session& session, const Joint* joint, int depth);
     void trace(const char* name);

@@ -46,7 +46,13 @@ void ViewControls::scroll(float steps) {
 }
 
 void ViewControls::reset() {
+    const bool orthographic = m_view.orthographic;
     m_view = render::ViewState{};
+    m_view.orthographic = orthographic;
+}
+
+void ViewControls::showPreset(render::ViewPreset preset) {
+    m_view = render::presetView(preset, m_view.orthographic);
 }
 
 }  // namespace skel::app

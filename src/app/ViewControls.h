@@ -34,7 +34,10 @@ class ViewControls {
     void move(glm::vec2 position);
     void release();
     void scroll(float steps);
-    void reset();
+    void reset();  // The view at load; the lens kept.
+    // A camera preset (keys 1, 3, 7): its rotation, zoom 1, no pan; the lens kept.
+    void showPreset(render::ViewPreset preset);
+    void setOrthographic(bool on) { m_view.orthographic = on; }
 
     Drag dragging() const { return m_drag; }
     const render::ViewState& view() const { return m_view; }

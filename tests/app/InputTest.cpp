@@ -25,7 +25,8 @@ const Mods kAlt{false, false, true};
 const std::vector<Key> kEveryKey = {Key::kOther, Key::kEscape, Key::kEnter, Key::kSpace, Key::kLeft,
                                     Key::kRight, Key::kHome,   Key::kEnd,   Key::k0,     Key::kC,
                                     Key::kF,     Key::kG,      Key::kH,     Key::kM,     Key::kP,
-                                    Key::kR,     Key::kS,      Key::kY,     Key::kZ};
+                                    Key::kR,     Key::kS,      Key::kY,     Key::kZ,     Key::k1,
+                                    Key::k3,     Key::k5,      Key::k7};
 
 Action pressKey(Input& in, Key key, Mods mods = kNoMods, const KeyContext& c = {}) {
     return in.key(key, KeyEvent::kPress, mods, c).action;
@@ -46,6 +47,19 @@ KeyContext unsaved() {
 TEST(InputKeys, NothingWhileDearImGuiWantsTheKeyboard) {
     KeyContext c = withClip();
     c.uiWantsKeyboard = true;
+    for (const Key k : kEveryKey) {
+        for (const Mods m : {kNoMods, kShift, kCtrl}) {
+            Input in;
+            EXPECT_EQ(pressKey(in, k, m, c), Action::kNone) << static_cast<int>(k);
+        }
+    }
+}
+
+// A press on the panel's background (a click that missed a text box) takes
+// the keys from the view: no key does anything, however it is modified.
+TEST(InputKeys, NothingWhileTheViewHasNoFocus) {
+    KeyContext c = withClip();
+    c.viewFocused = false;
     for (const Key k : kEveryKey) {
         for (const Mods m : {kNoMods, kShift, kCtrl}) {
             Input in;
@@ -75,6 +89,10 @@ TEST(InputKeys, EachDocumentedKey) {
     EXPECT_EQ(pressKey(in, Key::kM), Action::kMirrorLeftToRight);
     EXPECT_EQ(pressKey(in, Key::kM, kShift), Action::kMirrorRightToLeft);
     EXPECT_EQ(pressKey(in, Key::k0), Action::kResetPose);
+    EXPECT_EQ(pressKey(in, Key::k1), Action::kViewFront);
+    EXPECT_EQ(pressKey(in, Key::k3), Action::kViewSide);
+    EXPECT_EQ(pressKey(in, Key::k7), Action::kViewTop);
+    EXPECT_EQ(pressKey(in, Key::k5), Action::kToggleOrtho);
     EXPECT_EQ(pressKey(in, Key::kH), Action::kToggleHelp);
     EXPECT_EQ(pressKey(in, Key::kH, kShift), Action::kTogglePanel);
     EXPECT_EQ(pressKey(in, Key::kOther), Action::kNone);

@@ -85,3 +85,18 @@ TEST(ViewControls, ScrollScalesWithinLimitsAndResetRestores) {
     c.reset();
     EXPECT_TRUE(c.view() == skel::render::ViewState{});
 }
+
+// A preset is its view at zoom 1 with no pan; presets and reset keep the lens.
+TEST(ViewControls, PresetsAndResetKeepTheLens) {
+    ViewControls c = controls();
+    c.scroll(3);
+    c.setOrthographic(true);
+    c.showPreset(skel::render::ViewPreset::kSide);
+    EXPECT_TRUE(c.view() == skel::render::presetView(skel::render::ViewPreset::kSide, true));
+    c.reset();
+    EXPECT_TRUE(c.view().orthographic);
+    EXPECT_EQ(c.view().rotation, skel::render::ViewState{}.rotation);
+    c.setOrthographic(false);
+    c.showPreset(skel::render::ViewPreset::kTop);
+    EXPECT_TRUE(c.view() == skel::render::presetView(skel::render::ViewPreset::kTop, false));
+}

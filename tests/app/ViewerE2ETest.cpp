@@ -782,3 +782,67 @@ TEST_F(ViewerE2E, MirrorFromThePanelFlipsThePoseAndUndoes) {
     viewer->drain(200);
     expectMatches(wave, screenshot(), "undo");
 }
+
+namespace {
+
+// What `skeleton-cli render` draws of the kicking human with `options`, the
+// size of the view.
+skel::Image cliKick(const std::string& options) {
+    const std::string out = skeltest::tmpPath("cli-view.png");
+    const std::string command = std::string(SKELETON_CLI) + " render '" + kHuman + "' --pose '" +
+                                skeltest::dataPath("poses/human-kick.pose") + "' --size " +
+                                std::to_string(kViewWidth) + "x" + std::to_string(kViewHeight) +
+                                " " + options + " -o '" + out + "' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    skel::Image image;
+    skel::Diagnostic d;
+    EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
+    return image;
+}
+
+}  // namespace
+
+// Keys 3, 7, 1 and 5 give the views skeleton-cli renders with --rotate,
+// --view and --ortho.
+TEST_F(ViewerE2E, CameraPresetsAreTheViewsTheCliRenders) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-kick.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    key("3");
+    viewer->drain(150);
+    expectMatches(cliKick("--rotate 0,-90,0"), screenshot(), "key 3: the side");
+    key("7");
+    viewer->drain(150);
+    expectMatches(cliKick("--view top"), screenshot(), "key 7: the top");
+    key("5");
+    viewer->drain(150);
+    expectMatches(cliKick("--view top --ortho"), screenshot(), "key 5: orthographic");
+    key("3");
+    viewer->drain(150);
+    expectMatches(cliKick("--view side --ortho"), screenshot(), "a preset keeps the lens");
+    key("5");
+    key("1");
+    viewer->drain(150);
+    expectMatches(golden("human-kick"), screenshot(), "key 1 in perspective: the front");
+}
+
+// Keys typed into a text box, or after a click that missed every widget,
+// never reach the view; a click in the view gives it the keys back.
+TEST_F(ViewerE2E, TypingInATextBoxDoesNotReachTheView) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-kick.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    const glm::ivec2 path = widget("pose-path");
+    click(path);
+    xdo("type --delay 50 0r3");
+    viewer->drain(150);
+    const glm::ivec2 redo = widget("redo");
+    const glm::ivec2 background(redo.x + 60, redo.y);  // Beside the last button of its row.
+    click(background);
+    key("0");
+    key("3");
+    viewer->drain(150);
+    click(inWindow({700, 80}));  // Empty view: the keys are the view's again.
+    expectMatches(golden("human-kick"), screenshot(), "nothing typed reached the view");
+    key("0");
+    viewer->drain(150);
+    expectMatches(golden("human-rest"), screenshot(), "with the view's focus, 0 resets the pose");
+}
