@@ -79,6 +79,9 @@ void App::openFiles(const std::vector<std::string>& paths) {
 }
 
 void App::perform(const Command& c) {
+    if (isNewAction(c.action) && !m_session.message().empty()) {
+        m_session.note("");  // "Undone (frame 0)." is not news after a later drag.
+    }
     if (performPose(c) || performClip(c) || performView(c)) {
         return;
     }

@@ -41,6 +41,23 @@ Command timelineKey(Key key, Mods mods) {
 
 }  // namespace
 
+bool isNewAction(Action action) {
+    switch (action) {
+        case Action::kNone:
+        case Action::kMoveIk:
+        case Action::kMoveTwist:
+        case Action::kMoveView:
+        case Action::kHover:
+        case Action::kLeaveView:
+        case Action::kEndIk:
+        case Action::kEndTwist:
+        case Action::kEndView:
+            return false;
+        default:
+            return true;
+    }
+}
+
 Command Input::quit(bool unsaved) {
     if (!unsaved || m_askingToQuit) {
         return act(Action::kQuit);

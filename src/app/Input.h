@@ -129,6 +129,12 @@ struct Command {
     double amount = 0.0;
 };
 
+// Whether the action is something new the user did (a key, a press, a
+// click, a scroll), after which what the status line said is stale: the
+// window clears it before doing the action, which may say something new.
+// Not: nothing, motion, hovering, the end of a drag.
+bool isNewAction(Action action);
+
 // What the window knows when a key comes.
 struct KeyContext {
     bool uiWantsKeyboard = false;

@@ -1,4 +1,5 @@
 #include "app/Panel.h"
+#include "app/SaveName.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -38,14 +39,6 @@ std::string shortened(std::string s, std::size_t max) {
         s += "...";
     }
     return s;
-}
-
-// The file name without its folders and extension.
-std::string stem(const std::string& path) {
-    const std::size_t slash = path.find_last_of('/');
-    std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-    const std::size_t dot = name.find_last_of('.');
-    return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
 // A button, greyed out and inert unless `enabled`; true when pressed.
@@ -402,7 +395,7 @@ void Panel::follow(const Session& session) {
     const SkeletalModel& m = session.model();
     if (session.loads() != m_loads) {
         m_loads = session.loads();
-        m_motionPath = stem(m.sourceName()) + "-edited.bvh";
+        m_motionPath = defaultMotionPath(m.sourceName());
         m_revealed = -1;
     }
     m_reveal.clear();

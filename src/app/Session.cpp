@@ -236,6 +236,7 @@ void Session::resetAll() {
 
 void Session::beginEdit() {
     prepareEdit();
+    tell("", false);  // A new change: what was said of the last one is stale.
     m_history.begin(m_model.pose(), editFrame());
 }
 

@@ -302,3 +302,16 @@ TEST(InputMouse, KeysDoTheSameDuringADragAndLeaveItOn) {
 }
 
 }  // namespace
+
+// The status line is cleared by what the user does, not by the mouse's
+// motion or the end of a drag.
+TEST(InputActions, NewActionsAreWhatTheUserDoes) {
+    for (const Action a : {Action::kUndo, Action::kStartIk, Action::kStartTwist, Action::kClick,
+                           Action::kResetPose, Action::kViewSide, Action::kZoom, Action::kStep}) {
+        EXPECT_TRUE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+    for (const Action a : {Action::kNone, Action::kMoveIk, Action::kHover, Action::kEndIk,
+                           Action::kEndView, Action::kLeaveView, Action::kMoveView}) {
+        EXPECT_FALSE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+}

@@ -2,6 +2,9 @@
 // kind (panel, drop, prompt) leaves the model and pose exactly as they were.
 #include "app/Session.h"
 
+#include "app/SaveName.h"
+#include "skeleton/formats/DefaultSkeleton.h"
+
 #include "TestUtil.h"
 
 using skel::app::Session;
@@ -249,4 +252,48 @@ TEST(Session, LimitsFilesLoadAndANewSkeletonClearsThem) {
     EXPECT_EQ(s.limits().max[10].x, 0.0f) << "the bad file changed the limits";
     ASSERT_TRUE(s.openSkeleton(skeltest::dataPath("human.skel")));
     EXPECT_TRUE(s.limits().empty());
+}
+
+// Save motion as suggests the opened file's stem in its folder; the
+// built-in figure's is "human", in the current folder.
+TEST(SaveName, TheStemInTheOpenedFilesFolder) {
+    using skel::app::defaultMotionPath;
+    EXPECT_EQ(defaultMotionPath(std::string(skel::kDefaultSkeletonName)), "human-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("walks/run.bvh"), "walks/run-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("/data/mocap/01_01.BVH"), "/data/mocap/01_01-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("human.skel"), "human-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("a.b/noext"), "a.b/noext-edited.bvh");
+    EXPECT_EQ(defaultMotionPath(".hidden"), ".hidden-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("-"), "motion-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("<stdin>"), "motion-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("dir/-x.bvh"), "dir/motion-x-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("my <take>.bvh"), "my__take_-edited.bvh");
+    // Every suggestion is a .bvh file that is not the opened one.
+    for (const char* s : {"a.bvh", "x/y/z.bvh", "q.skel", "<built-in human.skel>"}) {
+        const std::string p = defaultMotionPath(s);
+        EXPECT_NE(p, s);
+        EXPECT_EQ(p.substr(p.size() - 4), ".bvh") << p;
+        EXPECT_EQ(p.find('<'), std::string::npos) << p;
+    }
+}
+
+// A model opened from a path suggests a name in that path's folder.
+TEST(SaveName, ASessionsModelNamesItsFolder) {
+    Session s = humanSession();
+    EXPECT_EQ(skel::app::defaultMotionPath(s.model().sourceName()),
+              skeltest::dataPath("human-edited.bvh"));
+}
+
+// A new continuous change (a slider, a drag) clears what the last one said.
+TEST(Session, ANewEditClearsTheStatusLine) {
+    Session s = humanSession();
+    ASSERT_TRUE(s.setJoint(3, {10, 0, 0}));
+    ASSERT_TRUE(s.undo());
+    EXPECT_FALSE(s.message().empty());
+    s.beginEdit();
+    EXPECT_EQ(s.message(), "");
+    EXPECT_FALSE(s.messageIsError());
+    s.editJoint(3, {20, 0, 0});
+    s.endEdit();
+    EXPECT_EQ(s.message(), "");
 }
