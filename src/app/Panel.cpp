@@ -1,4 +1,5 @@
 #include "app/Panel.h"
+#include "app/LabelLayout.h"
 #include "app/SaveName.h"
 
 #include <imgui.h>
@@ -217,6 +218,7 @@ void Panel::jointEditor(Session& session) {
     for (int k = 0; k < 3; ++k) {
         // An axis the joint has no channel for stays at 0.
         ImGui::BeginDisabled(!j.channels.has(kRotations[k]));
+        shown[k] = shownValue(shown[k], 0.1f);  // Never "-0.0 deg".
         const bool changed = ImGui::SliderFloat(kAxes[k], &shown[k], -180.0f, 180.0f, "%.1f deg");
         ImGui::EndDisabled();
         trace(kTraceNames[k]);
@@ -509,6 +511,31 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     return actions;
 }
 
+// The joints' labels beside them, none over another: crowded ones are hidden.
+void Panel::drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
+                       const ImVec2& lo, float scale) {
+    std::vector<std::string> texts;
+    std::vector<LabelBox> boxes;
+    for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
+        const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
+        if (p.z > 0.0f) {
+            texts.push_back(m.format() == SkeletalModel::Format::kBvh
+                                ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
+                                : std::to_string(i));
+            const ImVec2 size = ImGui::CalcTextSize(texts.back().c_str());
+            boxes.push_back(
+                {glm::vec2(lo.x + p.x / scale, lo.y + p.y / scale), glm::vec2(size.x, size.y)});
+        }
+    }
+    const std::vector<PlacedLabel> placed = placeLabels(boxes);
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+        if (placed[k].shown) {
+            draw->AddText(ImVec2(placed[k].corner.x, placed[k].corner.y), IM_COL32(40, 40, 40, 255),
+                          texts[k].c_str());
+        }
+    }
+}
+
 PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
                                 float scale, int hovered, ViewOptions& options, bool askQuit,
                                 const std::vector<int>& ikChain) {
@@ -520,17 +547,7 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
     draw->PushClipRect(lo, hi, false);
     const SkeletalModel& m = session.model();
     if (options.labels) {
-        for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
-            const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
-            if (p.z > 0.0f) {
-                const std::string text =
-                    m.format() == SkeletalModel::Format::kBvh
-                        ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
-                        : std::to_string(i);
-                draw->AddText(ImVec2(lo.x + p.x / scale + 6.0f, lo.y + p.y / scale - 14.0f),
-                              IM_COL32(40, 40, 40, 255), text.c_str());
-            }
-        }
+        drawLabels(draw, m, view, lo, scale);
     }
     draw->PopClipRect();
     // The chain an IK drag turns, over the figure (and still within the view).
@@ -549,8 +566,9 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
         const Joint& j = m.joint(hovered);
-        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(), a.x,
-                          a.y, a.z, j.channels.hasRotation() ? "" : "\ncannot turn");
+        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(),
+                          shownValue(a.x, 0.1f), shownValue(a.y, 0.1f), shownValue(a.z, 0.1f),
+                          j.channels.hasRotation() ? "" : "\ncannot turn");
     }
     const ImVec2 middle(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
     if (options.help) {

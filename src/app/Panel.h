@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "app/Layout.h"
+
+struct ImDrawList;
+struct ImVec2;
 #include "app/Picking.h"
 #include "app/Session.h"
 
@@ -65,6 +68,8 @@ class Panel {
                              const std::vector<int>& ikChain);
 
   private:
+    void drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
+                    const ImVec2& lo, float scale);
     void follow(const Session& session);
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);
