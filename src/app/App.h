@@ -112,8 +112,7 @@ class App {
         std::vector<int> chain;
         glm::vec3 anchor{0.0f};
         float tolerance = 1e-4f;
-        IkDragStart start;               // What it solves from (beginIkDrag), and its pole.
-        std::optional<render::Fit> fit;  // The view's fit, frozen while it lasts.
+        IkDragStart start;  // What it solves from (beginIkDrag), and its pole.
     };
 
     App(Session session, const AppSettings& settings, std::function<void()> wake);
@@ -165,6 +164,16 @@ class App {
     bool m_wantScreenshot = false;
 
     IkDrag m_ik;
+    // The fit an IK drag froze (Follow root): held until the frame changes,
+    // playback starts, another model opens or the view is framed anew, so
+    // the figure neither slides during the drag nor jumps at its end.
+    struct HeldFit {
+        render::Fit fit;
+        int frame = -1;
+        std::uint64_t loads = 0;
+    };
+    std::optional<HeldFit> m_heldFit;
+    bool holdsFit() const;
     bool m_viewFocused = true;  // Keys act on the view (KeyContext::viewFocused).
     IkDragStart m_lastIk;       // The last IK drag's start, which the next may continue.
     int m_hovered = -1;

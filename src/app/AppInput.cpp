@@ -54,7 +54,9 @@ void App::leftButton(bool pressed, Mods mods) {
     const Command c = m_input.press(mods, context);
     if (c.action == Action::kStartIk) {
         ik.start = beginIkDrag(m_session.model(), ik.chain, &m_lastIk);
-        ik.fit = fit();
+        if (!holdsFit()) {
+            m_heldFit = HeldFit{fit(), m_session.editFrame(), m_session.loads()};
+        }
         m_ik = std::move(ik);
         m_session.select(m_ik.joint);
     }

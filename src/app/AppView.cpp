@@ -25,8 +25,8 @@ render::UpAxis App::up() const {
 // The fit the figure is drawn with now: the framing's, or one that follows
 // the figure as it moves.
 render::Fit App::fit() const {
-    if (m_ik.fit) {
-        return *m_ik.fit;  // An IK drag: the figure does not slide under the cursor.
+    if (holdsFit()) {
+        return m_heldFit->fit;  // After an IK drag: the figure does not slide.
     }
     return m_options.follow ? followFigure(m_framing, m_session.model()) : m_framing.fit;
 }
@@ -80,7 +80,13 @@ void App::updateControlsWindow() {
                          m_framebufferScale);
 }
 
+bool App::holdsFit() const {
+    return m_heldFit && m_options.follow && m_heldFit->frame == m_session.editFrame() &&
+           m_heldFit->loads == m_session.loads() && !m_session.player().playing();
+}
+
 void App::reframe(FitTo what) {
+    m_heldFit.reset();
     m_framing = frameModel(m_session.model(), up(), what);
     m_controls.reset();
     m_frames.touch();
