@@ -43,18 +43,23 @@ Command timelineKey(Key key, Mods mods) {
 
 bool isNewAction(Action action) {
     switch (action) {
-        case Action::kNone:
-        case Action::kMoveIk:
-        case Action::kMoveTwist:
-        case Action::kMoveView:
-        case Action::kHover:
-        case Action::kLeaveView:
-        case Action::kEndIk:
-        case Action::kEndTwist:
-        case Action::kEndView:
-            return false;
-        default:
+        case Action::kUndo:
+        case Action::kRedo:
+        case Action::kMirrorLeftToRight:
+        case Action::kMirrorRightToLeft:
+        case Action::kMirrorFlip:
+        case Action::kResetPose:
+        case Action::kTogglePlay:
+        case Action::kStep:
+        case Action::kFirstFrame:
+        case Action::kLastFrame:
+        case Action::kStartIk:
+        case Action::kStartTwist:
+        case Action::kClick:
+        case Action::kStartPrompt:
             return true;
+        default:
+            return false;
     }
 }
 

@@ -129,10 +129,13 @@ struct Command {
     double amount = 0.0;
 };
 
-// Whether the action is something new the user did (a key, a press, a
-// click, a scroll), after which what the status line said is stale: the
-// window clears it before doing the action, which may say something new.
-// Not: nothing, motion, hovering, the end of a drag.
+// Whether the action is a new change to the pose or the clip's frame (an
+// undo, a mirror, a reset, playing or stepping, the start of a drag, a
+// click that selects, the 'c' prompt), after which what the status line said
+// of the last one is stale: the window clears it before doing the action,
+// which may say something new. Not: what only changes the view or the
+// window (the ground, presets, zoom, screenshots), motion, hovering, the end
+// of a drag.
 bool isNewAction(Action action);
 
 // What the window knows when a key comes.

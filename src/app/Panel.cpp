@@ -421,16 +421,16 @@ void Panel::header(const Session& session, const std::string& waiting) {
         ImGui::PopStyleColor();
         trace("waiting");
     }
-    if (!session.message().empty()) {
-        if (session.messageIsError()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-        }
-        ImGui::TextWrapped("%s", session.message().c_str());
-        if (session.messageIsError()) {
-            ImGui::PopStyleColor();
-        }
-        trace("message");
+    // The status line keeps its place when it is cleared: the widgets below
+    // do not jump up under the cursor.
+    if (session.messageIsError()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
     }
+    ImGui::TextWrapped("%s", session.message().empty() ? " " : session.message().c_str());
+    if (session.messageIsError()) {
+        ImGui::PopStyleColor();
+    }
+    trace("message");
 }
 
 void Panel::poseSection(Session& session, ViewOptions& options) {

@@ -307,11 +307,13 @@ TEST(InputMouse, KeysDoTheSameDuringADragAndLeaveItOn) {
 // motion or the end of a drag.
 TEST(InputActions, NewActionsAreWhatTheUserDoes) {
     for (const Action a : {Action::kUndo, Action::kStartIk, Action::kStartTwist, Action::kClick,
-                           Action::kResetPose, Action::kViewSide, Action::kZoom, Action::kStep}) {
+                           Action::kResetPose, Action::kMirrorFlip, Action::kStep}) {
         EXPECT_TRUE(skel::app::isNewAction(a)) << static_cast<int>(a);
     }
-    for (const Action a : {Action::kNone, Action::kMoveIk, Action::kHover, Action::kEndIk,
-                           Action::kEndView, Action::kLeaveView, Action::kMoveView}) {
+    for (const Action a :
+         {Action::kNone, Action::kMoveIk, Action::kHover, Action::kEndIk, Action::kEndView,
+          Action::kLeaveView, Action::kMoveView, Action::kToggleGround, Action::kViewSide,
+          Action::kZoom, Action::kScreenshot}) {
         EXPECT_FALSE(skel::app::isNewAction(a)) << static_cast<int>(a);
     }
 }

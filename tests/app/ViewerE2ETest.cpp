@@ -571,16 +571,21 @@ namespace {
 
 const std::string kCmu = skeltest::bvhPath("cmu_01_01_zyx.bvh");
 
-// What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
-skel::Image cliFrame(const std::string& file, int frame) {
+// What `skeleton-cli render ARGS` draws.
+skel::Image cliRender(const std::string& args) {
     const std::string out = skeltest::tmpPath("cli-frame.png");
-    const std::string command = std::string(SKELETON_CLI) + " render '" + file + "' --frame " +
-                                std::to_string(frame) + " -o '" + out + "' 2>&1";
+    const std::string command =
+        std::string(SKELETON_CLI) + " render " + args + " -o '" + out + "' 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     skel::Image image;
     skel::Diagnostic d;
     EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
     return image;
+}
+
+// What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
+skel::Image cliFrame(const std::string& file, int frame) {
+    return cliRender("'" + file + "' --frame " + std::to_string(frame));
 }
 
 }  // namespace
@@ -788,16 +793,9 @@ namespace {
 // What `skeleton-cli render` draws of the kicking human with `options`, the
 // size of the view.
 skel::Image cliKick(const std::string& options) {
-    const std::string out = skeltest::tmpPath("cli-view.png");
-    const std::string command = std::string(SKELETON_CLI) + " render '" + kHuman + "' --pose '" +
-                                skeltest::dataPath("poses/human-kick.pose") + "' --size " +
-                                std::to_string(kViewWidth) + "x" + std::to_string(kViewHeight) +
-                                " " + options + " -o '" + out + "' 2>&1";
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
-    skel::Image image;
-    skel::Diagnostic d;
-    EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
-    return image;
+    return cliRender("'" + kHuman + "' --pose '" + skeltest::dataPath("poses/human-kick.pose") +
+                     "' --size " + std::to_string(kViewWidth) + "x" + std::to_string(kViewHeight) +
+                     " " + options);
 }
 
 }  // namespace
@@ -845,4 +843,43 @@ TEST_F(ViewerE2E, TypingInATextBoxDoesNotReachTheView) {
     key("0");
     viewer->drain(150);
     expectMatches(golden("human-rest"), screenshot(), "with the view's focus, 0 resets the pose");
+}
+
+namespace {
+
+// The bottom `fraction` of an image's rows.
+skel::Image bottomRows(const skel::Image& image, float fraction) {
+    skel::Image out;
+    out.width = image.width;
+    const int first = static_cast<int>(static_cast<float>(image.height) * (1.0f - fraction));
+    out.height = image.height - first;
+    out.rgba.assign(image.rgba.begin() + static_cast<std::ptrdiff_t>(first) * image.width * 4,
+                    image.rgba.end());
+    return out;
+}
+
+}  // namespace
+
+// With Follow root on (a CMU clip), an IK drag of the hand moves the arm
+// and nothing else: the legs stay on the very same pixels during the drag
+// and after it.
+TEST_F(ViewerE2E, AnIkDragWithFollowRootDoesNotSlideTheFigure) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    key("g");
+    viewer->drain(200);
+    const skel::Image before = screenshot();
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(kCmu.c_str()));
+    skel::app::PickInput in;
+    in.joints = m.jointMatList.data();
+    in.jointCount = m.jointCount();
+    in.fit = skel::render::fitFor(m, skel::render::UpAxis::kY);
+    in.pivot = glm::vec3(in.fit.matrix * m.jointMatList[m.rootIndex()][3]);
+    const int hand = m.findJoint("LeftHand");
+    const glm::vec2 at(skel::app::projectToScreen(in, glm::vec3(m.jointMatList[hand][3])));
+    const glm::ivec2 from(glm::round(at));
+    drag(inWindow(from), inWindow(from + glm::ivec2(-30, -60)), "Alt_L");
+    const skel::Image after = screenshot();
+    expectDiffers(before, after, "the arm moved");
+    expectMatches(bottomRows(before, 0.35f), bottomRows(after, 0.35f), "the legs did not slide");
 }
