@@ -296,8 +296,8 @@ void App::hover() {
     }
 }
 
-// The chain an IK drag of `joint` turns: `bones` bones, or (0) up to the
-// nearest branch.
+// The chain an IK drag of `joint` turns: `bones` bones, or (0) the default
+// chain (defaultIkChain: the limb, below a branch or a girdle).
 std::vector<int> App::ikChainFor(int joint, int bones) const {
     const SkeletalModel& m = m_session.model();
     return bones > 0 ? ikChain(m, joint, bones) : defaultIkChain(m, joint);

@@ -256,8 +256,8 @@ void Panel::handSection(Session& session, ViewOptions& options) {
     }
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip(
-            "How many bones an IK drag turns; 0: up to the nearest branch\n"
-            "(hand -> shoulder). Scroll while dragging to change it.");
+            "How many bones an IK drag turns; 0: the limb, up to a branch or a\n"
+            "collarbone (hand -> upper arm). Scroll while dragging to change it.");
     }
     const bool symmetric = session.symmetry().found;
     ImGui::BeginDisabled(!symmetric);

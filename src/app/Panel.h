@@ -30,7 +30,7 @@ struct ViewOptions {
     bool panel = true;                 // Shift+H hides it.
     bool help = false;                 // 'h' shows the controls in the window.
     bool ikDrag = false;               // A plain left drag on a joint is an IK drag.
-    int ikBones = 0;                   // Bones an IK drag moves; 0: up to the nearest branch.
+    int ikBones = 0;                   // Bones an IK drag moves; 0: the default chain.
     bool orthographic = false;         // The camera's orthographic lens (key 5).
 };
 
