@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 
-kinds=(skel pose bvh gltf)
+kinds=(skel pose bvh gltf limits)
 
 cmake --preset fuzz >/dev/null
 # Only the fuzz targets and the core they link: the rest of the product is

@@ -40,6 +40,7 @@
 #include "render/Picture.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
+#include "skeleton/posing/Ik.h"
 
 namespace skel::app {
 
@@ -97,7 +98,7 @@ class App {
     void key(Key key, KeyEvent event, Mods mods);
     void leftButton(bool pressed, Mods mods);
     void cursorMoved(glm::vec2 position);
-    void scrolled(double steps);
+    void scrolled(double steps, Mods mods = {});
     void closeRequested();
     void openFiles(const std::vector<std::string>& paths);
     // Something the panel may show happened (a character typed, the window
@@ -113,6 +114,7 @@ class App {
         std::vector<int> chain;
         glm::vec3 anchor{0.0f};
         float tolerance = 1e-4f;
+        IkDragStart start;  // What it solves from (beginIkDrag), and its pole.
     };
 
     App(Session session, const AppSettings& settings, std::function<void()> wake);
@@ -153,6 +155,7 @@ class App {
     std::vector<int> ikChainFor(int joint, int bones) const;
     void solveIkDrag();
     void resizeIkChain(int change);
+    void turnIkPole(double steps);
     void twistSelectedJoint();
     void hover();
     void applyTerminalInput();
@@ -172,6 +175,18 @@ class App {
     Recorder m_recorder;
 
     IkDrag m_ik;
+    // The fit an IK drag froze (Follow root): held until the frame changes,
+    // playback starts, another model opens or the view is framed anew, so
+    // the figure neither slides during the drag nor jumps at its end.
+    struct HeldFit {
+        render::Fit fit;
+        int frame = -1;
+        std::uint64_t loads = 0;
+    };
+    std::optional<HeldFit> m_heldFit;
+    bool holdsFit() const;
+    bool m_viewFocused = true;  // Keys act on the view (KeyContext::viewFocused).
+    IkDragStart m_lastIk;       // The last IK drag's start, which the next may continue.
     int m_hovered = -1;
     // How the open model is framed, made when it is opened (or 'f' is
     // pressed), so that posing it never moves the view.

@@ -19,6 +19,7 @@ void App::key(Key key, KeyEvent event, Mods mods) {
     m_frames.touch();  // Dear ImGui sees keys only in a frame built after them.
     KeyContext context;
     context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
+    context.viewFocused = m_viewFocused;
     context.unsaved = m_session.unsaved();
     context.helpShown = m_options.help;
     context.hasClip = m_session.player().hasClip();
@@ -40,6 +41,9 @@ void App::leftButton(bool pressed, Mods mods) {
     // The position of the last motion event, not the pointer's now: on X11
     // that asks the server, where the pointer may already have moved on.
     const glm::vec2 cursor = m_input.cursor();
+    // The view keeps the keys for a press in it or on a panel widget; a press
+    // that misses every widget (beside a text box, say) takes them away.
+    m_viewFocused = !overUi(cursor) || ImGui::IsAnyItemHovered();
     updateControlsWindow();
     IkDrag ik = ikDragAt(cursor);
     PressContext context;
@@ -49,6 +53,10 @@ void App::leftButton(bool pressed, Mods mods) {
     context.hasSelection = m_session.selected() >= 0;
     const Command c = m_input.press(mods, context);
     if (c.action == Action::kStartIk) {
+        ik.start = beginIkDrag(m_session.model(), ik.chain, &m_lastIk);
+        if (!holdsFit()) {
+            m_heldFit = HeldFit{fit(), m_session.editFrame(), m_session.loads()};
+        }
         m_ik = std::move(ik);
         m_session.select(m_ik.joint);
     }
@@ -59,9 +67,9 @@ void App::cursorMoved(glm::vec2 position) {
     perform(m_input.move(position, overUi(position)));
 }
 
-void App::scrolled(double steps) {
+void App::scrolled(double steps, Mods mods) {
     m_frames.touch();
-    perform(m_input.scroll(steps, overUi(m_input.cursor())));
+    perform(m_input.scroll(steps, overUi(m_input.cursor()), mods));
 }
 
 void App::openFiles(const std::vector<std::string>& paths) {
@@ -73,6 +81,9 @@ void App::openFiles(const std::vector<std::string>& paths) {
 }
 
 void App::perform(const Command& c) {
+    if (isNewAction(c.action) && !m_session.message().empty()) {
+        m_session.note("");  // "Undone (frame 0)." is not news after a later drag.
+    }
     if (performPose(c) || performClip(c) || performView(c)) {
         return;
     }
@@ -107,6 +118,9 @@ bool App::performPose(const Command& c) {
             break;
         case Action::kEndIk:
         case Action::kEndTwist:
+            if (c.action == Action::kEndIk) {
+                m_lastIk = std::move(m_ik.start);
+            }
             m_ik = IkDrag{};
             m_session.endEdit();  // The whole drag: one undo step.
             break;
@@ -120,6 +134,9 @@ bool App::performPose(const Command& c) {
             break;
         case Action::kResizeIkChain:
             resizeIkChain(static_cast<int>(c.amount));
+            break;
+        case Action::kTurnIkPole:
+            turnIkPole(c.amount);
             break;
         default:
             return false;
@@ -223,6 +240,17 @@ void App::performWindow(const Command& c) {
         case Action::kResetView:
             reframe(FitTo::kOnLoad);
             break;
+        case Action::kViewFront:
+        case Action::kViewSide:
+        case Action::kViewTop:
+            m_controls.showPreset(c.action == Action::kViewFront  ? render::ViewPreset::kFront
+                                  : c.action == Action::kViewSide ? render::ViewPreset::kSide
+                                                                  : render::ViewPreset::kTop);
+            break;
+        case Action::kToggleOrtho:
+            m_options.orthographic = !m_options.orthographic;
+            m_controls.setOrthographic(m_options.orthographic);
+            break;
         case Action::kFrame:
             frameFigure();
             break;
@@ -274,8 +302,8 @@ void App::hover() {
     }
 }
 
-// The chain an IK drag of `joint` turns: `bones` bones, or (0) up to the
-// nearest branch.
+// The chain an IK drag of `joint` turns: `bones` bones, or (0) the default
+// chain (defaultIkChain: the limb, below a branch or a girdle).
 std::vector<int> App::ikChainFor(int joint, int bones) const {
     const SkeletalModel& m = m_session.model();
     return bones > 0 ? ikChain(m, joint, bones) : defaultIkChain(m, joint);
@@ -300,10 +328,28 @@ App::IkDrag App::ikDragAt(glm::vec2 cursor) const {
 // Moves the IK drag's joint to the point under the cursor; the chain follows.
 void App::solveIkDrag() {
     const glm::vec3 target = pointUnderCursor(pickInput(), inView(m_input.cursor()), m_ik.anchor);
+    IkOptions options;
+    options.tolerance = m_ik.tolerance;
+    options.pole = m_ik.start.pole;
+    options.limits = &m_session.limits();
+    options.from = &m_ik.start.from;
     IkResult result;
-    if (solveIk(m_session.model(), m_ik.chain, target, m_ik.tolerance, result)) {
+    if (solveIk(m_session.model(), m_ik.chain, target, options, result)) {
         m_session.editPose(result.pose);
+        m_ik.start.last = m_session.model().pose();
     }
+}
+
+// Shift+wheel in an IK drag: the elbow (knee) swings round the line from
+// the shoulder (hip) to the hand (foot), 15 degrees a step.
+void App::turnIkPole(double steps) {
+    const SkeletalModel& m = m_session.model();
+    glm::vec3& pole = m_ik.start.pole;
+    if (glm::length(pole) <= 0.0f) {
+        pole = ikBendDirection(m, m_ik.chain);  // Straight at the press: bent now, perhaps.
+    }
+    pole = skel::turnIkPole(m, m_ik.chain, pole, static_cast<float>(steps) * glm::radians(15.0f));
+    solveIkDrag();
 }
 
 // A longer or shorter chain for this drag.
@@ -312,6 +358,7 @@ void App::resizeIkChain(int change) {
     std::vector<int> chain = ikChainFor(m_ik.joint, std::max(bones, 1));
     if (chain.size() >= 2) {
         m_ik.chain = std::move(chain);
+        m_ik.start = beginIkDrag(m_session.model(), m_ik.chain, nullptr);
         solveIkDrag();
     }
 }

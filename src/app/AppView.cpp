@@ -28,6 +28,9 @@ render::Fit App::fit() const {
     if (m_pictureFit) {
         return *m_pictureFit;  // The onion skin's, as drawn.
     }
+    if (holdsFit()) {
+        return m_heldFit->fit;  // After an IK drag: the figure does not slide.
+    }
     return m_options.follow ? followFigure(m_framing, m_session.model()) : m_framing.fit;
 }
 
@@ -83,7 +86,13 @@ void App::updateControlsWindow() {
                          m_framebufferScale);
 }
 
+bool App::holdsFit() const {
+    return m_heldFit && m_options.follow && m_heldFit->frame == m_session.editFrame() &&
+           m_heldFit->loads == m_session.loads() && !m_session.player().playing();
+}
+
 void App::reframe(FitTo what) {
+    m_heldFit.reset();
     m_framing = frameModel(m_session.model(), up(), what);
     m_controls.reset();
     m_frames.touch();

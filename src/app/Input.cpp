@@ -41,6 +41,28 @@ Command timelineKey(Key key, Mods mods) {
 
 }  // namespace
 
+bool isNewAction(Action action) {
+    switch (action) {
+        case Action::kUndo:
+        case Action::kRedo:
+        case Action::kMirrorLeftToRight:
+        case Action::kMirrorRightToLeft:
+        case Action::kMirrorFlip:
+        case Action::kResetPose:
+        case Action::kTogglePlay:
+        case Action::kStep:
+        case Action::kFirstFrame:
+        case Action::kLastFrame:
+        case Action::kStartIk:
+        case Action::kStartTwist:
+        case Action::kClick:
+        case Action::kStartPrompt:
+            return true;
+        default:
+            return false;
+    }
+}
+
 Command Input::quit(bool unsaved) {
     if (!unsaved || m_askingToQuit) {
         return act(Action::kQuit);
@@ -77,6 +99,14 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
             return act(Action::kResetPose);
         case Key::kK:
             return act(Action::kKeyPose);
+        case Key::k1:
+            return act(Action::kViewFront);
+        case Key::k3:
+            return act(Action::kViewSide);
+        case Key::k7:
+            return act(Action::kViewTop);
+        case Key::k5:
+            return act(Action::kToggleOrtho);
         case Key::kH:
             return act(mods.shift ? Action::kTogglePanel : Action::kToggleHelp);
         default:
@@ -86,7 +116,7 @@ Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
 
 Command Input::key(Key key, KeyEvent event, Mods mods, const KeyContext& context) {
     const bool held = event == KeyEvent::kRepeat && (key == Key::kLeft || key == Key::kRight);
-    if ((event != KeyEvent::kPress && !held) || context.uiWantsKeyboard) {
+    if ((event != KeyEvent::kPress && !held) || context.uiWantsKeyboard || !context.viewFocused) {
         return act(Action::kNone);
     }
     if (m_askingToQuit) {
@@ -171,7 +201,10 @@ Command Input::move(glm::vec2 position, bool overUi) {
     return act(overUi ? Action::kLeaveView : Action::kHover);
 }
 
-Command Input::scroll(double steps, bool overUi) {
+Command Input::scroll(double steps, bool overUi, Mods mods) {
+    if (m_gesture == Gesture::kIk && mods.shift) {
+        return act(Action::kTurnIkPole, steps);
+    }
     if (m_gesture == Gesture::kIk) {
         return act(Action::kResizeIkChain, steps > 0 ? 1 : steps < 0 ? -1 : 0);
     }

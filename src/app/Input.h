@@ -8,7 +8,8 @@
 //
 // Keys, in the order they are decided:
 //   - only presses count, and repeats of Left / Right (held: keep stepping);
-//     none while Dear ImGui wants the keyboard (a text field is focused);
+//     none while Dear ImGui wants the keyboard (a text field is focused),
+//     nor while the view has no focus (KeyContext::viewFocused);
 //   - while the quit question is open: Enter quits, Esc stays, nothing else;
 //   - with Ctrl: Z undo, Shift+Z or Y redo, M swap sides, nothing else;
 //   - with a clip: Space play / pause, Left / Right one frame (Shift: ten),
@@ -16,7 +17,8 @@
 //   - Esc closes the help when it is shown, else quits (asking first when
 //     there are unsaved changes); 'c' starts the terminal's prompt (or says
 //     that the terminal is closed); 'p' prints the pose (beside a waiting
-//     prompt, on a line of its own); s r g f m 0 h Shift+H as Help.h lists.
+//     prompt, on a line of its own); s r g f m 0 h Shift+H as Help.h lists;
+//     1, 3, 7 the front, side and top views, 5 the orthographic lens.
 //   A key does the same whether or not a drag is on.
 // The left button (other buttons do nothing):
 //   - a press over the panel, or while the quit question is open, is ignored;
@@ -26,7 +28,8 @@
 //   - else Shift: pan; else rotate, which is a click (select what is under
 //     the cursor) when it is released within kClickSlop of where it began.
 // Motion moves the drag that is on, or else hovers (off the panel). Scroll
-// lengthens or shortens an IK drag's chain, or else zooms (off the panel).
+// lengthens or shortens an IK drag's chain (with Shift: turns the side its
+// elbow or knee bends to), or else zooms (off the panel).
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -43,6 +46,10 @@ enum class Key {
     kHome,
     kEnd,
     k0,
+    k1,
+    k3,
+    k5,
+    k7,
     kC,
     kF,
     kG,
@@ -80,6 +87,10 @@ enum class Action {
     kToggleRecord,  // 'v': start a video of the clip, or cancel the one recording.
     kResetView,
     kFrame,
+    kViewFront,  // Camera presets (keys 1, 3, 7) and the orthographic lens (5).
+    kViewSide,
+    kViewTop,
+    kToggleOrtho,
     kToggleGround,
     kStartPrompt,
     kPromptUnavailable,  // 'c' with standard input closed.
@@ -114,6 +125,7 @@ enum class Action {
     kLeaveView,      // ... or over the panel.
     kZoom,           // By `amount` scroll steps.
     kResizeIkChain,  // One bone more (`amount` 1), fewer (-1) or as many (0).
+    kTurnIkPole,     // Shift+scroll in an IK drag: turn the elbow's side by `amount` steps.
 };
 
 struct Command {
@@ -121,9 +133,21 @@ struct Command {
     double amount = 0.0;
 };
 
+// Whether the action is a new change to the pose or the clip's frame (an
+// undo, a mirror, a reset, playing or stepping, the start of a drag, a
+// click that selects, the 'c' prompt), after which what the status line said
+// of the last one is stale: the window clears it before doing the action,
+// which may say something new. Not: what only changes the view or the
+// window (the ground, presets, zoom, screenshots), motion, hovering, the end
+// of a drag.
+bool isNewAction(Action action);
+
 // What the window knows when a key comes.
 struct KeyContext {
     bool uiWantsKeyboard = false;
+    // The 3-D view has the keys: at start, after a press in the view or on a
+    // panel widget; not after a press on the panel's background.
+    bool viewFocused = true;
     bool unsaved = false;
     bool helpShown = false;
     bool hasClip = false;
@@ -152,7 +176,7 @@ class Input {
     Command release();
     // `overUi` is for the new position.
     Command move(glm::vec2 position, bool overUi);
-    Command scroll(double steps, bool overUi);
+    Command scroll(double steps, bool overUi, Mods mods = {});
     // Where the cursor is at the start, before any motion.
     void setCursor(glm::vec2 position) { m_cursor = m_previous = position; }
 

@@ -1,4 +1,6 @@
 #include "app/Panel.h"
+#include "app/LabelLayout.h"
+#include "app/SaveName.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -38,14 +40,6 @@ std::string shortened(std::string s, std::size_t max) {
         s += "...";
     }
     return s;
-}
-
-// The file name without its folders and extension.
-std::string stem(const std::string& path) {
-    const std::size_t slash = path.find_last_of('/');
-    std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-    const std::size_t dot = name.find_last_of('.');
-    return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
 // A button, greyed out and inert unless `enabled`; true when pressed.
@@ -228,6 +222,7 @@ void Panel::jointEditor(Session& session) {
     for (int k = 0; k < 3; ++k) {
         // An axis the joint has no channel for stays at 0.
         ImGui::BeginDisabled(!j.channels.has(kRotations[k]));
+        shown[k] = shownValue(shown[k], 0.1f);  // Never "-0.0 deg".
         const bool changed = ImGui::SliderFloat(kAxes[k], &shown[k], -180.0f, 180.0f, "%.1f deg");
         ImGui::EndDisabled();
         trace(kTraceNames[k]);
@@ -265,8 +260,8 @@ void Panel::handSection(Session& session, ViewOptions& options) {
     }
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip(
-            "How many bones an IK drag turns; 0: up to the nearest branch\n"
-            "(hand -> shoulder). Scroll while dragging to change it.");
+            "How many bones an IK drag turns; 0: the limb, up to a branch or a\n"
+            "collarbone (hand -> upper arm). Scroll while dragging to change it.");
     }
     const bool symmetric = session.symmetry().found;
     ImGui::BeginDisabled(!symmetric);
@@ -319,6 +314,24 @@ void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasCli
         ImGui::Checkbox("whole path", &options.fitPath);
     }
     ImGui::Checkbox("Labels in screenshots ('s')", &options.labelsInScreenshots);
+    viewButtons(options, actions);
+}
+
+// The camera presets and the lens, as keys 1, 3, 7 and 5.
+void Panel::viewButtons(ViewOptions& options, PanelActions& actions) {
+    ImGui::TextUnformatted("View:");
+    const char* const names[] = {"Front (1)", "Side (3)", "Top (7)"};
+    const char* const traced[] = {"view-front", "view-side", "view-top"};
+    for (int p = 0; p < 3; ++p) {
+        ImGui::SameLine();
+        if (ImGui::Button(names[p])) {
+            actions.preset = p;
+        }
+        trace(traced[p]);
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("Ortho (5)", &options.orthographic);
+    trace("ortho");
 }
 
 void Panel::jointTree(Session& session, const Joint* joint, int depth) {
@@ -388,7 +401,7 @@ void Panel::follow(const Session& session) {
     const SkeletalModel& m = session.model();
     if (session.loads() != m_loads) {
         m_loads = session.loads();
-        m_motionPath = stem(m.sourceName()) + "-edited.bvh";
+        m_motionPath = defaultMotionPath(m.sourceName());
         m_revealed = -1;
     }
     m_reveal.clear();
@@ -412,16 +425,16 @@ void Panel::header(const Session& session, const std::string& waiting) {
         ImGui::PopStyleColor();
         trace("waiting");
     }
-    if (!session.message().empty()) {
-        if (session.messageIsError()) {
-            ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-        }
-        ImGui::TextWrapped("%s", session.message().c_str());
-        if (session.messageIsError()) {
-            ImGui::PopStyleColor();
-        }
-        trace("message");
+    // The status line keeps its place when it is cleared: the widgets below
+    // do not jump up under the cursor.
+    if (session.messageIsError()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
     }
+    ImGui::TextWrapped("%s", session.message().empty() ? " " : session.message().c_str());
+    if (session.messageIsError()) {
+        ImGui::PopStyleColor();
+    }
+    trace("message");
 }
 
 void Panel::poseSection(Session& session, ViewOptions& options) {
@@ -508,6 +521,31 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     return actions;
 }
 
+// The joints' labels beside them, none over another: crowded ones are hidden.
+void Panel::drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
+                       const ImVec2& lo, float scale) {
+    std::vector<std::string> texts;
+    std::vector<LabelBox> boxes;
+    for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
+        const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
+        if (p.z > 0.0f) {
+            texts.push_back(m.format() == SkeletalModel::Format::kBvh
+                                ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
+                                : std::to_string(i));
+            const ImVec2 size = ImGui::CalcTextSize(texts.back().c_str());
+            boxes.push_back(
+                {glm::vec2(lo.x + p.x / scale, lo.y + p.y / scale), glm::vec2(size.x, size.y)});
+        }
+    }
+    const std::vector<PlacedLabel> placed = placeLabels(boxes);
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+        if (placed[k].shown) {
+            draw->AddText(ImVec2(placed[k].corner.x, placed[k].corner.y), IM_COL32(40, 40, 40, 255),
+                          texts[k].c_str());
+        }
+    }
+}
+
 PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
                                 float scale, int hovered, ViewOptions& options, bool askQuit,
                                 const std::vector<int>& ikChain) {
@@ -519,17 +557,7 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
     draw->PushClipRect(lo, hi, false);
     const SkeletalModel& m = session.model();
     if (options.labels) {
-        for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
-            const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
-            if (p.z > 0.0f) {
-                const std::string text =
-                    m.format() == SkeletalModel::Format::kBvh
-                        ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
-                        : std::to_string(i);
-                draw->AddText(ImVec2(lo.x + p.x / scale + 6.0f, lo.y + p.y / scale - 14.0f),
-                              IM_COL32(40, 40, 40, 255), text.c_str());
-            }
-        }
+        drawLabels(draw, m, view, lo, scale);
     }
     draw->PopClipRect();
     // The chain an IK drag turns, over the figure (and still within the view).
@@ -548,8 +576,9 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
     if (hovered >= 0) {
         const glm::vec3 a = m.jointAngles(hovered);
         const Joint& j = m.joint(hovered);
-        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(), a.x,
-                          a.y, a.z, j.channels.hasRotation() ? "" : "\ncannot turn");
+        ImGui::SetTooltip("%s\nangles %.1f %.1f %.1f deg%s", jointLabel(m, hovered).c_str(),
+                          shownValue(a.x, 0.1f), shownValue(a.y, 0.1f), shownValue(a.z, 0.1f),
+                          j.channels.hasRotation() ? "" : "\ncannot turn");
     }
     const ImVec2 middle(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
     if (options.help) {

@@ -9,6 +9,9 @@
 #include "app/Layout.h"
 #include "app/MotionPanel.h"
 #include "app/MotionPictures.h"
+
+struct ImDrawList;
+struct ImVec2;
 #include "app/Picking.h"
 #include "app/RecordPanel.h"
 #include "app/Session.h"
@@ -30,8 +33,9 @@ struct ViewOptions {
     bool panel = true;                 // Shift+H hides it.
     bool help = false;                 // 'h' shows the controls in the window.
     bool ikDrag = false;               // A plain left drag on a joint is an IK drag.
-    int ikBones = 0;                   // Bones an IK drag moves; 0: up to the nearest branch.
+    int ikBones = 0;                   // Bones an IK drag moves; 0: the default chain.
     MotionPictures pictures;           // Onion skin, trails, footprints.
+    bool orthographic = false;         // The camera's orthographic lens (key 5).
 };
 
 // What the panel asks the window to do this frame.
@@ -40,6 +44,7 @@ struct PanelActions {
     bool refit = false;    // The up axis changed: frame anew.
     bool quit = false;     // Confirmed in the quit dialog.
     RecordRequest record;  // The Record control (RecordPanel.h).
+    int preset = -1;       // A View button: render::ViewPreset's value.
 };
 
 class Panel {
@@ -71,6 +76,8 @@ class Panel {
                              const std::vector<int>& ikChain);
 
   private:
+    void drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
+                    const ImVec2& lo, float scale);
     void follow(const Session& session);
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);
@@ -79,6 +86,7 @@ class Panel {
     void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);
     void viewSection(ViewOptions& options, PanelActions& actions, bool hasClip);
+    void viewButtons(ViewOptions& options, PanelActions& actions);
     void handSection(Session& session, ViewOptions& options);
     void jointTree(Session& session, const Joint* joint, int depth);
     void trace(const char* name);

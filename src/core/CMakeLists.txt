@@ -58,6 +58,7 @@ add_library(skeleton_core STATIC
     posing/Ik.cpp
     posing/Keys.cpp
     posing/Layer.cpp
+    posing/Limits.cpp
     posing/Mirror.cpp
     scene/Scene.cpp
     scene/SceneLayout.cpp

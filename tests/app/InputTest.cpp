@@ -25,7 +25,8 @@ const Mods kAlt{false, false, true};
 const std::vector<Key> kEveryKey = {Key::kOther, Key::kEscape, Key::kEnter, Key::kSpace, Key::kLeft,
                                     Key::kRight, Key::kHome,   Key::kEnd,   Key::k0,     Key::kC,
                                     Key::kF,     Key::kG,      Key::kH,     Key::kK,     Key::kM,
-                                    Key::kP,     Key::kR,      Key::kS,     Key::kY,     Key::kZ};
+                                    Key::kP,     Key::kR,      Key::kS,     Key::kY,     Key::kZ,
+                                    Key::k1,     Key::k3,      Key::k5,     Key::k7};
 
 Action pressKey(Input& in, Key key, Mods mods = kNoMods, const KeyContext& c = {}) {
     return in.key(key, KeyEvent::kPress, mods, c).action;
@@ -46,6 +47,19 @@ KeyContext unsaved() {
 TEST(InputKeys, NothingWhileDearImGuiWantsTheKeyboard) {
     KeyContext c = withClip();
     c.uiWantsKeyboard = true;
+    for (const Key k : kEveryKey) {
+        for (const Mods m : {kNoMods, kShift, kCtrl}) {
+            Input in;
+            EXPECT_EQ(pressKey(in, k, m, c), Action::kNone) << static_cast<int>(k);
+        }
+    }
+}
+
+// A press on the panel's background (a click that missed a text box) takes
+// the keys from the view: no key does anything, however it is modified.
+TEST(InputKeys, NothingWhileTheViewHasNoFocus) {
+    KeyContext c = withClip();
+    c.viewFocused = false;
     for (const Key k : kEveryKey) {
         for (const Mods m : {kNoMods, kShift, kCtrl}) {
             Input in;
@@ -76,6 +90,10 @@ TEST(InputKeys, EachDocumentedKey) {
     EXPECT_EQ(pressKey(in, Key::kM, kShift), Action::kMirrorRightToLeft);
     EXPECT_EQ(pressKey(in, Key::k0), Action::kResetPose);
     EXPECT_EQ(pressKey(in, Key::kK), Action::kKeyPose);
+    EXPECT_EQ(pressKey(in, Key::k1), Action::kViewFront);
+    EXPECT_EQ(pressKey(in, Key::k3), Action::kViewSide);
+    EXPECT_EQ(pressKey(in, Key::k7), Action::kViewTop);
+    EXPECT_EQ(pressKey(in, Key::k5), Action::kToggleOrtho);
     EXPECT_EQ(pressKey(in, Key::kH), Action::kToggleHelp);
     EXPECT_EQ(pressKey(in, Key::kH, kShift), Action::kTogglePanel);
     EXPECT_EQ(pressKey(in, Key::kOther), Action::kNone);
@@ -234,7 +252,11 @@ TEST(InputMouse, AltDragsAJointByIkAndElsewhereNothing) {
     EXPECT_EQ(in.scroll(3.0, false).amount, 1.0);
     EXPECT_EQ(in.scroll(-0.5, true).amount, -1.0) << "even over the panel";
     EXPECT_EQ(in.scroll(0.0, false).action, Action::kResizeIkChain);
+    const skel::app::Command turn = in.scroll(-2.0, false, kShift);
+    EXPECT_EQ(turn.action, Action::kTurnIkPole) << "Shift turns the elbow's side";
+    EXPECT_EQ(turn.amount, -2.0);
     EXPECT_EQ(in.release().action, Action::kEndIk);
+    EXPECT_EQ(in.scroll(1.0, false, kShift).action, Action::kZoom) << "no drag: Shift zooms";
     EXPECT_EQ(in.press(kAlt, plain()).action, Action::kNone);
     EXPECT_EQ(in.gesture(), Gesture::kNone);
     EXPECT_EQ(in.move({2, 2}, false).action, Action::kHover);
@@ -281,3 +303,18 @@ TEST(InputMouse, KeysDoTheSameDuringADragAndLeaveItOn) {
 }
 
 }  // namespace
+
+// The status line is cleared by what the user does, not by the mouse's
+// motion or the end of a drag.
+TEST(InputActions, NewActionsAreWhatTheUserDoes) {
+    for (const Action a : {Action::kUndo, Action::kStartIk, Action::kStartTwist, Action::kClick,
+                           Action::kResetPose, Action::kMirrorFlip, Action::kStep}) {
+        EXPECT_TRUE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+    for (const Action a :
+         {Action::kNone, Action::kMoveIk, Action::kHover, Action::kEndIk, Action::kEndView,
+          Action::kLeaveView, Action::kMoveView, Action::kToggleGround, Action::kViewSide,
+          Action::kZoom, Action::kScreenshot}) {
+        EXPECT_FALSE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+}

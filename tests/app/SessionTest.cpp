@@ -2,6 +2,12 @@
 // kind (panel, drop, prompt) leaves the model and pose exactly as they were.
 #include "app/Session.h"
 
+#include <random>
+
+#include "app/LabelLayout.h"
+#include "app/SaveName.h"
+#include "skeleton/formats/DefaultSkeleton.h"
+
 #include "TestUtil.h"
 
 using skel::app::Session;
@@ -32,7 +38,8 @@ TEST(Session, DroppedOrLoadedBadFilesChangeNothing) {
     EXPECT_FALSE(s.openFile(badPose));
     EXPECT_NE(s.message().find(badPose + ":2: error: joint index 99"), std::string::npos);
     EXPECT_FALSE(s.openFile(other));
-    EXPECT_NE(s.message().find("not a .skel, .bvh, .gltf, .glb or .pose file"), std::string::npos);
+    EXPECT_NE(s.message().find("not a .skel, .bvh, .gltf, .glb, .pose or .limits file"),
+              std::string::npos);
     EXPECT_FALSE(s.openFile(skeltest::tmpPath("missing.skel")));
     EXPECT_EQ(s.model().jointMatList, joints);
     EXPECT_EQ(s.model().pose(), pose);
@@ -240,4 +247,116 @@ TEST(SessionMotion, UnsavedMeansChangesThatNoFileHolds) {
     EXPECT_TRUE(c.unsaved()) << "the clip's edit is not in the pose file";
     ASSERT_TRUE(c.saveMotion(skeltest::tmpPath("unsaved-cmu.bvh")));
     EXPECT_FALSE(c.unsaved());
+}
+
+// A .limits file is for the open skeleton: a bad one changes nothing, a new
+// skeleton clears them.
+TEST(Session, LimitsFilesLoadAndANewSkeletonClearsThem) {
+    Session s = humanSession();
+    const std::string good = skeltest::writeTmp("arm.limits", "joint10 x -90 0\n");
+    const std::string bad = skeltest::writeTmp("bad.limits", "joint10 x -90 0\njoint10 q 0 1\n");
+    EXPECT_TRUE(s.limits().empty());
+    ASSERT_TRUE(s.openFile(good)) << s.message();
+    ASSERT_EQ(s.limits().max.size(), s.model().jointCount());
+    EXPECT_EQ(s.limits().max[10].x, 0.0f);
+    EXPECT_FALSE(s.openFile(bad));
+    EXPECT_EQ(s.message().rfind(bad + ":2:9: error: axis 'q'", 0), 0u) << s.message();
+    EXPECT_EQ(s.limits().max[10].x, 0.0f) << "the bad file changed the limits";
+    ASSERT_TRUE(s.openSkeleton(skeltest::dataPath("human.skel")));
+    EXPECT_TRUE(s.limits().empty());
+}
+
+// Save motion as suggests the opened file's stem in its folder; the
+// built-in figure's is "human", in the current folder.
+TEST(SaveName, TheStemInTheOpenedFilesFolder) {
+    using skel::app::defaultMotionPath;
+    EXPECT_EQ(defaultMotionPath(std::string(skel::kDefaultSkeletonName)), "human-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("walks/run.bvh"), "walks/run-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("/data/mocap/01_01.BVH"), "/data/mocap/01_01-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("human.skel"), "human-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("a.b/noext"), "a.b/noext-edited.bvh");
+    EXPECT_EQ(defaultMotionPath(".hidden"), ".hidden-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("-"), "motion-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("<stdin>"), "motion-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("dir/-x.bvh"), "dir/motion-x-edited.bvh");
+    EXPECT_EQ(defaultMotionPath("my <take>.bvh"), "my__take_-edited.bvh");
+    // Every suggestion is a .bvh file that is not the opened one.
+    for (const char* s : {"a.bvh", "x/y/z.bvh", "q.skel", "<built-in human.skel>"}) {
+        const std::string p = defaultMotionPath(s);
+        EXPECT_NE(p, s);
+        EXPECT_EQ(p.substr(p.size() - 4), ".bvh") << p;
+        EXPECT_EQ(p.find('<'), std::string::npos) << p;
+    }
+}
+
+// A model opened from a path suggests a name in that path's folder.
+TEST(SaveName, ASessionsModelNamesItsFolder) {
+    Session s = humanSession();
+    EXPECT_EQ(skel::app::defaultMotionPath(s.model().sourceName()),
+              skeltest::dataPath("human-edited.bvh"));
+}
+
+// A new continuous change (a slider, a drag) clears what the last one said.
+TEST(Session, ANewEditClearsTheStatusLine) {
+    Session s = humanSession();
+    ASSERT_TRUE(s.setJoint(3, {10, 0, 0}));
+    ASSERT_TRUE(s.undo());
+    EXPECT_FALSE(s.message().empty());
+    s.beginEdit();
+    EXPECT_EQ(s.message(), "");
+    EXPECT_FALSE(s.messageIsError());
+    s.editJoint(3, {20, 0, 0});
+    s.endEdit();
+    EXPECT_EQ(s.message(), "");
+}
+
+// Labels: the shown ones never overlap, for any anchors; a lone label is
+// right above its joint; a pile of labels on one point shows four.
+TEST(LabelLayout, ShownLabelsNeverOverlap) {
+    using skel::app::LabelBox;
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<float> at(0.0f, 300.0f), len(10.0f, 60.0f);
+    for (int round = 0; round < 50; ++round) {
+        std::vector<LabelBox> boxes(40);
+        for (LabelBox& b : boxes) {
+            b.anchor = {at(rng), at(rng)};
+            b.size = {len(rng), 13.0f};
+        }
+        const auto placed = skel::app::placeLabels(boxes);
+        ASSERT_EQ(placed.size(), boxes.size());
+        int shown = 0;
+        for (std::size_t i = 0; i < placed.size(); ++i) {
+            shown += placed[i].shown;
+            for (std::size_t k = 0; k < i; ++k) {
+                if (!placed[i].shown || !placed[k].shown) {
+                    continue;
+                }
+                const glm::vec2 a = placed[i].corner, b = placed[k].corner;
+                const bool apart = a.x + boxes[i].size.x <= b.x || b.x + boxes[k].size.x <= a.x ||
+                                   a.y + boxes[i].size.y <= b.y || b.y + boxes[k].size.y <= a.y;
+                EXPECT_TRUE(apart) << "labels " << k << " and " << i << " overlap";
+            }
+        }
+        EXPECT_GT(shown, 10);
+    }
+    const auto one = skel::app::placeLabels({{{100, 100}, {30, 13}}});
+    ASSERT_TRUE(one[0].shown);
+    EXPECT_EQ(one[0].corner, glm::vec2(104, 83));
+    const std::vector<LabelBox> pile(9, LabelBox{{50, 50}, {20, 10}});
+    int shown = 0;
+    for (const auto& p : skel::app::placeLabels(pile)) {
+        shown += p.shown;
+    }
+    EXPECT_EQ(shown, 4);
+}
+
+TEST(LabelLayout, ZeroIsShownWithoutASign) {
+    EXPECT_EQ(std::signbit(skel::app::shownValue(-0.0f, 0.1f)), false);
+    EXPECT_EQ(std::signbit(skel::app::shownValue(-0.04f, 0.1f)), false);
+    EXPECT_EQ(skel::app::shownValue(-0.04f, 0.1f), 0.0f);
+    EXPECT_EQ(skel::app::shownValue(-0.05f, 0.1f), -0.05f);
+    EXPECT_EQ(skel::app::shownValue(12.5f, 0.1f), 12.5f);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", skel::app::shownValue(-0.0001f, 0.1f));
+    EXPECT_STREQ(text, "0.0");
 }

@@ -573,16 +573,21 @@ namespace {
 
 const std::string kCmu = skeltest::bvhPath("cmu_01_01_zyx.bvh");
 
-// What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
-skel::Image cliFrame(const std::string& file, int frame) {
+// What `skeleton-cli render ARGS` draws.
+skel::Image cliRender(const std::string& args) {
     const std::string out = skeltest::tmpPath("cli-frame.png");
-    const std::string command = std::string(SKELETON_CLI) + " render '" + file + "' --frame " +
-                                std::to_string(frame) + " -o '" + out + "' 2>&1";
+    const std::string command =
+        std::string(SKELETON_CLI) + " render " + args + " -o '" + out + "' 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     skel::Image image;
     skel::Diagnostic d;
     EXPECT_TRUE(skel::readPng(out, image, d)) << d.str();
     return image;
+}
+
+// What `skeleton-cli render FILE --frame N` draws (800 x 600, the default).
+skel::Image cliFrame(const std::string& file, int frame) {
+    return cliRender("'" + file + "' --frame " + std::to_string(frame));
 }
 
 }  // namespace
@@ -1001,4 +1006,100 @@ TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
         files.push_back(entry.path().string());
     }
     EXPECT_EQ(files, std::vector<std::string>{path});
+}
+
+namespace {
+
+// What `skeleton-cli render` draws of the kicking human with `options`, the
+// size of the view.
+skel::Image cliKick(const std::string& options) {
+    return cliRender("'" + kHuman + "' --pose '" + skeltest::dataPath("poses/human-kick.pose") +
+                     "' --size " + std::to_string(kViewWidth) + "x" + std::to_string(kViewHeight) +
+                     " " + options);
+}
+
+}  // namespace
+
+// Keys 3, 7, 1 and 5 give the views skeleton-cli renders with --rotate,
+// --view and --ortho.
+TEST_F(ViewerE2E, CameraPresetsAreTheViewsTheCliRenders) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-kick.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    key("3");
+    viewer->drain(150);
+    expectMatches(cliKick("--rotate 0,-90,0"), screenshot(), "key 3: the side");
+    key("7");
+    viewer->drain(150);
+    expectMatches(cliKick("--view top"), screenshot(), "key 7: the top");
+    key("5");
+    viewer->drain(150);
+    expectMatches(cliKick("--view top --ortho"), screenshot(), "key 5: orthographic");
+    key("3");
+    viewer->drain(150);
+    expectMatches(cliKick("--view side --ortho"), screenshot(), "a preset keeps the lens");
+    key("5");
+    key("1");
+    viewer->drain(150);
+    expectMatches(golden("human-kick"), screenshot(), "key 1 in perspective: the front");
+}
+
+// Keys typed into a text box, or after a click that missed every widget,
+// never reach the view; a click in the view gives it the keys back.
+TEST_F(ViewerE2E, TypingInATextBoxDoesNotReachTheView) {
+    start({kHuman, "--pose", skeltest::dataPath("poses/human-kick.pose"), "--screenshot-dir",
+           skeltest::tmpDir()});
+    const glm::ivec2 path = widget("pose-path");
+    click(path);
+    xdo("type --delay 50 0r3");
+    viewer->drain(150);
+    const glm::ivec2 redo = widget("redo");
+    const glm::ivec2 background(redo.x + 60, redo.y);  // Beside the last button of its row.
+    click(background);
+    key("0");
+    key("3");
+    viewer->drain(150);
+    click(inWindow({700, 80}));  // Empty view: the keys are the view's again.
+    expectMatches(golden("human-kick"), screenshot(), "nothing typed reached the view");
+    key("0");
+    viewer->drain(150);
+    expectMatches(golden("human-rest"), screenshot(), "with the view's focus, 0 resets the pose");
+}
+
+namespace {
+
+// The bottom `fraction` of an image's rows.
+skel::Image bottomRows(const skel::Image& image, float fraction) {
+    skel::Image out;
+    out.width = image.width;
+    const int first = static_cast<int>(static_cast<float>(image.height) * (1.0f - fraction));
+    out.height = image.height - first;
+    out.rgba.assign(image.rgba.begin() + static_cast<std::ptrdiff_t>(first) * image.width * 4,
+                    image.rgba.end());
+    return out;
+}
+
+}  // namespace
+
+// With Follow root on (a CMU clip), an IK drag of the hand moves the arm
+// and nothing else: the legs stay on the very same pixels during the drag
+// and after it.
+TEST_F(ViewerE2E, AnIkDragWithFollowRootDoesNotSlideTheFigure) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    key("g");
+    viewer->drain(200);
+    const skel::Image before = screenshot();
+    SkeletalModel m;
+    ASSERT_TRUE(m.loadSkeleton(kCmu.c_str()));
+    skel::app::PickInput in;
+    in.joints = m.jointMatList.data();
+    in.jointCount = m.jointCount();
+    in.fit = skel::render::fitFor(m, skel::render::UpAxis::kY);
+    in.pivot = glm::vec3(in.fit.matrix * m.jointMatList[m.rootIndex()][3]);
+    const int hand = m.findJoint("LeftHand");
+    const glm::vec2 at(skel::app::projectToScreen(in, glm::vec3(m.jointMatList[hand][3])));
+    const glm::ivec2 from(glm::round(at));
+    drag(inWindow(from), inWindow(from + glm::ivec2(-30, -60)), "Alt_L");
+    const skel::Image after = screenshot();
+    expectDiffers(before, after, "the arm moved");
+    expectMatches(bottomRows(before, 0.35f), bottomRows(after, 0.35f), "the legs did not slide");
 }

@@ -35,4 +35,12 @@ void checkBvhInput(const std::uint8_t* data, std::size_t size);
 // finite values) that a model loads with finite matrices at any time.
 void checkGltfInput(const std::uint8_t* data, std::size_t size);
 
+// A .limits text for the built-in human: either rejected with a
+// FILE:LINE:COL message (a line of the input, a column on it; no column for
+// a line over the length limit) that leaves
+// the limits passed in as they were, or accepted with a [min, max] per joint
+// and axis, min <= max, each within [-360, 360] or unlimited; then an IK
+// solve of the arm with them keeps every turned joint inside its limits.
+void checkLimitsInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace skelfuzz
