@@ -13,7 +13,6 @@
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "image/FrameWriter.h"
-#include "render/Picture.h"
 #include "render/SceneFrame.h"
 #include "skeleton/formats/Files.h"
 #include "video/VideoWriter.h"
@@ -116,57 +115,17 @@ double momentTime(const Clip& line, const Moment& m) {
                                             : 0.0;
 }
 
-// The ground under the scene as it stands, as render::composePicture lays
-// it under one figure: under the lowest joint of the drawn characters' clips
-// and poses, as wide as the larger box, centred under what is drawn.
-void appendSceneGround(const Scene& scene, const render::Frame& frame, render::UpAxis up,
-                       render::LineList& lines) {
-    Bounds clip, now;
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (!scene.drawn(i)) {
-            continue;
-        }
-        for (const auto& [box, to] :
-             {std::pair{scene.clipBox(i), &clip}, std::pair{scene.currentBox(i), &now}}) {
-            if (!box.empty()) {
-                to->add(box.min);
-                to->add(box.max);
-            }
-        }
-    }
-    if (now.empty()) {
-        return;
-    }
-    const int vertical = up == render::UpAxis::kZ ? 2 : 1;
-    const render::Ground ground =
-        render::groundUnder(clip.empty() ? now : clip, now, frame.fit.scale, vertical);
-    render::appendGround(lines, ground, now.center());
-}
-
-// Whether the scene is drawn with the ground: `choice` (1 or 0), or by
-// default when a character's figure is a clip, as for one figure.
-bool sceneGround(const Scene& scene, int choice) {
-    if (choice >= 0) {
-        return choice == 1;
-    }
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (render::groundByDefault(scene[i].model)) {
-            return true;
-        }
-    }
-    return false;
-}
-
-// Draws the scene as it stands, with the ground when `ground`; prints the
+// Draws the scene as it stands, with the ground as `ground` says (1 on, 0
+// off, -1 render::sceneGroundByDefault); prints the
 // error and returns false on failure.
 bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene,
-               const RenderSettings& settings, render::UpAxis up, bool ground, Image& image) {
+               const RenderSettings& settings, render::UpAxis up, int ground, Image& image) {
     const render::Fit fit = render::sceneFit(scene, up);
     render::Frame frame =
         render::sceneFrame(scene, settings.view, settings.width, settings.height, fit);
     render::LineList lines;
-    if (ground) {
-        appendSceneGround(scene, frame, up, lines);
+    if (ground >= 0 ? ground == 1 : render::sceneGroundByDefault(scene)) {
+        render::appendSceneGround(scene, frame, up, lines);
         frame.lines = lines.data();
         frame.lineCount = lines.size();
     }
@@ -183,8 +142,7 @@ int writeImage(Scene& scene, const SceneJob& job, const Clip& line,
     scene.setTime(momentTime(line, job.moment));
     Image image;
     Diagnostic diag;
-    if (!drawScene(renderer, scene, job.settings, job.moment.up, sceneGround(scene, job.ground),
-                   image)) {
+    if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
         return kExitInput;
     }
     if (!writePng(job.path, image, diag)) {
@@ -210,8 +168,7 @@ int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
     for (int f = m.frame;; f += m.step) {
         scene.setTime(f * line.frameTime);
         Image image;
-        if (!drawScene(renderer, scene, job.settings, m.up, sceneGround(scene, job.ground),
-                       image)) {
+        if (!drawScene(renderer, scene, job.settings, m.up, job.ground, image)) {
             return kExitInput;
         }
         char name[32];
@@ -245,8 +202,7 @@ bool encodeScene(Scene& scene, const SceneJob& job, const Clip& line, const Vide
                           ? (plan.first + static_cast<double>(k) * plan.step) * line.frameTime
                           : plan.timeOf(k));
         Image image;
-        if (!drawScene(renderer, scene, job.settings, job.moment.up, sceneGround(scene, job.ground),
-                       image)) {
+        if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
             return false;
         }
         if (!encoder.write("", std::move(image))) {

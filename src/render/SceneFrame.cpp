@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "render/Picture.h"
+
 namespace skel::render {
 
 namespace {
@@ -86,6 +88,37 @@ Frame sceneFrame(const Scene& scene, const ViewState& view, int width, int heigh
     f.width = width;
     f.height = height;
     return f;
+}
+
+void appendSceneGround(const Scene& scene, const Frame& frame, UpAxis up, LineList& lines) {
+    Bounds clip, now;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        if (!scene.drawn(i)) {
+            continue;
+        }
+        for (const auto& [box, to] :
+             {std::pair{scene.clipBox(i), &clip}, std::pair{scene.currentBox(i), &now}}) {
+            if (!box.empty()) {
+                to->add(box.min);
+                to->add(box.max);
+            }
+        }
+    }
+    if (now.empty()) {
+        return;
+    }
+    const int vertical = up == UpAxis::kZ ? 2 : 1;
+    const Ground ground = groundUnder(clip.empty() ? now : clip, now, frame.fit.scale, vertical);
+    appendGround(lines, ground, now.center());
+}
+
+bool sceneGroundByDefault(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        if (groundByDefault(scene[i].model)) {
+            return true;
+        }
+    }
+    return false;
 }
 
 }  // namespace skel::render

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "render/Camera.h"
+#include "render/Lines.h"
 #include "render/Renderer.h"
 #include "skeleton/scene/Scene.h"
 
@@ -32,5 +33,15 @@ Fit sceneFit(const Scene& scene, UpAxis up);
 // root of a lone drawn character, else the centre of the drawn characters'
 // box now.
 Frame sceneFrame(const Scene& scene, const ViewState& view, int width, int height, const Fit& fit);
+
+// Whether a scene has the ground by default: when a character's figure is
+// a clip (groundByDefault), as for one figure.
+bool sceneGroundByDefault(const Scene& scene);
+
+// The ground under the scene as it stands, laid as composePicture lays it
+// under one figure: under the lowest joint of the drawn characters' clips
+// and poses, as wide as the larger box, centred under what is drawn, cells
+// for `frame`'s fit. Nothing when no character is drawn.
+void appendSceneGround(const Scene& scene, const Frame& frame, UpAxis up, LineList& lines);
 
 }  // namespace skel::render

@@ -963,8 +963,6 @@ TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
     std::filesystem::remove_all(dir);  // An earlier run's.
     std::filesystem::create_directories(dir);
     start({clip, "--screenshot-dir", dir});
-    key("g");  // The ground grid off: the CLI draws none.
-    viewer->drain(200);
     std::size_t mark = viewer->output().size();
     key("v");
     ASSERT_NE(viewer->waitFor("recording: ", mark), std::string::npos) << viewer->output();

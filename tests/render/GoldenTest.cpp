@@ -329,8 +329,12 @@ const SceneCase kSceneCases[] = {
 };
 
 Image renderScene(const Scene& scene, const render::ViewState& view) {
-    const render::Frame frame = render::sceneFrame(scene, view, kWidth, kHeight,
-                                                   render::sceneFit(scene, render::UpAxis::kY));
+    render::Frame frame = render::sceneFrame(scene, view, kWidth, kHeight,
+                                             render::sceneFit(scene, render::UpAxis::kY));
+    render::LineList ground;  // As render draws a scene of clips: on its ground.
+    render::appendSceneGround(scene, frame, render::UpAxis::kY, ground);
+    frame.lines = ground.data();
+    frame.lineCount = ground.size();
     Image image;
     std::string error;
     EXPECT_TRUE(skeltest::sharedRenderer().draw(frame, render::Style{}, image, &error)) << error;

@@ -535,11 +535,15 @@ bool Reader::readTracks() {
 // one grid, else 1/rate; adjusted so that exactTime is a frame.
 bool Reader::makeGrid(const GltfOptions& options) {
     const double rate = options.rate > 0.0 ? options.rate : kGltfDefaultRate;
-    // The grid: the least gap between keys; every key must lie on it.
+    // The grid: the densest track's mean gap (not the least single gap,
+    // which float key times round by up to an ulp of the clip's length: at
+    // 120 fps over 23 s that drifts a frame off the grid); every key must
+    // lie on it.
     double step = 0.0;
     for (const Track& track : m_tracks) {
-        for (std::size_t k = 1; k < track.times.size(); ++k) {
-            const double gap = track.times[k] - track.times[k - 1];
+        if (track.times.size() >= 2) {
+            const double gap = (track.times.back() - track.times.front()) /
+                               static_cast<double>(track.times.size() - 1);
             step = step == 0.0 ? gap : std::min(step, gap);
         }
     }

@@ -16,6 +16,9 @@
 
 #include "TestUtil.h"
 #include "skeleton/analysis/ClipPositions.h"
+#include "skeleton/formats/BvhFile.h"
+#include "skeleton/formats/Export.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/model/Bounds.h"
 #include "skeleton/model/SkeletalModel.h"
 
@@ -472,4 +475,80 @@ TEST(GltfExport, WhatCannotBeWrittenIsRefused) {
               "o.glb: error: the skeleton has 65537 joints, more than glTF's JOINTS_0 can skin "
               "(65536)");
     EXPECT_EQ(out, "untouched");
+}
+
+namespace {
+
+// `bytes` (a .glb) through the product's glTF reader, as a model.
+bool readGltf(const std::string& bytes, SkeletalModel& out) {
+    skel::SkelData data;
+    skel::Clip clip;
+    skel::Diagnostic diag;
+    if (!skel::parseGltf(bytes, "out.glb", "", skel::GltfOptions{}, data, clip, diag) ||
+        !out.loadSkeletonData(std::move(data), std::move(clip), "out.glb", &diag)) {
+        ADD_FAILURE() << diag.str();
+        return false;
+    }
+    return true;
+}
+
+std::string glbOf(const SkeletalModel& model) {
+    std::string bytes;
+    skel::Diagnostic diag;
+    EXPECT_TRUE(skel::formatGltf(model, ExportMotion::kAsLoaded, GltfContainer::kBinary, "out.glb",
+                                 bytes, diag))
+        << diag.str();
+    return bytes;
+}
+
+// Each joint's name and its parent's name, in the model's order.
+std::vector<std::pair<std::string, std::string>> hierarchy(const SkeletalModel& m) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (std::size_t j = 0; j < m.jointCount(); ++j) {
+        const int p = m.parent(static_cast<int>(j));
+        out.emplace_back(m.jointName(static_cast<int>(j)), p < 0 ? "" : m.jointName(p));
+    }
+    return out;
+}
+
+}  // namespace
+
+// BVH -> glTF -> the product's reader: the same world positions at every
+// frame, within 1e-5 of the figure's size (quaternions and floats between);
+// and glTF -> BVH -> glTF keeps every name and the hierarchy.
+TEST(GltfExport, TheReaderPlaysBackWhatTheWriterWroteAndBvhKeepsItsShape) {
+    for (const char* name : {"cmu_01_01_zyx.bvh", "mixamo_colon_names_zyx.bvh", "walk01_zxy.bvh",
+                             "sinusoidal_tiny_xyz.bvh"}) {
+        SkeletalModel bvh;
+        ASSERT_TRUE(bvh.loadSkeleton(skeltest::bvhPath(name).c_str()));
+        SkeletalModel gltf;
+        ASSERT_TRUE(readGltf(glbOf(bvh), gltf)) << name;
+        ASSERT_EQ(gltf.jointCount(), bvh.jointCount()) << name;
+        ASSERT_EQ(gltf.clip().frameCount, bvh.clip().frameCount) << name;
+        std::vector<int> same(bvh.jointCount());
+        for (std::size_t j = 0; j < bvh.jointCount(); ++j) {
+            same[j] = gltf.findJoint(bvh.jointName(static_cast<int>(j)));
+            ASSERT_GE(same[j], 0) << name << ": " << bvh.jointName(static_cast<int>(j));
+        }
+        const double tolerance = 1e-5 * sizeOf(bvh);
+        const std::vector<std::vector<glm::vec3>> ours = expectedFrames(bvh);
+        for (int f = 0; f < gltf.clip().frameCount; ++f) {
+            gltf.setFrame(f);
+            for (std::size_t j = 0; j < bvh.jointCount(); ++j) {
+                const glm::dvec3 theirs(gltf.jointMatList[static_cast<std::size_t>(same[j])][3]);
+                ASSERT_LE(glm::length(theirs - glm::dvec3(ours[static_cast<std::size_t>(f)][j])),
+                          tolerance)
+                    << name << " frame " << f << " joint " << bvh.jointName(static_cast<int>(j));
+            }
+        }
+
+        skel::SkelData data;
+        skel::Clip clip;
+        skel::exportRecords(gltf, ExportMotion::kAsLoaded, data, clip);
+        SkeletalModel viaBvh;
+        ASSERT_TRUE(viaBvh.loadSkeletonFromText(skel::formatBvh(data, clip), "via.bvh")) << name;
+        SkeletalModel again;
+        ASSERT_TRUE(readGltf(glbOf(viaBvh), again)) << name;
+        EXPECT_EQ(hierarchy(again), hierarchy(gltf)) << name;
+    }
 }
