@@ -328,13 +328,16 @@ const SceneCase kSceneCases[] = {
     {"scene-row", {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh"}, SceneLayout::kRow, 1.0, {10, -20, 0}},
 };
 
-Image renderScene(const Scene& scene, const render::ViewState& view) {
+// The scene as render draws it: with `ground`, on the ground of its clips.
+Image renderScene(const Scene& scene, const render::ViewState& view, bool ground = false) {
     render::Frame frame = render::sceneFrame(scene, view, kWidth, kHeight,
                                              render::sceneFit(scene, render::UpAxis::kY));
-    render::LineList ground;  // As render draws a scene of clips: on its ground.
-    render::appendSceneGround(scene, frame, render::UpAxis::kY, ground);
-    frame.lines = ground.data();
-    frame.lineCount = ground.size();
+    render::LineList lines;
+    if (ground) {
+        render::appendSceneGround(scene, frame, render::UpAxis::kY, lines);
+        frame.lines = lines.data();
+        frame.lineCount = lines.size();
+    }
     Image image;
     std::string error;
     EXPECT_TRUE(skeltest::sharedRenderer().draw(frame, render::Style{}, image, &error)) << error;
@@ -356,7 +359,7 @@ TEST_P(SceneGolden, MatchesTheCommittedImage) {
     }
     scene.arrange(c.layout, 1);
     scene.setTime(c.time);
-    expectMatchesGolden(c.name, renderScene(scene, render::viewFromEuler(c.rotate, 1.0f)));
+    expectMatchesGolden(c.name, renderScene(scene, render::viewFromEuler(c.rotate, 1.0f), true));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden, ::testing::ValuesIn(kSceneCases),
