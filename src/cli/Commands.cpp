@@ -323,6 +323,51 @@ int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& s
     return 0;
 }
 
+int encodeVideo(const std::string& output, const VideoOptions& options,
+                const RenderSettings& settings, const VideoPlan& plan,
+                const std::function<bool(video::VideoWriter&, const InterruptGuard&)>& encode) {
+    if (!video::haveH264Encoder()) {
+        std::cerr << "skeleton-cli: error: the installed libavcodec has no H.264 encoder "
+                     "(libx264): cannot write "
+                  << output << '\n';
+        return kExitInput;
+    }
+    const InterruptGuard interrupt;  // From here a signal removes the temporary file.
+    video::VideoWriter writer;
+    video::Settings encoding;
+    encoding.container = outputFormat(output, options.format) == "mkv" ? video::Container::kMkv
+                                                                       : video::Container::kMp4;
+    encoding.width = settings.width;
+    encoding.height = settings.height;
+    encoding.rate = plan.rate;
+    encoding.crf = options.crf;
+    encoding.audioPath = options.audio;
+    encoding.audioOffset = options.audioOffset;
+    Diagnostic diag;
+    if (!writer.open(output, encoding, diag)) {
+        std::cerr << diag.str() << '\n';
+        return kExitInput;
+    }
+    const bool encoded = encode(writer, interrupt);
+    if (interrupt.signal() != 0) {
+        writer.discard();
+        interrupt.endAsSignalled();
+    }
+    if (!encoded || !writer.finish(diag)) {
+        if (encoded) {
+            std::cerr << diag.str() << '\n';
+        }
+        return kExitInput;
+    }
+    if (isStandardOutput(output)) {
+        return 0;  // The stream is standard output.
+    }
+    std::cout << output << ": " << counted(static_cast<std::size_t>(plan.frames), "frame") << " at "
+              << g(plan.rate.fps()) << " fps, "
+              << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
+    return 0;
+}
+
 namespace {
 
 // One PNG of the model at the moment asked for, or of its strobe.
@@ -469,51 +514,15 @@ int renderVideo(const Inputs& in, const Moment& moment, const VideoOptions& opti
         std::cerr << model.sourceName() << ": error: " << why << '\n';
         return kExitInput;
     }
-    if (!video::haveH264Encoder()) {
-        std::cerr << "skeleton-cli: error: the installed libavcodec has no H.264 encoder "
-                     "(libx264): cannot write "
-                  << output << '\n';
-        return kExitInput;
-    }
     headless::OffscreenRenderer renderer;
     if (const int status = startRenderer(renderer, settings)) {
         return status;
     }
-    const InterruptGuard interrupt;  // From here a signal removes the temporary file.
-    video::VideoWriter writer;
-    video::Settings encoding;
-    encoding.container = outputFormat(output, options.format) == "mkv" ? video::Container::kMkv
-                                                                       : video::Container::kMp4;
-    encoding.width = settings.width;
-    encoding.height = settings.height;
-    encoding.rate = plan.rate;
-    encoding.crf = options.crf;
-    encoding.audioPath = options.audio;
-    encoding.audioOffset = options.audioOffset;
-    Diagnostic diag;
-    if (!writer.open(output, encoding, diag)) {
-        std::cerr << diag.str() << '\n';
-        return kExitInput;
-    }
-    const bool encoded =
-        encodeFrames(model, in, setup, plan, renderer, settings, writer, interrupt);
-    if (interrupt.signal() != 0) {
-        writer.discard();
-        interrupt.endAsSignalled();
-    }
-    if (!encoded || !writer.finish(diag)) {
-        if (encoded) {
-            std::cerr << diag.str() << '\n';
-        }
-        return kExitInput;
-    }
-    if (isStandardOutput(output)) {
-        return 0;  // The stream is standard output.
-    }
-    std::cout << output << ": " << counted(static_cast<std::size_t>(plan.frames), "frame") << " at "
-              << g(plan.rate.fps()) << " fps, "
-              << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
-    return 0;
+    return encodeVideo(output, options, settings, plan,
+                       [&](video::VideoWriter& writer, const InterruptGuard& interrupt) {
+                           return encodeFrames(model, in, setup, plan, renderer, settings, writer,
+                                               interrupt);
+                       });
 }
 
 enum class RenderOutput { kPng, kFolder, kVideo };

@@ -225,35 +225,10 @@ int writeVideo(Scene& scene, const SceneJob& job, const Clip& line,
         std::cerr << "skeleton-cli: error: " << why << '\n';
         return kExitInput;
     }
-    const InterruptGuard interrupt;  // From here a signal removes the temporary file.
-    video::VideoWriter writer;
-    video::Settings encoding;
-    encoding.container =
-        extensionOf(job.path) == "mkv" ? video::Container::kMkv : video::Container::kMp4;
-    encoding.width = job.settings.width;
-    encoding.height = job.settings.height;
-    encoding.rate = plan.rate;
-    encoding.crf = job.video.crf;
-    Diagnostic diag;
-    if (!writer.open(job.path, encoding, diag)) {
-        std::cerr << diag.str() << '\n';
-        return kExitInput;
-    }
-    const bool encoded = encodeScene(scene, job, line, plan, renderer, writer, interrupt);
-    if (interrupt.signal() != 0) {
-        writer.discard();
-        interrupt.endAsSignalled();
-    }
-    if (!encoded || !writer.finish(diag)) {
-        if (encoded) {
-            std::cerr << diag.str() << '\n';
-        }
-        return kExitInput;
-    }
-    std::cout << job.path << ": " << counted(static_cast<std::size_t>(plan.frames), "frame")
-              << " at " << g(plan.rate.fps()) << " fps, "
-              << g(static_cast<double>(plan.frames) / plan.rate.fps()) << " s\n";
-    return 0;
+    return encodeVideo(job.path, job.video, job.settings, plan,
+                       [&](video::VideoWriter& writer, const InterruptGuard& interrupt) {
+                           return encodeScene(scene, job, line, plan, renderer, writer, interrupt);
+                       });
 }
 
 }  // namespace

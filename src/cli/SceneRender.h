@@ -11,10 +11,13 @@
 // --colours asks for its colour (none: the built-in figure).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "cli/Interrupt.h"
 #include "cli/Options.h"
+#include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "skeleton/scene/Scene.h"
 
@@ -50,6 +53,16 @@ int renderScene(const SceneJob& job);
 // (Commands.cpp; both render paths start theirs with it). Prints the error
 // and returns its exit status, or 0.
 int startRenderer(headless::OffscreenRenderer& renderer, const RenderSettings& settings);
+
+// A video of `plan`'s frames at `output` (Commands.cpp; both render paths
+// write theirs with it): the container by --format or the extension, the
+// sound of --audio, written atomically. `encode` draws and writes every
+// frame (false: it failed, and said why); a failure or a signal leaves
+// nothing at `output`. Prints what was written (unless to standard output)
+// and returns the exit status.
+int encodeVideo(const std::string& output, const VideoOptions& options,
+                const RenderSettings& settings, const VideoPlan& plan,
+                const std::function<bool(video::VideoWriter&, const InterruptGuard&)>& encode);
 
 // Loads every file (at most one "-") as a character of `scene`, in order:
 // false, having printed the first failure, when any fails.

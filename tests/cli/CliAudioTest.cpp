@@ -71,6 +71,25 @@ TEST(CliAudio, TheTrackIsTheMotionsLengthWithTheToneWhereTheOffsetPutsIt) {
     }
 }
 
+// A scene of several files writes its video through the same writer: the
+// sound is there too, the motion's length.
+TEST(CliAudio, AScenesVideoHasTheSoundToo) {
+    const std::string wav = skeltest::tmpPath("scene.wav");
+    skeltest::writeToneWav(wav, 30.0, 44100, 1, 0.0);
+    const std::string out = skeltest::tmpPath("scene-sound.mp4");
+    const CliRun r =
+        cli("render " + bvhPath("cmu_01_01_zyx.bvh") + " " + bvhPath("walk01_zxy.bvh") +
+            " --size 64x48 --time-range 0:2 --fps 30 --audio " + wav + " -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(skeltest::readVideo(out).frames, 61);
+    const skeltest::AudioInfo audio = skeltest::readAudio(out);
+    ASSERT_EQ(audio.error, "");
+    EXPECT_EQ(audio.codec, "aac");
+    const double decoded = static_cast<double>(audio.samples.size()) / audio.sampleRate;
+    EXPECT_NEAR(decoded, 61.0 / 30.0, kLengthTolerance);
+    EXPECT_GT(skeltest::rms(audio, 0.1, 1.9), kTone);
+}
+
 TEST(CliAudio, ABadSoundFileIsOneLineNamingItAndWritesNothing) {
     const std::string dir = skeltest::tmpDir();
     const std::string out = skeltest::tmpPath("bad.mp4");
