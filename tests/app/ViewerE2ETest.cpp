@@ -104,12 +104,11 @@ class ViewerE2E : public ::testing::Test {
 
     void key(const std::string& name) { xdo("key " + name); }
 
-    // Presses 's' and reads the PNG the viewer says it wrote, waiting at
-    // most `timeout` for it (longer after work such as sampling a clip).
-    skel::Image screenshot(std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    // Presses 's' and reads the PNG the viewer says it wrote.
+    skel::Image screenshot() {
         const std::size_t mark = viewer->output().size();
         key("s");
-        const std::size_t at = viewer->waitFor("screenshot: ", mark, timeout);
+        const std::size_t at = viewer->waitFor("screenshot: ", mark);
         EXPECT_NE(at, std::string::npos) << viewer->output();
         const std::size_t end = viewer->waitFor("\n", at);
         skel::Image image;
@@ -663,8 +662,11 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     click(widget("footprints"));
     click(widget("trail-end-sites"));
     viewer->drain(200);
-    // Trails and footprints sample the whole clip first: seconds under ASan.
-    expectDiffers(onion, screenshot(std::chrono::seconds(120)), "trails and footprints drawn");
+    // A click lands before the panel has seen the pointer over the widget, so
+    // the view may have lost the keys: a click in its empty corner gives them
+    // back ('s' is the view's).
+    click(inWindow({700, 80}));
+    expectDiffers(onion, screenshot(), "trails and footprints drawn");
 }
 
 // Dragging the timeline's slider scrubs: the figure follows while dragging.
