@@ -602,32 +602,44 @@ TEST(CliDump, OutputIsNlohmannsDumpWithTheShortestNumbers) {
               "\"bones\":[]}\n");
 }
 
-// The largest image the renderer takes (drawn in tiles; about 30 s on
-// llvmpipe with two cores): the whole of it is drawn, seams included.
+// The largest side the renderer takes, in width and in height (drawn in
+// 4096-pixel tiles): the whole of each image is drawn, seams included. Two
+// strips check each side's limit and each direction's tile seams at a
+// sixty-fourth of a 16384-square's pixels (that square took minutes under
+// ASan in CI, for the same code).
 TEST(CliRender, TheLargestSizeRenders) {
-    const std::string out = skeltest::tmpPath("largest.png");
-    const CliRun r = cli("render --size 16384x16384 -o " + out);
-    ASSERT_EQ(r.status, 0) << r.err;
-    skel::Image image;
-    skel::Diagnostic d;
-    ASSERT_TRUE(skel::readPng(out, image, d)) << d.str();
-    std::filesystem::remove(out);
-    ASSERT_EQ(image.width, 16384);
-    ASSERT_EQ(image.height, 16384);
-    // Background (0.95 grey) at the corners and either side of a tile's
-    // edge, and the green skeleton drawn.
-    for (const auto& [x, y] :
-         {std::pair{0, 0}, {16383, 0}, {0, 16383}, {16383, 16383}, {4095, 100}, {4096, 100}}) {
-        EXPECT_EQ(image.pixel(x, y)[0], 242) << x << "," << y;
-    }
-    std::size_t skeletonPixels = 0;
-    for (int y = 0; y < image.height; y += 7) {
-        for (int x = 0; x < image.width; x += 7) {
-            const std::uint8_t* p = image.pixel(x, y);
-            skeletonPixels += p[1] > p[0] + 40;
+    for (const auto& [width, height] : {std::pair{16384, 256}, {256, 16384}}) {
+        const std::string size = std::to_string(width) + "x" + std::to_string(height);
+        const std::string out = skeltest::tmpPath("largest.png");
+        const CliRun r = cli("render --size " + size + " -o " + out);
+        ASSERT_EQ(r.status, 0) << size << ": " << r.err;
+        skel::Image image;
+        skel::Diagnostic d;
+        ASSERT_TRUE(skel::readPng(out, image, d)) << d.str();
+        std::filesystem::remove(out);
+        ASSERT_EQ(image.width, width);
+        ASSERT_EQ(image.height, height);
+        // Background (0.95 grey) at the corners and either side of a tile's
+        // edge along the long side, and the green skeleton drawn.
+        const bool wide = width > height;
+        const int w = width - 1, h = height - 1;
+        for (const auto& [x, y] : {std::pair{0, 0},
+                                   {w, 0},
+                                   {0, h},
+                                   {w, h},
+                                   wide ? std::pair{4095, 10} : std::pair{10, 4095},
+                                   wide ? std::pair{4096, 10} : std::pair{10, 4096}}) {
+            EXPECT_EQ(image.pixel(x, y)[0], 242) << size << " at " << x << "," << y;
         }
+        std::size_t skeletonPixels = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                skeletonPixels += p[1] > p[0] + 40;
+            }
+        }
+        EXPECT_GT(skeletonPixels, 1000u) << size;
     }
-    EXPECT_GT(skeletonPixels, 1000u);
 }
 
 // --view's presets are the rotations the docs give them, --ortho is a
