@@ -712,6 +712,7 @@ void declareMirror(CLI::App& command, Args& args) {
     addOutput(command, args, ".pose file to write, or - for standard output");
     addPose(command, args);
     addFrame(command, args);
+    addTime(command, args);
     command
         .add_option("--mode", args.mode,
                     "left-to-right (copy the left side onto the right), right-to-left, or flip "

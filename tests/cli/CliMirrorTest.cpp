@@ -92,9 +92,16 @@ TEST(CliMirror, AClipFrameOfACapturedFigure) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.rfind("# pose for cmu_01_01_zyx.bvh (38 joints)\n", 0), 0u);
     EXPECT_NE(r.out.find("# LeftUpLeg"), std::string::npos);
+    // --time is the clip at that moment: frame 300 of 120 is at 2.5 s.
+    EXPECT_EQ(cli("mirror " + bvh + " --time 2.5 -o -").out, r.out);
+    EXPECT_NE(cli("mirror " + bvh + " --time 2.51 -o -").out, r.out);
     const CliRun bad = cli("mirror " + bvh + " --frame 99999 -o -");
     EXPECT_EQ(bad.status, 1);
     EXPECT_EQ(bad.out, "");
+    // A moment outside the motion is the model's to refuse, as dump's is.
+    const CliRun late = cli("mirror " + skeltest::dataPath("human.skel") + " --time 1 -o -");
+    EXPECT_EQ(late.status, 1);
+    EXPECT_NE(late.err.find("has no motion"), std::string::npos) << late.err;
 }
 
 TEST(CliMirror, AFigureWithoutSymmetryIsAnErrorAndWritesNothing) {
@@ -116,7 +123,7 @@ TEST(CliMirror, UsageErrors) {
     const std::string skel = skeltest::dataPath("human.skel");
     for (const std::string& args :
          {"mirror " + skel + " --mode sideways -o -", "mirror " + skel, std::string("mirror -o -"),
-          "mirror " + skel + " -o ''", "mirror " + skel + " --time 1 -o -",
+          "mirror " + skel + " -o ''", "mirror " + skel + " --time 1 --frame 0 -o -",
           std::string("mirror - --pose - -o -")}) {
         const CliRun r = cli(args);
         EXPECT_TRUE(isUsageError(r)) << args;
