@@ -37,6 +37,9 @@ class Session {
     // .skel, .bvh, .pose or .limits, by the file's extension (a dropped
     // file, say).
     bool openFile(const std::string& path);
+    // Whether openFile(path) opens a skeleton (replacing the model): .skel,
+    // .bvh, .gltf or .glb. A .pose or .limits file is applied to it instead.
+    static bool opensSkeleton(const std::string& path);
     // IK limits (Limits.h) for the open skeleton, which IK drags keep to; a
     // bad file changes nothing. Opening another skeleton clears them.
     bool openLimits(const std::string& path);

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "app/KeyFocus.h"
+
 #include <vector>
 
 namespace {
@@ -316,5 +320,81 @@ TEST(InputActions, NewActionsAreWhatTheUserDoes) {
           Action::kLeaveView, Action::kMoveView, Action::kToggleGround, Action::kViewSide,
           Action::kZoom, Action::kScreenshot}) {
         EXPECT_FALSE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+}
+
+// --- Key focus -----------------------------------------------------------------
+
+using skel::app::KeyFocus;
+
+TEST(KeyFocus, APressInTheViewGivesItTheKeysAtOnce) {
+    KeyFocus f;
+    EXPECT_TRUE(f.viewFocused()) << "at start";
+    f.press(true);
+    f.passBuilt(true, false);  // On the panel's background.
+    EXPECT_FALSE(f.viewFocused());
+    f.press(false);
+    EXPECT_TRUE(f.viewFocused());
+    EXPECT_FALSE(f.deciding());
+    f.passBuilt(true, false);  // A pass's stale state cannot take them back.
+    EXPECT_TRUE(f.viewFocused());
+}
+
+// The flake of the window tests: the pointer moved onto a checkbox and
+// clicked before any pass saw it there. What the last pass hovered plays no
+// part; the pass that sees the press decides, and keys in between still go
+// where they went.
+TEST(KeyFocus, APressOverThePanelIsDecidedByThePassThatSawIt) {
+    for (const bool onWidget : {false, true}) {
+        for (const bool focusedBefore : {false, true}) {
+            KeyFocus f;
+            if (!focusedBefore) {
+                f.press(true);
+                f.passBuilt(true, false);
+            }
+            ASSERT_EQ(f.viewFocused(), focusedBefore);
+            f.press(true);
+            EXPECT_TRUE(f.deciding());
+            EXPECT_EQ(f.viewFocused(), focusedBefore) << "undecided: as before";
+            f.passBuilt(false, !onWidget);  // A pass that did not see the press.
+            EXPECT_EQ(f.viewFocused(), focusedBefore);
+            f.passBuilt(true, onWidget);
+            EXPECT_EQ(f.viewFocused(), onWidget);
+            EXPECT_FALSE(f.deciding());
+            f.passBuilt(true, !onWidget);  // Decided once: later passes change nothing.
+            EXPECT_EQ(f.viewFocused(), onWidget);
+        }
+    }
+}
+
+// Whatever the order of presses and passes, the view has the keys exactly
+// when the last decided press was in the view or on a widget (none: at
+// start).
+TEST(KeyFocus, TheLastDecidedPressDecides) {
+    std::mt19937 random(37);
+    for (int run = 0; run < 200; ++run) {
+        KeyFocus f;
+        bool expected = true;
+        bool waiting = false;
+        for (int event = 0; event < 30; ++event) {
+            const unsigned r = random() % 4;
+            if (r == 0) {
+                f.press(false);
+                expected = true;
+                waiting = false;
+            } else if (r == 1) {
+                f.press(true);
+                waiting = true;
+            } else {
+                const bool saw = random() % 2 == 0, widget = random() % 2 == 0;
+                f.passBuilt(saw, widget);
+                if (waiting && saw) {
+                    expected = widget;
+                    waiting = false;
+                }
+            }
+            ASSERT_EQ(f.viewFocused(), expected) << run << " " << event;
+            ASSERT_EQ(f.deciding(), waiting);
+        }
     }
 }
