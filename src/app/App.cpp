@@ -77,6 +77,8 @@ bool App::beginFrame(double now) {
     adoptOpenModel();
     m_versionAtPass = m_session.version();
     m_loadsAtPass = m_session.loads();
+    m_askedAtPass = m_ask.asked();
+    m_askingAtPass = m_ask.pending();
     return true;
 }
 
@@ -84,14 +86,16 @@ void App::buildUi() {
     PanelActions actions;
     if (m_options.panel) {
         const std::string waiting = m_prompt.active() ? m_prompt.status() : "";
-        actions = m_panel.build(m_session, m_options, m_layout.panel, waiting);
+        actions = m_panel.build(m_session, m_options, m_layout.panel, waiting, m_ask);
     }
     adoptOpenModel();  // The panel may have opened another model.
     const bool busy = m_input.gesture() != Gesture::kNone;
-    const PanelActions overlay =
-        m_panel.drawOverlay(m_session, pickInput(), m_layout.view, m_framebufferScale,
-                            busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options,
-                            m_input.askingToQuit(), m_ik.chain);
+    m_panel.drawOverlay(m_session, pickInput(), m_layout.view, m_framebufferScale,
+                        busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options, m_ik.chain);
+    m_panel.question(m_ask, m_session, m_layout.view);
+    adoptOpenModel();  // Its answer may have opened another model.
+    // What a press over the panel landed on, now that a pass has seen it.
+    m_keyFocus.passBuilt(ImGui::IsMouseClicked(ImGuiMouseButton_Left), ImGui::IsAnyItemActive());
     if (actions.refit) {
         reframe(FitTo::kOnLoad);
     }
@@ -102,11 +106,12 @@ void App::buildUi() {
     if (actions.frame) {
         frameFigure();
     }
-    m_quit = m_quit || overlay.quit;
     updateRecording(actions.record);
-    // A button's effect shows in the widgets above it only in the next pass.
+    // A button's effect shows in the widgets above it only in the next pass
+    // (a question asked or answered in it too).
     m_frames.passBuilt(m_session.version() != m_versionAtPass ||
-                       m_session.loads() != m_loadsAtPass || actions.refit || actions.frame);
+                       m_session.loads() != m_loadsAtPass || actions.refit || actions.frame ||
+                       m_ask.asked() != m_askedAtPass || m_ask.pending() != m_askingAtPass);
 }
 
 bool App::render() {
@@ -168,8 +173,14 @@ std::optional<std::string> App::takeNewTitle() {
     return title;
 }
 
-// What the panel says is said on the terminal too.
+// What the panel says is said on the terminal too, and so is each question.
 void App::sayNewMessage() {
+    if (m_ask.asked() != m_askedSaid) {
+        m_askedSaid = m_ask.asked();
+        if (m_ask.pending()) {
+            say(m_ask.terminalLine() + "\n");
+        }
+    }
     if (m_session.message() != m_toldMessage) {
         m_toldMessage = m_session.message();
         std::ostream& out = m_session.messageIsError() ? std::cerr : std::cout;

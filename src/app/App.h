@@ -25,9 +25,11 @@
 #include <string>
 #include <vector>
 
+#include "app/Ask.h"
 #include "app/FrameSchedule.h"
 #include "app/Framing.h"
 #include "app/Input.h"
+#include "app/KeyFocus.h"
 #include "app/Layout.h"
 #include "app/Panel.h"
 #include "app/Picking.h"
@@ -149,6 +151,7 @@ class App {
     bool performClip(const Command& c);
     bool performView(const Command& c);
     void performWindow(const Command& c);
+    void askToQuit();
     void startPrompt();
     void selectAtCursor();
     IkDrag ikDragAt(glm::vec2 cursor) const;
@@ -185,8 +188,10 @@ class App {
     };
     std::optional<HeldFit> m_heldFit;
     bool holdsFit() const;
-    bool m_viewFocused = true;  // Keys act on the view (KeyContext::viewFocused).
-    IkDragStart m_lastIk;       // The last IK drag's start, which the next may continue.
+    KeyFocus m_keyFocus;            // Whether keys act on the view (KeyContext::viewFocused).
+    Ask m_ask;                      // What waits for an answer before changes are lost.
+    std::uint64_t m_askedSaid = 0;  // The questions said on the terminal.
+    IkDragStart m_lastIk;           // The last IK drag's start, which the next may continue.
     int m_hovered = -1;
     // How the open model is framed, made when it is opened (or 'f' is
     // pressed), so that posing it never moves the view.
@@ -209,6 +214,8 @@ class App {
     FrameSchedule m_frames;
     std::uint64_t m_versionAtPass = 0;
     std::uint64_t m_loadsAtPass = 0;
+    std::uint64_t m_askedAtPass = 0;
+    bool m_askingAtPass = false;
     double m_now = 0.0;
     double m_lastTick = 0.0;
     bool m_wasPlaying = false;

@@ -15,12 +15,20 @@
 
 namespace skel::app {
 
+namespace {
+
+// The quit question's action (Ask.h).
+const char* const kQuitAction = "Quit";
+
+}  // namespace
+
 void App::key(Key key, KeyEvent event, Mods mods) {
     m_frames.touch();  // Dear ImGui sees keys only in a frame built after them.
     KeyContext context;
     context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
-    context.viewFocused = m_viewFocused;
+    context.viewFocused = m_keyFocus.viewFocused();
     context.unsaved = m_session.unsaved();
+    context.asking = m_ask.pending();
     context.helpShown = m_options.help;
     context.hasClip = m_session.player().hasClip();
     context.promptWaiting = m_prompt.active();
@@ -29,7 +37,8 @@ void App::key(Key key, KeyEvent event, Mods mods) {
 }
 
 void App::closeRequested() {
-    perform(m_input.closeRequested(m_session.unsaved()));
+    const bool askingToQuit = m_ask.pending() && m_ask.question().action == kQuitAction;
+    perform(m_input.closeRequested(m_session.unsaved(), askingToQuit));
 }
 
 void App::leftButton(bool pressed, Mods mods) {
@@ -42,8 +51,9 @@ void App::leftButton(bool pressed, Mods mods) {
     // that asks the server, where the pointer may already have moved on.
     const glm::vec2 cursor = m_input.cursor();
     // The view keeps the keys for a press in it or on a panel widget; a press
-    // that misses every widget (beside a text box, say) takes them away.
-    m_viewFocused = !overUi(cursor) || ImGui::IsAnyItemHovered();
+    // that misses every widget takes them away (KeyFocus.h: decided by the
+    // next pass, which sees what is under the press).
+    m_keyFocus.press(overUi(cursor));
     updateControlsWindow();
     IkDrag ik = ikDragAt(cursor);
     PressContext context;
@@ -51,6 +61,7 @@ void App::leftButton(bool pressed, Mods mods) {
     context.ikDragOption = m_options.ikDrag;
     context.ikJointUnder = ik.chain.size() >= 2;
     context.hasSelection = m_session.selected() >= 0;
+    context.asking = m_ask.pending();
     const Command c = m_input.press(mods, context);
     if (c.action == Action::kStartIk) {
         ik.start = beginIkDrag(m_session.model(), ik.chain, &m_lastIk);
@@ -73,10 +84,9 @@ void App::scrolled(double steps, Mods mods) {
 }
 
 void App::openFiles(const std::vector<std::string>& paths) {
-    // Each file's outcome is shown in the panel and said on the terminal.
-    for (const std::string& path : paths) {
-        m_session.openFile(path);
-    }
+    // Each file's outcome is shown in the panel and said on the terminal; a
+    // file that would replace an edited model asks first.
+    openAsking(m_ask, m_session, paths);
     m_frames.touch();
 }
 
@@ -213,11 +223,14 @@ void App::performWindow(const Command& c) {
             m_quit = true;
             break;
         case Action::kAskQuit:
-            say("Unsaved changes: press Enter in the window to quit without saving, Esc to "
-                "stay.\n");
+            askToQuit();
             break;
-        case Action::kStay:
-            say("Not quitting.\n");
+        case Action::kDiscard:
+            m_ask.discard();
+            break;
+        case Action::kCancel:
+            m_ask.cancel();
+            m_session.note("Cancelled: nothing changed.");
             break;
         case Action::kToggleHelp:
             m_options.help = !m_options.help;
@@ -274,6 +287,11 @@ void App::performWindow(const Command& c) {
         default:
             break;
     }
+}
+
+// Esc or the close button with unsaved changes: asks in the window.
+void App::askToQuit() {
+    m_ask.request(true, Question{unsavedName(m_session), kQuitAction}, [this] { m_quit = true; });
 }
 
 // 'c': the prompt asks its question (or, while it waits, reminds once).

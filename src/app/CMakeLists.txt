@@ -18,7 +18,7 @@ skeleton_warnings(skeleton_app_logic)
 # with its GLFW and OpenGL3 backends).
 add_executable(skeleton main.cpp App.cpp AppView.cpp AppInput.cpp GlfwWindow.cpp Startup.cpp
                         Terminal.cpp Screenshot.cpp Panel.cpp MotionPanel.cpp AppRecord.cpp
-                        Recorder.cpp RecordPanel.cpp AppPictures.cpp PicturesPanel.cpp)
+                        Recorder.cpp RecordPanel.cpp AppPictures.cpp PicturesPanel.cpp AskPanel.cpp)
 target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image
                                        skeleton_video glfw
                                        PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})

@@ -33,6 +33,7 @@ inline constexpr const char* kControlsHelp =
     "  Ctrl+Z undo a pose change; Ctrl+Shift+Z or Ctrl+Y redo\n"
     "  Shift+H hide or show the panel\n"
     "  h      show or hide this help\n"
-    "  Esc    quit (asks first when there are unsaved changes)\n";
+    "  Esc    quit (asks first when there are unsaved changes; so does opening a file)\n"
+    "  Enter  while it asks: discard the changes and go on (Esc: cancel, nothing changes)\n";
 
 }  // namespace skel::app

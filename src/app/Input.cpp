@@ -64,15 +64,11 @@ bool isNewAction(Action action) {
 }
 
 Command Input::quit(bool unsaved) {
-    if (!unsaved || m_askingToQuit) {
-        return act(Action::kQuit);
-    }
-    m_askingToQuit = true;
-    return act(Action::kAskQuit);
+    return act(unsaved ? Action::kAskQuit : Action::kQuit);
 }
 
-Command Input::closeRequested(bool unsaved) {
-    return quit(unsaved);
+Command Input::closeRequested(bool unsaved, bool askingToQuit) {
+    return quit(unsaved && !askingToQuit);
 }
 
 Command Input::commonKey(Key key, Mods mods, const KeyContext& context) {
@@ -119,15 +115,10 @@ Command Input::key(Key key, KeyEvent event, Mods mods, const KeyContext& context
     if ((event != KeyEvent::kPress && !held) || context.uiWantsKeyboard || !context.viewFocused) {
         return act(Action::kNone);
     }
-    if (m_askingToQuit) {
-        if (key == Key::kEnter) {
-            return act(Action::kQuit);
-        }
-        if (key == Key::kEscape) {
-            m_askingToQuit = false;
-            return act(Action::kStay);
-        }
-        return act(Action::kNone);
+    if (context.asking) {
+        return act(key == Key::kEnter    ? Action::kDiscard
+                   : key == Key::kEscape ? Action::kCancel
+                                         : Action::kNone);
     }
     if (mods.ctrl) {
         return ctrlKey(key, mods);
@@ -141,7 +132,7 @@ Command Input::key(Key key, KeyEvent event, Mods mods, const KeyContext& context
 }
 
 Command Input::press(Mods mods, const PressContext& context) {
-    if (context.overUi || m_askingToQuit) {
+    if (context.overUi || context.asking) {
         return act(Action::kNone);
     }
     m_pressedAt = m_cursor;

@@ -2,15 +2,16 @@
 // machine with no window, GL or Dear ImGui in it. The GLFW callbacks
 // translate their codes into these enums, say what the window knows at that
 // moment (a Context), and carry out the Command that comes back; the machine
-// keeps what lasts between events: the cursor, which drag is on, whether a
-// press may still become a click, and whether the window asks before
-// quitting.
+// keeps what lasts between events: the cursor, which drag is on, and whether
+// a press may still become a click. Whether a question waits in the window
+// (Ask.h: unsaved changes would be lost) the window says in the Context.
 //
 // Keys, in the order they are decided:
 //   - only presses count, and repeats of Left / Right (held: keep stepping);
 //     none while Dear ImGui wants the keyboard (a text field is focused),
 //     nor while the view has no focus (KeyContext::viewFocused);
-//   - while the quit question is open: Enter quits, Esc stays, nothing else;
+//   - while a question waits (Ask.h): Enter discards the changes and does
+//     what was asked for, Esc cancels it, nothing else;
 //   - with Ctrl: Z undo, Shift+Z or Y redo, M swap sides, nothing else;
 //   - with a clip: Space play / pause, Left / Right one frame (Shift: ten),
 //     Home / End the first / last frame;
@@ -21,7 +22,7 @@
 //     1, 3, 7 the front, side and top views, 5 the orthographic lens.
 //   A key does the same whether or not a drag is on.
 // The left button (other buttons do nothing):
-//   - a press over the panel, or while the quit question is open, is ignored;
+//   - a press over the panel, or while a question waits, is ignored;
 //   - Alt, or the panel's IK drag without Ctrl or Shift, on a joint that has
 //     a chain above it: an IK drag; Alt anywhere else: nothing;
 //   - Ctrl with a joint selected: a twist of that joint;
@@ -78,8 +79,9 @@ enum class Action {
     kNone,
     // The window.
     kQuit,     // Close it now.
-    kAskQuit,  // Unsaved changes: ask in the window first (the machine now waits).
-    kStay,     // The question was answered with Esc.
+    kAskQuit,  // Unsaved changes: ask in the window first (Ask.h).
+    kDiscard,  // The question was answered with Enter: do what it asked about.
+    kCancel,   // ... or with Esc: change nothing.
     kToggleHelp,
     kCloseHelp,
     kTogglePanel,
@@ -149,6 +151,7 @@ struct KeyContext {
     // panel widget; not after a press on the panel's background.
     bool viewFocused = true;
     bool unsaved = false;
+    bool asking = false;  // A question waits in the window (Ask.h).
     bool helpShown = false;
     bool hasClip = false;
     bool promptWaiting = false;
@@ -161,6 +164,7 @@ struct PressContext {
     bool ikDragOption = false;  // The panel's IK drag is on.
     bool ikJointUnder = false;  // A joint with a chain above it is under the cursor.
     bool hasSelection = false;
+    bool asking = false;  // A question waits in the window (Ask.h).
 };
 
 class Input {
@@ -169,8 +173,9 @@ class Input {
     static constexpr float kClickSlop = 4.0f;
 
     Command key(Key key, KeyEvent event, Mods mods, const KeyContext& context);
-    // The window's close button.
-    Command closeRequested(bool unsaved);
+    // The window's close button: quit, or ask first when `unsaved`; pressed
+    // again while the window asks to quit (`askingToQuit`), quit.
+    Command closeRequested(bool unsaved, bool askingToQuit);
 
     Command press(Mods mods, const PressContext& context);
     Command release();
@@ -181,13 +186,12 @@ class Input {
     void setCursor(glm::vec2 position) { m_cursor = m_previous = position; }
 
     Gesture gesture() const { return m_gesture; }
-    bool askingToQuit() const { return m_askingToQuit; }
     // From motion events, in event order (window pixels); the one before it.
     glm::vec2 cursor() const { return m_cursor; }
     glm::vec2 previousCursor() const { return m_previous; }
 
   private:
-    Command quit(bool unsaved);
+    static Command quit(bool unsaved);
     Command commonKey(Key key, Mods mods, const KeyContext& context);
 
     Gesture m_gesture = Gesture::kNone;
@@ -195,7 +199,6 @@ class Input {
     glm::vec2 m_previous{0.0f};
     glm::vec2 m_pressedAt{0.0f};
     bool m_clickCandidate = false;  // Pressed and not yet moved more than kClickSlop.
-    bool m_askingToQuit = false;
 };
 
 }  // namespace skel::app

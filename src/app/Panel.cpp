@@ -68,14 +68,14 @@ void Panel::trace(const char* name) {
     }
 }
 
-void Panel::fileSection(Session& session) {
+void Panel::fileSection(Session& session, Ask& ask) {
     ImGui::SetNextItemWidth(-60.0f);
     const bool enter = ImGui::InputTextWithHint("##open-path", ".skel, .bvh or .gltf/.glb file",
                                                 &m_openPath, ImGuiInputTextFlags_EnterReturnsTrue);
     trace("open-path");
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) {
-        session.openFile(m_openPath);
+        openAsking(ask, session, {m_openPath});
     }
     trace("open");
     ImGui::BeginDisabled(session.recentFiles().empty());
@@ -84,7 +84,7 @@ void Panel::fileSection(Session& session) {
         for (const std::string& path : session.recentFiles()) {
             if (ImGui::Selectable(path.c_str())) {
                 m_openPath = path;
-                session.openSkeleton(path);
+                openSkeletonAsking(ask, session, path);
             }
         }
         ImGui::EndCombo();
@@ -484,7 +484,7 @@ void Panel::treeSection(Session& session) {
 }
 
 PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& area,
-                          const std::string& waiting) {
+                          const std::string& waiting, Ask& ask) {
     PanelActions actions;
     follow(session);
     ImGui::SetNextWindowPos(ImVec2(area.origin.x, area.origin.y), ImGuiCond_Always);
@@ -503,7 +503,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
         poseSection(session, options);
     }
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
-        fileSection(session);
+        fileSection(session, ask);
     }
     const bool editMotion = ImGui::CollapsingHeader("Edit motion");
     trace("edit-motion");
@@ -546,10 +546,9 @@ void Panel::drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput
     }
 }
 
-PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
-                                float scale, int hovered, ViewOptions& options, bool askQuit,
-                                const std::vector<int>& ikChain) {
-    PanelActions actions;
+void Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
+                        float scale, int hovered, ViewOptions& options,
+                        const std::vector<int>& ikChain) {
     // Behind the panel's windows and clipped to the view: never over the panel.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const ImVec2 lo(area.origin.x, area.origin.y);
@@ -592,19 +591,6 @@ PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, c
         trace("help");
         ImGui::End();
     }
-    if (askQuit) {
-        ImGui::SetNextWindowPos(middle, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-        ImGui::Begin("Quit?", nullptr,
-                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove);
-        ImGui::TextUnformatted("The pose or motion has unsaved changes.");
-        actions.quit = ImGui::Button("Quit without saving (Enter)");
-        trace("quit");
-        ImGui::SameLine();
-        ImGui::TextDisabled("Esc: stay");
-        ImGui::End();
-    }
-    return actions;
 }
 
 }  // namespace skel::app

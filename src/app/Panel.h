@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/Ask.h"
 #include "app/Layout.h"
 #include "app/MotionPanel.h"
 #include "app/MotionPictures.h"
@@ -42,7 +43,6 @@ struct ViewOptions {
 struct PanelActions {
     bool frame = false;    // Frame the figure, as 'f' does.
     bool refit = false;    // The up axis changed: frame anew.
-    bool quit = false;     // Confirmed in the quit dialog.
     RecordRequest record;  // The Record control (RecordPanel.h).
     int preset = -1;       // A View button: render::ViewPreset's value.
 };
@@ -62,18 +62,24 @@ class Panel {
     void setRecording(const RecordProgress& progress) { m_record = progress; }
 
     // Builds the panel in `area` inside the current ImGui frame. `waiting`
-    // is what the terminal prompt waits for ("" when it does not).
+    // is what the terminal prompt waits for ("" when it does not). Opening
+    // another file asks through `ask` first when that would lose changes.
     PanelActions build(Session& session, ViewOptions& options, const Rect& area,
-                       const std::string& waiting);
+                       const std::string& waiting, Ask& ask);
 
     // In the view's rectangle: joint labels, a tooltip for the joint under
-    // the cursor (`hovered`, -1 for none), the help and the quit question.
+    // the cursor (`hovered`, -1 for none) and the help.
     // `scale` is framebuffer pixels per window pixel.
     // `ikChain` is the chain an IK drag moves (empty when none), drawn
     // highlighted.
-    PanelActions drawOverlay(const Session& session, const PickInput& view, const Rect& area,
-                             float scale, int hovered, ViewOptions& options, bool askQuit,
-                             const std::vector<int>& ikChain);
+    void drawOverlay(const Session& session, const PickInput& view, const Rect& area, float scale,
+                     int hovered, ViewOptions& options, const std::vector<int>& ikChain);
+    // In the middle of the view's rectangle, the question `ask` waits with
+    // (AskPanel.cpp; nothing when none): its buttons discard (Enter), cancel
+    // (Esc; the status line says nothing changed) or save the motion to the
+    // File section's path first and then go on (a failed save says why and
+    // still asks).
+    void question(Ask& ask, Session& session, const Rect& area);
 
   private:
     void drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
@@ -82,7 +88,7 @@ class Panel {
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);
     void treeSection(Session& session);
-    void fileSection(Session& session);
+    void fileSection(Session& session, Ask& ask);
     void motionSection(Session& session, ViewOptions& options);
     void jointEditor(Session& session);
     void viewSection(ViewOptions& options, PanelActions& actions, bool hasClip);

@@ -152,32 +152,44 @@ TEST(InputKeys, EscClosesTheHelpFirst) {
     c.helpShown = true;
     Input in;
     EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, c), Action::kCloseHelp);
-    EXPECT_FALSE(in.askingToQuit());
 }
 
+KeyContext asking() {
+    KeyContext c = unsaved();
+    c.asking = true;
+    return c;
+}
+
+// While a question waits (Ask.h) Enter and Esc answer it, whatever it asks
+// about, and no other key does anything, with or without a clip or modifier.
 TEST(InputKeys, UnsavedChangesAskBeforeQuitting) {
     Input in;
     EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
-    EXPECT_TRUE(in.askingToQuit());
-    for (const Key k : kEveryKey) {
-        if (k != Key::kEnter && k != Key::kEscape) {
-            EXPECT_EQ(pressKey(in, k, kNoMods, unsaved()), Action::kNone) << static_cast<int>(k);
-            EXPECT_EQ(pressKey(in, k, kCtrl, unsaved()), Action::kNone) << static_cast<int>(k);
+    for (const bool clip : {false, true}) {
+        KeyContext c = asking();
+        c.hasClip = clip;
+        for (const Key k : kEveryKey) {
+            if (k != Key::kEnter && k != Key::kEscape) {
+                EXPECT_EQ(pressKey(in, k, kNoMods, c), Action::kNone) << static_cast<int>(k);
+                EXPECT_EQ(pressKey(in, k, kCtrl, c), Action::kNone) << static_cast<int>(k);
+                EXPECT_EQ(pressKey(in, k, kShift, c), Action::kNone) << static_cast<int>(k);
+            }
         }
+        EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, c), Action::kCancel);
+        EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, c), Action::kDiscard);
     }
-    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kStay);
-    EXPECT_FALSE(in.askingToQuit());
-    EXPECT_EQ(pressKey(in, Key::kZ, kCtrl, unsaved()), Action::kUndo) << "keys work again";
-    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
-    EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, unsaved()), Action::kQuit);
+    EXPECT_EQ(pressKey(in, Key::kZ, kCtrl, unsaved()), Action::kUndo) << "answered: keys work";
+    EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, unsaved()), Action::kNone);
+    KeyContext help = asking();
+    help.helpShown = true;
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, help), Action::kCancel) << "the question first";
 }
 
 TEST(InputKeys, TheCloseButtonAsksOnceThenQuits) {
-    Input saved;
-    EXPECT_EQ(saved.closeRequested(false).action, Action::kQuit);
     Input in;
-    EXPECT_EQ(in.closeRequested(true).action, Action::kAskQuit);
-    EXPECT_EQ(in.closeRequested(true).action, Action::kQuit);
+    EXPECT_EQ(in.closeRequested(false, false).action, Action::kQuit);
+    EXPECT_EQ(in.closeRequested(true, false).action, Action::kAskQuit);
+    EXPECT_EQ(in.closeRequested(true, true).action, Action::kQuit) << "pressed while it asks";
 }
 
 // --- The mouse ---------------------------------------------------------------
@@ -223,7 +235,7 @@ TEST(InputMouse, APressThatStaysWithinTheSlopIsAClick) {
     }
 }
 
-TEST(InputMouse, PressesOverThePanelOrWhileAskingToQuitAreIgnored) {
+TEST(InputMouse, PressesOverThePanelOrWhileAQuestionWaitsAreIgnored) {
     PressContext over = onJoint(true, true);
     over.overUi = true;
     for (const Mods m : {kNoMods, kShift, kCtrl, kAlt}) {
@@ -232,10 +244,13 @@ TEST(InputMouse, PressesOverThePanelOrWhileAskingToQuitAreIgnored) {
         EXPECT_EQ(in.gesture(), Gesture::kNone);
         EXPECT_EQ(in.release().action, Action::kNone) << "no click either";
     }
-    Input in;
-    in.key(Key::kEscape, KeyEvent::kPress, kNoMods, unsaved());
-    EXPECT_EQ(in.press(kNoMods, plain()).action, Action::kNone);
-    EXPECT_EQ(in.release().action, Action::kNone);
+    PressContext asked = onJoint(true, true);
+    asked.asking = true;
+    for (const Mods m : {kNoMods, kShift, kCtrl, kAlt}) {
+        Input in;
+        EXPECT_EQ(in.press(m, asked).action, Action::kNone);
+        EXPECT_EQ(in.release().action, Action::kNone);
+    }
 }
 
 TEST(InputMouse, CtrlTwistsTheSelectedJointOnly) {

@@ -662,10 +662,9 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     click(widget("footprints"));
     click(widget("trail-end-sites"));
     viewer->drain(200);
-    // A click lands before the panel has seen the pointer over the widget, so
-    // the view may have lost the keys: a click in its empty corner gives them
-    // back ('s' is the view's).
-    click(inWindow({700, 80}));
+    // The clicks come while the window samples the clip (seconds under ASan),
+    // before a pass has seen the pointer over the widgets: they still leave
+    // the keys with the view ('s' is the view's; KeyFocus.h).
     expectDiffers(onion, screenshot(), "trails and footprints drawn");
 }
 
@@ -736,11 +735,11 @@ TEST_F(ViewerE2E, EscAsksBeforeUnsavedChangesAreLost) {
     std::size_t mark = viewer->output().size();
     key("Escape");
     ASSERT_NE(viewer->waitFor("Unsaved changes", mark), std::string::npos);
-    EXPECT_NE(viewer->waitFor("ui: quit ", mark), std::string::npos) << "asked in the window";
+    EXPECT_NE(viewer->waitFor("ui: discard ", mark), std::string::npos) << "asked in the window";
     EXPECT_EQ(viewer->waitForExit(1s), -1) << "still open";
     mark = viewer->output().size();
     key("Escape");
-    ASSERT_NE(viewer->waitFor("Not quitting.", mark), std::string::npos);
+    ASSERT_NE(viewer->waitFor("Cancelled: nothing changed.", mark), std::string::npos);
     EXPECT_EQ(viewer->waitForExit(1s), -1);
     // Saved, it quits at once.
     const std::string saved = skeltest::tmpPath("esc-saved.pose");
@@ -752,6 +751,49 @@ TEST_F(ViewerE2E, EscAsksBeforeUnsavedChangesAreLost) {
     ASSERT_NE(viewer->waitFor("Saved the pose to " + saved), std::string::npos);
     key("Escape");
     EXPECT_EQ(viewer->waitForExit(10s), 0);
+}
+
+// File > Open over an edit asks in the window the same way: Cancel keeps the
+// model, its pose and its undo; Enter opens the file.
+TEST_F(ViewerE2E, OpeningAnotherFileAsksBeforeUnsavedChangesAreLost) {
+    start({kHuman, "--screenshot-dir", skeltest::tmpDir()});
+    key("c");
+    answer("Enter a joint index", "3 0 0 45");
+    ASSERT_NE(viewer->waitFor("Joint 3 set to 0 0 45."), std::string::npos);
+    viewer->drain(300);  // The panel loses the prompt's line: its widgets move up.
+    const std::string snake = skeltest::dataPath("snake.skel");
+    std::size_t mark = viewer->output().size();
+    click(widget("open-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + snake + "'");
+    hold("Return");
+    ASSERT_NE(viewer->waitFor("Unsaved changes in human: press Enter in the window to open "
+                              "snake.skel without saving, Esc to cancel.",
+                              mark),
+              std::string::npos)
+        << viewer->output().substr(mark);
+    ASSERT_NE(viewer->waitFor("ui: cancel ", mark), std::string::npos) << "asked in the window";
+    viewer->drain(300);  // The window is measured before it is shown.
+    mark = viewer->output().size();
+    click(widget("cancel"));
+    ASSERT_NE(viewer->waitFor("Cancelled: nothing changed.", mark), std::string::npos);
+    EXPECT_EQ(printedPose().angles[3], glm::vec3(0, 0, 45)) << "the human, as it was";
+    key("ctrl+z");
+    EXPECT_EQ(printedPose().angles[3], glm::vec3(0)) << "its edit still undoes";
+    key("ctrl+shift+z");
+    // From the view, a click on Open at once, before a pass has seen the
+    // pointer over it: the keys stay with the view all the same (KeyFocus.h).
+    xdo("mousemove --window " + window + " " + std::to_string(kPanel + 700) + " 80");
+    viewer->drain(300);
+    const glm::ivec2 open = widget("open");
+    mark = viewer->output().size();
+    xdo("mousemove --window " + window + " " + std::to_string(open.x) + " " +
+        std::to_string(open.y) + " mousedown 1 sleep 0.1 mouseup 1");
+    ASSERT_NE(viewer->waitFor("Unsaved changes in human", mark), std::string::npos);
+    mark = viewer->output().size();
+    key("Return");
+    EXPECT_NE(viewer->waitFor("Loaded " + snake + " (", mark), std::string::npos)
+        << viewer->output().substr(mark);
 }
 
 // --- Posing by hand ----------------------------------------------------------
