@@ -1,6 +1,7 @@
 #include "app/Ask.h"
 
 #include <cctype>
+#include <filesystem>
 #include <utility>
 
 #include "app/Session.h"
@@ -12,8 +13,7 @@ namespace {
 
 // "Open run.bvh" for "clips/run.bvh": the button says the file's name.
 std::string openAction(const std::string& path) {
-    const std::size_t slash = path.find_last_of('/');
-    return "Open " + (slash == std::string::npos ? path : path.substr(slash + 1));
+    return "Open " + std::filesystem::path(path).filename().string();
 }
 
 std::string lowered(std::string s) {

@@ -1,6 +1,8 @@
 // Panel: the question Ask.h holds, asked in a window in the middle of the view.
 #include <imgui.h>
 
+#include <filesystem>
+
 #include "app/Ask.h"
 #include "app/Panel.h"
 
@@ -10,17 +12,13 @@ namespace {
 
 const ImVec4 kErrorColor(0.85f, 0.15f, 0.1f, 1.0f);
 
-std::string fileName(const std::string& path) {
-    const std::size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 }  // namespace
 
 void Panel::question(Ask& ask, Session& session, const Rect& area) {
     if (!ask.pending()) {
         return;
     }
+    follow(session);  // The motion path is the open model's, the panel hidden or not.
     const ImVec2 middle(area.origin.x + 0.5f * area.size.x, area.origin.y + 0.5f * area.size.y);
     ImGui::SetNextWindowPos(middle, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::Begin("Unsaved changes", nullptr,
@@ -41,7 +39,9 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
     // The motion path of the File section, as "Save motion as" writes it.
     bool save = false;
     if (!m_motionPath.empty()) {
-        save = ImGui::Button(("Save motion as " + fileName(m_motionPath) + " first").c_str());
+        save = ImGui::Button(
+            ("Save motion as " + std::filesystem::path(m_motionPath).filename().string() + " first")
+                .c_str());
         trace("save-first");
     }
     ImGui::End();
