@@ -45,7 +45,13 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
         trace("save-first");
     }
     ImGui::End();
-    if (discard || (save && session.saveMotion(m_motionPath))) {
+    if (save && session.saveMotion(m_motionPath)) {
+        const std::string saved = session.message();
+        ask.discard();
+        if (!session.messageIsError()) {  // Both are said: the save, then what followed.
+            session.note(saved + "\n" + session.message());
+        }
+    } else if (discard) {
         ask.discard();
     } else if (cancel) {
         ask.cancel();
