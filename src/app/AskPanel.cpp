@@ -48,7 +48,8 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
     if (save && session.saveMotion(m_motionPath)) {
         const std::string saved = session.message();
         ask.discard();
-        if (!session.messageIsError()) {  // Both are said: the save, then what followed.
+        // Both are said: the save, then what followed (if it said anything).
+        if (!session.messageIsError() && session.message() != saved) {
             session.note(saved + "\n" + session.message());
         }
     } else if (discard) {
