@@ -662,9 +662,13 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     click(widget("footprints"));
     click(widget("trail-end-sites"));
     viewer->drain(200);
-    // The clicks come while the window samples the clip (seconds under ASan),
-    // before a pass has seen the pointer over the widgets: they still leave
-    // the keys with the view ('s' is the view's; KeyFocus.h).
+    // A press on a checkbox no longer takes the keys from the view when it
+    // comes before a pass has seen the pointer there (KeyFocus.h). But while
+    // the window samples the clip (seconds under ASan) the checkbox may still
+    // be Dear ImGui's active item when 's' comes, and that keeps the keys
+    // until a pass has seen the release: a click in the view's empty corner
+    // first ('s' is the view's).
+    click(inWindow({700, 80}));
     expectDiffers(onion, screenshot(), "trails and footprints drawn");
 }
 
