@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "app/KeyFocus.h"
+
 #include <vector>
 
 namespace {
@@ -148,32 +152,44 @@ TEST(InputKeys, EscClosesTheHelpFirst) {
     c.helpShown = true;
     Input in;
     EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, c), Action::kCloseHelp);
-    EXPECT_FALSE(in.askingToQuit());
 }
 
+KeyContext asking() {
+    KeyContext c = unsaved();
+    c.asking = true;
+    return c;
+}
+
+// While a question waits (Ask.h) Enter and Esc answer it, whatever it asks
+// about, and no other key does anything, with or without a clip or modifier.
 TEST(InputKeys, UnsavedChangesAskBeforeQuitting) {
     Input in;
     EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
-    EXPECT_TRUE(in.askingToQuit());
-    for (const Key k : kEveryKey) {
-        if (k != Key::kEnter && k != Key::kEscape) {
-            EXPECT_EQ(pressKey(in, k, kNoMods, unsaved()), Action::kNone) << static_cast<int>(k);
-            EXPECT_EQ(pressKey(in, k, kCtrl, unsaved()), Action::kNone) << static_cast<int>(k);
+    for (const bool clip : {false, true}) {
+        KeyContext c = asking();
+        c.hasClip = clip;
+        for (const Key k : kEveryKey) {
+            if (k != Key::kEnter && k != Key::kEscape) {
+                EXPECT_EQ(pressKey(in, k, kNoMods, c), Action::kNone) << static_cast<int>(k);
+                EXPECT_EQ(pressKey(in, k, kCtrl, c), Action::kNone) << static_cast<int>(k);
+                EXPECT_EQ(pressKey(in, k, kShift, c), Action::kNone) << static_cast<int>(k);
+            }
         }
+        EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, c), Action::kCancel);
+        EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, c), Action::kDiscard);
     }
-    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kStay);
-    EXPECT_FALSE(in.askingToQuit());
-    EXPECT_EQ(pressKey(in, Key::kZ, kCtrl, unsaved()), Action::kUndo) << "keys work again";
-    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, unsaved()), Action::kAskQuit);
-    EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, unsaved()), Action::kQuit);
+    EXPECT_EQ(pressKey(in, Key::kZ, kCtrl, unsaved()), Action::kUndo) << "answered: keys work";
+    EXPECT_EQ(pressKey(in, Key::kEnter, kNoMods, unsaved()), Action::kNone);
+    KeyContext help = asking();
+    help.helpShown = true;
+    EXPECT_EQ(pressKey(in, Key::kEscape, kNoMods, help), Action::kCancel) << "the question first";
 }
 
 TEST(InputKeys, TheCloseButtonAsksOnceThenQuits) {
-    Input saved;
-    EXPECT_EQ(saved.closeRequested(false).action, Action::kQuit);
     Input in;
-    EXPECT_EQ(in.closeRequested(true).action, Action::kAskQuit);
-    EXPECT_EQ(in.closeRequested(true).action, Action::kQuit);
+    EXPECT_EQ(in.closeRequested(false, false).action, Action::kQuit);
+    EXPECT_EQ(in.closeRequested(true, false).action, Action::kAskQuit);
+    EXPECT_EQ(in.closeRequested(true, true).action, Action::kQuit) << "pressed while it asks";
 }
 
 // --- The mouse ---------------------------------------------------------------
@@ -219,7 +235,7 @@ TEST(InputMouse, APressThatStaysWithinTheSlopIsAClick) {
     }
 }
 
-TEST(InputMouse, PressesOverThePanelOrWhileAskingToQuitAreIgnored) {
+TEST(InputMouse, PressesOverThePanelOrWhileAQuestionWaitsAreIgnored) {
     PressContext over = onJoint(true, true);
     over.overUi = true;
     for (const Mods m : {kNoMods, kShift, kCtrl, kAlt}) {
@@ -228,10 +244,13 @@ TEST(InputMouse, PressesOverThePanelOrWhileAskingToQuitAreIgnored) {
         EXPECT_EQ(in.gesture(), Gesture::kNone);
         EXPECT_EQ(in.release().action, Action::kNone) << "no click either";
     }
-    Input in;
-    in.key(Key::kEscape, KeyEvent::kPress, kNoMods, unsaved());
-    EXPECT_EQ(in.press(kNoMods, plain()).action, Action::kNone);
-    EXPECT_EQ(in.release().action, Action::kNone);
+    PressContext asked = onJoint(true, true);
+    asked.asking = true;
+    for (const Mods m : {kNoMods, kShift, kCtrl, kAlt}) {
+        Input in;
+        EXPECT_EQ(in.press(m, asked).action, Action::kNone);
+        EXPECT_EQ(in.release().action, Action::kNone);
+    }
 }
 
 TEST(InputMouse, CtrlTwistsTheSelectedJointOnly) {
@@ -316,5 +335,81 @@ TEST(InputActions, NewActionsAreWhatTheUserDoes) {
           Action::kLeaveView, Action::kMoveView, Action::kToggleGround, Action::kViewSide,
           Action::kZoom, Action::kScreenshot}) {
         EXPECT_FALSE(skel::app::isNewAction(a)) << static_cast<int>(a);
+    }
+}
+
+// --- Key focus -----------------------------------------------------------------
+
+using skel::app::KeyFocus;
+
+TEST(KeyFocus, APressInTheViewGivesItTheKeysAtOnce) {
+    KeyFocus f;
+    EXPECT_TRUE(f.viewFocused()) << "at start";
+    f.press(true);
+    f.passBuilt(true, false);  // On the panel's background.
+    EXPECT_FALSE(f.viewFocused());
+    f.press(false);
+    EXPECT_TRUE(f.viewFocused());
+    EXPECT_FALSE(f.deciding());
+    f.passBuilt(true, false);  // A pass's stale state cannot take them back.
+    EXPECT_TRUE(f.viewFocused());
+}
+
+// The flake of the window tests: the pointer moved onto a checkbox and
+// clicked before any pass saw it there. What the last pass hovered plays no
+// part; the pass that sees the press decides, and keys in between still go
+// where they went.
+TEST(KeyFocus, APressOverThePanelIsDecidedByThePassThatSawIt) {
+    for (const bool onWidget : {false, true}) {
+        for (const bool focusedBefore : {false, true}) {
+            KeyFocus f;
+            if (!focusedBefore) {
+                f.press(true);
+                f.passBuilt(true, false);
+            }
+            ASSERT_EQ(f.viewFocused(), focusedBefore);
+            f.press(true);
+            EXPECT_TRUE(f.deciding());
+            EXPECT_EQ(f.viewFocused(), focusedBefore) << "undecided: as before";
+            f.passBuilt(false, !onWidget);  // A pass that did not see the press.
+            EXPECT_EQ(f.viewFocused(), focusedBefore);
+            f.passBuilt(true, onWidget);
+            EXPECT_EQ(f.viewFocused(), onWidget);
+            EXPECT_FALSE(f.deciding());
+            f.passBuilt(true, !onWidget);  // Decided once: later passes change nothing.
+            EXPECT_EQ(f.viewFocused(), onWidget);
+        }
+    }
+}
+
+// Whatever the order of presses and passes, the view has the keys exactly
+// when the last decided press was in the view or on a widget (none: at
+// start).
+TEST(KeyFocus, TheLastDecidedPressDecides) {
+    std::mt19937 random(37);
+    for (int run = 0; run < 200; ++run) {
+        KeyFocus f;
+        bool expected = true;
+        bool waiting = false;
+        for (int event = 0; event < 30; ++event) {
+            const unsigned r = random() % 4;
+            if (r == 0) {
+                f.press(false);
+                expected = true;
+                waiting = false;
+            } else if (r == 1) {
+                f.press(true);
+                waiting = true;
+            } else {
+                const bool saw = random() % 2 == 0, widget = random() % 2 == 0;
+                f.passBuilt(saw, widget);
+                if (waiting && saw) {
+                    expected = widget;
+                    waiting = false;
+                }
+            }
+            ASSERT_EQ(f.viewFocused(), expected) << run << " " << event;
+            ASSERT_EQ(f.deciding(), waiting);
+        }
     }
 }
