@@ -21,13 +21,14 @@ std::string windowTitle(const SkeletalModel& model) {
 }
 
 App::App(Session session, const AppSettings& settings, std::function<void()> wake)
-    : m_session(std::move(session)),
+    : m_cast(std::move(session)),
       m_panel(settings.traceUi),
       m_terminal(std::move(wake)),
       m_screenshotDir(settings.screenshotDir),
-      m_toldMessage(m_session.message()),
-      m_title(windowTitle(m_session.model())) {
+      m_toldMessage(m_cast.selectedSession().message()),
+      m_title(windowTitle(m_cast.selectedSession().model())) {
     m_options.zUp = settings.zUp;
+    m_panel.setCharactersSection([this] { castSection(); });
 }
 
 App::~App() = default;
@@ -45,20 +46,20 @@ double App::sleepSeconds(double now) const {
     if (m_recorder.progress().active) {
         return 0.0;  // A frame each pass until it ends.
     }
-    return m_frames.sleepSeconds(now, m_session.player().playing());
+    return m_frames.sleepSeconds(now, m_cast.clock().playing());
 }
 
 void App::update(double now) {
-    const bool playing = m_session.player().playing();
+    const bool playing = m_cast.clock().playing();
     // Time runs from the moment play was pressed.
-    m_session.tick(m_wasPlaying && playing ? now - m_lastTick : 0.0);
+    m_cast.tick(m_wasPlaying && playing ? now - m_lastTick : 0.0);
     m_now = m_lastTick = now;
     m_wasPlaying = playing;
     applyTerminalInput();
 }
 
 bool App::frameDue() const {
-    return m_recorder.progress().active || m_frames.due(m_session.player().playing());
+    return m_recorder.progress().active || m_frames.due(m_cast.clock().playing());
 }
 
 void App::resize(glm::vec2 window, glm::ivec2 framebuffer) {
@@ -75,8 +76,8 @@ bool App::beginFrame(double now) {
         return false;  // Minimised.
     }
     adoptOpenModel();
-    m_versionAtPass = m_session.version();
-    m_loadsAtPass = m_session.loads();
+    m_versionAtPass = session().version();
+    m_loadsAtPass = m_cast.loads();
     return true;
 }
 
@@ -84,14 +85,21 @@ void App::buildUi() {
     PanelActions actions;
     if (m_options.panel) {
         const std::string waiting = m_prompt.active() ? m_prompt.status() : "";
-        actions = m_panel.build(m_session, m_options, m_layout.panel, waiting);
+        m_panel.setClock(m_cast.several() ? &m_cast.clock() : nullptr);
+        m_panel.setCharacterName(m_cast.several() ? m_cast.character(m_cast.selected()).name : "");
+        actions = m_panel.build(session(), m_options, m_layout.panel, waiting);
+    }
+    applyCastRequest();
+    if (!actions.add.empty()) {
+        addCharacter(actions.add);
     }
     adoptOpenModel();  // The panel may have opened another model.
     const bool busy = m_input.gesture() != Gesture::kNone;
     const PanelActions overlay =
-        m_panel.drawOverlay(m_session, pickInput(), m_layout.view, m_framebufferScale,
+        m_panel.drawOverlay(session(), pickInput(), m_layout.view, m_framebufferScale,
                             busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options,
                             m_input.askingToQuit(), m_ik.chain);
+    drawCharacterNames();
     if (actions.refit) {
         reframe(FitTo::kOnLoad);
     }
@@ -105,8 +113,8 @@ void App::buildUi() {
     m_quit = m_quit || overlay.quit;
     updateRecording(actions.record);
     // A button's effect shows in the widgets above it only in the next pass.
-    m_frames.passBuilt(m_session.version() != m_versionAtPass ||
-                       m_session.loads() != m_loadsAtPass || actions.refit || actions.frame);
+    m_frames.passBuilt(session().version() != m_versionAtPass || m_cast.loads() != m_loadsAtPass ||
+                       actions.refit || actions.frame);
 }
 
 bool App::render() {
@@ -153,14 +161,14 @@ void App::frameShown(double now) {
     // Once the first picture is settled (the tests wait for this line).
     if (!m_greeted && m_frames.settled()) {
         m_greeted = true;
-        const SkeletalModel& m = m_session.model();
+        const SkeletalModel& m = session().model();
         say("skeleton: showing " + m.sourceName() + " (" + skel::counted(m.jointCount(), "joint") +
             "); press h in the window for help\n");
     }
 }
 
 std::optional<std::string> App::takeNewTitle() {
-    std::string title = windowTitle(m_session.model());
+    std::string title = windowTitle(session().model());
     if (title == m_title) {
         return std::nullopt;
     }
@@ -170,9 +178,9 @@ std::optional<std::string> App::takeNewTitle() {
 
 // What the panel says is said on the terminal too.
 void App::sayNewMessage() {
-    if (m_session.message() != m_toldMessage) {
-        m_toldMessage = m_session.message();
-        std::ostream& out = m_session.messageIsError() ? std::cerr : std::cout;
+    if (session().message() != m_toldMessage) {
+        m_toldMessage = session().message();
+        std::ostream& out = session().messageIsError() ? std::cerr : std::cout;
         out << m_toldMessage << std::endl;
     }
 }

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "app/Cast.h"
+#include "app/CharactersPanel.h"
 #include "app/FrameSchedule.h"
 #include "app/Framing.h"
 #include "app/Input.h"
@@ -101,6 +103,15 @@ class App {
     void scrolled(double steps, Mods mods = {});
     void closeRequested();
     void openFiles(const std::vector<std::string>& paths);
+    // Opens `path` as a new character beside the others (File > Add, a drop
+    // of several files, the command line's files after the first); a file
+    // that fails to load adds nothing and the panel says why.
+    bool addCharacter(const std::string& path);
+    // Adds each as a character; the selection stays where it was.
+    void addCharacters(const std::vector<std::string>& paths);
+    // Removes character i (the last one stays). Every removal goes through
+    // here.
+    void removeCharacter(std::size_t i);
     // Something the panel may show happened (a character typed, the window
     // exposed, resized or entered).
     void touched() { m_frames.touch(); }
@@ -122,6 +133,7 @@ class App {
     // The view (AppView.cpp).
     render::UpAxis up() const;
     render::Fit fit() const;
+    render::Fit baseFit() const;
     glm::vec3 pivot() const;
     PixelRect viewPixels() const;
     PickInput pickInput() const;
@@ -134,6 +146,17 @@ class App {
     void adoptOpenModel();
     render::LineList guideLines(bool ground = true) const;
     void drawView(const PixelRect& view, bool screenshot);
+    void drawFrame(const render::Frame& frame, bool screenshot);
+
+    // Several characters (AppCast.cpp).
+    PickInput scenePickInput() const;
+    void selectCharacter(std::size_t i);
+    void selectCharacterAt(glm::vec2 cursor);
+    std::string routePromptLine(const std::string& line);
+    void drawScene(const PixelRect& view, bool screenshot);
+    void drawCharacterNames();
+    void castSection();
+    void applyCastRequest();
 
     // Record (AppRecord.cpp).
     void toggleRecording();
@@ -160,7 +183,12 @@ class App {
     void hover();
     void applyTerminalInput();
 
-    Session m_session;
+    // The characters (Cast.h); session() is the selected one's, which the
+    // panel, the keys, the mouse and the prompt act on.
+    Cast m_cast;
+    Session& session() { return m_cast.selectedSession(); }
+    const Session& session() const { return m_cast.selectedSession(); }
+    CastRequest m_castRequest;  // What the Characters section asked for this pass.
     ViewControls m_controls;
     PosePrompt m_prompt;
     ViewOptions m_options;
@@ -192,7 +220,7 @@ class App {
     // pressed), so that posing it never moves the view.
     Framing m_framing;
     std::uint64_t m_framedLoad = ~std::uint64_t{0};
-    std::vector<std::uint8_t> m_endSites;  // Per joint: not pickable.
+    render::Fit m_sceneFit;  // With several characters: the scene's, as framed.
     // Trails' and footprints' samples of the open clip, and what they were
     // made for; the onion skin's fit and pivot as last drawn (picking uses them).
     render::MotionSamples m_motion;

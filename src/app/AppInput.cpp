@@ -20,16 +20,16 @@ void App::key(Key key, KeyEvent event, Mods mods) {
     KeyContext context;
     context.uiWantsKeyboard = ImGui::GetIO().WantCaptureKeyboard;
     context.viewFocused = m_viewFocused;
-    context.unsaved = m_session.unsaved();
+    context.unsaved = session().unsaved();
     context.helpShown = m_options.help;
-    context.hasClip = m_session.player().hasClip();
+    context.hasClip = session().player().hasClip();
     context.promptWaiting = m_prompt.active();
     context.terminalEnded = m_terminal.ended();
     perform(m_input.key(key, event, mods, context));
 }
 
 void App::closeRequested() {
-    perform(m_input.closeRequested(m_session.unsaved()));
+    perform(m_input.closeRequested(session().unsaved()));
 }
 
 void App::leftButton(bool pressed, Mods mods) {
@@ -44,21 +44,22 @@ void App::leftButton(bool pressed, Mods mods) {
     // The view keeps the keys for a press in it or on a panel widget; a press
     // that misses every widget (beside a text box, say) takes them away.
     m_viewFocused = !overUi(cursor) || ImGui::IsAnyItemHovered();
+    selectCharacterAt(cursor);  // With several: the one whose joint is pressed.
     updateControlsWindow();
     IkDrag ik = ikDragAt(cursor);
     PressContext context;
     context.overUi = overUi(cursor);
     context.ikDragOption = m_options.ikDrag;
     context.ikJointUnder = ik.chain.size() >= 2;
-    context.hasSelection = m_session.selected() >= 0;
+    context.hasSelection = session().selected() >= 0;
     const Command c = m_input.press(mods, context);
     if (c.action == Action::kStartIk) {
-        ik.start = beginIkDrag(m_session.model(), ik.chain, &m_lastIk);
+        ik.start = beginIkDrag(session().model(), ik.chain, &m_lastIk);
         if (!holdsFit()) {
-            m_heldFit = HeldFit{fit(), m_session.editFrame(), m_session.loads()};
+            m_heldFit = HeldFit{baseFit(), session().editFrame(), m_cast.loads()};
         }
         m_ik = std::move(ik);
-        m_session.select(m_ik.joint);
+        session().select(m_ik.joint);
     }
     perform(c);
 }
@@ -74,15 +75,22 @@ void App::scrolled(double steps, Mods mods) {
 
 void App::openFiles(const std::vector<std::string>& paths) {
     // Each file's outcome is shown in the panel and said on the terminal.
+    // Several skeletons dropped at once are added as characters.
+    std::vector<std::string> skeletons;
     for (const std::string& path : paths) {
-        m_session.openFile(path);
+        if (paths.size() > 1 && Session::isSkeletonPath(path)) {
+            skeletons.push_back(path);
+        } else {
+            session().openFile(path);
+        }
     }
+    addCharacters(skeletons);
     m_frames.touch();
 }
 
 void App::perform(const Command& c) {
-    if (isNewAction(c.action) && !m_session.message().empty()) {
-        m_session.note("");  // "Undone (frame 0)." is not news after a later drag.
+    if (isNewAction(c.action) && !session().message().empty()) {
+        session().note("");  // "Undone (frame 0)." is not news after a later drag.
     }
     if (performPose(c) || performClip(c) || performView(c)) {
         return;
@@ -94,27 +102,27 @@ void App::perform(const Command& c) {
 bool App::performPose(const Command& c) {
     switch (c.action) {
         case Action::kUndo:
-            m_session.undo();
+            session().undo();
             break;
         case Action::kRedo:
-            m_session.redo();
+            session().redo();
             break;
         case Action::kMirrorLeftToRight:
         case Action::kMirrorRightToLeft:
         case Action::kMirrorFlip:
-            m_session.mirror(c.action == Action::kMirrorFlip          ? MirrorMode::kFlip
+            session().mirror(c.action == Action::kMirrorFlip          ? MirrorMode::kFlip
                              : c.action == Action::kMirrorRightToLeft ? MirrorMode::kRightToLeft
                                                                       : MirrorMode::kLeftToRight);
             break;
         case Action::kResetPose:
-            m_session.resetAll();  // The loop says the session's message.
+            session().resetAll();  // The loop says the session's message.
             break;
         case Action::kKeyPose:
-            m_session.keyPose();
+            session().keyPose();
             break;
         case Action::kStartIk:
         case Action::kStartTwist:
-            m_session.beginEdit();
+            session().beginEdit();
             break;
         case Action::kEndIk:
         case Action::kEndTwist:
@@ -122,7 +130,7 @@ bool App::performPose(const Command& c) {
                 m_lastIk = std::move(m_ik.start);
             }
             m_ik = IkDrag{};
-            m_session.endEdit();  // The whole drag: one undo step.
+            session().endEdit();  // The whole drag: one undo step.
             break;
         case Action::kMoveIk:
             solveIkDrag();
@@ -146,7 +154,7 @@ bool App::performPose(const Command& c) {
 
 // The clip's timeline; false for any other action.
 bool App::performClip(const Command& c) {
-    Player& player = m_session.player();
+    Player& player = m_cast.clock();
     switch (c.action) {
         case Action::kTogglePlay:
             player.toggle();
@@ -165,7 +173,8 @@ bool App::performClip(const Command& c) {
         default:
             return false;
     }
-    m_session.showFrame();
+    session().showFrame();
+    m_cast.sync();
     return true;
 }
 
@@ -264,11 +273,11 @@ void App::performWindow(const Command& c) {
             say("Standard input is closed: the 'c' prompt cannot read an answer.\n");
             break;
         case Action::kPrintPose:
-            say(m_session.model().poseText());
+            say(session().model().poseText());
             break;
         case Action::kPrintPoseBesidePrompt:
             // Not onto the line where the prompt waits; then it is reminded.
-            say("\n" + m_session.model().poseText() +
+            say("\n" + session().model().poseText() +
                 "(The terminal still waits: " + m_prompt.status() + ") ");
             break;
         default:
@@ -278,7 +287,7 @@ void App::performWindow(const Command& c) {
 
 // 'c': the prompt asks its question (or, while it waits, reminds once).
 void App::startPrompt() {
-    if (const std::string text = m_prompt.start(promptJoints(m_session.model())); !text.empty()) {
+    if (const std::string text = m_prompt.start(promptJoints(session().model())); !text.empty()) {
         say("\n" + text);
     }
 }
@@ -286,8 +295,8 @@ void App::startPrompt() {
 // A click: select the joint under the cursor, or deselect.
 void App::selectAtCursor() {
     const int joint = jointUnder(m_input.cursor());
-    m_session.select(joint);
-    const SkeletalModel& m = m_session.model();
+    session().select(joint);
+    const SkeletalModel& m = session().model();
     say(joint < 0 ? std::string("selection cleared\n")
         : m.format() == SkeletalModel::Format::kBvh
             ? "selected joint " + std::to_string(joint) + " " + m.jointName(joint) + "\n"
@@ -305,7 +314,7 @@ void App::hover() {
 // The chain an IK drag of `joint` turns: `bones` bones, or (0) the default
 // chain (defaultIkChain: the limb, below a branch or a girdle).
 std::vector<int> App::ikChainFor(int joint, int bones) const {
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     return bones > 0 ? ikChain(m, joint, bones) : defaultIkChain(m, joint);
 }
 
@@ -318,7 +327,7 @@ App::IkDrag App::ikDragAt(glm::vec2 cursor) const {
         return ik;
     }
     ik.chain = ikChainFor(ik.joint, m_options.ikBones);
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     ik.anchor = glm::vec3(m.jointMatList[ik.joint][3]);
     const glm::vec3 size = currentBounds(m).size();
     ik.tolerance = 1e-4f * std::max({size.x, size.y, size.z, 1e-6f});
@@ -331,19 +340,19 @@ void App::solveIkDrag() {
     IkOptions options;
     options.tolerance = m_ik.tolerance;
     options.pole = m_ik.start.pole;
-    options.limits = &m_session.limits();
+    options.limits = &session().limits();
     options.from = &m_ik.start.from;
     IkResult result;
-    if (solveIk(m_session.model(), m_ik.chain, target, options, result)) {
-        m_session.editPose(result.pose);
-        m_ik.start.last = m_session.model().pose();
+    if (solveIk(session().model(), m_ik.chain, target, options, result)) {
+        session().editPose(result.pose);
+        m_ik.start.last = session().model().pose();
     }
 }
 
 // Shift+wheel in an IK drag: the elbow (knee) swings round the line from
 // the shoulder (hip) to the hand (foot), 15 degrees a step.
 void App::turnIkPole(double steps) {
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     glm::vec3& pole = m_ik.start.pole;
     if (glm::length(pole) <= 0.0f) {
         pole = ikBendDirection(m, m_ik.chain);  // Straight at the press: bent now, perhaps.
@@ -358,7 +367,7 @@ void App::resizeIkChain(int change) {
     std::vector<int> chain = ikChainFor(m_ik.joint, std::max(bones, 1));
     if (chain.size() >= 2) {
         m_ik.chain = std::move(chain);
-        m_ik.start = beginIkDrag(m_session.model(), m_ik.chain, nullptr);
+        m_ik.start = beginIkDrag(session().model(), m_ik.chain, nullptr);
         solveIkDrag();
     }
 }
@@ -366,8 +375,8 @@ void App::resizeIkChain(int change) {
 // Ctrl drag: turn the selected joint about the view axis by the angle the
 // cursor sweeps around the joint's projected centre.
 void App::twistSelectedJoint() {
-    const SkeletalModel& m = m_session.model();
-    const int joint = m_session.selected();
+    const SkeletalModel& m = session().model();
+    const int joint = session().selected();
     const glm::vec3 centre = projectToScreen(pickInput(), glm::vec3(m.jointMatList[joint][3]));
     const glm::vec2 onWindow = glm::vec2(centre) / m_framebufferScale + m_layout.view.origin;
     const float angle = sweptAngle(onWindow, m_input.previousCursor(), m_input.cursor());
@@ -376,7 +385,7 @@ void App::twistSelectedJoint() {
     // The view's rotation composed with the fit's (a Z-up figure is turned).
     const glm::mat3 fitRotation = glm::mat3(m_framing.fit.matrix) / m_framing.fit.scale;
     const glm::mat3 viewRotation = glm::mat3_cast(m_controls.view().rotation) * fitRotation;
-    m_session.editJoint(joint,
+    session().editJoint(joint,
                         twistJoint(parentWorld, m.joint(static_cast<std::size_t>(joint)).channels,
                                    m.jointAngles(joint), viewRotation, angle));
 }
@@ -384,9 +393,9 @@ void App::twistSelectedJoint() {
 // Lines typed on the terminal, applied on this (the main) thread.
 void App::applyTerminalInput() {
     while (std::optional<std::string> line = m_terminal.poll()) {
-        const PosePrompt::Reply reply = m_prompt.answer(*line);
-        if (reply.command && !m_session.setJoint(reply.command->joint, reply.command->angles)) {
-            say(m_session.message() + "; nothing changed.\n");
+        const PosePrompt::Reply reply = m_prompt.answer(routePromptLine(*line));
+        if (reply.command && !session().setJoint(reply.command->joint, reply.command->angles)) {
+            say(session().message() + "; nothing changed.\n");
             continue;
         }
         say(reply.text);
@@ -394,7 +403,7 @@ void App::applyTerminalInput() {
             // The panel says it too; the terminal has just been told.
             std::string text = reply.text;
             text.erase(text.find_last_not_of('\n') + 1);
-            m_session.note(text);
+            session().note(text);
             m_toldMessage = text;
         }
         m_frames.touch();

@@ -7,7 +7,7 @@ namespace skel::app {
 
 bool App::drawsPicture() const {
     const MotionPictures& p = m_options.pictures;
-    return m_session.player().hasClip() &&
+    return session().player().hasClip() &&
            (p.onionSkin || p.footprints || p.trail != MotionPictures::Trail::kOff);
 }
 
@@ -34,11 +34,11 @@ std::vector<int> trailJoints(const SkeletalModel& m, MotionPictures::Trail trail
 // keep the window's framing and guide lines.
 void App::composeView(render::Picture& picture, const PixelRect& view) {
     const MotionPictures& p = m_options.pictures;
-    const Player& player = m_session.player();
+    const Player& player = session().player();
     render::PictureOptions options;
     options.up = up();
     options.ground = p.onionSkin && m_options.ground;
-    options.trails = trailJoints(m_session.model(), p.trail, m_session.selected());
+    options.trails = trailJoints(session().model(), p.trail, session().selected());
     options.trailWindow = p.trailSeconds;
     options.footprints = p.footprints;
     if (p.onionSkin) {
@@ -48,15 +48,15 @@ void App::composeView(render::Picture& picture, const PixelRect& view) {
     }
     const bool wantsSamples = !options.trails.empty() || options.footprints;
     if (wantsSamples &&
-        (m_motionLoad != m_session.loads() || (options.footprints && !m_motionFootprints))) {
-        m_session.sampleOther(
+        (m_motionLoad != m_cast.loads() || (options.footprints && !m_motionFootprints))) {
+        session().sampleOther(
             [&](SkeletalModel& m) { m_motion = render::sampleMotion(m, options); });
-        m_motionLoad = m_session.loads();
+        m_motionLoad = m_cast.loads();
         m_motionFootprints = options.footprints;
     }
-    const Bounds clip = clipBounds(m_session.model());
+    const Bounds clip = clipBounds(session().model());
     const double now = player.frame() * player.frameTime();
-    m_session.sampleOther([&](SkeletalModel& m) {
+    session().sampleOther([&](SkeletalModel& m) {
         render::composePicture(m, options, &m_motion, clip, m_controls.view(), view.width,
                                view.height, now, picture);
     });

@@ -16,7 +16,7 @@ void App::toggleRecording() {
         m_panel.setRecording(m_recorder.progress());
         return;
     }
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     const PixelRect view = viewPixels();
     if (m.clip().empty()) {
         say("record: the model has no motion to record\n");
@@ -31,7 +31,7 @@ void App::toggleRecording() {
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     const std::string path =
         m_screenshotDir + "/skeleton-" + stamp + "-" + std::to_string(++m_screenshots) + ".mp4";
-    m_session.player().pause();
+    session().player().pause();
     Diagnostic diag;
     if (!m_recorder.start(path, m.clip(), view.width & ~1, view.height & ~1, diag)) {
         std::cerr << diag.str() << '\n';
@@ -50,7 +50,7 @@ void App::updateRecording(const RecordRequest& request) {
     bool failed = false;
     if (m_recorder.poll(message, failed)) {
         (failed ? std::cerr : std::cout) << message << std::endl;
-        m_session.showFrame();  // Back to the player's frame.
+        session().showFrame();  // Back to the player's frame.
         m_frames.touch();
     }
     m_panel.setRecording(m_recorder.progress());
@@ -63,7 +63,7 @@ void App::recordFrame(bool before) {
         return;
     }
     if (before) {
-        m_session.showTime(m_recorder.nextTime());
+        session().showTime(m_recorder.nextTime());
         return;
     }
     Image image = evenPart(Image{m_target.width(), m_target.height(), m_target.readPixels()});

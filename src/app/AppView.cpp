@@ -5,6 +5,7 @@
 #include "app/App.h"
 #include "app/Screenshot.h"
 #include "app/Terminal.h"
+#include "render/SceneFrame.h"
 #include "skeleton/model/SkeletalModel.h"
 
 namespace skel::app {
@@ -22,16 +23,31 @@ render::UpAxis App::up() const {
     return m_options.zUp ? render::UpAxis::kZ : render::UpAxis::kY;
 }
 
-// The fit the figure is drawn with now: the framing's, or one that follows
-// the figure as it moves.
+// The fit the selected figure is drawn with now, for its model's own
+// matrices: the view's (baseFit), and with several characters its place in
+// the scene after it (Cast::placementMatrix).
 render::Fit App::fit() const {
     if (m_pictureFit) {
         return *m_pictureFit;  // The onion skin's, as drawn.
     }
+    render::Fit f = baseFit();
+    if (m_cast.several()) {
+        f.matrix = f.matrix * m_cast.placementMatrix(m_cast.selected());
+        f.scale *= m_cast.character(m_cast.selected()).scale;
+    }
+    return f;
+}
+
+// The fit of the view: the framing's, or one that follows the figure (with
+// several, the whole scene: render::sceneFit) as it moves.
+render::Fit App::baseFit() const {
     if (holdsFit()) {
         return m_heldFit->fit;  // After an IK drag: the figure does not slide.
     }
-    return m_options.follow ? followFigure(m_framing, m_session.model()) : m_framing.fit;
+    if (m_cast.several()) {
+        return m_options.follow ? render::sceneFit(m_cast.scene(), up()) : m_sceneFit;
+    }
+    return m_options.follow ? followFigure(m_framing, session().model()) : m_framing.fit;
 }
 
 // What the view turns about: the root after the fit.
@@ -39,7 +55,10 @@ glm::vec3 App::pivot() const {
     if (m_pictureFit) {
         return m_picturePivot;
     }
-    return glm::vec3(fit().matrix * glm::vec4(rootOf(m_session.model()), 1.0f));
+    if (m_cast.several()) {
+        return render::sceneFrame(m_cast.scene(), m_controls.view(), 1, 1, baseFit()).pivot;
+    }
+    return glm::vec3(fit().matrix * glm::vec4(rootOf(session().model()), 1.0f));
 }
 
 PixelRect App::viewPixels() const {
@@ -47,7 +66,7 @@ PixelRect App::viewPixels() const {
 }
 
 PickInput App::pickInput() const {
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     const PixelRect view = viewPixels();
     PickInput in;
     in.joints = m.jointMatList.data();
@@ -56,7 +75,8 @@ PickInput App::pickInput() const {
     in.fit = fit();
     in.pivot = pivot();
     in.framebufferSize = glm::vec2(view.width, view.height);
-    in.skip = m_endSites.size() == m.jointCount() ? m_endSites.data() : nullptr;
+    const std::vector<std::uint8_t>& skip = m_cast.unpickable(m_cast.selected());
+    in.skip = skip.size() == m.jointCount() ? skip.data() : nullptr;
     return in;
 }
 
@@ -73,8 +93,13 @@ glm::vec2 App::inView(glm::vec2 cursor) const {
     return (cursor - m_layout.view.origin) * m_framebufferScale;
 }
 
-// The joint under a window position, -1 for none.
+// The selected character's joint under a window position, -1 for none
+// (with several, also when another character's joint is in front).
 int App::jointUnder(glm::vec2 cursor) const {
+    if (m_cast.several()) {
+        const Cast::Hit hit = m_cast.pick(scenePickInput(), inView(cursor));
+        return hit.character == static_cast<int>(m_cast.selected()) ? hit.joint : -1;
+    }
     return pickJoint(pickInput(), inView(cursor));
 }
 
@@ -87,13 +112,14 @@ void App::updateControlsWindow() {
 }
 
 bool App::holdsFit() const {
-    return m_heldFit && m_options.follow && m_heldFit->frame == m_session.editFrame() &&
-           m_heldFit->loads == m_session.loads() && !m_session.player().playing();
+    return m_heldFit && m_options.follow && m_heldFit->frame == session().editFrame() &&
+           m_heldFit->loads == m_cast.loads() && !session().player().playing();
 }
 
 void App::reframe(FitTo what) {
     m_heldFit.reset();
-    m_framing = frameModel(m_session.model(), up(), what);
+    m_framing = frameModel(session().model(), up(), what);
+    m_sceneFit = render::sceneFit(m_cast.scene(), up());
     m_controls.reset();
     m_frames.touch();
 }
@@ -106,17 +132,17 @@ void App::frameFigure() {
 // A newly opened model is framed, and gets the ground and the follow camera
 // when it moves.
 void App::adoptOpenModel() {
-    if (m_session.loads() == m_framedLoad) {
+    if (m_cast.loads() == m_framedLoad) {
         return;
     }
-    m_framedLoad = m_session.loads();
-    const SkeletalModel& m = m_session.model();
-    const bool bvh = m.format() == SkeletalModel::Format::kBvh;
-    m_options.ground = bvh;
-    m_options.follow = bvh && hasRootMotion(m, up());
-    m_endSites.assign(m.jointCount(), 0);
-    for (std::size_t j = 0; j < m.jointCount(); ++j) {
-        m_endSites[j] = !m.joint(j).channels.hasRotation();
+    m_framedLoad = m_cast.loads();
+    m_options.ground = false;
+    m_options.follow = false;
+    for (std::size_t i = 0; i < m_cast.size(); ++i) {
+        const SkeletalModel& m = m_cast.session(i).model();
+        const bool bvh = m.format() == SkeletalModel::Format::kBvh;
+        m_options.ground = m_options.ground || bvh;
+        m_options.follow = m_options.follow || (bvh && hasRootMotion(m, up()));
     }
     m_hovered = -1;
     if (m_prompt.active()) {
@@ -130,7 +156,7 @@ void App::adoptOpenModel() {
 // draws them with the figure).
 render::LineList App::guideLines(bool ground) const {
     render::LineList lines;
-    const SkeletalModel& m = m_session.model();
+    const SkeletalModel& m = session().model();
     const float unit = 1.0f / m_framing.fit.scale;
     if (m_options.ground && ground && !m.empty()) {
         render::appendGround(lines, groundOf(m_framing), rootOf(m));
@@ -147,7 +173,11 @@ render::LineList App::guideLines(bool ground) const {
 // The 3-D view into the render target; with `screenshot`, saved as the
 // view alone (what skeleton-cli render draws).
 void App::drawView(const PixelRect& view, bool screenshot) {
-    const SkeletalModel& m = m_session.model();
+    if (m_cast.several()) {
+        drawScene(view, screenshot);
+        return;
+    }
+    const SkeletalModel& m = session().model();
     const render::LineList lines = guideLines();
     render::Frame frame;
     render::Figure figure;
@@ -155,7 +185,7 @@ void App::drawView(const PixelRect& view, bool screenshot) {
     figure.jointCount = m.jointMatList.size();
     figure.bones = m.boneMatList.data();
     figure.boneCount = m.boneMatList.size();
-    figure.highlightJoint = m_session.selected();
+    figure.highlightJoint = session().selected();
     frame.figures.push_back(figure);
     frame.view = m_controls.view();
     frame.fit = fit();
@@ -167,11 +197,15 @@ void App::drawView(const PixelRect& view, bool screenshot) {
     render::Picture picture;
     if (drawsPicture()) {
         composeView(picture, view);
-        picture.frame.figures.back().highlightJoint = m_session.selected();
+        picture.frame.figures.back().highlightJoint = session().selected();
         frame = picture.frame;
     } else {
         m_pictureFit.reset();
     }
+    drawFrame(frame, screenshot);
+}
+
+void App::drawFrame(const render::Frame& frame, bool screenshot) {
     render::Style style;
     style.showJoints = m_options.joints;
     style.showBones = m_options.bones;

@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(skeleton_app_logic STATIC ViewControls.cpp PosePrompt.cpp StdinReader.cpp Picking.cpp
-                                      JointDrag.cpp PoseHistory.cpp Session.cpp SessionMotion.cpp Player.cpp Layout.cpp
+                                      JointDrag.cpp PoseHistory.cpp Session.cpp Cast.cpp SessionMotion.cpp Player.cpp Layout.cpp
                                       Framing.cpp Input.cpp FrameSchedule.cpp SaveName.cpp
                                       LabelLayout.cpp)
 target_include_directories(skeleton_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -18,7 +18,8 @@ skeleton_warnings(skeleton_app_logic)
 # with its GLFW and OpenGL3 backends).
 add_executable(skeleton main.cpp App.cpp AppView.cpp AppInput.cpp GlfwWindow.cpp Startup.cpp
                         Terminal.cpp Screenshot.cpp Panel.cpp MotionPanel.cpp AppRecord.cpp
-                        Recorder.cpp RecordPanel.cpp AppPictures.cpp PicturesPanel.cpp)
+                        Recorder.cpp RecordPanel.cpp AppPictures.cpp PicturesPanel.cpp
+                        AppCast.cpp CharactersPanel.cpp)
 target_link_libraries(skeleton PRIVATE skeleton_app_logic skeleton::render skeleton_image
                                        skeleton_video glfw
                                        PkgConfig::IMGUI CLI11::CLI11 ${CMAKE_DL_LIBS})

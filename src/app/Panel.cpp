@@ -69,7 +69,7 @@ void Panel::trace(const char* name) {
 }
 
 void Panel::fileSection(Session& session) {
-    ImGui::SetNextItemWidth(-60.0f);
+    ImGui::SetNextItemWidth(-100.0f);
     const bool enter = ImGui::InputTextWithHint("##open-path", ".skel, .bvh or .gltf/.glb file",
                                                 &m_openPath, ImGuiInputTextFlags_EnterReturnsTrue);
     trace("open-path");
@@ -78,6 +78,11 @@ void Panel::fileSection(Session& session) {
         session.openFile(m_openPath);
     }
     trace("open");
+    ImGui::SameLine();
+    if (ImGui::Button("Add")) {
+        m_addPath = m_openPath;  // Another character (App::addCharacter).
+    }
+    trace("add");
     ImGui::BeginDisabled(session.recentFiles().empty());
     ImGui::SetNextItemWidth(-1.0f);
     if (ImGui::BeginCombo("##recent", "Recent files")) {
@@ -105,7 +110,7 @@ void Panel::fileSection(Session& session) {
 }
 
 void Panel::motionSection(Session& session, ViewOptions& options) {
-    Player& player = session.player();
+    Player& player = m_clock ? *m_clock : session.player();
     const int last = player.frames() - 1;
     if (ImGui::Button("|<")) {
         player.seek(0);
@@ -314,6 +319,7 @@ void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasCli
         ImGui::Checkbox("whole path", &options.fitPath);
     }
     ImGui::Checkbox("Labels in screenshots ('s')", &options.labelsInScreenshots);
+    ImGui::Checkbox("Character names", &options.names);  // With several characters.
     viewButtons(options, actions);
 }
 
@@ -438,6 +444,9 @@ void Panel::header(const Session& session, const std::string& waiting) {
 }
 
 void Panel::poseSection(Session& session, ViewOptions& options) {
+    if (!m_characterName.empty()) {
+        ImGui::TextDisabled("Character: %s", m_characterName.c_str());
+    }
     jointEditor(session);
     if (ImGui::Button("Reset all")) {
         session.resetAll();
@@ -494,7 +503,10 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
     header(session, waiting);
-    if (session.player().hasClip() &&
+    if (m_characters) {
+        m_characters();
+    }
+    if ((m_clock ? *m_clock : session.player()).hasClip() &&
         ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
         motionSection(session, options);
         actions.record = recordControls(m_record);
@@ -518,6 +530,8 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     }
     ImGui::End();
     session.showFrame();  // The timeline or an undo may have moved the clip.
+    actions.add = std::move(m_addPath);
+    m_addPath.clear();
     return actions;
 }
 

@@ -2,6 +2,7 @@
 // Session (which calls the core) and never touches the renderer's GL objects.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ struct ViewOptions {
     int ikBones = 0;                   // Bones an IK drag moves; 0: the default chain.
     MotionPictures pictures;           // Onion skin, trails, footprints.
     bool orthographic = false;         // The camera's orthographic lens (key 5).
+    bool names = true;                 // Several characters: each one's name above it.
 };
 
 // What the panel asks the window to do this frame.
@@ -45,6 +47,7 @@ struct PanelActions {
     bool quit = false;     // Confirmed in the quit dialog.
     RecordRequest record;  // The Record control (RecordPanel.h).
     int preset = -1;       // A View button: render::ViewPreset's value.
+    std::string add;       // File > Add: the path to open as another character.
 };
 
 class Panel {
@@ -57,6 +60,14 @@ class Panel {
     // sliders' values ("state: joint J angles X Y Z") whenever they change. Off unless
     // SKELETON_TRACE_UI is set.
     explicit Panel(bool traceLayout) : m_trace(traceLayout) {}
+
+    // With several characters: the scene's clock, which the Motion section
+    // drives instead of the session's player (null: the session's); the
+    // Characters section, built under the header; the selected character's
+    // name, shown above the joint editor ("" for none).
+    void setClock(Player* clock) { m_clock = clock; }
+    void setCharactersSection(std::function<void()> section) { m_characters = std::move(section); }
+    void setCharacterName(std::string name) { m_characterName = std::move(name); }
 
     // What the Record control shows from now on.
     void setRecording(const RecordProgress& progress) { m_record = progress; }
@@ -92,6 +103,10 @@ class Panel {
     void trace(const char* name);
 
     bool m_trace;
+    Player* m_clock = nullptr;
+    std::function<void()> m_characters;
+    std::string m_characterName;
+    std::string m_addPath;  // File > Add pressed this pass.
     RecordProgress m_record;
     std::map<std::string, std::string> m_traced;
     int m_tracedFrame = -1;

@@ -57,6 +57,17 @@ void Player::advance(double wallSeconds) {
     }
 }
 
+void Player::follow(double seconds, bool playing) {
+    if (m_frames == 0 || !std::isfinite(seconds)) {
+        return;
+    }
+    m_time = std::clamp(seconds, 0.0, (m_frames - 1) * m_frameTime);
+    m_playing = playing && m_frames >= 2;
+    if (!m_playing) {
+        m_time = frame() * m_frameTime;
+    }
+}
+
 void Player::seek(int frame) {
     m_playing = false;
     m_time = m_frames == 0 ? 0.0 : std::clamp(frame, 0, m_frames - 1) * m_frameTime;

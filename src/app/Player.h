@@ -41,6 +41,12 @@ class Player {
     void seek(int frame);
     void step(int frames) { seek(frame() + frames); }
 
+    // Puts the time at `seconds` (clamped to the clip) and plays or pauses
+    // (paused: on the nearest frame) without any of play()'s rules: how a
+    // scene's clock (Cast.h) drives each character's player. Nothing without
+    // a clip or for a non-finite time.
+    void follow(double seconds, bool playing);
+
     // Seconds from the first frame; the frame nearest to it.
     double time() const { return m_time; }
     int frame() const;

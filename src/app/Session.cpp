@@ -166,10 +166,14 @@ bool Session::openPose(const std::string& path) {
     return true;
 }
 
+bool Session::isSkeletonPath(const std::string& path) {
+    return endsWith(path, ".skel") || endsWith(path, ".bvh") || endsWith(path, ".BVH") ||
+           endsWith(path, ".gltf") || endsWith(path, ".glb") || endsWith(path, ".GLTF") ||
+           endsWith(path, ".GLB");
+}
+
 bool Session::openFile(const std::string& path) {
-    if (endsWith(path, ".skel") || endsWith(path, ".bvh") || endsWith(path, ".BVH") ||
-        endsWith(path, ".gltf") || endsWith(path, ".glb") || endsWith(path, ".GLTF") ||
-        endsWith(path, ".GLB")) {
+    if (isSkeletonPath(path)) {
         return openSkeleton(path);
     }
     if (endsWith(path, ".pose")) {

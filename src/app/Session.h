@@ -37,6 +37,8 @@ class Session {
     // .skel, .bvh, .pose or .limits, by the file's extension (a dropped
     // file, say).
     bool openFile(const std::string& path);
+    // Whether openFile opens `path` as a skeleton (.skel, .bvh, .gltf, .glb).
+    static bool isSkeletonPath(const std::string& path);
     // IK limits (Limits.h) for the open skeleton, which IK drags keep to; a
     // bad file changes nothing. Opening another skeleton clears them.
     bool openLimits(const std::string& path);
@@ -127,6 +129,7 @@ class Session {
     // note() sets it for what happened elsewhere (the terminal's prompt).
     const std::string& message() const { return m_message; }
     void note(std::string text) { tell(std::move(text), false); }
+    void warn(std::string text) { tell(std::move(text), true); }  // The same, as an error.
     bool messageIsError() const { return m_error; }
 
     // Increases whenever the skeleton or its pose changes (the window redraws).

@@ -17,9 +17,10 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
         "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
         "window.\n\n" +
         std::string(kControlsHelp)};
-    cli.add_option("FILE", out.skelPath,
-                   "Skeleton (.skel) or motion (.bvh) file; without it the terminal asks "
-                   "(Enter: the built-in figure)");
+    std::vector<std::string> files;
+    cli.add_option("FILE", files,
+                   "Skeleton (.skel) or motion (.bvh) files, each a character; without any "
+                   "the terminal asks (Enter: the built-in figure)");
     cli.add_flag("--builtin", out.builtin,
                  "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
@@ -38,6 +39,10 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
     } catch (const CLI::ParseError& e) {
         std::cerr << "skeleton: error: " << e.what() << "\nRun 'skeleton --help' for usage.\n";
         return 2;
+    }
+    if (!files.empty()) {
+        out.skelPath = files.front();
+        out.morePaths.assign(files.begin() + 1, files.end());
     }
     out.settings.zUp = up == "z";
     out.settings.traceUi = std::getenv("SKELETON_TRACE_UI") != nullptr;

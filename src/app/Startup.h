@@ -4,13 +4,15 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/App.h"
 
 namespace skel::app {
 
 struct StartOptions {
-    std::string skelPath;  // Empty: ask on the terminal.
+    std::string skelPath;                // Empty: ask on the terminal.
+    std::vector<std::string> morePaths;  // The files after the first: more characters.
     std::string posePath;
     std::string limitsPath;  // --limits: IK limits (.limits) for the figure.
     bool builtin = false;

@@ -39,7 +39,7 @@ gtest_discover_tests(test_viewer_e2e DISCOVERY_TIMEOUT 60
 skeleton_test(test_joint_drag JointDragTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_picking PickingTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_pose_history PoseHistoryTest.cpp LIBS skeleton_app_logic)
-skeleton_test(test_session SessionTest.cpp SessionMotionTest.cpp LIBS skeleton_app_logic)
+skeleton_test(test_session SessionTest.cpp SessionMotionTest.cpp CastTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_player PlayerTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_layout LayoutTest.cpp LIBS skeleton_app_logic)
 skeleton_test(test_framing FramingTest.cpp LIBS skeleton_app_logic)

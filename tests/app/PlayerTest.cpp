@@ -145,3 +145,28 @@ TEST(Player, NoClipOrOneFrameHasNothingToPlay) {
     p.advance(std::numeric_limits<double>::infinity());
     EXPECT_EQ(p.time(), 0.0);
 }
+
+TEST(Player, FollowsAnotherClockWithoutPlaysRules) {
+    Player p = clip(10, 0.1);  // 0 .. 0.9 s
+    p.setLoop(false);
+    p.follow(0.33, true);
+    EXPECT_TRUE(p.playing());
+    EXPECT_DOUBLE_EQ(p.time(), 0.33);  // Between frames while playing.
+    p.follow(0.9, true);               // At the end of a clip that does not loop: still playing.
+    EXPECT_TRUE(p.playing());
+    p.follow(5.0, false);  // Clamped, and paused on a frame.
+    EXPECT_FALSE(p.playing());
+    EXPECT_EQ(p.frame(), 9);
+    EXPECT_NEAR(p.time(), 0.9, 1e-12);
+    p.follow(-1.0, false);
+    EXPECT_EQ(p.time(), 0.0);
+    p.follow(0.26, false);
+    EXPECT_EQ(p.frame(), 3);
+    EXPECT_NEAR(p.time(), 0.3, 1e-12);
+    p.follow(std::numeric_limits<double>::quiet_NaN(), true);  // Nothing.
+    EXPECT_FALSE(p.playing());
+    EXPECT_EQ(p.frame(), 3);
+    Player one = clip(1);
+    one.follow(0.0, true);  // One frame: nothing to play.
+    EXPECT_FALSE(one.playing());
+}

@@ -111,6 +111,18 @@ inline constexpr float kLayoutMargin = 0.1f;
 std::vector<glm::vec3> layoutPlacements(const std::vector<Bounds>& boxes, SceneLayout layout,
                                         int up);
 
+// The scene matrices (see the top) of `model` as its matrices are now,
+// with every position scaled by `scale` and moved by `placement` into
+// `joints` and `bones` (jointCount() and boneCount() of them; exactly the
+// model's matrices for a scale of 1 and no placement). Scene::update is this
+// for a character; the window calls it for models it owns elsewhere.
+void sceneMatrices(const SkeletalModel& model, float scale, const glm::vec3& placement,
+                   std::vector<glm::mat4>& joints, std::vector<glm::mat4>& bones);
+
+// The scale rule above: the scale of `model` in a scene whose first
+// character is `first` (1 when either span is 0 or the ratio is not finite).
+float sceneScale(const SkeletalModel& first, const SkeletalModel& model);
+
 class Scene {
   public:
     // Adds a loaded model (its matrices computed) as the last character,
@@ -121,6 +133,11 @@ class Scene {
     // Removes character i (< size()); the others' scales follow the new
     // first one. Their names and colours stay.
     void remove(std::size_t i);
+    // Gives character i (< size()) another model (a file opened in its
+    // place): its box measured again, every scale set again and its scene
+    // matrices made from the model's now. Its name, colour, flags,
+    // placement and time offset stay.
+    void replace(std::size_t i, SkeletalModel model);
 
     std::size_t size() const { return m_characters.size(); }
     bool empty() const { return m_characters.empty(); }

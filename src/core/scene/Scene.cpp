@@ -107,17 +107,26 @@ void Scene::remove(std::size_t i) {
     }
 }
 
-void Scene::rescale() {
-    if (m_characters.empty()) {
-        return;
+void Scene::replace(std::size_t i, SkeletalModel model) {
+    m_characters[i].model = std::move(model);
+    remeasure(i);
+    rescale();
+    for (std::size_t k = 0; k < m_characters.size(); ++k) {
+        update(k);
     }
-    const double reference = skeletonSpan(m_characters.front().model);
+}
+
+float sceneScale(const SkeletalModel& first, const SkeletalModel& model) {
+    const double reference = skeletonSpan(first);
+    const double span = &model == &first ? reference : skeletonSpan(model);
+    const double s = reference / span;
+    return reference > 0.0 && span > 0.0 && std::isfinite(s) ? static_cast<float>(s) : 1.0f;
+}
+
+void Scene::rescale() {
     for (std::size_t i = 0; i < m_characters.size(); ++i) {
-        const double span = i == 0 ? reference : skeletonSpan(m_characters[i].model);
-        const double s = reference / span;
-        m_characters[i].scale = i > 0 && reference > 0.0 && span > 0.0 && std::isfinite(s)
-                                    ? static_cast<float>(s)
-                                    : 1.0f;
+        m_characters[i].scale =
+            i == 0 ? 1.0f : sceneScale(m_characters.front().model, m_characters[i].model);
     }
 }
 
@@ -162,22 +171,27 @@ void Scene::setTime(double t) {
     }
 }
 
-void Scene::update(std::size_t i) {
-    Character& c = m_characters[i];
-    const float s = c.scale;
-    c.joints = c.model.jointMatList;
-    c.bones = c.model.boneMatList;
-    if (s == 1.0f && c.placement == glm::vec3(0.0f)) {
+void sceneMatrices(const SkeletalModel& model, float scale, const glm::vec3& placement,
+                   std::vector<glm::mat4>& joints, std::vector<glm::mat4>& bones) {
+    const float s = scale;
+    joints = model.jointMatList;
+    bones = model.boneMatList;
+    if (s == 1.0f && placement == glm::vec3(0.0f)) {
         return;  // Exactly the model's matrices.
     }
-    for (glm::mat4& m : c.joints) {
-        m[3] = glm::vec4(glm::vec3(m[3]) * s + c.placement, 1.0f);
+    for (glm::mat4& m : joints) {
+        m[3] = glm::vec4(glm::vec3(m[3]) * s + placement, 1.0f);
     }
-    for (glm::mat4& m : c.bones) {
+    for (glm::mat4& m : bones) {
         // Columns 0 and 1 carry the bone's radius, column 2 its length.
         m[2] *= s;
-        m[3] = glm::vec4(glm::vec3(m[3]) * s + c.placement, 1.0f);
+        m[3] = glm::vec4(glm::vec3(m[3]) * s + placement, 1.0f);
     }
+}
+
+void Scene::update(std::size_t i) {
+    Character& c = m_characters[i];
+    sceneMatrices(c.model, c.scale, c.placement, c.joints, c.bones);
 }
 
 void Scene::remeasure(std::size_t i) {

@@ -1,0 +1,217 @@
+// App: several characters in the window (Cast.h) - adding and removing
+// them, selecting one by picking or by the prompt's "name:joint", their
+// panel section, their names over the view and the scene's drawing (see
+// App.h).
+#include <imgui.h>
+
+#include <iostream>
+#include <string_view>
+
+#include "app/App.h"
+#include "app/Screenshot.h"
+#include "app/Terminal.h"
+#include "render/SceneFrame.h"
+
+namespace skel::app {
+
+bool App::addCharacter(const std::string& path) {
+    Session added;
+    if (!Session::isSkeletonPath(path) || !added.openSkeleton(path)) {
+        const std::string why = Session::isSkeletonPath(path)
+                                    ? added.message()
+                                    : path + ": error: not a .skel, .bvh, .gltf or .glb file";
+        session().warn(why + "; no character was added");
+        m_toldMessage = session().message();  // Said now: several may fail in a row.
+        std::cerr << m_toldMessage << std::endl;
+        return false;
+    }
+    added.setExactFrames(session().exactFrames());
+    m_cast.add(std::move(added));
+    session().note("Added " + m_cast.character(m_cast.selected()).name + " (" + path + ").");
+    m_frames.touch();
+    return true;
+}
+
+void App::addCharacters(const std::vector<std::string>& paths) {
+    const std::size_t selected = m_cast.selected();
+    for (const std::string& path : paths) {
+        addCharacter(path);
+    }
+    m_cast.select(selected);
+}
+
+void App::removeCharacter(std::size_t i) {
+    if (i >= m_cast.size() || !m_cast.several()) {
+        return;
+    }
+    const std::string name = m_cast.character(i).name;
+    const std::size_t selected = m_cast.selected();
+    if (m_cast.remove(i)) {
+        if (selected == i && m_prompt.active()) {
+            m_prompt.cancel();
+            say("\nIts character was removed: the 'c' prompt is cancelled.\n");
+        }
+        m_ik = IkDrag{};
+        m_hovered = -1;
+        session().note("Removed " + name + ".");
+        m_frames.touch();
+    }
+}
+
+void App::selectCharacter(std::size_t i) {
+    if (i >= m_cast.size() || i == m_cast.selected()) {
+        return;
+    }
+    if (m_prompt.active()) {
+        m_prompt.cancel();  // It asked about another character's joints.
+        say("\nAnother character was selected: the 'c' prompt is cancelled.\n");
+    }
+    m_cast.select(i);
+    m_heldFit.reset();
+    m_hovered = -1;
+    say("selected character " + m_cast.character(i).name + "\n");
+    m_frames.touch();
+}
+
+// The view with several characters: the scene's fit, for scene units.
+PickInput App::scenePickInput() const {
+    PickInput in = pickInput();
+    in.fit = baseFit();
+    in.joints = nullptr;
+    in.jointCount = 0;
+    in.skip = nullptr;
+    return in;
+}
+
+// A press on a joint of another character selects that character first.
+void App::selectCharacterAt(glm::vec2 cursor) {
+    if (!m_cast.several() || overUi(cursor)) {
+        return;
+    }
+    const Cast::Hit hit = m_cast.pick(scenePickInput(), inView(cursor));
+    if (hit.character >= 0) {
+        selectCharacter(static_cast<std::size_t>(hit.character));
+    }
+}
+
+// While the 'c' prompt asks for a joint, "NAME:JOINT" selects character
+// NAME and asks about its joints; the line goes on with JOINT.
+std::string App::routePromptLine(const std::string& line) {
+    if (!m_cast.several() || !m_prompt.active() || m_prompt.pendingJoint() >= 0) {
+        return line;
+    }
+    const std::size_t begin = line.find_first_not_of(" \t\r");
+    if (begin == std::string::npos) {
+        return line;
+    }
+    const std::size_t end = std::min(line.find_first_of(" \t\r", begin), line.size());
+    const auto ref = m_cast.qualifiedJoint(std::string_view(line).substr(begin, end - begin));
+    if (!ref) {
+        return line;
+    }
+    std::string rest = std::string(ref->second) + line.substr(end);
+    if (ref->first != m_cast.selected()) {
+        m_prompt.cancel();
+        selectCharacter(ref->first);
+        m_prompt.start(promptJoints(session().model()));
+    }
+    return rest;
+}
+
+void App::castSection() {
+    if (!m_cast.several()) {
+        return;
+    }
+    const CastRequest r = charactersSection(m_cast, upIndex(up()));
+    if (r.changed || r.retime) {
+        m_frames.touch();
+    }
+    if (r.retime) {
+        m_cast.retime();
+    }
+    m_castRequest = r;  // Carried out once the panel is built.
+}
+
+// What the Characters section asked for this pass.
+void App::applyCastRequest() {
+    const CastRequest r = m_castRequest;
+    m_castRequest = CastRequest{};
+    if (r.select >= 0) {
+        selectCharacter(static_cast<std::size_t>(r.select));
+    }
+    if (r.layout >= 0) {
+        m_cast.arrange(static_cast<skel::SceneLayout>(r.layout), upIndex(up()));
+        reframe(FitTo::kOnLoad);
+    }
+    if (r.remove >= 0) {
+        removeCharacter(static_cast<std::size_t>(r.remove));
+    }
+    m_cast.sync();
+}
+
+// Each drawn character's name above its head, in its colour.
+void App::drawCharacterNames() {
+    if (!m_cast.several() || !m_options.names) {
+        return;
+    }
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImVec2 lo(m_layout.view.origin.x, m_layout.view.origin.y);
+    draw->PushClipRect(lo, ImVec2(lo.x + m_layout.view.size.x, lo.y + m_layout.view.size.y), false);
+    const PickInput in = scenePickInput();
+    const int vertical = upIndex(up());
+    for (std::size_t i = 0; i < m_cast.size(); ++i) {
+        if (!m_cast.scene().drawn(i)) {
+            continue;
+        }
+        const Bounds box = m_cast.scene().currentBox(i);
+        glm::vec3 top = box.center();
+        top[vertical] = box.max[vertical] + 0.08f * box.size()[vertical];
+        const glm::vec3 p = projectToScreen(in, top);
+        if (p.z <= 0.0f) {
+            continue;
+        }
+        const std::string& name = m_cast.character(i).name;
+        const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+        const ImVec2 at(lo.x + p.x / m_framebufferScale - 0.5f * size.x,
+                        lo.y + p.y / m_framebufferScale - size.y);
+        const glm::vec3 c = m_cast.character(i).colour;
+        draw->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f),
+                            ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
+                            IM_COL32(20, 20, 20, 170), 3.0f);
+        draw->AddText(at, ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1.0f)),
+                      name.c_str());
+    }
+    draw->PopClipRect();
+}
+
+// The scene: one figure per drawn character in its colour, the selected
+// joint highlighted, the ground under them all.
+void App::drawScene(const PixelRect& view, bool screenshot) {
+    m_pictureFit.reset();
+    const skel::Scene& scene = m_cast.scene();
+    render::Frame frame =
+        render::sceneFrame(scene, m_controls.view(), view.width, view.height, baseFit());
+    for (std::size_t i = 0, k = 0; i < scene.size(); ++i) {
+        if (scene.drawn(i) && k < frame.figures.size()) {
+            frame.figures[k++].highlightJoint = i == m_cast.selected() ? session().selected() : -1;
+        }
+    }
+    render::LineList lines;
+    if (m_options.ground) {
+        render::appendSceneGround(scene, frame, up(), lines);
+    }
+    const float unit = 1.0f / frame.fit.scale;
+    if (m_options.worldAxes) {
+        render::appendAxes(lines, 0.25f * unit);
+    }
+    const skel::Character& selected = scene[m_cast.selected()];
+    if (m_options.localAxes) {
+        render::appendJointAxes(lines, selected.joints.data(), selected.joints.size(),
+                                0.05f * unit);
+    }
+    frame.lines = lines.data();
+    frame.lineCount = lines.size();
+    drawFrame(frame, screenshot);
+}
+
+}  // namespace skel::app

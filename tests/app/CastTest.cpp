@@ -1,0 +1,199 @@
+// The window's cast of characters: adding, removing and selecting, one
+// scene clock over clips of mixed rates and offsets, picking among figures
+// and "name:joint".
+#include "app/Cast.h"
+
+#include <sstream>
+
+#include "TestUtil.h"
+
+using skel::app::Cast;
+using skel::app::Session;
+
+namespace {
+
+Session opened(const std::string& path) {
+    Session s;
+    EXPECT_TRUE(s.openSkeleton(path)) << s.message();
+    return s;
+}
+
+// A two-joint clip whose root x is the frame's index: `frames` frames,
+// `frameTime` apart.
+std::string clipFile(const std::string& name, int frames, double frameTime) {
+    std::ostringstream bvh;
+    bvh << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n"
+        << " CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        << " JOINT Spine\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+        << "  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: " << frames
+        << "\nFrame Time: " << frameTime << "\n";
+    for (int f = 0; f < frames; ++f) {
+        bvh << f << " 0 0 0 0 0 0 0 0\n";
+    }
+    return skeltest::writeTmp(name, bvh.str());
+}
+
+float rootX(const Session& s) {
+    return s.model().jointMatList[0][3].x;
+}
+
+}  // namespace
+
+TEST(Cast, AddsRemovesAndSelectsCharacters) {
+    Cast cast(opened(skeltest::dataPath("human.skel")));
+    EXPECT_FALSE(cast.several());
+    EXPECT_FALSE(cast.remove(0));  // The last one stays.
+    cast.add(opened(skeltest::dataPath("snake.skel")));
+    cast.add(opened(skeltest::dataPath("human.skel")));
+    ASSERT_EQ(cast.size(), 3u);
+    EXPECT_EQ(cast.selected(), 2u);  // The one added.
+    EXPECT_EQ(cast.character(0).name, "human");
+    EXPECT_EQ(cast.character(1).name, "snake");
+    EXPECT_EQ(cast.character(2).name, "human-2");
+    EXPECT_EQ(cast.character(0).colour, skel::kFirstCharacterColour);
+    EXPECT_EQ(cast.character(1).colour, skel::characterColour(1));
+    cast.select(7);  // Out of range: ignored.
+    EXPECT_EQ(cast.selected(), 2u);
+    cast.select(1);
+    EXPECT_EQ(&cast.selectedSession(), &cast.session(1));
+    // Removing one before the selection keeps the same character selected.
+    ASSERT_TRUE(cast.remove(0));
+    EXPECT_EQ(cast.selected(), 0u);
+    EXPECT_EQ(cast.character(0).name, "snake");
+    EXPECT_EQ(cast.selectedSession().model().jointCount(), 40u);
+    // Removing the selected last one selects the one before.
+    cast.select(1);
+    ASSERT_TRUE(cast.remove(1));
+    EXPECT_EQ(cast.selected(), 0u);
+    EXPECT_FALSE(cast.several());
+    // A session that opens another model gives its character a new name.
+    ASSERT_TRUE(cast.selectedSession().openSkeleton(skeltest::dataPath("hand.skel")));
+    cast.sync();
+    EXPECT_EQ(cast.character(0).name, "hand");
+    EXPECT_EQ(cast.unpickable(0).size(), cast.session(0).model().jointCount());
+}
+
+TEST(Cast, OneCharacterPlaysOnItsOwnPlayer) {
+    Cast cast(opened(clipFile("alone.bvh", 11, 0.1)));
+    EXPECT_EQ(&cast.clock(), &cast.session(0).player());
+    cast.clock().play();
+    cast.tick(0.25);
+    EXPECT_NEAR(cast.session(0).player().time(), 0.25, 1e-12);
+    EXPECT_NEAR(rootX(cast.session(0)), 2.5f, 1e-5f);
+}
+
+TEST(Cast, SceneTimeIsEachCharactersLocalTime) {
+    // 1 s at 10 fps, and 2 s at 4 fps starting 0.5 s into the scene.
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));
+    cast.character(1).timeOffset = 0.5;
+    cast.retime();
+    // The scene's clock: 2.5 s at the first clip's frame time.
+    EXPECT_EQ(cast.clock().frames(), 26);
+    EXPECT_DOUBLE_EQ(cast.clock().frameTime(), 0.1);
+    cast.clock().seek(12);  // 1.2 s: the first holds its last frame.
+    cast.sync();
+    EXPECT_EQ(cast.session(0).player().frame(), 10);
+    EXPECT_EQ(cast.session(1).player().frame(), 3);  // 0.7 s is nearest frame 3 (0.75 s).
+    EXPECT_FLOAT_EQ(rootX(cast.session(0)), 10.0f);
+    EXPECT_FLOAT_EQ(rootX(cast.session(1)), 3.0f);
+    cast.clock().seek(2);  // 0.2 s: the second holds its first frame.
+    cast.sync();
+    EXPECT_EQ(cast.session(0).player().frame(), 2);
+    EXPECT_EQ(cast.session(1).player().frame(), 0);
+    // Playing, each shows its clip between frames at t - its offset.
+    cast.clock().seek(6);
+    cast.clock().play();
+    cast.tick(0.4);  // t = 1.0 s
+    EXPECT_TRUE(cast.session(1).player().playing());
+    EXPECT_NEAR(cast.session(1).player().time(), 0.5, 1e-9);
+    EXPECT_NEAR(rootX(cast.session(1)), 2.0f, 1e-4f);
+    cast.tick(0.05);  // t = 1.05 s
+    EXPECT_NEAR(rootX(cast.session(1)), 0.55f / 0.25f, 1e-4f);
+    EXPECT_NEAR(rootX(cast.session(0)), 10.0f, 1e-4f);
+    EXPECT_DOUBLE_EQ(cast.localTime(1), skel::Scene::localTime(cast.character(1), 1.05));
+}
+
+TEST(Cast, AnEditWhilePlayingPausesTheSceneOnThatFrame) {
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));  // Selected.
+    cast.character(1).timeOffset = 0.5;
+    cast.retime();
+    cast.clock().play();
+    cast.tick(1.05);  // Its local time 0.55 s: nearest frame 2.
+    ASSERT_TRUE(cast.selectedSession().setJoint(1, {10, 0, 0}));
+    cast.sync();
+    EXPECT_FALSE(cast.clock().playing());
+    EXPECT_EQ(cast.session(1).player().frame(), 2);
+    EXPECT_NEAR(cast.clock().time(), 0.5 + 0.5, 1e-9);
+    cast.sync();  // And it stays there.
+    EXPECT_EQ(cast.session(1).player().frame(), 2);
+    EXPECT_FALSE(cast.session(0).player().playing());
+    EXPECT_TRUE(cast.session(1).unsaved());
+    EXPECT_FALSE(cast.session(0).unsaved());
+}
+
+TEST(Cast, RemovingDownToOneHandsTheClockBack) {
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));
+    cast.clock().setSpeed(2.0f);
+    cast.clock().seek(4);
+    cast.sync();
+    ASSERT_TRUE(cast.remove(0));
+    EXPECT_EQ(&cast.clock(), &cast.session(0).player());
+    EXPECT_FLOAT_EQ(cast.clock().speed(), 2.0f);
+    EXPECT_EQ(cast.clock().frame(), 2);  // 0.4 s of its 4 fps clip: frame 1.6, nearest 2.
+}
+
+TEST(Cast, PicksTheCharacterUnderTheCursor) {
+    Cast cast(opened(skeltest::dataPath("human.skel")));
+    cast.add(opened(skeltest::dataPath("human.skel")));
+    cast.add(opened(skeltest::dataPath("snake.skel")));
+    cast.arrange(skel::SceneLayout::kRow, 1);
+    skel::app::PickInput view;
+    view.framebufferSize = {1600.0f, 600.0f};
+    view.view.zoom = 0.4f;
+    view.fit.matrix = glm::translate(glm::mat4(1.0f), glm::vec3(-1.0f, 0.0f, 0.0f));
+    // Every pickable joint of every figure is picked as a joint of its own.
+    int tested = 0;
+    for (std::size_t c = 0; c < cast.size(); ++c) {
+        skel::app::PickInput in = view;
+        in.fit.matrix = view.fit.matrix * cast.placementMatrix(c);
+        const auto& joints = cast.session(c).model().jointMatList;
+        for (std::size_t j = 0; j < joints.size(); ++j) {
+            if (cast.unpickable(c)[j]) {
+                continue;
+            }
+            const glm::vec3 at = skel::app::projectToScreen(in, glm::vec3(joints[j][3]));
+            const Cast::Hit hit = cast.pick(view, glm::vec2(at));
+            EXPECT_EQ(hit.character, static_cast<int>(c)) << "joint " << j;
+            ++tested;
+        }
+    }
+    EXPECT_GT(tested, 50);
+    // Nothing far from every figure; a hidden figure is never picked.
+    EXPECT_EQ(cast.pick(view, {1.0f, 1.0f}).character, -1);
+    cast.character(1).visible = false;
+    skel::app::PickInput in = view;
+    in.fit.matrix = view.fit.matrix * cast.placementMatrix(1);
+    const glm::vec3 at =
+        skel::app::projectToScreen(in, glm::vec3(cast.session(1).model().jointMatList[0][3]));
+    EXPECT_NE(cast.pick(view, glm::vec2(at)).character, 1);
+}
+
+TEST(Cast, QualifiedJointsNameACharacter) {
+    Cast cast(opened(clipFile("walk.bvh", 2, 0.1)));
+    cast.add(opened(clipFile("walk.bvh", 2, 0.1)));
+    cast.add(opened(clipFile("take:1.bvh", 2, 0.1)));
+    ASSERT_EQ(cast.character(1).name, "walk-2");
+    using Ref = std::optional<std::pair<std::size_t, std::string_view>>;
+    EXPECT_EQ(cast.qualifiedJoint("walk-2:Spine"), (Ref{{1, "Spine"}}));
+    EXPECT_EQ(cast.qualifiedJoint("walk:3"), (Ref{{0, "3"}}));
+    EXPECT_EQ(cast.qualifiedJoint("take:1:Hips"), (Ref{{2, "Hips"}}));
+    EXPECT_EQ(cast.qualifiedJoint("mixamorig:Hips"), std::nullopt);  // A joint's own name.
+    EXPECT_EQ(cast.qualifiedJoint("walk:"), std::nullopt);
+    EXPECT_EQ(cast.qualifiedJoint(":Hips"), std::nullopt);
+    EXPECT_EQ(cast.qualifiedJoint("Hips"), std::nullopt);
+    EXPECT_EQ(cast.named("walk-2"), std::optional<std::size_t>(1));
+    EXPECT_EQ(cast.named("run"), std::nullopt);
+}
