@@ -28,7 +28,7 @@ App::App(Session session, const AppSettings& settings, std::function<void()> wak
       m_toldMessage(m_cast.selectedSession().message()),
       m_title(windowTitle(m_cast.selectedSession().model())) {
     m_options.zUp = settings.zUp;
-    m_panel.setCharactersSection([this] { castSection(); });
+    m_panel.setCharactersSection([this](const Panel::Trace& trace) { castSection(trace); });
 }
 
 App::~App() = default;

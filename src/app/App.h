@@ -155,7 +155,7 @@ class App {
     std::string routePromptLine(const std::string& line);
     void drawScene(const PixelRect& view, bool screenshot);
     void drawCharacterNames();
-    void castSection();
+    void castSection(const std::function<void(const char*)>& trace);
     void applyCastRequest();
 
     // Record (AppRecord.cpp).

@@ -8,9 +8,12 @@
 #include <string_view>
 
 #include "app/App.h"
+
+#include <glm/common.hpp>
 #include "app/Screenshot.h"
 #include "app/Terminal.h"
 #include "render/SceneFrame.h"
+#include "skeleton/formats/Diagnostic.h"
 
 namespace skel::app {
 
@@ -34,10 +37,14 @@ bool App::addCharacter(const std::string& path) {
 
 void App::addCharacters(const std::vector<std::string>& paths) {
     const std::size_t selected = m_cast.selected();
+    std::size_t added = 0;
     for (const std::string& path : paths) {
-        addCharacter(path);
+        added += addCharacter(path) ? 1 : 0;
     }
     m_cast.select(selected);
+    if (added > 0) {
+        session().note("Added " + skel::counted(added, "character") + ".");
+    }
 }
 
 void App::removeCharacter(std::size_t i) {
@@ -67,6 +74,7 @@ void App::selectCharacter(std::size_t i) {
         say("\nAnother character was selected: the 'c' prompt is cancelled.\n");
     }
     m_cast.select(i);
+    m_toldMessage = session().message();  // Its last message is not news.
     m_heldFit.reset();
     m_hovered = -1;
     say("selected character " + m_cast.character(i).name + "\n");
@@ -118,11 +126,11 @@ std::string App::routePromptLine(const std::string& line) {
     return rest;
 }
 
-void App::castSection() {
+void App::castSection(const std::function<void(const char*)>& trace) {
     if (!m_cast.several()) {
         return;
     }
-    const CastRequest r = charactersSection(m_cast, upIndex(up()));
+    const CastRequest r = charactersSection(m_cast, upIndex(up()), trace);
     if (r.changed || r.retime) {
         m_frames.touch();
     }
@@ -174,7 +182,8 @@ void App::drawCharacterNames() {
         const ImVec2 size = ImGui::CalcTextSize(name.c_str());
         const ImVec2 at(lo.x + p.x / m_framebufferScale - 0.5f * size.x,
                         lo.y + p.y / m_framebufferScale - size.y);
-        const glm::vec3 c = m_cast.character(i).colour;
+        // The colour, lightened to read on the dark box.
+        const glm::vec3 c = glm::mix(m_cast.character(i).colour, glm::vec3(1.0f), 0.45f);
         draw->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f),
                             ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
                             IM_COL32(20, 20, 20, 170), 3.0f);

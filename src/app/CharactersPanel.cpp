@@ -3,13 +3,15 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
 
 namespace skel::app {
 
 namespace {
 
 // One character's row: swatch, name, toggles, Remove; placement and offset.
-void characterRow(Cast& cast, std::size_t i, int up, CastRequest& request) {
+void characterRow(Cast& cast, std::size_t i, int up, CastRequest& request,
+                  const std::function<void(const char*)>& trace) {
     skel::Character& c = cast.character(i);
     ImGui::PushID(static_cast<int>(i));
     request.changed |= ImGui::ColorEdit3("##colour", &c.colour.x, ImGuiColorEditFlags_NoInputs);
@@ -17,6 +19,7 @@ void characterRow(Cast& cast, std::size_t i, int up, CastRequest& request) {
     if (ImGui::Selectable(c.name.c_str(), i == cast.selected(), 0, ImVec2(90.0f, 0.0f))) {
         request.select = static_cast<int>(i);
     }
+    trace(("character-" + std::to_string(i)).c_str());
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("%s", cast.session(i).model().sourceName().c_str());
     }
@@ -57,21 +60,23 @@ void characterRow(Cast& cast, std::size_t i, int up, CastRequest& request) {
 
 }  // namespace
 
-CastRequest charactersSection(Cast& cast, int up) {
+CastRequest charactersSection(Cast& cast, int up, const std::function<void(const char*)>& trace) {
     CastRequest request;
     if (!ImGui::CollapsingHeader("Characters", ImGuiTreeNodeFlags_DefaultOpen)) {
         return request;
     }
     for (std::size_t i = 0; i < cast.size(); ++i) {
-        characterRow(cast, i, up, request);
+        characterRow(cast, i, up, request, trace);
     }
     ImGui::TextUnformatted("Layout");
     static const char* const kLayouts[] = {"Overlay", "Row", "Grid"};
+    static const char* const kTraced[] = {"layout-overlay", "layout-row", "layout-grid"};
     for (int k = 0; k < 3; ++k) {
         ImGui::SameLine();
         if (ImGui::Button(kLayouts[k])) {
             request.layout = k;
         }
+        trace(kTraced[k]);
     }
     return request;
 }

@@ -7,6 +7,8 @@
 // a request the window carries out after the panel is built.
 #pragma once
 
+#include <functional>
+
 #include "app/Cast.h"
 
 namespace skel::app {
@@ -20,7 +22,9 @@ struct CastRequest {
 };
 
 // Builds the section inside the panel's window; `up` is the up axis (1: y,
-// 2: z), the other two the ground the placement moves on.
-CastRequest charactersSection(Cast& cast, int up);
+// 2: z), the other two the ground the placement moves on. `trace` is called
+// after the widgets the window tests find, with their names: "character-I"
+// (the name of character I), "layout-overlay", "layout-row", "layout-grid".
+CastRequest charactersSection(Cast& cast, int up, const std::function<void(const char*)>& trace);
 
 }  // namespace skel::app

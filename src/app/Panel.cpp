@@ -504,7 +504,7 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
     header(session, waiting);
     if (m_characters) {
-        m_characters();
+        m_characters([this](const char* name) { trace(name); });
     }
     if ((m_clock ? *m_clock : session.player()).hasClip() &&
         ImGui::CollapsingHeader("Motion", ImGuiTreeNodeFlags_DefaultOpen)) {

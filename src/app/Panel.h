@@ -66,7 +66,11 @@ class Panel {
     // Characters section, built under the header; the selected character's
     // name, shown above the joint editor ("" for none).
     void setClock(Player* clock) { m_clock = clock; }
-    void setCharactersSection(std::function<void()> section) { m_characters = std::move(section); }
+    // The section is given the panel's trace (a widget's name: "ui: NAME ...").
+    using Trace = std::function<void(const char*)>;
+    void setCharactersSection(std::function<void(const Trace&)> section) {
+        m_characters = std::move(section);
+    }
     void setCharacterName(std::string name) { m_characterName = std::move(name); }
 
     // What the Record control shows from now on.
@@ -104,7 +108,7 @@ class Panel {
 
     bool m_trace;
     Player* m_clock = nullptr;
-    std::function<void()> m_characters;
+    std::function<void(const Trace&)> m_characters;
     std::string m_characterName;
     std::string m_addPath;  // File > Add pressed this pass.
     RecordProgress m_record;

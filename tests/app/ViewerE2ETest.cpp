@@ -1105,3 +1105,82 @@ TEST_F(ViewerE2E, AnIkDragWithFollowRootDoesNotSlideTheFigure) {
     expectDiffers(before, after, "the arm moved");
     expectMatches(bottomRows(before, 0.35f), bottomRows(after, 0.35f), "the legs did not slide");
 }
+
+// Two files: two characters, each in its colour; a click on the second's
+// joint selects it, and an edit and Save motion as write the second's clip
+// alone.
+TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
+    const std::string walk = skeltest::bvhPath("walk01_zxy.bvh");
+    start({walk, kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    ASSERT_NE(viewer->waitFor("ui: character-1 "), std::string::npos) << viewer->output();
+    click(widget("layout-row"));
+    const skel::Image shot = screenshot();
+    // Green for the first, Okabe-Ito blue for the second, side by side.
+    const auto isGreen = [](const std::uint8_t* p) { return p[1] > p[0] + 40 && p[1] > p[2] + 40; };
+    const auto isBlue = [](const std::uint8_t* p) { return p[2] > p[0] + 60 && p[2] > p[1] + 20; };
+    double greens = 0.0, blues = 0.0;
+    double greenX = 0.0, blueX = 0.0;
+    glm::ivec2 densest(0);
+    int most = 0;
+    for (int y = 3; y + 3 < shot.height; ++y) {
+        for (int x = 3; x + 3 < shot.width; ++x) {
+            if (isGreen(shot.pixel(x, y))) {
+                ++greens, greenX += x;
+            }
+            if (!isBlue(shot.pixel(x, y))) {
+                continue;
+            }
+            ++blues, blueX += x;
+            int around = 0;  // A joint's sphere is the thickest blue.
+            for (int dy = -3; dy <= 3; ++dy) {
+                for (int dx = -3; dx <= 3; ++dx) {
+                    around += isBlue(shot.pixel(x + dx, y + dy)) ? 1 : 0;
+                }
+            }
+            if (around > most) {
+                most = around, densest = {x, y};
+            }
+        }
+    }
+    ASSERT_GT(greens, 200);
+    ASSERT_GT(blues, 200);
+    EXPECT_LT(greenX / greens + 50.0, blueX / blues) << "the row puts the second to the right";
+    click(inWindow(densest));
+    ASSERT_NE(viewer->waitFor("selected character cmu_01_01_zyx\n"), std::string::npos)
+        << viewer->output();
+    ASSERT_NE(viewer->waitFor("selected joint "), std::string::npos) << viewer->output();
+    // "name:joint" at the prompt names the character; the edit is its own.
+    key("c");
+    answer("Enter a joint", "cmu_01_01_zyx:LeftArm 0 0 40");
+    ASSERT_NE(viewer->waitFor("set to 0 0 40"), std::string::npos) << viewer->output();
+    const std::string saved = skeltest::tmpPath("second-character.bvh");
+    // The Characters section pushes the File section below the window: the
+    // panel scrolls (the wheel over it) until its field is in view.
+    for (int turn = 0; turn < 20 && widget("motion-path").y > kViewHeight - 20; ++turn) {
+        xdo("mousemove --window " + window + " 150 300 click 5");
+        viewer->drain(150);
+    }
+    ASSERT_LT(widget("motion-path").y, kViewHeight - 20);
+    click(widget("motion-path"));
+    hold("ctrl+a");
+    xdo("type --delay 5 '" + saved + "'");
+    hold("Return");
+    click(widget("save-motion"));
+    ASSERT_NE(viewer->waitFor("Saved the motion"), std::string::npos) << viewer->output();
+    SkeletalModel original, written;
+    ASSERT_TRUE(original.loadSkeleton(kCmu.c_str()));
+    ASSERT_TRUE(written.loadSkeleton(saved.c_str()));
+    ASSERT_EQ(written.jointCount(), original.jointCount());
+    ASSERT_EQ(written.clip().frameCount, original.clip().frameCount);
+    const int arm = written.findJoint("LeftArm");
+    ASSERT_GE(arm, 0);
+    EXPECT_NEAR(written.jointAngles(arm).z, 40.0f, 1e-3f);
+    EXPECT_NE(written.jointAngles(arm), original.jointAngles(arm));
+    written.setFrame(1);
+    original.setFrame(1);
+    for (std::size_t j = 0; j < original.jointCount(); ++j) {
+        const glm::vec3 d =
+            written.jointAngles(static_cast<int>(j)) - original.jointAngles(static_cast<int>(j));
+        EXPECT_LT(glm::length(d), 1e-3f) << "only the frame shown was edited: joint " << j;
+    }
+}
