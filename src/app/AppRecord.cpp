@@ -22,6 +22,11 @@ void App::toggleRecording() {
         say("record: the model has no motion to record\n");
         return;
     }
+    if (m_cast.several()) {
+        say("record: the window records one character; for several, use skeleton-cli render "
+            "FILE... -o OUT.mp4\n");
+        return;
+    }
     if (view.width < 2 || view.height < 2) {
         say("record: the view is too small to record\n");
         return;
