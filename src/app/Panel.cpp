@@ -147,7 +147,9 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
         player.seek(frame);
     }
     trace("frame-slider");
-    timelineMarks(session, m_motionPanel);
+    if (!m_clock) {
+        timelineMarks(session, m_motionPanel);  // The session's frames, not a scene's.
+    }
     ImGui::Text("frame %d / %d   %.2f / %.2f s", player.frame(), last, player.time(),
                 last * player.frameTime());
     trace("frame-counter");

@@ -1108,11 +1108,15 @@ TEST_F(ViewerE2E, AnIkDragWithFollowRootDoesNotSlideTheFigure) {
 
 // Two files: two characters, each in its colour; a click on the second's
 // joint selects it, and an edit and Save motion as write the second's clip
-// alone.
+// alone. A third file that fails to load adds nothing and says why.
 TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     const std::string walk = skeltest::bvhPath("walk01_zxy.bvh");
-    start({walk, kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    const std::string missing = skeltest::tmpPath("missing.bvh");
+    start({walk, kCmu, missing, "--screenshot-dir", skeltest::tmpDir()});
     ASSERT_NE(viewer->waitFor("ui: character-1 "), std::string::npos) << viewer->output();
+    EXPECT_NE(skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt")).find(missing + ": error: "),
+              std::string::npos);
+    EXPECT_EQ(viewer->output().find("ui: character-2 "), std::string::npos);
     click(widget("layout-row"));
     const skel::Image shot = screenshot();
     // Green for the first, Okabe-Ito blue for the second, side by side.
