@@ -404,3 +404,64 @@ TEST(SceneScale, RealFiguresInOtherUnitsStandAtAComparableSize) {
     }
     EXPECT_LT(hi / lo, 1.4f);
 }
+
+// The free functions the window uses for models it owns elsewhere are the
+// scene's own rule: positions scaled and placed, rotations and thickness
+// kept, and the same scale Scene::add gives.
+TEST(SceneScale, SceneMatricesAndScaleOfAModelOwnedElsewhere) {
+    SkeletalModel first = load(walker(3, 0.1, 2.0, 10.0));
+    SkeletalModel inches = load(walker(3, 0.1, 2.0, 10.0, 2.54));
+    first.setFrame(2);
+    EXPECT_FLOAT_EQ(sceneScale(first, first), 1.0f);
+    EXPECT_NEAR(sceneScale(first, inches), 1.0f / 2.54f, 1e-6f);
+    std::vector<glm::mat4> joints, bones;
+    sceneMatrices(first, 1.0f, glm::vec3(0.0f), joints, bones);
+    EXPECT_EQ(joints, first.jointMatList);
+    EXPECT_EQ(bones, first.boneMatList);
+    const float s = 0.5f;
+    const glm::vec3 at(3.0f, 0.0f, -2.0f);
+    sceneMatrices(first, s, at, joints, bones);
+    ASSERT_EQ(joints.size(), first.jointMatList.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        const glm::mat4& m = first.jointMatList[j];
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(joints[j][c], m[c]) << "joint " << j << "'s rotation stays";
+        }
+        const glm::vec3 p = glm::vec3(m[3]) * s + at;
+        EXPECT_NEAR(glm::length(glm::vec3(joints[j][3]) - p), 0.0f, 1e-5f);
+    }
+    for (std::size_t b = 0; b < bones.size(); ++b) {
+        const glm::mat4& m = first.boneMatList[b];
+        EXPECT_EQ(bones[b][0], m[0]) << "bone " << b << "'s thickness stays";
+        EXPECT_EQ(bones[b][1], m[1]);
+        EXPECT_EQ(bones[b][2], m[2] * s) << "its length scales";
+    }
+    // Scene::add gives a character exactly these.
+    Scene scene;
+    scene.add(load(walker(3, 0.1, 2.0, 10.0)), "a.bvh");
+    scene.add(load(walker(3, 0.1, 2.0, 10.0, 2.54)), "b.bvh");
+    EXPECT_EQ(scene[1].scale, sceneScale(scene[0].model, scene[1].model));
+    sceneMatrices(scene[1].model, scene[1].scale, scene[1].placement, joints, bones);
+    EXPECT_EQ(joints, scene[1].joints);
+    EXPECT_EQ(bones, scene[1].bones);
+}
+
+TEST(SceneScale, ReplacingAModelKeepsTheCharacterAndRescales) {
+    Scene scene;
+    scene.add(load(walker(3, 0.1, 2.0, 10.0)), "a.bvh");
+    scene.add(load(walker(3, 0.1, 2.0, 10.0)), "b.bvh");
+    scene[1].placement = glm::vec3(4.0f, 0.0f, 0.0f);
+    scene[1].timeOffset = 0.5;
+    scene[1].colour = glm::vec3(0.1f, 0.2f, 0.3f);
+    EXPECT_FLOAT_EQ(scene[1].scale, 1.0f);
+    scene.replace(1, load(walker(5, 0.1, 2.0, 10.0, 2.54), "c.bvh"));
+    EXPECT_EQ(scene[1].name, "b");
+    EXPECT_EQ(scene[1].colour, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(scene[1].placement, glm::vec3(4.0f, 0.0f, 0.0f));
+    EXPECT_EQ(scene[1].timeOffset, 0.5);
+    EXPECT_NEAR(scene[1].scale, 1.0f / 2.54f, 1e-6f);
+    EXPECT_DOUBLE_EQ(scene.duration(), 0.5 + 0.4);
+    // Its box is the new clip's, scaled and placed.
+    const Bounds box = scene.clipBox(1);
+    EXPECT_NEAR(box.max.x, 4.0f + (8.0f + 2.54f) / 2.54f, 1e-4f);
+}
