@@ -157,7 +157,8 @@ void App::applyCastRequest() {
     m_cast.sync();
 }
 
-// Each drawn character's name above its head, in its colour.
+// Each drawn character's name above its head, in its colour; a name that
+// would cover one drawn before goes above it.
 void App::drawCharacterNames() {
     if (!m_cast.several() || !m_options.names) {
         return;
@@ -167,6 +168,7 @@ void App::drawCharacterNames() {
     draw->PushClipRect(lo, ImVec2(lo.x + m_layout.view.size.x, lo.y + m_layout.view.size.y), false);
     const PickInput in = scenePickInput();
     const int vertical = upIndex(up());
+    std::vector<std::pair<ImVec2, ImVec2>> taken;
     for (std::size_t i = 0; i < m_cast.size(); ++i) {
         if (!m_cast.scene().drawn(i)) {
             continue;
@@ -180,8 +182,20 @@ void App::drawCharacterNames() {
         }
         const std::string& name = m_cast.character(i).name;
         const ImVec2 size = ImGui::CalcTextSize(name.c_str());
-        const ImVec2 at(lo.x + p.x / m_framebufferScale - 0.5f * size.x,
-                        lo.y + p.y / m_framebufferScale - size.y);
+        ImVec2 at(lo.x + p.x / m_framebufferScale - 0.5f * size.x,
+                  lo.y + p.y / m_framebufferScale - size.y);
+        // Each move goes up, above a name drawn before: it ends.
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (const auto& [a, b] : taken) {
+                if (at.x < b.x && at.x + size.x > a.x && at.y < b.y && at.y + size.y > a.y) {
+                    at.y = a.y - size.y - 2.0f;
+                    moved = true;
+                }
+            }
+        }
+        taken.emplace_back(ImVec2(at.x - 4.0f, at.y - 2.0f),
+                           ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f));
         // The colour, lightened to read on the dark box.
         const glm::vec3 c = glm::mix(m_cast.character(i).colour, glm::vec3(1.0f), 0.45f);
         draw->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f),

@@ -151,6 +151,7 @@ void Cast::followClock() {
         skip = m_selected;
     }
     for (std::size_t i = 0; i < m_sessions.size(); ++i) {
+        m_sessions[i].setExactFrames(chosen.exactFrames());  // The panel's, for the scene.
         if (i != skip && m_sessions[i].player().hasClip()) {
             m_sessions[i].player().follow(localTime(i), m_clock.playing());
             m_sessions[i].showFrame();

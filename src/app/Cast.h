@@ -17,7 +17,8 @@
 // player at Scene::localTime of the clock's time, playing when it plays,
 // paused on its own nearest frame when it is paused (the frame its edits
 // change). A session that paused itself while the clock played (an edit
-// pauses first, Session.h) pauses the clock at its own moment.
+// pauses first, Session.h) pauses the clock at its own moment. Every
+// character plays with the selected one's Exact frames setting.
 #pragma once
 
 #include <cstddef>
