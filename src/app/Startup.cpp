@@ -49,12 +49,20 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
     return std::nullopt;
 }
 
-bool openAtStart(const StartOptions& start, Session& session) {
+bool openAtStart(StartOptions& start, Session& session) {
+    bool opened = start.builtin || start.skelPath.empty() || session.openSkeleton(start.skelPath);
+    // With several files, the first that opens is the first character.
+    while (!opened && !start.morePaths.empty()) {
+        std::cerr << session.message() << '\n';
+        start.skelPath = start.morePaths.front();
+        start.morePaths.erase(start.morePaths.begin());
+        opened = session.openSkeleton(start.skelPath);
+    }
     if (start.builtin) {
         openBuiltin(session);
     } else if (start.skelPath.empty()) {
         askForSkeleton(session);
-    } else if (!session.openSkeleton(start.skelPath)) {
+    } else if (!opened) {
         std::cerr << session.message() << '\n';
         if (!::isatty(STDIN_FILENO)) {
             return false;

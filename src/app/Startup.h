@@ -28,6 +28,8 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out);
 // Opens the skeleton (or asks for one) and applies the start pose. False
 // when the program is to exit 1, the reason said on stderr: a file that
 // fails without a terminal to ask for another, or a start pose that fails.
-bool openAtStart(const StartOptions& start, Session& session);
+// With several files, one that fails is said and the next is tried first
+// (taken out of morePaths): the window opens if any opens.
+bool openAtStart(StartOptions& start, Session& session);
 
 }  // namespace skel::app

@@ -1108,11 +1108,12 @@ TEST_F(ViewerE2E, AnIkDragWithFollowRootDoesNotSlideTheFigure) {
 
 // Two files: two characters, each in its colour; a click on the second's
 // joint selects it, and an edit and Save motion as write the second's clip
-// alone. A third file that fails to load adds nothing and says why.
+// alone. A file that fails to load (here the first) adds nothing and says
+// why; the others open.
 TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     const std::string walk = skeltest::bvhPath("walk01_zxy.bvh");
     const std::string missing = skeltest::tmpPath("missing.bvh");
-    start({walk, kCmu, missing, "--screenshot-dir", skeltest::tmpDir()});
+    start({missing, walk, kCmu, "--screenshot-dir", skeltest::tmpDir()});
     ASSERT_NE(viewer->waitFor("ui: character-1 "), std::string::npos) << viewer->output();
     EXPECT_NE(skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt")).find(missing + ": error: "),
               std::string::npos);
