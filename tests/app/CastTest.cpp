@@ -197,3 +197,31 @@ TEST(Cast, QualifiedJointsNameACharacter) {
     EXPECT_EQ(cast.named("walk-2"), std::optional<std::size_t>(1));
     EXPECT_EQ(cast.named("run"), std::nullopt);
 }
+
+TEST(Cast, LoadsCountOpensAddsAndRemovesButNotSelecting) {
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    std::uint64_t last = cast.loads();
+    const auto grew = [&] {
+        const bool more = cast.loads() > last;
+        last = cast.loads();
+        return more;
+    };
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));
+    EXPECT_TRUE(grew());
+    cast.select(0);
+    cast.sync();
+    EXPECT_FALSE(grew());
+    // The selected one opens another clip: a new name, and the scene's
+    // clock spans the longer clip.
+    ASSERT_TRUE(cast.selectedSession().openSkeleton(clipFile("long.bvh", 41, 0.1)));
+    cast.sync();
+    EXPECT_TRUE(grew());
+    EXPECT_EQ(cast.character(0).name, "long");
+    EXPECT_EQ(cast.clock().frames(), 41);
+    EXPECT_TRUE(cast.remove(1));
+    EXPECT_TRUE(grew());
+    // A session's own failure changes nothing.
+    EXPECT_FALSE(cast.selectedSession().openSkeleton(skeltest::tmpPath("missing.bvh")));
+    cast.sync();
+    EXPECT_FALSE(grew());
+}
