@@ -68,7 +68,7 @@ void Ask::cancel() {
 }
 
 std::string Ask::headline() const {
-    return m_question.subject + " has unsaved changes.";
+    return m_question.subject + (m_question.plural ? " have" : " has") + " unsaved changes.";
 }
 
 std::string Ask::discardLabel() const {

@@ -22,6 +22,7 @@ class Session;
 struct Question {
     std::string subject;  // What has the unsaved changes: a name as shown ("walk").
     std::string action;   // What loses them, as a button says it: "Open run.bvh", "Quit".
+    bool plural = false;  // The subject is several ("walk and run"): "have", not "has".
 };
 
 class Ask {

@@ -130,6 +130,7 @@ class Session {
     // note() sets it for what happened elsewhere (the terminal's prompt).
     const std::string& message() const { return m_message; }
     void note(std::string text) { tell(std::move(text), false); }
+    void warn(std::string text) { tell(std::move(text), true); }  // The same, as an error.
     bool messageIsError() const { return m_error; }
 
     // Increases whenever the skeleton or its pose changes (the window redraws).

@@ -17,9 +17,10 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
         "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
         "window.\n\n" +
         std::string(kControlsHelp)};
-    cli.add_option("FILE", out.skelPath,
-                   "Skeleton (.skel) or motion (.bvh) file; without it the terminal asks "
-                   "(Enter: the built-in figure)");
+    std::vector<std::string> files;
+    cli.add_option("FILE", files,
+                   "Skeleton (.skel) or motion (.bvh) files, each a character; without any "
+                   "the terminal asks (Enter: the built-in figure)");
     cli.add_flag("--builtin", out.builtin,
                  "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
@@ -39,17 +40,29 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
         std::cerr << "skeleton: error: " << e.what() << "\nRun 'skeleton --help' for usage.\n";
         return 2;
     }
+    if (!files.empty()) {
+        out.skelPath = files.front();
+        out.morePaths.assign(files.begin() + 1, files.end());
+    }
     out.settings.zUp = up == "z";
     out.settings.traceUi = std::getenv("SKELETON_TRACE_UI") != nullptr;
     return std::nullopt;
 }
 
-bool openAtStart(const StartOptions& start, Session& session) {
+bool openAtStart(StartOptions& start, Session& session) {
+    bool opened = start.builtin || start.skelPath.empty() || session.openSkeleton(start.skelPath);
+    // With several files, the first that opens is the first character.
+    while (!opened && !start.morePaths.empty()) {
+        std::cerr << session.message() << '\n';
+        start.skelPath = start.morePaths.front();
+        start.morePaths.erase(start.morePaths.begin());
+        opened = session.openSkeleton(start.skelPath);
+    }
     if (start.builtin) {
         openBuiltin(session);
     } else if (start.skelPath.empty()) {
         askForSkeleton(session);
-    } else if (!session.openSkeleton(start.skelPath)) {
+    } else if (!opened) {
         std::cerr << session.message() << '\n';
         if (!::isatty(STDIN_FILENO)) {
             return false;
