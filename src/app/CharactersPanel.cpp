@@ -31,6 +31,7 @@ void characterRow(Cast& cast, std::size_t i, int up, CastRequest& request,
     if (ImGui::SmallButton("x")) {
         request.remove = static_cast<int>(i);
     }
+    trace(("remove-" + std::to_string(i)).c_str());
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("Remove this character");
     }

@@ -1234,4 +1234,28 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
             written.jointAngles(static_cast<int>(j)) - original.jointAngles(static_cast<int>(j));
         EXPECT_LT(glm::length(d), 1e-3f) << "only the frame shown was edited: joint " << j;
     }
+    // Removing a character with unsaved changes asks first; Esc keeps it.
+    key("c");
+    answer("Enter a joint", "cmu_01_01_zyx:LeftArm 0 0 50");
+    ASSERT_NE(viewer->waitFor("set to 0 0 50"), std::string::npos) << viewer->output();
+    for (int turn = 0; turn < 20 && widget("remove-1").y < 20; ++turn) {
+        xdo("mousemove --window " + window + " 150 300 click 4");
+        viewer->drain(150);
+    }
+    std::size_t mark = viewer->output().size();
+    click(widget("remove-1"));
+    ASSERT_NE(viewer->waitFor("Unsaved changes in cmu_01_01_zyx: press Enter in the window to "
+                              "remove cmu_01_01_zyx without saving, Esc to cancel.",
+                              mark),
+              std::string::npos)
+        << viewer->output().substr(mark);
+    key("Escape");
+    ASSERT_NE(viewer->waitFor("Cancelled: nothing changed.", mark), std::string::npos);
+    EXPECT_EQ(viewer->output().find("Removed cmu_01_01_zyx.", mark), std::string::npos);
+    mark = viewer->output().size();
+    click(widget("remove-1"));
+    ASSERT_NE(viewer->waitFor("Unsaved changes in cmu_01_01_zyx", mark), std::string::npos);
+    key("Return");
+    EXPECT_NE(viewer->waitFor("Removed cmu_01_01_zyx.", mark), std::string::npos)
+        << viewer->output().substr(mark);
 }
