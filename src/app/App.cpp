@@ -121,7 +121,7 @@ bool App::render() {
     m_wantScreenshot = false;
     if (hasView) {
         recordFrame(true);
-        drawView(view, screenshot && !m_options.labelsInScreenshots);
+        drawView(view, screenshot);
         recordFrame(false);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -140,9 +140,6 @@ bool App::render() {
     }
     glViewport(0, 0, m_framebuffer.x, m_framebuffer.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (screenshot && m_options.labelsInScreenshots) {
-        writeScreenshot(m_screenshotDir, ++m_screenshots, readBackBuffer(view));
-    }
     return true;
 }
 

@@ -16,6 +16,17 @@ glm::vec3 rootOf(const SkeletalModel& m) {
     return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
 }
 
+// The view's labels, as skeleton-cli render --labels draws them: the
+// figure's joints, placed so that none covers another, at `scale`
+// framebuffer pixels a window pixel. Every kind of label goes into the one
+// list, so all of them are placed together.
+std::vector<render::GlyphQuad> viewGlyphs(const SkeletalModel& m, const render::Figure& figure,
+                                          const render::Frame& frame, float scale) {
+    std::vector<render::Label> labels;
+    render::appendJointLabels(m, figure, frame, labels);
+    return render::labelGlyphs(labels, scale);
+}
+
 }  // namespace
 
 render::UpAxis App::up() const {
@@ -175,11 +186,25 @@ void App::drawView(const PixelRect& view, bool screenshot) {
     render::Style style;
     style.showJoints = m_options.joints;
     style.showBones = m_options.bones;
+    const std::vector<render::GlyphQuad> glyphs =
+        m_options.labels ? viewGlyphs(m, figure, frame, m_framebufferScale)
+                         : std::vector<render::GlyphQuad>{};
+    // A screenshot without the labels is taken before they are drawn.
+    const bool bare = screenshot && !m_options.labelsInScreenshots;
+    if (!bare) {
+        frame.glyphs = glyphs.data();
+        frame.glyphCount = glyphs.size();
+    }
     m_target.bind();
     m_renderer.draw(frame, style);
     if (screenshot) {
         writeScreenshot(m_screenshotDir, ++m_screenshots,
                         Image{m_target.width(), m_target.height(), m_target.readPixels()});
+    }
+    if (bare && !glyphs.empty()) {
+        frame.glyphs = glyphs.data();
+        frame.glyphCount = glyphs.size();
+        m_renderer.draw(frame, style);
     }
 }
 

@@ -8,8 +8,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(skeleton_app_logic STATIC ViewControls.cpp PosePrompt.cpp StdinReader.cpp Picking.cpp
                                       JointDrag.cpp PoseHistory.cpp Session.cpp SessionMotion.cpp Player.cpp Layout.cpp
-                                      Framing.cpp Input.cpp FrameSchedule.cpp SaveName.cpp
-                                      LabelLayout.cpp)
+                                      Framing.cpp Input.cpp FrameSchedule.cpp SaveName.cpp)
 target_include_directories(skeleton_app_logic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_app_logic PUBLIC skeleton_render_math Threads::Threads)
 skeleton_warnings(skeleton_app_logic)

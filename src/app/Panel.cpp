@@ -19,8 +19,6 @@ namespace {
 
 // Children listed under one tree node; the rest are summarised.
 constexpr std::size_t kMaxListedChildren = 500;
-// Labels drawn at most (a label per joint of a huge model helps nobody).
-constexpr std::size_t kMaxLabels = 2000;
 // Longest joint name shown in full in a row; longer ones end in "...".
 constexpr std::size_t kMaxRowName = 32;
 
@@ -521,45 +519,14 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     return actions;
 }
 
-// The joints' labels beside them, none over another: crowded ones are hidden.
-void Panel::drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
-                       const ImVec2& lo, float scale) {
-    std::vector<std::string> texts;
-    std::vector<LabelBox> boxes;
-    for (std::size_t i = 0; i < m.jointCount() && i < kMaxLabels; ++i) {
-        const glm::vec3 p = projectToScreen(view, glm::vec3(m.jointMatList[i][3]));
-        if (p.z > 0.0f) {
-            texts.push_back(m.format() == SkeletalModel::Format::kBvh
-                                ? shortened(m.jointName(static_cast<int>(i)), kMaxRowName)
-                                : std::to_string(i));
-            const ImVec2 size = ImGui::CalcTextSize(texts.back().c_str());
-            boxes.push_back(
-                {glm::vec2(lo.x + p.x / scale, lo.y + p.y / scale), glm::vec2(size.x, size.y)});
-        }
-    }
-    const std::vector<PlacedLabel> placed = placeLabels(boxes);
-    for (std::size_t k = 0; k < placed.size(); ++k) {
-        if (placed[k].shown) {
-            draw->AddText(ImVec2(placed[k].corner.x, placed[k].corner.y), IM_COL32(40, 40, 40, 255),
-                          texts[k].c_str());
-        }
-    }
-}
-
 PanelActions Panel::drawOverlay(const Session& session, const PickInput& view, const Rect& area,
                                 float scale, int hovered, ViewOptions& options, bool askQuit,
                                 const std::vector<int>& ikChain) {
     PanelActions actions;
-    // Behind the panel's windows and clipped to the view: never over the panel.
-    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    // The joints' labels are drawn into the view by the renderer (render/Labels.h).
     const ImVec2 lo(area.origin.x, area.origin.y);
     const ImVec2 hi(area.origin.x + area.size.x, area.origin.y + area.size.y);
-    draw->PushClipRect(lo, hi, false);
     const SkeletalModel& m = session.model();
-    if (options.labels) {
-        drawLabels(draw, m, view, lo, scale);
-    }
-    draw->PopClipRect();
     // The chain an IK drag turns, over the figure (and still within the view).
     ImDrawList* front = ImGui::GetForegroundDrawList();
     front->PushClipRect(lo, hi, false);

@@ -66,7 +66,7 @@ class Panel {
     PanelActions build(Session& session, ViewOptions& options, const Rect& area,
                        const std::string& waiting);
 
-    // In the view's rectangle: joint labels, a tooltip for the joint under
+    // In the view's rectangle: a tooltip for the joint under
     // the cursor (`hovered`, -1 for none), the help and the quit question.
     // `scale` is framebuffer pixels per window pixel.
     // `ikChain` is the chain an IK drag moves (empty when none), drawn
@@ -76,8 +76,6 @@ class Panel {
                              const std::vector<int>& ikChain);
 
   private:
-    void drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
-                    const ImVec2& lo, float scale);
     void follow(const Session& session);
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);

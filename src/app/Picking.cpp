@@ -1,4 +1,5 @@
 #include "app/Picking.h"
+#include "render/Labels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,13 +31,7 @@ ViewFrame viewFrame(const PickInput& in) {
 }  // namespace
 
 glm::vec3 projectToScreen(const PickInput& in, const glm::vec3& world) {
-    const ViewFrame f = viewFrame(in);
-    const glm::vec3 v(f.modelView * glm::vec4(world, 1.0f));
-    const float depth = -v.z;
-    if (depth <= 0.0f) {
-        return glm::vec3(0.0f, 0.0f, depth);
-    }
-    return glm::vec3(f.centre.x + f.focal * v.x / depth, f.centre.y - f.focal * v.y / depth, depth);
+    return render::projectToPixels(in.view, in.fit, in.pivot, in.framebufferSize, world);
 }
 
 glm::vec3 pointUnderCursor(const PickInput& in, glm::vec2 cursor, const glm::vec3& world) {

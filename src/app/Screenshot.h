@@ -1,4 +1,4 @@
-// Screenshot: the 's' key's PNG files, and reading the window's back buffer.
+// Screenshot: the 's' key's PNG files.
 #pragma once
 
 #include <string>
@@ -11,9 +11,5 @@ namespace skel::app {
 // Writes `image` as DIR/skeleton-YYYYmmdd-HHMMSS-N.png and says the path
 // ("screenshot: PATH"), or says on stderr why it could not.
 void writeScreenshot(const std::string& dir, int number, const Image& image);
-
-// The pixels of `rect` in the current GL context's back buffer as the
-// window shows them: RGBA8, rows top to bottom.
-Image readBackBuffer(const PixelRect& rect);
 
 }  // namespace skel::app

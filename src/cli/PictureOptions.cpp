@@ -83,6 +83,8 @@ void declarePictureOptions(CLI::App& command, PictureText& text) {
         "before and after the frame (default: the whole clip)");
     command.add_flag("--contacts", text.contacts,
                      "Footprints on the ground where a foot is in contact (as stats finds them)");
+    command.add_flag("--labels", text.labels,
+                     "The joints' names (a .skel's numbers) beside them, as the window's labels");
 }
 
 std::string parsePictures(const PictureText& text, PictureChoice& out) {
@@ -121,6 +123,7 @@ std::string parsePictures(const PictureText& text, PictureChoice& out) {
         out.fade = static_cast<float>(v);
     }
     out.contacts = text.contacts;
+    out.labels = text.labels;
     return text.trail.empty() ? "" : parseTrail(text.trail, out);
 }
 
@@ -130,6 +133,7 @@ std::string resolvePictures(const PictureChoice& choice, const SkeletalModel& mo
     out.up = up;
     out.ground = choice.ground < 0 ? render::groundByDefault(model) : choice.ground == 1;
     out.footprints = choice.contacts;
+    out.labels = choice.labels;
     out.trailWindow = choice.trailSeconds;
     if (!choice.trailNames.empty()) {
         const std::string why = namedJoints("--trail", choice.trailNames, model, out.trails);

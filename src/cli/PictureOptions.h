@@ -1,5 +1,5 @@
 // render's picture options: --ground/--no-ground, --strobe A:B:STEP with
-// --spread and --fade, --trail NAMES[:SECONDS] and --contacts; declared on
+// --spread and --fade, --trail NAMES[:SECONDS], --contacts and --labels; declared on
 // the command, checked as text, then resolved against the loaded model into
 // the render::PictureOptions both front ends draw from (render/Picture.h).
 #pragma once
@@ -21,6 +21,7 @@ struct PictureText {
     std::string fade;
     std::string trail;
     bool contacts = false;
+    bool labels = false;
     // Whether --strobe and --trail were given (an empty value is refused).
     const CLI::Option* strobeOption = nullptr;
     const CLI::Option* trailOption = nullptr;
@@ -36,6 +37,7 @@ struct PictureChoice {
     std::string trailNames;     // Comma-separated; empty: no trails.
     double trailSeconds = 0.0;  // 0: the whole clip.
     bool contacts = false;
+    bool labels = false;
 };
 
 void declarePictureOptions(CLI::App& command, PictureText& text);

@@ -16,7 +16,7 @@ set_target_properties(skeleton_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Shader sources, embedded as strings.
 set(shader_cpp)
-foreach(shader bone.vert bone.frag tube.vert tube.frag sphere.vert sphere.frag lighting.glsl lines.vert lines.frag resolve.vert resolve.frag)
+foreach(shader bone.vert bone.frag tube.vert tube.frag sphere.vert sphere.frag lighting.glsl lines.vert lines.frag label.vert label.frag resolve.vert resolve.frag)
     string(MAKE_C_IDENTIFIER ${shader} id)
     set(out ${CMAKE_CURRENT_BINARY_DIR}/shader_${id}.cpp)
     add_custom_command(
@@ -27,13 +27,19 @@ foreach(shader bone.vert bone.frag tube.vert tube.frag sphere.vert sphere.frag l
     list(APPEND shader_cpp ${out})
 endforeach()
 
-# The pure half: meshes and camera math (GLM only), testable without GL.
-add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp Lines.cpp)
+# Dear ImGui (Debian's libimgui.a) for its CPU-side font atlas only: the labels'
+# glyphs are the window's. GLOBAL, so the window's directory finds the same target.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+
+# The pure half: meshes, camera math and label glyphs (GLM, the font atlas),
+# testable without GL.
+add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp Lines.cpp Labels.cpp)
 target_include_directories(skeleton_render_math PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(skeleton_render_math PUBLIC skeleton::core)
+target_link_libraries(skeleton_render_math PUBLIC skeleton::core PkgConfig::IMGUI)
 skeleton_warnings(skeleton_render_math)
 
-add_library(skeleton_render STATIC Renderer.cpp Shader.cpp RenderTarget.cpp GlCheck.cpp
+add_library(skeleton_render STATIC Renderer.cpp Shader.cpp RenderTarget.cpp GlCheck.cpp LabelPass.cpp JointLabels.cpp
             Strobe.cpp Trails.cpp Picture.cpp SceneFrame.cpp ${shader_cpp})
 add_library(skeleton::render ALIAS skeleton_render)
 target_link_libraries(skeleton_render PUBLIC skeleton_render_math skeleton_glad)

@@ -97,6 +97,14 @@ void composePicture(SkeletalModel& model, const PictureOptions& options,
     frame.height = height;
     frame.lines = out.lines.data();
     frame.lineCount = out.lines.size();
+    out.glyphs.clear();
+    if (options.labels && !frame.figures.empty()) {
+        std::vector<Label> labels;
+        appendJointLabels(model, frame.figures.back(), frame, labels);
+        out.glyphs = labelGlyphs(labels);
+    }
+    frame.glyphs = out.glyphs.data();
+    frame.glyphCount = out.glyphs.size();
 }
 
 }  // namespace skel::render

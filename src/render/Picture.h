@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "render/Labels.h"
 #include "render/Lines.h"
 #include "render/Renderer.h"
 #include "render/Strobe.h"
@@ -23,6 +24,7 @@ struct PictureOptions {
     std::vector<int> trails;           // Joints whose paths are drawn.
     double trailWindow = 0.0;          // Seconds before and after the moment; 0: the whole clip.
     bool footprints = false;
+    bool labels = false;  // The joints' names beside them (Labels.h), over everything.
     glm::vec3 background = Style{}.background;
 };
 
@@ -48,6 +50,7 @@ struct Picture {
 
     PosedStrobe strobe;
     LineList lines;
+    std::vector<GlyphQuad> glyphs;
     Frame frame;
 };
 
@@ -63,7 +66,8 @@ struct Picture {
 // of `clip` and what is drawn makes it; trails and footprints come from
 // `motion` (which may be null when neither is asked for). A strobe leaves
 // the model at its last entry's time; the picture points into `model` when
-// there is no strobe.
+// there is no strobe. Labels (when asked) name the joints of the last
+// figure drawn (a strobe's newest), at the framebuffer's scale 1.
 void composePicture(SkeletalModel& model, const PictureOptions& options,
                     const MotionSamples* motion, const Bounds& clip, const ViewState& view,
                     int width, int height, double now, Picture& out, const Pose* pose = nullptr);

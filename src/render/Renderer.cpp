@@ -59,6 +59,9 @@ bool Renderer::init(std::string* error) {
     setUpMeshes();
     setUpQuads();
     setUpLines();
+    if (!m_labels.init(error)) {
+        return false;
+    }
     checkGl("Renderer::init");
     return true;
 }
@@ -319,6 +322,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     if (frame.lineCount > 0) {
         drawLines(frame, modelView, projection);
     }
+    m_labels.draw(frame.glyphs, frame.glyphCount, frame.width, frame.height);
     glBindVertexArray(0);
     glUseProgram(0);
     checkGl("Renderer::draw");

@@ -12,7 +12,8 @@
 // Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call
 // (one call each for a figure, and a figure at a time), and each call waits until the one before it
 // is drawn: however large the model, the driver holds the work of a few calls
-// instead of a whole frame's (bench/NOTES.md has the measurements).
+// instead of a whole frame's (bench/NOTES.md has the measurements). Last,
+// over everything, the frame's label glyphs (its LabelPass, Labels.h).
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
@@ -26,6 +27,7 @@
 
 #include "render/Camera.h"
 #include "render/Gl.h"
+#include "render/LabelPass.h"
 #include "render/Lines.h"
 #include "render/Shader.h"
 
@@ -70,6 +72,10 @@ struct Frame {
     // Guide lines (grid, axes) in world space, drawn with depth test; may be empty.
     const LineVertex* lines = nullptr;
     std::size_t lineCount = 0;
+    // Label glyphs in pixels of width x height (labelGlyphs), drawn last,
+    // over everything; may be empty.
+    const GlyphQuad* glyphs = nullptr;
+    std::size_t glyphCount = 0;
 };
 
 // The most instances one draw call draws; their matrices are uploaded before it.
@@ -132,6 +138,7 @@ class Renderer {
     GLuint m_lineVao = 0, m_lineVbo = 0;
     GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;
     Batch m_spheres, m_cylinders, m_tubes;
+    LabelPass m_labels;
 };
 
 }  // namespace skel::render
