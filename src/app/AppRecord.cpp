@@ -1,6 +1,6 @@
 // App: Record, the 'v' key and the panel's control - a video of the view
-// while the clip plays from its first to its last frame, taken at motion time
-// (Recorder.h).
+// while the clip plays from its first to its last frame (or over the
+// timeline's range), taken at motion time (Recorder.h).
 #include <ctime>
 #include <iostream>
 
@@ -33,7 +33,10 @@ void App::toggleRecording() {
         m_screenshotDir + "/skeleton-" + stamp + "-" + std::to_string(++m_screenshots) + ".mp4";
     m_session.player().pause();
     Diagnostic diag;
-    if (!m_recorder.start(path, m.clip(), view.width & ~1, view.height & ~1, diag)) {
+    // The timeline's range, when one is set; else the whole clip.
+    const std::optional<EditRange>& range = m_session.motionEdits().range;
+    if (!m_recorder.start(path, m.clip(), view.width & ~1, view.height & ~1, diag,
+                          range ? range->first : 0, range ? range->last : -1)) {
         std::cerr << diag.str() << '\n';
         return;
     }

@@ -11,10 +11,13 @@ Recorder::~Recorder() {
 }
 
 bool Recorder::start(const std::string& path, const Clip& clip, int width, int height,
-                     Diagnostic& diag) {
+                     Diagnostic& diag, int first, int last) {
     cancel();
+    const int end = last < 0 ? clip.frameCount - 1 : std::min(last, clip.frameCount - 1);
+    first = std::clamp(first, 0, end);
     m_rate = video::rateFor(std::min(1.0 / clip.frameTime, video::kMaxDefaultFps));
-    m_total = video::framesBetween(0.0, clip.duration(), m_rate);
+    m_start = first * clip.frameTime;
+    m_total = video::framesBetween(m_start, end * clip.frameTime, m_rate);
     video::Settings settings;
     settings.container = video::Container::kMp4;
     settings.width = width;
@@ -41,7 +44,7 @@ bool Recorder::start(const std::string& path, const Clip& clip, int width, int h
 }
 
 double Recorder::nextTime() const {
-    return static_cast<double>(m_taken) * m_rate.den / m_rate.num;
+    return m_start + static_cast<double>(m_taken) * m_rate.den / m_rate.num;
 }
 
 bool Recorder::take(Image image) {

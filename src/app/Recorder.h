@@ -1,6 +1,6 @@
 // Recorder: the window's Record. A video of the clip from its first to its
-// last frame at the rate skeleton-cli render gives it by default (the clip's,
-// at most video::kMaxDefaultFps): frame k is taken at motion time k / fps,
+// last frame (or of a span of it: the timeline's range) at the rate skeleton-cli render gives it by
+// default (the clip's, at most video::kMaxDefaultFps): frame k is taken at motion time k / fps,
 // however long the window takes to draw it, so a slow machine still makes a
 // smooth video of the clip's length. The frames are encoded on a thread of
 // their own (a FrameWriter), at most two waiting, and the end of the
@@ -40,9 +40,14 @@ class Recorder {
     Recorder& operator=(const Recorder&) = delete;
 
     // Starts a video of `clip` (not empty) at `path`, each frame width x
-    // height (the even part of the view: see evenPart). False, with `diag`,
-    // when the video cannot be opened.
-    bool start(const std::string& path, const Clip& clip, int width, int height, Diagnostic& diag);
+    // height (the even part of the view: see evenPart), from clip frame
+    // `first` to `last` (both included; -1: the clip's last frame), frame k
+    // at motion time first * frameTime + k / fps, as skeleton-cli render
+    // --time-range of that span (or --frames first:last, for a clip of at
+    // most kMaxDefaultFps). False, with `diag`, when the video cannot be
+    // opened.
+    bool start(const std::string& path, const Clip& clip, int width, int height, Diagnostic& diag,
+               int first = 0, int last = -1);
 
     // Whether a frame is to be taken now, and its motion time in seconds.
     bool wantsFrame() const { return m_active && !m_finishing && m_taken < m_total; }
@@ -71,6 +76,7 @@ class Recorder {
     bool m_ok = false;
     Diagnostic m_failure;
     video::Rate m_rate;
+    double m_start = 0.0;  // The first frame's motion time, in seconds.
     int m_width = 0;
     int m_height = 0;
     std::int64_t m_taken = 0;
