@@ -312,6 +312,7 @@ void Panel::viewSection(ViewOptions& options, PanelActions& actions, bool hasCli
         ImGui::Checkbox("whole path", &options.fitPath);
     }
     ImGui::Checkbox("Labels in screenshots ('s')", &options.labelsInScreenshots);
+    trace("labels-in-screenshots");
     viewButtons(options, actions);
 }
 
@@ -508,7 +509,9 @@ PanelActions Panel::build(Session& session, ViewOptions& options, const Rect& ar
     if (editMotion) {
         motionEditSection(session, m_motionPanel, [this](const char* name) { trace(name); });
     }
-    if (ImGui::CollapsingHeader("View")) {
+    const bool view = ImGui::CollapsingHeader("View");
+    trace("view");
+    if (view) {
         viewSection(options, actions, session.player().hasClip());
     }
     if (ImGui::CollapsingHeader("Joints", ImGuiTreeNodeFlags_DefaultOpen)) {

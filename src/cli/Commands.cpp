@@ -617,7 +617,7 @@ int runRender(const Args& given) {
                             kind == RenderOutput::kVideo    ? SceneOutput::kVideo
                             : kind == RenderOutput::kFolder ? SceneOutput::kFolder
                                                             : SceneOutput::kPng,
-                            videoOptions, args.output, settings, pictures.ground});
+                            videoOptions, args.output, settings, pictures.ground, pictures.labels});
     }
     switch (kind) {
         case RenderOutput::kVideo:

@@ -13,6 +13,7 @@
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "image/FrameWriter.h"
+#include "render/Labels.h"
 #include "render/SceneFrame.h"
 #include "skeleton/formats/Files.h"
 #include "video/VideoWriter.h"
@@ -116,10 +117,12 @@ double momentTime(const Clip& line, const Moment& m) {
 }
 
 // Draws the scene as it stands, with the ground as `ground` says (1 on, 0
-// off, -1 render::sceneGroundByDefault); prints the
-// error and returns false on failure.
-bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene,
-               const RenderSettings& settings, render::UpAxis up, int ground, Image& image) {
+// off, -1 render::sceneGroundByDefault) and the labels as the job says;
+// prints the error and returns false on failure.
+bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene, const SceneJob& job,
+               render::UpAxis up, Image& image) {
+    const RenderSettings& settings = job.settings;
+    const int ground = job.ground;
     const render::Fit fit = render::sceneFit(scene, up);
     render::Frame frame =
         render::sceneFrame(scene, settings.view, settings.width, settings.height, fit);
@@ -128,6 +131,14 @@ bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene,
         render::appendSceneGround(scene, frame, up, lines);
         frame.lines = lines.data();
         frame.lineCount = lines.size();
+    }
+    std::vector<render::GlyphQuad> glyphs;
+    if (job.labels) {
+        std::vector<render::Label> labels;
+        render::appendSceneLabels(scene, frame, labels);
+        glyphs = render::labelGlyphs(labels);
+        frame.glyphs = glyphs.data();
+        frame.glyphCount = glyphs.size();
     }
     std::string error;
     if (!renderer.draw(frame, render::Style{}, image, &error)) {
@@ -142,7 +153,7 @@ int writeImage(Scene& scene, const SceneJob& job, const Clip& line,
     scene.setTime(momentTime(line, job.moment));
     Image image;
     Diagnostic diag;
-    if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
+    if (!drawScene(renderer, scene, job, job.moment.up, image)) {
         return kExitInput;
     }
     if (!writePng(job.path, image, diag)) {
@@ -168,7 +179,7 @@ int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
     for (int f = m.frame;; f += m.step) {
         scene.setTime(f * line.frameTime);
         Image image;
-        if (!drawScene(renderer, scene, job.settings, m.up, job.ground, image)) {
+        if (!drawScene(renderer, scene, job, m.up, image)) {
             return kExitInput;
         }
         char name[32];
@@ -202,7 +213,7 @@ bool encodeScene(Scene& scene, const SceneJob& job, const Clip& line, const Vide
                           ? (plan.first + static_cast<double>(k) * plan.step) * line.frameTime
                           : plan.timeOf(k));
         Image image;
-        if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
+        if (!drawScene(renderer, scene, job, job.moment.up, image)) {
             return false;
         }
         if (!encoder.write("", std::move(image))) {

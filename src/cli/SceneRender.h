@@ -43,7 +43,8 @@ struct SceneJob {
     VideoOptions video;
     std::string path;  // --output
     RenderSettings settings;
-    int ground = -1;  // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    int ground = -1;      // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    bool labels = false;  // --labels: every drawn character's joints.
 };
 
 // Renders the scene and prints what it wrote; the exit status.

@@ -1,10 +1,11 @@
-// Labels.h's appendJointLabels, beside the Renderer's Frame and Figure (the
+// Labels.h's appendJointLabels and appendSceneLabels, beside the Renderer's Frame and Figure (the
 // rest of Labels.h is in the GL-free skeleton_render_math).
 #include <algorithm>
 
 #include "render/Labels.h"
 #include "render/Renderer.h"
 #include "skeleton/model/SkeletalModel.h"
+#include "skeleton/scene/Scene.h"
 
 namespace skel::render {
 
@@ -20,6 +21,15 @@ void appendJointLabels(const SkeletalModel& model, const Figure& figure, const F
             label.anchor = glm::vec2(p);
             label.text = jointLabelText(model, static_cast<int>(i));
             out.push_back(std::move(label));
+        }
+    }
+}
+
+void appendSceneLabels(const Scene& scene, const Frame& frame, std::vector<Label>& out) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < scene.size() && k < frame.figures.size(); ++i) {
+        if (scene.drawn(i)) {
+            appendJointLabels(scene[i].model, frame.figures[k++], frame, out);
         }
     }
 }

@@ -23,6 +23,9 @@
 
 class SkeletalModel;
 struct ImFontAtlas;
+namespace skel {
+class Scene;
+}
 struct ImFont;
 
 namespace skel::render {
@@ -119,5 +122,9 @@ glm::vec3 projectToPixels(const ViewState& view, const Fit& fit, const glm::vec3
 // shows them, appended to `out`. (In skeleton_render, beside the Frame.)
 void appendJointLabels(const SkeletalModel& model, const Figure& figure, const Frame& frame,
                        std::vector<Label>& out);
+
+// appendJointLabels for each drawn character of `scene`, in the scene's
+// order, with the figures of its sceneFrame `frame`.
+void appendSceneLabels(const Scene& scene, const Frame& frame, std::vector<Label>& out);
 
 }  // namespace skel::render

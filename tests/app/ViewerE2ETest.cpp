@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "ImageCompare.h"
@@ -669,6 +670,30 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     expectDiffers(onion, screenshot(), "trails and footprints drawn");
 }
 
+// The view's labels are drawn by the renderer, as render --labels draws
+// them: a screenshot leaves them out unless View > labels in screenshots is
+// on, and then it is the CLI's picture with labels.
+TEST_F(ViewerE2E, LabelledScreenshotsAreTheCliRenderWithLabels) {
+    start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
+    ASSERT_NE(viewer->waitFor("skeleton: showing "), std::string::npos) << viewer->output();
+    // The View section is below the window's edge: the panel scrolled down.
+    const auto scrollDown = [this] {
+        xdo("mousemove --window " + window + " 150 300 click --repeat 20 --delay 30 5");
+        viewer->drain(300);
+    };
+    scrollDown();
+    click(widget("view"));
+    scrollDown();
+    click(widget("labels"));
+    click(inWindow({700, 80}));  // The keys back to the view ('s' is the view's).
+    expectMatches(cliFrame(kCmu, 0), screenshot(), "labels left out of the screenshot");
+    click(widget("labels-in-screenshots"));
+    click(inWindow({700, 80}));
+    const skel::Image labelled = screenshot();
+    expectMatches(cliRender("'" + kCmu + "' --frame 0 --labels"), labelled, "render --labels");
+    expectDiffers(cliFrame(kCmu, 0), labelled, "the labels are drawn");
+}
+
 // Dragging the timeline's slider scrubs: the figure follows while dragging.
 TEST_F(ViewerE2E, TheFrameSliderScrubsTheClip) {
     start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
@@ -956,9 +981,10 @@ std::string everyNth(const std::string& file, int frames, int step, const std::s
 
 }  // namespace
 
-// 'v' records what the view shows while the clip plays from its first to its
-// last frame, at motion time: the video is skeleton-cli render's of the same
-// view. 'v' again cancels a recording and leaves nothing.
+// 'v' records what the view shows while the clip plays over the timeline's
+// range (Shift-drag), at motion time: the video is skeleton-cli render
+// --frames of the same span. 'v' again cancels a recording and leaves
+// nothing.
 TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
     // Four seconds of the walk at 15 fps (60 frames), far enough for the
     // camera to follow the figure, as the CLI frames each frame.
@@ -967,33 +993,51 @@ TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
     std::filesystem::remove_all(dir);  // An earlier run's.
     std::filesystem::create_directories(dir);
     start({clip, "--screenshot-dir", dir});
+    ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos) << viewer->output();
+    const glm::ivec2 slider = widget("frame-slider");
     std::size_t mark = viewer->output().size();
+    drag(slider - glm::ivec2(60, 0), slider + glm::ivec2(40, 0), "Shift_L");
+    ASSERT_NE(viewer->waitFor("Edits go into frames ", mark), std::string::npos)
+        << viewer->output().substr(mark);
+    viewer->drain(200);
+    const std::string out = viewer->output();
+    const std::size_t said = out.rfind("Edits go into frames ");
+    const int first = numberAfter(out, "Edits go into frames ", said);
+    const int last = numberAfter(out, " to ", said);
+    ASSERT_GT(first, 0);
+    ASSERT_LT(first + 10, last);
+    ASSERT_LT(last, 59);
+    click(inWindow({700, 80}));  // The keys back to the view.
+    mark = viewer->output().size();
     key("v");
     ASSERT_NE(viewer->waitFor("recording: ", mark), std::string::npos) << viewer->output();
     const std::size_t at = viewer->waitFor("video: ", mark, 60s);
     ASSERT_NE(at, std::string::npos) << viewer->output().substr(mark);
-    const std::string said = viewer->output().substr(at, viewer->waitFor("\n", at) - 1 - at);
-    const std::string path = said.substr(0, said.rfind(": "));
+    const std::string line = viewer->output().substr(at, viewer->waitFor("\n", at) - 1 - at);
+    const std::string path = line.substr(0, line.rfind(": "));
 
     const std::string cli = skeltest::tmpPath("cli.mp4");
-    const std::string command =
-        std::string(SKELETON_CLI) + " render '" + clip + "' -o '" + cli + "' >/dev/null 2>&1";
+    const std::string command = std::string(SKELETON_CLI) + " render '" + clip + "' --frames " +
+                                std::to_string(first) + ":" + std::to_string(last) + " -o '" + cli +
+                                "' >/dev/null 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    const skeltest::VideoInfo recorded = skeltest::readVideo(path, {0, 30, 59});
-    const skeltest::VideoInfo expected = skeltest::readVideo(cli, {0, 30, 59});
+    const int span = last - first;
+    const std::set<int> kept{0, span / 2, span};
+    const std::vector<int> order(kept.begin(), kept.end());
+    const skeltest::VideoInfo recorded = skeltest::readVideo(path, kept);
+    const skeltest::VideoInfo expected = skeltest::readVideo(cli, kept);
     ASSERT_EQ(recorded.error, "");
+    EXPECT_EQ(expected.frames, span + 1);
     EXPECT_EQ(recorded.frames, expected.frames);
-    EXPECT_EQ(said.substr(path.size()),
+    EXPECT_EQ(line.substr(path.size()),
               ": " + std::to_string(expected.frames) + " frames at 15 fps");
     EXPECT_EQ(recorded.width, 800);
     EXPECT_EQ(recorded.height, 600);
     EXPECT_NEAR(recorded.fps, 15.0, 1e-6);
     ASSERT_EQ(recorded.kept.size(), expected.kept.size());
     for (std::size_t i = 0; i < recorded.kept.size(); ++i) {
-        EXPECT_GE(skeltest::psnr(recorded.kept[i], expected.kept[i]), 35.0) << "frame "
-                                                                            << (i == 0   ? 0
-                                                                                : i == 1 ? 30
-                                                                                         : 59);
+        EXPECT_GE(skeltest::psnr(recorded.kept[i], expected.kept[i]), 35.0)
+            << "frame " << first + order[i];
     }
 
     // Started and cancelled: nothing but the first video in the folder.

@@ -11,6 +11,7 @@
 #include "SharedRenderer.h"
 #include "TestUtil.h"
 #include "headless/OffscreenRender.h"
+#include "render/Labels.h"
 #include "render/Mesh.h"
 #include "render/Shader.h"
 #include "skeleton/formats/DefaultSkeleton.h"
@@ -339,4 +340,50 @@ TEST_F(RendererTest, RayCastTubesHaveTheirSurfacesDepth) {
             EXPECT_GT(c.r, c.b + 60) << "the sphere (orange) in front of the bone at z = " << z;
         }
     }
+}
+
+// Label glyphs are drawn last, over the figure, in their colour where the
+// font covers a texel fully; nothing outside their quads changes.
+TEST_F(RendererTest, LabelsAreDrawnOverEverythingAndOnlyInTheirQuads) {
+    const SkeletalModel m = load("0 0 0 -1\n");
+    const int w = 201, h = 151;
+    render::Frame frame = headless::frameFor(m, {}, w, h);
+    const Image bare = [&] {
+        Image image;
+        std::string error;
+        EXPECT_TRUE(renderer->draw(frame, Style{}, image, &error)) << error;
+        return image;
+    }();
+    // Over the joint at the centre, and in the empty corner.
+    const glm::vec4 red(1.0f, 0.0f, 0.0f, 1.0f);
+    std::vector<render::GlyphQuad> glyphs;
+    render::labelFont().appendGlyphs("MM", {94.0f, 69.0f}, red, 1.0f, glyphs);
+    render::labelFont().appendGlyphs("Wj", {5.0f, 5.0f}, red, 1.0f, glyphs);
+    ASSERT_EQ(glyphs.size(), 4u);
+    frame.glyphs = glyphs.data();
+    frame.glyphCount = glyphs.size();
+    Image labelled;
+    std::string error;
+    ASSERT_TRUE(renderer->draw(frame, Style{}, labelled, &error)) << error;
+    const auto inQuad = [&](int x, int y) {
+        const glm::vec2 centre(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+        for (const render::GlyphQuad& q : glyphs) {
+            if (centre.x > q.lo.x && centre.x < q.hi.x && centre.y > q.lo.y && centre.y < q.hi.y) {
+                return true;
+            }
+        }
+        return false;
+    };
+    int red0 = 0, red1 = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (!inQuad(x, y)) {
+                ASSERT_EQ(rgb(labelled, x, y), rgb(bare, x, y)) << x << "," << y;
+            } else if (rgb(labelled, x, y) == glm::ivec3(255, 0, 0)) {
+                ++(y < 40 ? red1 : red0);
+            }
+        }
+    }
+    EXPECT_GT(red0, 10) << "over the joint";
+    EXPECT_GT(red1, 10) << "in the corner";
 }
