@@ -1,5 +1,6 @@
 // skeleton-cli render's pictures of a motion: the ground by default for
-// clips, --strobe (with --spread and --fade), --trail and --contacts; each
+// clips, --strobe (with --spread and --fade), --trail, --contacts and
+// --labels; each
 // image is the golden the library draws (tests/render/GoldenTest.cpp), and
 // every bad value is a usage error that names it.
 #include "CliRun.h"
@@ -42,6 +43,7 @@ TEST(CliPicture, TheImagesAreTheGoldensOfTheLibrary) {
         {"cmu-strobe-spread", kCmu + " --strobe 1400:1640:40 --spread 12 --rotate 15,-25,0"},
         {"cmu-trail", kCmu + " --frame 900 --trail LeftHand,RightToeBase_End:2 --rotate 20,-60,0"},
         {"cmu-footprints", kCmu + " --frame 900 --contacts --rotate 35,-60,0"},
+        {"cmu-labels", kCmu + " --frame 900 --labels --rotate 10,-50,0"},
     };
     for (const auto& c : cases) {
         const skeltest::Comparison cmp =

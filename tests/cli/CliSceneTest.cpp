@@ -45,6 +45,32 @@ TEST(CliScene, RowAndOverlayAreTheGoldenPictures) {
     }
 }
 
+// --labels names every drawn character's joints: the labels' ink (the
+// window's text colour, 40 40 40) is beside both figures of a row, and
+// nowhere without --labels.
+TEST(CliScene, LabelsNameEveryCharactersJoints) {
+    const auto ink = [](const skel::Image& image, bool left) {
+        std::size_t n = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = left ? 0 : image.width / 2; x < (left ? image.width / 2 : image.width);
+                 ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                n += p[0] == 40 && p[1] == 40 && p[2] == 40;
+            }
+        }
+        return n;
+    };
+    const std::string labelled = skeltest::tmpPath("scene-labels.png");
+    const std::string bare = skeltest::tmpPath("scene-bare.png");
+    ASSERT_EQ(cli("render " + both() + " --layout row --labels -o " + labelled).status, 0);
+    ASSERT_EQ(cli("render " + both() + " --layout row -o " + bare).status, 0);
+    const skel::Image withLabels = readImage(labelled);
+    const skel::Image without = readImage(bare);
+    EXPECT_GT(ink(withLabels, true), 200u);
+    EXPECT_GT(ink(withLabels, false), 200u);
+    EXPECT_EQ(ink(without, true) + ink(without, false), 0u);
+}
+
 // --frame N is N / the first file's rate: frame 180 of CMU's 120 fps is
 // 1.5 s for the 24 fps walk too (its frame 36), as --time 1.5 shows it.
 // --colours sets each file's colour: the second figure in pure red.

@@ -76,6 +76,46 @@ TEST(CliVideo, FramesRateAndLengthFollowTheOptions) {
     }
 }
 
+// --labels draws the labels into every frame of a video and a sequence as
+// into the PNG of that frame.
+TEST(CliVideo, LabelsAreInEveryFrameAsInThePng) {
+    const std::string cmu = bvhPath(kCmu);
+    const std::string size = " --size 320x240";
+    const std::string video = skeltest::tmpPath("labels.mp4");
+    const std::string folder = skeltest::tmpPath("labels-frames");
+    // Text is the hardest part of these pictures for x264: at the default
+    // CRF 20 a 320x240 frame of labels decodes to about 33 dB, at 10 above 35.
+    fs::remove_all(folder);
+    ASSERT_EQ(
+        cli("render " + cmu + " --frames 900:902 --labels --quality 10" + size + " -o " + video)
+            .status,
+        0);
+    ASSERT_EQ(
+        cli("render " + cmu + " --frames 900:902 --labels" + size + " -o " + folder + "/").status,
+        0);
+    const skeltest::VideoInfo info = skeltest::readVideo(video, {0, 2});
+    ASSERT_EQ(info.error, "");
+    ASSERT_EQ(info.kept.size(), 2u);
+    for (const int k : {0, 2}) {
+        const std::string frame = std::to_string(900 + k);
+        const std::string png = skeltest::tmpPath("labels-" + frame + ".png");
+        const std::string bare = skeltest::tmpPath("bare-" + frame + ".png");
+        ASSERT_EQ(
+            cli("render " + cmu + " --frame " + frame + " --labels" + size + " -o " + png).status,
+            0);
+        ASSERT_EQ(cli("render " + cmu + " --frame " + frame + size + " -o " + bare).status, 0);
+        skel::Image expected, unlabelled, sequenced;
+        skel::Diagnostic d;
+        ASSERT_TRUE(skel::readPng(png, expected, d)) << d.str();
+        ASSERT_TRUE(skel::readPng(bare, unlabelled, d)) << d.str();
+        ASSERT_TRUE(skel::readPng(folder + "/frame_00" + frame + ".png", sequenced, d)) << d.str();
+        EXPECT_EQ(sequenced.rgba, expected.rgba) << "frame " << frame;
+        const skel::Image& decoded = info.kept[k == 0 ? 0 : 1];
+        EXPECT_GE(skeltest::psnr(decoded, expected), 35.0) << "frame " << frame;
+        EXPECT_LT(skeltest::psnr(decoded, unlabelled), 35.0) << "frame " << frame;
+    }
+}
+
 // Frame k is the motion at k / fps: what render --time k/fps draws.
 TEST(CliVideo, FrameKIsTheMotionAtKOverFps) {
     const std::string cmu = bvhPath(kCmu);

@@ -200,7 +200,7 @@ INSTANTIATE_TEST_SUITE_P(Motion, MotionGolden, ::testing::ValuesIn(kMotionCases)
                          });
 
 // The pictures of a motion on the CMU walk: a strobe spread along x, the
-// trails of a hand and a foot, and the footprints.
+// trails of a hand and a foot, the footprints, and the labels.
 struct PictureCase {
     const char* name;
     int frame;
@@ -228,8 +228,15 @@ PictureCase footprintCase() {
     return c;
 }
 
+// The joints' labels (render --labels), over the figure and the ground.
+PictureCase labelCase() {
+    PictureCase c{"cmu-labels", 900, {10, -50, 0}, {}};
+    c.options.labels = true;
+    return c;
+}
+
 TEST(PictureGolden, MatchTheCommittedImages) {
-    for (const PictureCase& c : {strobeCase(), trailCase(), footprintCase()}) {
+    for (const PictureCase& c : {strobeCase(), trailCase(), footprintCase(), labelCase()}) {
         SCOPED_TRACE(c.name);
         SkeletalModel m;
         Diagnostic d;
