@@ -310,46 +310,6 @@ TEST(Session, ANewEditClearsTheStatusLine) {
     EXPECT_EQ(s.message(), "");
 }
 
-// Labels: the shown ones never overlap, for any anchors; a lone label is
-// right above its joint; a pile of labels on one point shows four.
-TEST(LabelLayout, ShownLabelsNeverOverlap) {
-    using skel::app::LabelBox;
-    std::mt19937 rng(41);
-    std::uniform_real_distribution<float> at(0.0f, 300.0f), len(10.0f, 60.0f);
-    for (int round = 0; round < 50; ++round) {
-        std::vector<LabelBox> boxes(40);
-        for (LabelBox& b : boxes) {
-            b.anchor = {at(rng), at(rng)};
-            b.size = {len(rng), 13.0f};
-        }
-        const auto placed = skel::app::placeLabels(boxes);
-        ASSERT_EQ(placed.size(), boxes.size());
-        int shown = 0;
-        for (std::size_t i = 0; i < placed.size(); ++i) {
-            shown += placed[i].shown;
-            for (std::size_t k = 0; k < i; ++k) {
-                if (!placed[i].shown || !placed[k].shown) {
-                    continue;
-                }
-                const glm::vec2 a = placed[i].corner, b = placed[k].corner;
-                const bool apart = a.x + boxes[i].size.x <= b.x || b.x + boxes[k].size.x <= a.x ||
-                                   a.y + boxes[i].size.y <= b.y || b.y + boxes[k].size.y <= a.y;
-                EXPECT_TRUE(apart) << "labels " << k << " and " << i << " overlap";
-            }
-        }
-        EXPECT_GT(shown, 10);
-    }
-    const auto one = skel::app::placeLabels({{{100, 100}, {30, 13}}});
-    ASSERT_TRUE(one[0].shown);
-    EXPECT_EQ(one[0].corner, glm::vec2(104, 83));
-    const std::vector<LabelBox> pile(9, LabelBox{{50, 50}, {20, 10}});
-    int shown = 0;
-    for (const auto& p : skel::app::placeLabels(pile)) {
-        shown += p.shown;
-    }
-    EXPECT_EQ(shown, 4);
-}
-
 TEST(LabelLayout, ZeroIsShownWithoutASign) {
     EXPECT_EQ(std::signbit(skel::app::shownValue(-0.0f, 0.1f)), false);
     EXPECT_EQ(std::signbit(skel::app::shownValue(-0.04f, 0.1f)), false);

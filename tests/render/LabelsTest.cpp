@@ -1,6 +1,7 @@
-// Label glyphs without GL: Dear ImGui's default font and its metrics, one
-// quad per visible character laid out as ImGui lays text out, the placement
-// rule applied to whole labels, their text, and where a point lands.
+// Label glyphs without GL: where labels go (none over another), Dear
+// ImGui's default font and its metrics, one quad per visible character laid
+// out as ImGui lays text out, the placement rule applied to whole labels,
+// their text, and where a point lands.
 #include "render/Labels.h"
 
 #include <cmath>
@@ -32,6 +33,46 @@ bool covers(const LabelFont& font, const GlyphQuad& q) {
 }
 
 }  // namespace
+
+// Labels: the shown ones never overlap, for any anchors; a lone label is
+// right above its joint; a pile of labels on one point shows four.
+TEST(LabelLayout, ShownLabelsNeverOverlap) {
+    using skel::render::LabelBox;
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<float> at(0.0f, 300.0f), len(10.0f, 60.0f);
+    for (int round = 0; round < 50; ++round) {
+        std::vector<LabelBox> boxes(40);
+        for (LabelBox& b : boxes) {
+            b.anchor = {at(rng), at(rng)};
+            b.size = {len(rng), 13.0f};
+        }
+        const auto placed = skel::render::placeLabels(boxes);
+        ASSERT_EQ(placed.size(), boxes.size());
+        int shown = 0;
+        for (std::size_t i = 0; i < placed.size(); ++i) {
+            shown += placed[i].shown;
+            for (std::size_t k = 0; k < i; ++k) {
+                if (!placed[i].shown || !placed[k].shown) {
+                    continue;
+                }
+                const glm::vec2 a = placed[i].corner, b = placed[k].corner;
+                const bool apart = a.x + boxes[i].size.x <= b.x || b.x + boxes[k].size.x <= a.x ||
+                                   a.y + boxes[i].size.y <= b.y || b.y + boxes[k].size.y <= a.y;
+                EXPECT_TRUE(apart) << "labels " << k << " and " << i << " overlap";
+            }
+        }
+        EXPECT_GT(shown, 10);
+    }
+    const auto one = skel::render::placeLabels({{{100, 100}, {30, 13}}});
+    ASSERT_TRUE(one[0].shown);
+    EXPECT_EQ(one[0].corner, glm::vec2(104, 83));
+    const std::vector<LabelBox> pile(9, LabelBox{{50, 50}, {20, 10}});
+    int shown = 0;
+    for (const auto& p : skel::render::placeLabels(pile)) {
+        shown += p.shown;
+    }
+    EXPECT_EQ(shown, 4);
+}
 
 // ProggyClean: 13 pixels a line, 7 a character, every character the width
 // of the others (ImGui's advance is a float a hair over 7); the texture is
