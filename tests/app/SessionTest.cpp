@@ -2,8 +2,6 @@
 // kind (panel, drop, prompt) leaves the model and pose exactly as they were.
 #include "app/Session.h"
 
-#include <random>
-
 #include "app/LabelLayout.h"
 #include "app/SaveName.h"
 #include "skeleton/formats/DefaultSkeleton.h"
