@@ -99,7 +99,6 @@ void App::buildUi() {
     const bool busy = m_input.gesture() != Gesture::kNone;
     m_panel.drawOverlay(session(), pickInput(), m_layout.view, m_framebufferScale,
                         busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options, m_ik.chain);
-    drawCharacterNames();
     m_panel.question(m_ask, session(), m_layout.view);
     adoptOpenModel();  // Its answer may have opened another model.
     // What a press over the panel landed on, now that a pass has seen it.
@@ -134,7 +133,7 @@ bool App::render() {
     m_wantScreenshot = false;
     if (hasView) {
         recordFrame(true);
-        drawView(view, screenshot && !m_options.labelsInScreenshots);
+        drawView(view, screenshot);
         recordFrame(false);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -153,9 +152,6 @@ bool App::render() {
     }
     glViewport(0, 0, m_framebuffer.x, m_framebuffer.y);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (screenshot && m_options.labelsInScreenshots) {
-        writeScreenshot(m_screenshotDir, ++m_screenshots, readBackBuffer(view));
-    }
     return true;
 }
 

@@ -40,6 +40,7 @@
 #include "app/Session.h"
 #include "app/StdinReader.h"
 #include "app/ViewControls.h"
+#include "render/Labels.h"
 #include "render/Lines.h"
 #include "render/Picture.h"
 #include "render/RenderTarget.h"
@@ -149,7 +150,9 @@ class App {
     void adoptOpenModel();
     render::LineList guideLines(bool ground = true) const;
     void drawView(const PixelRect& view, bool screenshot);
-    void drawFrame(const render::Frame& frame, bool screenshot);
+    // Draws `frame` with `labels` (joints' and characters' names) into the
+    // view's target; a screenshot without labels is taken before they are drawn.
+    void drawFrame(render::Frame frame, const std::vector<render::Label>& labels, bool screenshot);
 
     // Several characters (AppCast.cpp).
     PickInput scenePickInput() const;
@@ -157,7 +160,6 @@ class App {
     void selectCharacterAt(glm::vec2 cursor);
     std::string routePromptLine(const std::string& line);
     void drawScene(const PixelRect& view, bool screenshot);
-    void drawCharacterNames();
     void castSection(const std::function<void(const char*)>& trace);
     void applyCastRequest();
 

@@ -17,6 +17,10 @@ glm::vec3 rootOf(const SkeletalModel& m) {
     return m.empty() ? glm::vec3(0.0f) : glm::vec3(m.jointMatList[m.rootIndex()][3]);
 }
 
+// The view's labels, as skeleton-cli render --labels draws them: the
+// figure's joints, placed so that none covers another, at `scale`
+// framebuffer pixels a window pixel. Every kind of label goes into the one
+// list, so all of them are placed together.
 }  // namespace
 
 render::UpAxis App::up() const {
@@ -202,18 +206,35 @@ void App::drawView(const PixelRect& view, bool screenshot) {
     } else {
         m_pictureFit.reset();
     }
-    drawFrame(frame, screenshot);
+    std::vector<render::Label> labels;
+    if (m_options.labels) {
+        render::appendJointLabels(m, frame.figures.back(), frame, labels);
+    }
+    drawFrame(frame, labels, screenshot);
 }
 
-void App::drawFrame(const render::Frame& frame, bool screenshot) {
+void App::drawFrame(render::Frame frame, const std::vector<render::Label>& labels,
+                    bool screenshot) {
     render::Style style;
     style.showJoints = m_options.joints;
     style.showBones = m_options.bones;
+    const std::vector<render::GlyphQuad> glyphs = render::labelGlyphs(labels, m_framebufferScale);
+    // A screenshot without the labels is taken before they are drawn.
+    const bool bare = screenshot && !m_options.labelsInScreenshots;
+    if (!bare) {
+        frame.glyphs = glyphs.data();
+        frame.glyphCount = glyphs.size();
+    }
     m_target.bind();
     m_renderer.draw(frame, style);
     if (screenshot) {
         writeScreenshot(m_screenshotDir, ++m_screenshots,
                         Image{m_target.width(), m_target.height(), m_target.readPixels()});
+    }
+    if (bare && !glyphs.empty()) {
+        frame.glyphs = glyphs.data();
+        frame.glyphCount = glyphs.size();
+        m_renderer.draw(frame, style);
     }
 }
 

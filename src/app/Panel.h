@@ -82,8 +82,8 @@ class Panel {
     PanelActions build(Session& session, ViewOptions& options, const Rect& area,
                        const std::string& waiting, Ask& ask);
 
-    // In the view's rectangle: joint labels, a tooltip for the joint under
-    // the cursor (`hovered`, -1 for none) and the help.
+    // In the view's rectangle: a tooltip for the joint under the cursor
+    // (`hovered`, -1 for none) and the help.
     // `scale` is framebuffer pixels per window pixel.
     // `ikChain` is the chain an IK drag moves (empty when none), drawn
     // highlighted.
@@ -97,8 +97,6 @@ class Panel {
     void question(Ask& ask, Session& session, const Rect& area);
 
   private:
-    void drawLabels(ImDrawList* draw, const SkeletalModel& m, const PickInput& view,
-                    const ImVec2& lo, float scale);
     void follow(const Session& session);
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);
