@@ -46,10 +46,17 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &m_cylinders.vao);
     glDeleteVertexArrays(1, &m_tubes.vao);
     glDeleteVertexArrays(1, &m_lineVao);
-    const GLuint buffers[] = {
-        m_vbo,     m_ibo,    m_spheres.instances, m_cylinders.instances, m_tubes.instances,
-        m_lineVbo, m_quadVbo};
-    glDeleteBuffers(7, buffers);
+    const GLuint buffers[] = {m_vbo,
+                              m_ibo,
+                              m_spheres.instances,
+                              m_cylinders.instances,
+                              m_tubes.instances,
+                              m_spheres.colours,
+                              m_cylinders.colours,
+                              m_tubes.colours,
+                              m_lineVbo,
+                              m_quadVbo};
+    glDeleteBuffers(10, buffers);
 }
 
 bool Renderer::init(std::string* error) {
@@ -75,12 +82,6 @@ bool Renderer::buildPrograms(std::string* error) {
         !m_lineProgram.build(shader_lines_vert(), shader_lines_frag(), error)) {
         return false;
     }
-    for (ShaderProgram* program : {&m_boneProgram, &m_tubeProgram, &m_sphereProgram}) {
-        const GLuint p = program->id();
-        glUseProgram(p);
-        glUniform1i(glGetUniformLocation(p, "u_highlight"), -1);
-    }
-    glUseProgram(0);
     return true;
 }
 
@@ -148,40 +149,85 @@ void Renderer::setUpLines() {
     glBindVertexArray(0);
 }
 
-// The batch's instance matrices at locations 2-5 (one column each),
-// advancing once per instance.
+// The batch's instance matrices at locations 2-5 (one column each) and
+// colours at location 6, advancing once per instance.
 void Renderer::setUpInstances(Batch& batch) {
     glGenBuffers(1, &batch.instances);
     glBindBuffer(GL_ARRAY_BUFFER, batch.instances);
     for (GLuint c = 0; c < 4; ++c) {
         floatAttribute(2 + c, 4, sizeof(glm::mat4), sizeof(glm::vec4) * c, true);
     }
+    glGenBuffers(1, &batch.colours);
+    glBindBuffer(GL_ARRAY_BUFFER, batch.colours);
+    floatAttribute(6, 3, sizeof(glm::vec3), 0, true);
 }
 
 // Orphan and refill: the driver need not wait for last frame's draw.
-void Renderer::upload(Batch& batch, const glm::mat4* matrices, std::size_t count) {
+void Renderer::upload(Batch& batch, const glm::mat4* matrices, const glm::vec3* colours,
+                      std::size_t count) {
     glBindVertexArray(batch.vao);
     glBindBuffer(GL_ARRAY_BUFFER, batch.instances);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(glm::mat4)), matrices,
                  GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, batch.colours);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(glm::vec3)), colours,
+                 GL_STREAM_DRAW);
 }
 
-void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices,
-                             std::size_t count, GLint highlightLocation, int highlight) {
+bool Renderer::capsHidden(const Figure& figure, const Style& style) {
+    // A bone's end caps sit at its two joints' centres, inside their spheres
+    // whenever joints are drawn at least as thick as bones: then the open
+    // tube is enough, and it is ray-cast. Otherwise the closed cylinder mesh.
+    return style.showJoints && figure.jointCount > 0 && style.jointRadius >= kBoneRadius;
+}
+
+void Renderer::gather(const Frame& frame, const Style& style, Kind kind, Instances& out) {
+    out.matrices = nullptr;
+    out.count = 0;
+    out.merged.clear();
+    out.colours.clear();
+    const bool joints = kind == Kind::kJoints;
+    std::size_t taken = 0;
+    for (const Figure& figure : frame.figures) {
+        const bool take =
+            joints ? style.showJoints
+                   : style.showBones && capsHidden(figure, style) == (kind == Kind::kTubes);
+        const std::size_t n = joints ? figure.jointCount : figure.boneCount;
+        if (!take || n == 0) {
+            continue;
+        }
+        const glm::mat4* matrices = joints ? figure.joints : figure.bones;
+        if (++taken == 2) {  // A second figure: copy from here on.
+            out.merged.assign(out.matrices, out.matrices + out.count);
+        }
+        if (taken >= 2) {
+            out.merged.insert(out.merged.end(), matrices, matrices + n);
+        } else {
+            out.matrices = matrices;
+        }
+        const std::size_t first = out.colours.size();
+        out.colours.resize(first + n, figure.colour);
+        if (joints && figure.highlightJoint >= 0 &&
+            static_cast<std::size_t>(figure.highlightJoint) < n) {
+            out.colours[first + static_cast<std::size_t>(figure.highlightJoint)] = style.highlight;
+        }
+        out.count = out.colours.size();
+    }
+    if (taken >= 2) {
+        out.matrices = out.merged.data();
+    }
+}
+
+void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const Instances& instances) {
+    const glm::mat4* matrices = instances.matrices;
+    const std::size_t count = instances.count;
     // A driver may take draws faster than it carries them out, and keep each
     // waiting one's work (llvmpipe: its binned triangles). So each run waits
     // until the one before it is drawn: one is drawn while the next is queued.
     GLsync previous = nullptr;
     for (std::size_t first = 0; first < count; first += kInstancesPerDraw) {
         const std::size_t n = std::min(kInstancesPerDraw, count - first);
-        upload(batch, matrices + first, n);
-        if (highlightLocation >= 0) {
-            // The shaders compare it with gl_InstanceID, which counts from 0 in each draw.
-            const bool inRun = highlight >= 0 && static_cast<std::size_t>(highlight) >= first &&
-                               static_cast<std::size_t>(highlight) < first + n;
-            glUniform1i(highlightLocation,
-                        inRun ? static_cast<int>(static_cast<std::size_t>(highlight) - first) : -1);
-        }
+        upload(batch, matrices + first, instances.colours.data() + first, n);
         if (mesh) {
             glDrawElementsInstancedBaseVertex(
                 GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT,
@@ -204,10 +250,10 @@ void Renderer::drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* ma
     }
 }
 
-void Renderer::drawSpheres(const Frame& frame, const Figure& figure, const Style& style,
-                           const glm::mat4& modelView, const glm::mat4& projection) {
+void Renderer::drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                           const glm::mat4& projection) {
     glUseProgram(m_sphereProgram.id());
-    setCommonUniforms(m_sphereProgram, style, figure.colour, modelView, projection);
+    setCommonUniforms(m_sphereProgram, modelView, projection);
     glUniform1f(m_sphereProgram.uniform("u_radius"), style.jointRadius / frame.fit.scale);
     glUniform1f(m_sphereProgram.uniform("u_pixelSize"),
                 2.0f / (projection[1][1] * static_cast<float>(frame.height)));
@@ -219,21 +265,20 @@ void Renderer::drawSpheres(const Frame& frame, const Figure& figure, const Style
     glDisable(GL_CULL_FACE);
     glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    drawInstances(m_spheres, nullptr, figure.joints, figure.jointCount,
-                  m_sphereProgram.uniform("u_highlight"), figure.highlightJoint);
+    drawInstances(m_spheres, nullptr, m_joints);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glEnable(GL_CULL_FACE);
 }
 
-void Renderer::drawTubes(const Frame& frame, const Figure& figure, const Style& style,
-                         const glm::mat4& modelView, const glm::mat4& projection) {
+void Renderer::drawTubes(const Frame& frame, const glm::mat4& modelView,
+                         const glm::mat4& projection) {
     glUseProgram(m_tubeProgram.id());
-    setCommonUniforms(m_tubeProgram, style, figure.colour, modelView, projection);
+    setCommonUniforms(m_tubeProgram, modelView, projection);
     glUniform1f(m_tubeProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
     // Each quad faces the eye whichever way round its corners go.
     glDisable(GL_CULL_FACE);
-    drawInstances(m_tubes, nullptr, figure.bones, figure.boneCount, -1, -1);
+    drawInstances(m_tubes, nullptr, m_bones);
     glEnable(GL_CULL_FACE);
 }
 
@@ -256,38 +301,32 @@ void Renderer::setSamplePositions(const ShaderProgram& program) {
     glUniform4fv(program.uniform("u_sampleY"), 1, glm::value_ptr(y));
 }
 
-void Renderer::setCommonUniforms(const ShaderProgram& program, const Style& style,
-                                 const glm::vec3& colour, const glm::mat4& modelView,
+void Renderer::setCommonUniforms(const ShaderProgram& program, const glm::mat4& modelView,
                                  const glm::mat4& projection) {
     glUniformMatrix4fv(program.uniform("u_modelView"), 1, GL_FALSE, glm::value_ptr(modelView));
     glUniformMatrix4fv(program.uniform("u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform3fv(program.uniform("u_color"), 1, glm::value_ptr(colour));
-    glUniform3fv(program.uniform("u_highlightColor"), 1, glm::value_ptr(style.highlight));
 }
 
-void Renderer::drawFigure(const Frame& frame, const Figure& figure, const Style& style,
-                          const glm::mat4& modelView, const glm::mat4& projection,
-                          int cylinderLevel) {
-    if (style.showJoints && figure.jointCount > 0) {
-        drawSpheres(frame, figure, style, modelView, projection);
+// Every figure's joints in one run of draws, then their tubes, then their
+// cylinders: the depth test makes the order of figures invisible.
+void Renderer::drawFigures(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                           const glm::mat4& projection, int cylinderLevel) {
+    gather(frame, style, Kind::kJoints, m_joints);
+    if (m_joints.count > 0) {
+        drawSpheres(frame, style, modelView, projection);
     }
-    if (!style.showBones || figure.boneCount == 0) {
-        return;
+    gather(frame, style, Kind::kTubes, m_bones);
+    if (m_bones.count > 0) {
+        drawTubes(frame, modelView, projection);
     }
-    // A bone's end caps sit at its two joints' centres, inside their spheres
-    // whenever joints are drawn at least as thick as bones: then the open
-    // tube is enough, and it is ray-cast. Otherwise the closed cylinder mesh.
-    const bool capsHidden =
-        style.showJoints && figure.jointCount > 0 && style.jointRadius >= kBoneRadius;
-    if (capsHidden) {
-        drawTubes(frame, figure, style, modelView, projection);
-        return;
+    gather(frame, style, Kind::kCylinders, m_bones);
+    if (m_bones.count > 0) {
+        glUseProgram(m_boneProgram.id());
+        setCommonUniforms(m_boneProgram, modelView, projection);
+        glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
+        const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(cylinderLevel)];
+        drawInstances(m_cylinders, &mesh, m_bones);
     }
-    glUseProgram(m_boneProgram.id());
-    setCommonUniforms(m_boneProgram, style, figure.colour, modelView, projection);
-    glUniform1f(m_boneProgram.uniform("u_boneWidth"), 1.0f / frame.fit.scale);
-    const Mesh& mesh = m_cylinders.levels[static_cast<std::size_t>(cylinderLevel)];
-    drawInstances(m_cylinders, &mesh, figure.bones, figure.boneCount, -1, -1);
 }
 
 void Renderer::draw(const Frame& frame, const Style& style) {
@@ -313,9 +352,7 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
     const int cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
-    for (const Figure& figure : frame.figures) {
-        drawFigure(frame, figure, style, modelView, projection, cylinderLevel);
-    }
+    drawFigures(frame, style, modelView, projection, cylinderLevel);
     if (frame.lineCount > 0) {
         drawLines(frame, modelView, projection);
     }

@@ -9,10 +9,12 @@
 // quad whose edges are its outline (shaders/tube.vert). With joints hidden,
 // the closed cylinder is a mesh whose detail follows the on-screen size of a
 // bone: more segments when zoomed in, fewer when it is a few pixels wide.
-// Joints and bones are drawn instanced, kInstancesPerDraw matrices a draw call
-// (one call each for a figure, and a figure at a time), and each call waits until the one before it
-// is drawn: however large the model, the driver holds the work of a few calls
-// instead of a whole frame's (bench/NOTES.md has the measurements).
+// Joints and bones are drawn instanced, each instance with its own colour, so
+// the joints of every figure of a frame are one draw call (and their bones
+// another) up to kInstancesPerDraw matrices a call; each call waits until the
+// one before it is drawn: however large the model, the driver holds the work
+// of a few calls instead of a whole frame's (bench/NOTES.md has the
+// measurements).
 //
 // Needs a current GL 3.3 core context whose entry points glad has loaded;
 // construct, init() and destroy the Renderer with that context current.
@@ -55,8 +57,8 @@ struct Figure {
 };
 
 // One frame's input: the figures, the view and the size of the framebuffer
-// it is drawn into. The figures are drawn in order with the depth test, all
-// in the same world: one for a model, several for a scene or a strobe.
+// it is drawn into. The figures are drawn with the depth test, all in the
+// same world: one for a model, several for a scene or a strobe.
 struct Frame {
     std::vector<Figure> figures;
     ViewState view;
@@ -98,29 +100,41 @@ class Renderer {
     };
     struct Batch {
         GLuint vao = 0;
-        GLuint instances = 0;
+        GLuint instances = 0;      // Their matrices (locations 2-5).
+        GLuint colours = 0;        // Their colours (location 6).
         std::vector<Mesh> levels;  // Bones only: one mesh per detail level.
     };
+    // The instances of one kind across the figures, in figure order.
+    struct Instances {
+        const glm::mat4* matrices = nullptr;  // Into `merged`, or the one figure's list.
+        std::size_t count = 0;
+        std::vector<glm::mat4> merged;  // Kept across frames for its memory.
+        std::vector<glm::vec3> colours;
+    };
+    enum class Kind { kJoints, kTubes, kCylinders };
+    // Fills `out` with the figures' instances of `kind` (the bones of a
+    // figure are tubes or cylinders by capsHidden), each in its figure's
+    // colour (a highlighted joint in the style's).
+    static void gather(const Frame& frame, const Style& style, Kind kind, Instances& out);
+    // Whether a figure's bone ends are inside its joints' spheres.
+    static bool capsHidden(const Figure& figure, const Style& style);
     bool buildPrograms(std::string* error);
     void setUpMeshes();
     void setUpQuads();
     void setUpLines();
     void setUpInstances(Batch& batch);
-    void upload(Batch& batch, const glm::mat4* matrices, std::size_t count);
-    // Draws `count` instances of `batch` (the quad, or `mesh` of its levels)
-    // in runs of kInstancesPerDraw; `highlight` is an instance index, passed
-    // to the uniform at `highlightLocation` (unless -1) relative to each run.
-    void drawInstances(Batch& batch, const Mesh* mesh, const glm::mat4* matrices, std::size_t count,
-                       GLint highlightLocation, int highlight);
-    void drawFigure(const Frame& frame, const Figure& figure, const Style& style,
-                    const glm::mat4& modelView, const glm::mat4& projection, int cylinderLevel);
-    void drawSpheres(const Frame& frame, const Figure& figure, const Style& style,
-                     const glm::mat4& modelView, const glm::mat4& projection);
-    void drawTubes(const Frame& frame, const Figure& figure, const Style& style,
-                   const glm::mat4& modelView, const glm::mat4& projection);
+    void upload(Batch& batch, const glm::mat4* matrices, const glm::vec3* colours,
+                std::size_t count);
+    // Draws `instances` with `batch` (the quad, or `mesh` of its levels) in
+    // runs of kInstancesPerDraw.
+    void drawInstances(Batch& batch, const Mesh* mesh, const Instances& instances);
+    void drawFigures(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                     const glm::mat4& projection, int cylinderLevel);
+    void drawSpheres(const Frame& frame, const Style& style, const glm::mat4& modelView,
+                     const glm::mat4& projection);
+    void drawTubes(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
     static void setSamplePositions(const ShaderProgram& program);
-    static void setCommonUniforms(const ShaderProgram& program, const Style& style,
-                                  const glm::vec3& colour, const glm::mat4& modelView,
+    static void setCommonUniforms(const ShaderProgram& program, const glm::mat4& modelView,
                                   const glm::mat4& projection);
 
     void drawLines(const Frame& frame, const glm::mat4& modelView, const glm::mat4& projection);
@@ -132,6 +146,7 @@ class Renderer {
     GLuint m_lineVao = 0, m_lineVbo = 0;
     GLuint m_vbo = 0, m_ibo = 0, m_quadVbo = 0;
     Batch m_spheres, m_cylinders, m_tubes;
+    Instances m_joints, m_bones;
 };
 
 }  // namespace skel::render

@@ -6,6 +6,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in mat4 a_instance;  // locations 2..5
+layout(location = 6) in vec3 a_colour;  // the instance's colour (highlight included)
 
 uniform mat4 u_modelView;  // camera view * the mouse's model matrix
 uniform mat4 u_projection;
@@ -13,7 +14,7 @@ uniform float u_boneWidth;  // scales the bone's radius (1 / the figure's fit sc
 
 out vec3 v_normal;
 out vec3 v_viewPos;
-flat out int v_instance;
+flat out vec3 v_colour;
 
 void main() {
     mat4 bone = a_instance;
@@ -26,6 +27,6 @@ void main() {
     vec3 s2 = vec3(dot(b[0], b[0]), dot(b[1], b[1]), dot(b[2], b[2]));
     v_normal = mat3(u_modelView) * (b * (a_normal / max(s2, vec3(1e-30))));
     v_viewPos = p.xyz;
-    v_instance = gl_InstanceID;
+    v_colour = a_colour;
     gl_Position = u_projection * p;
 }

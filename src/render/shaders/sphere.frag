@@ -7,7 +7,7 @@
 in vec3 v_viewPos;
 flat in vec3 v_center;
 flat in float v_radius;
-flat in int v_instance;
+flat in vec3 v_colour;
 
 uniform mat4 u_projection;
 uniform vec4 u_sampleX;  // the 4 samples' offsets from the pixel centre,
@@ -32,5 +32,5 @@ void main() {
     vec3 hit = dir * (b - sqrt(max(h, 0.0)));
     vec4 clip = u_projection * vec4(hit, 1.0);
     gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
-    o_color = vec4(shade(hit - v_center, hit, v_instance), coverage);
+    o_color = vec4(shade(hit - v_center, hit, v_colour), coverage);
 }

@@ -5,6 +5,7 @@
 // an outline that is exactly round however far one zooms in.
 layout(location = 0) in vec2 a_corner;    // (+-1, +-1)
 layout(location = 2) in mat4 a_instance;  // the joint's world matrix (jointMatList)
+layout(location = 6) in vec3 a_colour;  // the instance's colour (highlight included)
 
 uniform mat4 u_modelView;   // camera view * the mouse's model matrix
 uniform mat4 u_projection;
@@ -14,7 +15,7 @@ uniform float u_pixelSize;  // a pixel's height, in view units at distance 1
 out vec3 v_viewPos;       // this point of the quad, view space
 flat out vec3 v_center;   // the sphere's centre, view space
 flat out float v_radius;  // and its radius
-flat out int v_instance;
+flat out vec3 v_colour;
 
 void main() {
     mat4 mv = u_modelView * a_instance;
@@ -36,6 +37,6 @@ void main() {
     v_viewPos = p;
     v_center = c;
     v_radius = r;
-    v_instance = gl_InstanceID;
+    v_colour = a_colour;
     gl_Position = u_projection * vec4(p, 1.0);
 }

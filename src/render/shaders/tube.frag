@@ -6,7 +6,7 @@ flat in vec3 v_center;
 flat in vec3 v_axis;
 flat in float v_halfLength;
 flat in float v_radius;
-flat in int v_instance;
+flat in vec3 v_colour;
 
 uniform mat4 u_projection;
 
@@ -37,5 +37,5 @@ void main() {
     }
     vec4 clip = u_projection * vec4(hit, 1.0);
     gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
-    o_color = vec4(shade(hit - v_center - s * v_axis, hit, v_instance), 1.0);
+    o_color = vec4(shade(hit - v_center - s * v_axis, hit, v_colour), 1.0);
 }

@@ -8,6 +8,7 @@
 // finds each pixel's point on the tube.
 layout(location = 0) in vec2 a_corner;    // (+-1, +-1): x across the tube, y along it
 layout(location = 2) in mat4 a_instance;  // the bone's matrix (boneMatList)
+layout(location = 6) in vec3 a_colour;  // the instance's colour (highlight included)
 
 uniform mat4 u_modelView;  // camera view * the mouse's model matrix
 uniform mat4 u_projection;
@@ -18,7 +19,7 @@ flat out vec3 v_center;       // the tube's centre, view space
 flat out vec3 v_axis;         // its unit axis
 flat out float v_halfLength;  // half its length
 flat out float v_radius;
-flat out int v_instance;
+flat out vec3 v_colour;
 
 void main() {
     // A bone matrix is a rotation times scale(r, r, length), then the
@@ -39,7 +40,7 @@ void main() {
     v_axis = a;
     v_halfLength = 0.5 * len;
     v_radius = r;
-    v_instance = gl_InstanceID;
+    v_colour = a_colour;
     if (!(len > 0.0) || !(l > r * 1.0001)) {
         // A zero-length bone, or the eye inside the tube's line: only the
         // inside of the tube could be seen, and that is not drawn.
