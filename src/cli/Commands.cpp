@@ -607,17 +607,11 @@ int runRender(const Args& given) {
         return usageError(why, "render");
     }
     if (args.files.size() > 1 || !args.colours.empty()) {
-        if (pictures.strobe || pictures.contacts || !pictures.trailNames.empty()) {
-            return usageError(
-                "--strobe, --trail and --contacts draw one file: give one, not a scene of " +
-                    std::to_string(args.files.size()),
-                "render");
-        }
         return renderScene({args.files, args.layout, args.colours, args.inputs.posePath, moment,
                             kind == RenderOutput::kVideo    ? SceneOutput::kVideo
                             : kind == RenderOutput::kFolder ? SceneOutput::kFolder
                                                             : SceneOutput::kPng,
-                            videoOptions, args.output, settings, pictures.ground});
+                            videoOptions, args.output, settings, pictures.ground, pictures});
     }
     switch (kind) {
         case RenderOutput::kVideo:

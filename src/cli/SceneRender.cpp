@@ -13,7 +13,7 @@
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "image/FrameWriter.h"
-#include "render/SceneFrame.h"
+#include "render/ScenePicture.h"
 #include "skeleton/formats/Files.h"
 #include "video/VideoWriter.h"
 
@@ -115,34 +115,76 @@ double momentTime(const Clip& line, const Moment& m) {
                                             : 0.0;
 }
 
-// Draws the scene as it stands, with the ground as `ground` says (1 on, 0
-// off, -1 render::sceneGroundByDefault); prints the
-// error and returns false on failure.
-bool drawScene(headless::OffscreenRenderer& renderer, const Scene& scene,
-               const RenderSettings& settings, render::UpAxis up, int ground, Image& image) {
-    const render::Fit fit = render::sceneFit(scene, up);
-    render::Frame frame =
-        render::sceneFrame(scene, settings.view, settings.width, settings.height, fit);
-    render::LineList lines;
-    if (ground >= 0 ? ground == 1 : render::sceneGroundByDefault(scene)) {
-        render::appendSceneGround(scene, frame, up, lines);
-        frame.lines = lines.data();
-        frame.lineCount = lines.size();
+// The picture options of a scene, resolved, and its clips sampled for
+// trails and footprints.
+struct ScenePictures {
+    render::ScenePictureOptions options;
+    std::vector<render::MotionSamples> motion;
+};
+
+// The trails' joints in every file (a usage message names the first file
+// without one) and the strobe's frames on the timeline `line` (an input
+// error); "" or the message, `usage` saying which.
+std::string resolveScenePictures(Scene& scene, const SceneJob& job, const Clip& line,
+                                 ScenePictures& out, bool& usage) {
+    const PictureChoice& choice = job.pictures;
+    render::ScenePictureOptions& o = out.options;
+    o.up = job.moment.up;
+    o.ground = job.ground >= 0 ? job.ground == 1 : render::sceneGroundByDefault(scene);
+    o.footprints = choice.contacts;
+    o.trailWindow = choice.trailSeconds;
+    usage = true;
+    for (std::size_t i = 0; i < scene.size() && !choice.trailNames.empty(); ++i) {
+        o.trails.emplace_back();
+        const std::string why =
+            namedJoints("--trail", choice.trailNames, scene[i].model, o.trails.back());
+        if (!why.empty()) {
+            return why;
+        }
     }
+    usage = false;
+    bool moving = false;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        moving = moving || !scene[i].model.clip().empty();
+    }
+    if ((choice.strobe || choice.contacts || !o.trails.empty()) && !moving) {
+        return "no motion: --strobe, --trail and --contacts need a BVH file with frames";
+    }
+    if (choice.strobe) {
+        if (choice.last >= line.frameCount) {
+            return "--strobe asks for frame " + std::to_string(choice.last) +
+                   ", but the scene has " +
+                   counted(static_cast<std::size_t>(line.frameCount), "frame") + " at " +
+                   scene[0].name + "'s rate (0.." + std::to_string(line.frameCount - 1) + ")";
+        }
+        o.strobe =
+            render::planStrobe(choice.first, choice.last, choice.step, line.frameTime, choice.fade,
+                               choice.spread, render::kSkeletonColour, o.background);
+    }
+    out.motion = render::sampleSceneMotion(scene, o);
+    return "";
+}
+
+// Draws the scene at scene time `now` (a strobe: its own moments) with its
+// pictures; prints the error and returns false on failure.
+bool drawScene(headless::OffscreenRenderer& renderer, Scene& scene, const ScenePictures& pictures,
+               const RenderSettings& settings, double now, Image& image) {
+    render::ScenePicture picture;
+    render::composeScenePicture(scene, pictures.options, &pictures.motion, settings.view,
+                                settings.width, settings.height, now, picture);
     std::string error;
-    if (!renderer.draw(frame, render::Style{}, image, &error)) {
+    if (!renderer.draw(picture.frame, render::Style{}, image, &error)) {
         std::cerr << "skeleton-cli: error: " << error << '\n';
         return false;
     }
     return true;
 }
 
-int writeImage(Scene& scene, const SceneJob& job, const Clip& line,
+int writeImage(Scene& scene, const SceneJob& job, const Clip& line, const ScenePictures& pictures,
                headless::OffscreenRenderer& renderer) {
-    scene.setTime(momentTime(line, job.moment));
     Image image;
     Diagnostic diag;
-    if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
+    if (!drawScene(renderer, scene, pictures, job.settings, momentTime(line, job.moment), image)) {
         return kExitInput;
     }
     if (!writePng(job.path, image, diag)) {
@@ -156,7 +198,7 @@ int writeImage(Scene& scene, const SceneJob& job, const Clip& line,
 }
 
 int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
-                  headless::OffscreenRenderer& renderer) {
+                  const ScenePictures& pictures, headless::OffscreenRenderer& renderer) {
     Diagnostic diag;
     if (!makeOutputDirectory(job.path, diag)) {
         std::cerr << diag.str() << '\n';
@@ -166,9 +208,8 @@ int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
     const Moment& m = job.moment;
     int written = 0;
     for (int f = m.frame;; f += m.step) {
-        scene.setTime(f * line.frameTime);
         Image image;
-        if (!drawScene(renderer, scene, job.settings, m.up, job.ground, image)) {
+        if (!drawScene(renderer, scene, pictures, job.settings, f * line.frameTime, image)) {
             return kExitInput;
         }
         char name[32];
@@ -191,18 +232,18 @@ int writeSequence(Scene& scene, const SceneJob& job, const Clip& line,
 
 // Every frame of the plan into the encoder; false on failure (printed).
 bool encodeScene(Scene& scene, const SceneJob& job, const Clip& line, const VideoPlan& plan,
-                 headless::OffscreenRenderer& renderer, video::VideoWriter& writer,
-                 const InterruptGuard& interrupt) {
+                 const ScenePictures& pictures, headless::OffscreenRenderer& renderer,
+                 video::VideoWriter& writer, const InterruptGuard& interrupt) {
     Progress progress(plan.frames);
     FrameWriter encoder([&writer](const std::string&, const Image& image, Diagnostic& d) {
         return writer.write(image.rgba.data(), d);
     });
     for (std::int64_t k = 0; k < plan.frames && interrupt.signal() == 0; ++k) {
-        scene.setTime(plan.byFrame
-                          ? (plan.first + static_cast<double>(k) * plan.step) * line.frameTime
-                          : plan.timeOf(k));
+        const double now = plan.byFrame
+                               ? (plan.first + static_cast<double>(k) * plan.step) * line.frameTime
+                               : plan.timeOf(k);
         Image image;
-        if (!drawScene(renderer, scene, job.settings, job.moment.up, job.ground, image)) {
+        if (!drawScene(renderer, scene, pictures, job.settings, now, image)) {
             return false;
         }
         if (!encoder.write("", std::move(image))) {
@@ -218,7 +259,7 @@ bool encodeScene(Scene& scene, const SceneJob& job, const Clip& line, const Vide
     return true;
 }
 
-int writeVideo(Scene& scene, const SceneJob& job, const Clip& line,
+int writeVideo(Scene& scene, const SceneJob& job, const Clip& line, const ScenePictures& pictures,
                headless::OffscreenRenderer& renderer) {
     VideoPlan plan;
     if (const std::string why = planVideo(line, job.moment, job.video, plan); !why.empty()) {
@@ -227,7 +268,8 @@ int writeVideo(Scene& scene, const SceneJob& job, const Clip& line,
     }
     return encodeVideo(job.path, job.video, job.settings, plan,
                        [&](video::VideoWriter& writer, const InterruptGuard& interrupt) {
-                           return encodeScene(scene, job, line, plan, renderer, writer, interrupt);
+                           return encodeScene(scene, job, line, plan, pictures, renderer, writer,
+                                              interrupt);
                        });
 }
 
@@ -268,19 +310,29 @@ int renderScene(const SceneJob& job) {
                   << job.path << '\n';
         return kExitInput;
     }
+    ScenePictures pictures;
+    bool usage = false;
+    if (const std::string bad = resolveScenePictures(scene, job, line, pictures, usage);
+        !bad.empty()) {
+        if (usage) {
+            return usageError(bad, "render");
+        }
+        std::cerr << "skeleton-cli: error: " << bad << '\n';
+        return kExitInput;
+    }
     headless::OffscreenRenderer renderer;
     if (const int status = startRenderer(renderer, job.settings)) {
         return status;
     }
     switch (job.output) {
         case SceneOutput::kVideo:
-            return writeVideo(scene, job, line, renderer);
+            return writeVideo(scene, job, line, pictures, renderer);
         case SceneOutput::kFolder:
-            return writeSequence(scene, job, line, renderer);
+            return writeSequence(scene, job, line, pictures, renderer);
         case SceneOutput::kPng:
             break;
     }
-    return writeImage(scene, job, line, renderer);
+    return writeImage(scene, job, line, pictures, renderer);
 }
 
 }  // namespace skel::cli

@@ -9,6 +9,12 @@
 // is loaded before anything is drawn: one that fails is its usual message,
 // exit 1, and nothing is written. One file keeps render's own path, unless
 // --colours asks for its colour (none: the built-in figure).
+//
+// --strobe A:B:STEP, --trail and --contacts draw as for one file
+// (render/ScenePicture.h): the strobe's frames are scene frames (at the
+// first file's rate, as --frame counts them), each character in its colour
+// faded the same way; every --trail name must be a joint of every file;
+// each character's trails and footprints are its own.
 #pragma once
 
 #include <functional>
@@ -17,6 +23,7 @@
 
 #include "cli/Interrupt.h"
 #include "cli/Options.h"
+#include "cli/PictureOptions.h"
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
 #include "skeleton/scene/Scene.h"
@@ -43,7 +50,8 @@ struct SceneJob {
     VideoOptions video;
     std::string path;  // --output
     RenderSettings settings;
-    int ground = -1;  // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    int ground = -1;         // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    PictureChoice pictures;  // --strobe, --trail, --contacts (its ground is `ground`).
 };
 
 // Renders the scene and prints what it wrote; the exit status.

@@ -34,7 +34,7 @@ target_link_libraries(skeleton_render_math PUBLIC skeleton::core)
 skeleton_warnings(skeleton_render_math)
 
 add_library(skeleton_render STATIC Renderer.cpp Shader.cpp RenderTarget.cpp GlCheck.cpp
-            Strobe.cpp Trails.cpp Picture.cpp SceneFrame.cpp ${shader_cpp})
+            Strobe.cpp Trails.cpp Picture.cpp SceneFrame.cpp ScenePicture.cpp ${shader_cpp})
 add_library(skeleton::render ALIAS skeleton_render)
 target_link_libraries(skeleton_render PUBLIC skeleton_render_math skeleton_glad)
 skeleton_warnings(skeleton_render)

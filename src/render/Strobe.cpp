@@ -25,7 +25,8 @@ std::vector<StrobeFigure> planStrobe(int first, int last, int step, double frame
         StrobeFigure s;
         s.time = static_cast<double>(first + k * step) * frameTime;
         const float age = n > 1 ? static_cast<float>(n - 1 - k) / static_cast<float>(n - 1) : 0.0f;
-        s.colour = fadeTowards(colour, background, fade * age);
+        s.fade = std::clamp(fade * age, 0.0f, 1.0f);
+        s.colour = fadeTowards(colour, background, s.fade);
         s.offset = glm::vec3(spread * static_cast<float>(k), 0.0f, 0.0f);
         plan.push_back(s);
     }
@@ -45,7 +46,8 @@ std::vector<StrobeFigure> planOnionSkin(int current, int frames, int before, int
         s.time = static_cast<double>(frame) * frameTime;
         const float amount =
             most > 0 ? fade * static_cast<float>(distance) / static_cast<float>(most) : 0.0f;
-        s.colour = fadeTowards(colour, background, amount);
+        s.fade = std::clamp(amount, 0.0f, 1.0f);
+        s.colour = fadeTowards(colour, background, s.fade);
         plan.push_back(s);
     };
     step = std::max(step, 1);

@@ -27,6 +27,7 @@ inline constexpr float kDefaultFade = 0.7f;
 struct StrobeFigure {
     double time = 0.0;       // Seconds after the clip's first frame.
     glm::vec3 colour{0.0f};  // As drawn (already faded).
+    float fade = 0.0f;       // How far `colour` was blended towards the background.
     glm::vec3 offset{0.0f};  // Added to every joint, model units.
 };
 
