@@ -6,5 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset default >/dev/null
 cmake --build --preset default -j"$(nproc)" --target test_golden
-SKELETON_UPDATE_GOLDENS=1 build/default/tests/render/test_golden --gtest_filter='DataModels/*:Motion/*:PictureGolden.*:Scenes/*'
+SKELETON_UPDATE_GOLDENS=1 build/default/tests/render/test_golden --gtest_filter='DataModels/*:Motion/*:PictureGolden.*:Scenes/*:ScenePictureGolden.*'
 git status --short tests/golden

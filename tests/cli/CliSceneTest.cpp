@@ -136,6 +136,37 @@ TEST(CliScene, BadInputAmongSeveralWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// --strobe, --trail and --contacts with several files (issue 39): the
+// strobe is the golden the renderer draws; trails and footprints are drawn
+// for each file; a trail's joint must be in every file, and the strobe's
+// frames in the scene (2752 frames at the first file's rate).
+TEST(CliScene, StrobesTrailsAndFootprints) {
+    const std::string out = skeltest::tmpPath("strobe-row.png");
+    CliRun r =
+        cli("render " + both() + " --layout row --strobe 0:480:60 --rotate 10,-20,0 -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const skel::Image golden =
+        readImage(std::string(SKELETON_GOLDEN_DIR) + "/scene-strobe-row.png");
+    EXPECT_TRUE(skeltest::compareImages(golden, readImage(out)).matches());
+    const std::string bare = skeltest::tmpPath("bare.png");
+    const std::string lines = skeltest::tmpPath("lines.png");
+    ASSERT_EQ(cli("render " + both() + " --layout row --time 2 -o " + bare).status, 0);
+    r = cli("render " + both() + " --layout row --time 2 --trail LeftFoot:1 --contacts -o " +
+            lines);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(skeltest::compareImages(readImage(bare), readImage(lines)).matches());
+
+    const std::string never = skeltest::tmpPath("never-strobe.png");
+    r = cli("render " + both() + " --trail LHipJoint -o " + never);
+    EXPECT_TRUE(isUsageError(r));
+    EXPECT_NE(r.err.find("'LHipJoint'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(kWalk), std::string::npos) << r.err;
+    r = cli("render " + both() + " --strobe 0:2752:100 -o " + never);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("--strobe asks for frame 2752"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(never));
+}
+
 // check: a block per file, every file checked, exit 1 when any failed.
 TEST(CliScene, CheckChecksEveryFile) {
     const std::string bad =

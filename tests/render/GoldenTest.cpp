@@ -12,6 +12,7 @@
 #include "headless/OffscreenRender.h"
 #include "render/Picture.h"
 #include "render/SceneFrame.h"
+#include "render/ScenePicture.h"
 #include "skeleton/formats/BvhFile.h"
 #include "skeleton/formats/Export.h"
 
@@ -399,4 +400,29 @@ TEST(SceneOfOne, DrawsExactlyTheSamePixelsAsTheModelAlone) {
             EXPECT_EQ(renderScene(scene, view).rgba, alone.rgba) << c.name << " at " << time;
         }
     }
+}
+
+// A scene's strobe (issue 39), as `render CMU WALK --layout row --strobe
+// 0:480:60` draws it: each character at the scene's frames 0, 60, ... 480
+// of the first file's 120 fps, in its own colour, the older fainter.
+TEST(ScenePictureGolden, TwoFileStrobeInARow) {
+    Scene scene;
+    for (const char* file : {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh"}) {
+        SkeletalModel m;
+        Diagnostic d;
+        ASSERT_TRUE(m.loadSkeleton(skeltest::bvhPath(file).c_str(), &d)) << d.str();
+        scene.add(std::move(m), file);
+    }
+    scene.arrange(SceneLayout::kRow, 1);
+    render::ScenePictureOptions options;
+    options.strobe = render::planStrobe(0, 480, 60, 1.0 / 120.0, render::kDefaultFade, 0.0f,
+                                        render::kSkeletonColour, options.background);
+    render::ScenePicture picture;
+    render::composeScenePicture(scene, options, nullptr, render::viewFromEuler({10, -20, 0}, 1.0f),
+                                kWidth, kHeight, 0.0, picture);
+    Image image;
+    std::string error;
+    ASSERT_TRUE(skeltest::sharedRenderer().draw(picture.frame, render::Style{}, image, &error))
+        << error;
+    expectMatchesGolden("scene-strobe-row", image);
 }

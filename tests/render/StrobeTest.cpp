@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "TestUtil.h"
 #include "render/Picture.h"
+#include "render/ScenePicture.h"
 #include "skeleton/model/SkeletalModel.h"
 
 using namespace skel;
@@ -152,4 +154,103 @@ TEST(Trails, AFootprintForEachContactOnTheGround) {
             EXPECT_LT(v.position.y, ground.height + 0.1f);
         }
     }
+}
+
+namespace {
+
+// The CMU walk and a second clip, in a row; the second starts 0.25 s late.
+Scene twoInARow() {
+    Scene scene;
+    for (const char* file : {"cmu_01_01_zyx.bvh", "walk01_zxy.bvh"}) {
+        SkeletalModel m;
+        Diagnostic d;
+        EXPECT_TRUE(m.loadSkeleton(skeltest::bvhPath(file).c_str(), &d)) << d.str();
+        scene.add(std::move(m), file);
+    }
+    scene[1].timeOffset = 0.25;
+    scene.arrange(SceneLayout::kRow, 1);
+    return scene;
+}
+
+float largestDifference(const glm::mat4& a, const glm::mat4& b) {
+    float most = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            most = std::max(most, std::abs(a[c][r] - b[c][r]));
+        }
+    }
+    return most;
+}
+
+}  // namespace
+
+// A scene's strobe is each character's own strobe (poseStrobe at its local
+// times) moved as the scene places it - positions scaled and placed, bone
+// lengths scaled - plus the moment's offset, in its colour faded by the
+// moment's fade; the box holds every drawn joint.
+TEST(SceneStrobe, EachCharacterIsItsOwnStrobePlacedAndFaded) {
+    Scene scene = twoInARow();
+    ASSERT_NE(scene[1].scale, 1.0f);  // walk01 is in other units: the rule is tested with a scale.
+    ASSERT_NE(scene[1].placement, glm::vec3(0.0f));
+    const auto plan = planStrobe(0, 300, 50, 1.0 / 120.0, 0.6f, 3.0f, kColour, kBack);
+    const PosedStrobe posed = poseSceneStrobe(scene, plan, kBack);
+    ASSERT_EQ(posed.joints.size(), 2 * plan.size());
+    for (std::size_t i = 0; i < 2; ++i) {
+        Character& c = scene[i];
+        std::vector<StrobeFigure> local = plan;
+        for (StrobeFigure& s : local) {
+            s.time = Scene::localTime(c, s.time);
+            s.offset = glm::vec3(0.0f);
+        }
+        const PosedStrobe alone = poseStrobe(c.model, local);
+        for (std::size_t k = 0; k < plan.size(); ++k) {
+            const std::size_t f = 2 * k + i;  // Moment by moment, the characters in order.
+            EXPECT_EQ(posed.colours[f], fadeTowards(c.colour, kBack, plan[k].fade));
+            const glm::vec3 move = plan[k].offset + c.placement;
+            for (std::size_t j = 0; j < alone.joints[k].size(); ++j) {
+                glm::mat4 want = alone.joints[k][j];
+                want[3] = glm::vec4(glm::vec3(want[3]) * c.scale + move, 1.0f);
+                EXPECT_LT(largestDifference(posed.joints[f][j], want), 1e-3f * c.scale)
+                    << i << " " << k << " " << j;
+                const glm::vec3 p(posed.joints[f][j][3]);
+                EXPECT_TRUE(glm::all(glm::lessThanEqual(posed.box.min, p)) &&
+                            glm::all(glm::lessThanEqual(p, posed.box.max)));
+            }
+            for (std::size_t b = 0; b < alone.bones[k].size(); ++b) {
+                glm::mat4 want = alone.bones[k][b];
+                want[2] *= c.scale;
+                want[3] = glm::vec4(glm::vec3(want[3]) * c.scale + move, 1.0f);
+                EXPECT_LT(largestDifference(posed.bones[f][b], want), 1e-3f * c.scale);
+            }
+        }
+    }
+    EXPECT_FLOAT_EQ(plan.back().fade, 0.0f);
+    EXPECT_FLOAT_EQ(plan.front().fade, 0.6f);
+}
+
+// Trails and footprints come from each character's positions in scene
+// units: its model's, scaled and placed; a hidden character draws none.
+TEST(SceneStrobe, MotionIsSampledInSceneUnits) {
+    Scene scene = twoInARow();
+    ScenePictureOptions options;
+    options.trails = {{0}, {0}};
+    options.footprints = true;
+    const std::vector<MotionSamples> motion = sampleSceneMotion(scene, options);
+    ASSERT_EQ(motion.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ClipPositions own = samplePositions(scene[i].model);
+        ASSERT_EQ(motion[i].positions.world.size(), own.world.size());
+        for (const std::size_t p : {std::size_t{0}, own.world.size() / 2, own.world.size() - 1}) {
+            const glm::vec3 want = own.world[p] * scene[i].scale + scene[i].placement;
+            EXPECT_LT(glm::length(motion[i].positions.world[p] - want), 1e-4f * scene[i].scale);
+        }
+        EXPECT_FALSE(motion[i].stats.feet.empty());
+    }
+    ScenePicture both, one;
+    composeScenePicture(scene, options, &motion, {}, 200, 150, 1.0, both);
+    scene[1].visible = false;
+    composeScenePicture(scene, options, &motion, {}, 200, 150, 1.0, one);
+    EXPECT_EQ(both.frame.figures.size(), 2u);
+    EXPECT_EQ(one.frame.figures.size(), 1u);
+    EXPECT_LT(one.lines.size(), both.lines.size());
 }
