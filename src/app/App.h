@@ -196,7 +196,7 @@ class App {
     // Trails' and footprints' samples of the open clip, and what they were
     // made for; the onion skin's fit and pivot as last drawn (picking uses them).
     render::MotionSamples m_motion;
-    std::uint64_t m_motionLoad = ~std::uint64_t{0};
+    std::uint64_t m_motionClip = ~std::uint64_t{0};  // Session::clipVersion of m_motion.
     bool m_motionFootprints = false;
     std::optional<render::Fit> m_pictureFit;
     glm::vec3 m_picturePivot{0.0f};

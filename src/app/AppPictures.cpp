@@ -46,12 +46,13 @@ void App::composeView(render::Picture& picture, const PixelRect& view) {
                                                p.ghostsAfter, p.ghostStep, player.frameTime(),
                                                p.fade, render::kSkeletonColour, options.background);
     }
+    // Sampled again after the clip changed, once a drag or slider is let go.
     const bool wantsSamples = !options.trails.empty() || options.footprints;
-    if (wantsSamples &&
-        (m_motionLoad != m_session.loads() || (options.footprints && !m_motionFootprints))) {
+    const bool stale = m_motionClip != m_session.clipVersion() && !m_session.editing();
+    if (wantsSamples && (stale || (options.footprints && !m_motionFootprints))) {
         m_session.sampleOther(
             [&](SkeletalModel& m) { m_motion = render::sampleMotion(m, options); });
-        m_motionLoad = m_session.loads();
+        m_motionClip = m_session.clipVersion();
         m_motionFootprints = options.footprints;
     }
     const Bounds clip = clipBounds(m_session.model());

@@ -64,6 +64,7 @@ bool Session::adoptSkeleton(const std::string& path) {
     m_unsaved = false;
     ++m_version;
     ++m_loads;
+    ++m_clipVersion;
     if (!path.empty()) {
         m_recent.erase(std::remove(m_recent.begin(), m_recent.end(), path), m_recent.end());
         m_recent.insert(m_recent.begin(), path);
@@ -262,6 +263,7 @@ void Session::resetAll() {
 }
 
 void Session::beginEdit() {
+    m_editing = true;
     prepareEdit();
     tell("", false);  // A new change: what was said of the last one is stale.
     if (!m_edits.rangeEdit) {
@@ -300,6 +302,8 @@ bool Session::mirror(MirrorMode mode) {
 
 void Session::endEdit() {
     endChange();
+    m_editing = false;
+    ++m_version;  // What waited for the end of the change (the window's trails) is drawn.
 }
 
 // Undo and redo go back to the frame the step changed, then swap poses.

@@ -133,6 +133,12 @@ class Session {
     std::uint64_t version() const { return m_version; }
     // Increases with every skeleton opened (the window frames it anew).
     std::uint64_t loads() const { return m_loads; }
+    // Increases with every skeleton opened and every change of its clip's
+    // frames (a pose stored into a frame or a range, a key, a clip step,
+    // undo and redo): what was sampled from the clip is stale.
+    std::uint64_t clipVersion() const { return m_clipVersion; }
+    // Whether a continuous change (beginEdit .. endEdit) is on.
+    bool editing() const { return m_editing; }
 
   private:
     bool applyPose(const Pose& pose);
@@ -169,6 +175,8 @@ class Session {
     std::string m_message;
     bool m_error = false;
     std::uint64_t m_version = 0;
+    std::uint64_t m_clipVersion = 0;
+    bool m_editing = false;
     std::uint64_t m_loads = 0;
 };
 

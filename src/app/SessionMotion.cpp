@@ -52,6 +52,7 @@ void Session::beginRangeEdit() {
 
 // After every pose change of a clip: into the range, or into the frame.
 void Session::storeEdit() {
+    ++m_clipVersion;
     if (!m_edits.rangeEdit) {
         const int f = m_player.frame();
         if (!m_edits.keys.empty() && !m_edits.previews.count(f)) {
@@ -119,6 +120,7 @@ void Session::showClip() {
     m_shownTime = m_player.frame() * m_player.frameTime();
     m_unsaved = true;
     ++m_version;
+    ++m_clipVersion;
 }
 
 // A clip step is next when the pose history has as many steps as it had

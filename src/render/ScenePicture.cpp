@@ -53,23 +53,30 @@ PosedStrobe poseSceneStrobe(Scene& scene, const std::vector<StrobeFigure>& plan,
 
 namespace {
 
-void addBox(Bounds& to, const Bounds& b) {
-    if (!b.empty()) {
-        to.add(b.min);
-        to.add(b.max);
+// The union of `box` (one of Scene's boxes) over the drawn characters.
+Bounds drawnUnion(const Scene& scene, Bounds (Scene::*box)(std::size_t) const) {
+    Bounds all;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const Bounds b = scene.drawn(i) ? (scene.*box)(i) : Bounds{};
+        if (!b.empty()) {
+            all.add(b.min);
+            all.add(b.max);
+        }
     }
+    return all;
+}
+
+// The ground under `drawn`, laid as appendSceneGround lays it under the
+// scene as it stands: footprints and a strobe's ground lie on it.
+Ground groundOf(const Scene& scene, const Bounds& drawn, float fitScale, UpAxis up) {
+    const Bounds clip = drawnUnion(scene, &Scene::clipBox);
+    return groundUnder(clip.empty() ? drawn : clip, drawn, fitScale, up == UpAxis::kZ ? 2 : 1);
 }
 
 // The fit of a scene's strobe: strobeFit's rule with the drawn characters'
 // first frames and clips.
 Fit sceneStrobeFit(const Scene& scene, UpAxis up, const Bounds& drawn) {
-    Bounds first, clip;
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (scene.drawn(i)) {
-            addBox(first, scene.firstFrameBox(i));
-            addBox(clip, scene.clipBox(i));
-        }
-    }
+    const Bounds first = drawnUnion(scene, &Scene::firstFrameBox);
     if (first.empty() || drawn.empty()) {
         return sceneFit(scene, up);
     }
@@ -77,7 +84,7 @@ Fit sceneStrobeFit(const Scene& scene, UpAxis up, const Bounds& drawn) {
     const glm::vec3 b = drawn.size();
     const int vertical = up == UpAxis::kZ ? 2 : 1;
     glm::vec3 centre = drawn.center();
-    centre[vertical] = clip.center()[vertical];
+    centre[vertical] = drawnUnion(scene, &Scene::clipBox).center()[vertical];
     return fitToAssignmentFigure(std::max({a.x, a.y, a.z, b.x, b.y, b.z}), centre, up);
 }
 
@@ -89,19 +96,10 @@ void placeSceneStrobe(const Scene& scene, const ScenePictureOptions& options, co
     out.frame = sceneFrame(scene, view, width, height, fit);
     out.frame.figures = out.strobe.figures();
     out.frame.pivot = glm::vec3(fit.matrix * glm::vec4(out.strobe.box.center(), 1.0f));
-    if (!options.ground) {
-        return;
+    if (options.ground) {
+        appendGround(out.lines, groundOf(scene, out.strobe.box, out.frame.fit.scale, options.up),
+                     out.strobe.box.center());
     }
-    Bounds clip;
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (scene.drawn(i)) {
-            addBox(clip, scene.clipBox(i));
-        }
-    }
-    const int vertical = options.up == UpAxis::kZ ? 2 : 1;
-    const Ground ground = groundUnder(clip.empty() ? out.strobe.box : clip, out.strobe.box,
-                                      out.frame.fit.scale, vertical);
-    appendGround(out.lines, ground, out.strobe.box.center());
 }
 
 // Character c's frame of its clip at scene time `now`.
@@ -113,18 +111,6 @@ int frameAt(const Character& c, double now) {
     const double local = Scene::localTime(c, now);
     return std::clamp(static_cast<int>(std::lround(local / clip.frameTime)), 0,
                       clip.frameCount - 1);
-}
-
-// The ground composePicture's footprints lie on: the one under the scene.
-Ground footprintGround(const Scene& scene, const Frame& frame, UpAxis up, const Bounds& drawn) {
-    Bounds clip;
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (scene.drawn(i)) {
-            addBox(clip, scene.clipBox(i));
-        }
-    }
-    return groundUnder(clip.empty() ? drawn : clip, drawn, frame.fit.scale,
-                       up == UpAxis::kZ ? 2 : 1);
 }
 
 }  // namespace
@@ -146,14 +132,10 @@ void composeScenePicture(Scene& scene, const ScenePictureOptions& options,
         if (options.ground) {
             appendSceneGround(scene, out.frame, options.up, out.lines);
         }
-        for (std::size_t i = 0; i < scene.size(); ++i) {
-            if (scene.drawn(i)) {
-                addBox(drawn, scene.currentBox(i));
-            }
-        }
+        drawn = drawnUnion(scene, &Scene::currentBox);
     }
     if (motion && !drawn.empty()) {
-        const Ground ground = footprintGround(scene, out.frame, options.up, drawn);
+        const Ground ground = groundOf(scene, drawn, out.frame.fit.scale, options.up);
         int k = 0;  // Trail colours run on across the characters.
         for (std::size_t i = 0; i < scene.size() && i < motion->size(); ++i) {
             if (!scene.drawn(i)) {

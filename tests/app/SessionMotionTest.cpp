@@ -3,6 +3,7 @@
 // the pose steps; keys animate a figure from scratch; the clip operations
 // undo.
 #include <cstring>
+#include <functional>
 
 #include "TestUtil.h"
 #include "app/Session.h"
@@ -152,4 +153,40 @@ TEST(SessionRange, ClipOperationsEachUndo) {
     EXPECT_EQ(s.model().clip().values, original.values);
     EXPECT_EQ(s.player().frames(), original.frameCount);
     EXPECT_FALSE(s.trimToRange()) << "no range";
+}
+
+// What the window samples from the clip (trails, footprints) is redone when
+// clipVersion moves: it moves with every change of the clip's frames, made
+// or undone, and not when only the frame shown does; editing() is on
+// between beginEdit and endEdit.
+TEST(SessionRange, TheClipVersionMovesWithTheClipNotTheFrame) {
+    Session s = cmuSession();
+    const int knee = s.model().findJoint("RightLeg");
+    const auto check = [&](const char* what, const std::function<void()>& act) {
+        const std::vector<float> before = s.model().clip().values;
+        const std::uint64_t version = s.clipVersion();
+        act();
+        const bool changed = s.model().clip().values != before;
+        EXPECT_EQ(s.clipVersion() != version, changed) << what;
+    };
+    check("seek", [&] { s.player().seek(500), s.showFrame(); });
+    check("play", [&] { s.player().play(), s.player().advance(0.5), s.showFrame(); });
+    check("pause", [&] { s.player().pause(), s.showFrame(); });
+    check("a frame's pose", [&] { s.setJoint(knee, glm::vec3(25.0f, 0.0f, 0.0f)); });
+    check("undo", [&] { s.undo(); });
+    check("redo", [&] { s.redo(); });
+    check("a drag over a range", [&] {
+        s.setRange(400, 600);
+        s.beginEdit();
+        EXPECT_TRUE(s.editing());
+        s.editJoint(knee, glm::vec3(40.0f, 0.0f, 0.0f));
+        s.endEdit();
+        EXPECT_FALSE(s.editing());
+    });
+    check("reverse", [&] { s.reverseMotion(); });
+    check("undo the reverse", [&] { s.undo(); });
+    check("trim", [&] { s.trimToRange(); });
+    const std::uint64_t opened = s.clipVersion();
+    ASSERT_TRUE(s.openSkeleton(skeltest::bvhPath("cmu_01_01_zyx.bvh")));
+    EXPECT_NE(s.clipVersion(), opened) << "a skeleton opened";
 }
