@@ -129,7 +129,8 @@ class Session {
     void note(std::string text) { tell(std::move(text), false); }
     bool messageIsError() const { return m_error; }
 
-    // Increases whenever the skeleton or its pose changes (the window redraws).
+    // Increases whenever the skeleton or its pose changes, and when a
+    // continuous change ends (the window redraws).
     std::uint64_t version() const { return m_version; }
     // Increases with every skeleton opened (the window frames it anew).
     std::uint64_t loads() const { return m_loads; }
