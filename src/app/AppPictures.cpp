@@ -46,11 +46,14 @@ void App::composeView(render::Picture& picture, const PixelRect& view) {
                                                p.ghostsAfter, p.ghostStep, player.frameTime(),
                                                p.fade, render::kSkeletonColour, options.background);
     }
+    // Sampled again after the clip changed, once a drag or slider is let go.
     const bool wantsSamples = !options.trails.empty() || options.footprints;
-    if (wantsSamples &&
-        (m_motionLoad != m_cast.loads() || (options.footprints && !m_motionFootprints))) {
+    const bool stale = (m_motionClip != session().clipVersion() && !session().editing()) ||
+                       m_motionLoad != m_cast.loads();
+    if (wantsSamples && (stale || (options.footprints && !m_motionFootprints))) {
         session().sampleOther(
             [&](SkeletalModel& m) { m_motion = render::sampleMotion(m, options); });
+        m_motionClip = session().clipVersion();
         m_motionLoad = m_cast.loads();
         m_motionFootprints = options.footprints;
     }
