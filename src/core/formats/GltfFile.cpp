@@ -498,6 +498,7 @@ bool Reader::readTrack(int channel, Track& track, bool& used) {
                     counted(outputs, "output value") + " (" + s.interpolation + " needs " +
                     std::to_string(per * track.times.size()) + ")");
     }
+    gltf::normaliseKeys(track);
     return true;
 }
 

@@ -65,6 +65,15 @@ void cubic(const Track& track, std::size_t k, double s, double* out) {
 
 }  // namespace
 
+void normaliseKeys(Track& track) {
+    if (!track.rotation || track.interpolation == Interpolation::kCubicSpline) {
+        return;
+    }
+    for (std::size_t i = 0; i + 4 <= track.values.size(); i += 4) {
+        normalise(&track.values[i]);
+    }
+}
+
 void sampleTrack(const Track& track, double t, double* out) {
     const std::size_t n = track.times.size();
     const int w = track.width;

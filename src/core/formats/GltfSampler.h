@@ -35,4 +35,11 @@ struct Track {
 // Writes the track's value at time t into out[0 .. width).
 void sampleTrack(const Track& track, double t, double* out);
 
+// Scales a LINEAR or STEP rotation track's keys to unit length (zero ones
+// are left), so that slerp turns at a steady rate between them: files often
+// round their quaternions to three or four digits, a length off 1 by 1e-4
+// that would bend slerp's path by as much. The reader calls it on every
+// such track; CUBICSPLINE keys and tangents are left as the file has them.
+void normaliseKeys(Track& track);
+
 }  // namespace skel::gltf
