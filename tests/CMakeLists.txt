@@ -12,6 +12,7 @@ function(skeleton_test name)
     target_compile_definitions(${name} PRIVATE
         SKELETON_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         SKELETON_BVH_DIR="${SKELETON_TESTS_DIR}/data/bvh"
+        SKELETON_GLTF_DIR="${SKELETON_TESTS_DIR}/data/gltf"
         SKELETON_TEST_TMP="${SKELETON_TESTS_TMP}")
     skeleton_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}"

@@ -62,6 +62,11 @@ inline std::string bvhPath(const std::string& name) {
     return writeTmp(name, generatedBvhText(name));
 }
 
+// A glTF file of tests/data/gltf/ (SOURCES.md there says where each came from).
+inline std::string gltfPath(const std::string& name) {
+    return std::string(SKELETON_GLTF_DIR) + "/" + name;
+}
+
 // The names of every BVH file bvhPath knows: each .bvh in tests/data/bvh/
 // (sorted), then the generated ones.
 inline std::vector<std::string> everyBvhFile() {

@@ -18,7 +18,8 @@ target_compile_definitions(test_viewer_e2e PRIVATE
     SKELETON_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     SKELETON_VIEWER="$<TARGET_FILE:skeleton>"
     SKELETON_CLI="$<TARGET_FILE:skeleton-cli>"
-    SKELETON_BVH_DIR="${SKELETON_TESTS_DIR}/data/bvh")
+    SKELETON_BVH_DIR="${SKELETON_TESTS_DIR}/data/bvh"
+    SKELETON_GLTF_DIR="${SKELETON_TESTS_DIR}/data/gltf")
 add_dependencies(test_viewer_e2e skeleton skeleton-cli)
 skeleton_warnings(test_viewer_e2e)
 # Under AddressSanitizer: Mesa's GLX driver is dlopen'ed and dlclose'd by

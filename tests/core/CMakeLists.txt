@@ -31,6 +31,5 @@ skeleton_test(test_layer posing/LayerTest.cpp posing/KeysTest.cpp LIBS skeleton:
 # glTF (issue 40): files written at test time with tinygltf's writer, hand-
 # computed samplers, and the Khronos sample files of tests/data/gltf/.
 skeleton_test(test_gltf_file formats/GltfFileTest.cpp LIBS skeleton::core skeleton_tinygltf)
-target_compile_definitions(test_gltf_file PRIVATE SKELETON_GLTF_DIR="${SKELETON_TESTS_DIR}/data/gltf")
 # The glTF writer (issue 40), read back with tinygltf and played by the test.
 skeleton_test(test_gltf_export formats/GltfExportTest.cpp LIBS skeleton::core skeleton_tinygltf)

@@ -414,3 +414,129 @@ TEST(GltfFile, ContentDecidesAndAnExtensionNamesItsFormatWhenNothingFits) {
     const std::string named = skeltest::writeTmp("chain.dat", b.write(true));
     EXPECT_TRUE(m.loadSkeleton(named.c_str(), &diag)) << diag.str();  // By content.
 }
+
+// ---- The Khronos sample files of tests/data/gltf/ (SOURCES.md), against
+// values worked out from the numbers in the files.
+
+namespace {
+
+void loadSample(SkeletalModel& model, const std::string& name, const skel::GltfOptions& options) {
+    skel::Diagnostic diag;
+    ASSERT_TRUE(model.loadSkeleton(skeltest::gltfPath(name).c_str(), options, &diag)) << diag.str();
+}
+
+// Joint j's frame (its world matrix's rotation) against `want`.
+void expectFrame(const SkeletalModel& model, int j, const glm::dmat3& want, const char* what) {
+    const glm::mat4& w = model.jointMatList[static_cast<std::size_t>(j)];
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            EXPECT_NEAR(w[c][r], want[c][r], 2e-5) << what << " column " << c << " row " << r;
+        }
+    }
+}
+
+glm::dmat4 trs(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s) {
+    return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(glm::normalize(r)) *
+           glm::scale(glm::dmat4(1.0), s);
+}
+
+}  // namespace
+
+// SimpleSkin (CC0): node1 at (0,1,0) > node2 with no translation; its one
+// LINEAR sampler turns node2 about z through 12 keys 0.5 s apart, keys whose
+// quaternions (0, 0, z, w) are each a turn of 2 atan2(z, w). Between two keys
+// about one axis, slerp turns by the angles' linear interpolation.
+TEST(GltfSamples, SimpleSkinTurnsAboutZAsItsKeysSay) {
+    SkeletalModel m;
+    loadSample(m, "SimpleSkin.gltf", {});
+    ASSERT_EQ(m.jointCount(), 2u);
+    EXPECT_EQ(m.jointName(0), "node1");
+    EXPECT_EQ(m.jointName(1), "node2");
+    EXPECT_EQ(m.parent(1), 0);
+    EXPECT_NEAR3(at(m, "node1"), glm::vec3(0, 1, 0));
+    EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 1, 0));
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 0.5);  // Even keys: their own rate.
+    EXPECT_EQ(m.clip().frameCount, 12);
+    const double z45 = 0.382999986410141, w45 = 0.9240000247955322;  // Keys 1, 4, 7, 10.
+    const double a45 = 2 * std::atan2(z45, w45);
+    const double pi = std::acos(-1.0);
+    const double keys[12] = {0, a45, pi / 2, pi / 2, a45, 0, 0, -a45, -pi / 2, -pi / 2, -a45, 0};
+    const double times[] = {0.0, 0.25, 0.5, 1.1, 1.25, 2.75, 3.6, 3.75, 4.3, 5.5, 7.0};
+    for (const double t : times) {
+        const double k = std::min(t / 0.5, 11.0);
+        const std::size_t i = std::min(static_cast<std::size_t>(k), std::size_t{10});
+        const double angle = keys[i] + (k - static_cast<double>(i)) * (keys[i + 1] - keys[i]);
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "SimpleSkin.gltf", o);
+        m.setTime(t);
+        const glm::dmat3 want = glm::mat3_cast(glm::angleAxis(angle, glm::dvec3(0, 0, 1)));
+        expectFrame(m, 1, want, ("node2 at " + std::to_string(t) + " s").c_str());
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 1, 0));
+    }
+}
+
+// RiggedSimple (CC BY 4.0, Cesium): a root node with a matrix (z up to y
+// up) > a node that is no joint > node2 (joint; TRS with a scale a hair off
+// 1) > node3 (joint). The animation's samplers hold node2 still and bend
+// node3 about x and back over three uneven keys, so the clip is at 30 fps.
+TEST(GltfSamples, RiggedSimpleThroughItsMatrixRootAndScaledJoint) {
+    SkeletalModel m;
+    loadSample(m, "RiggedSimple.gltf", {});
+    ASSERT_EQ(m.jointCount(), 2u);
+    EXPECT_EQ(m.jointName(0), "node2");
+    EXPECT_EQ(m.jointName(1), "node3");
+    EXPECT_EQ(m.parent(1), 0);
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 1.0 / 30);  // Keys 1.0000004 s, then 1.0416663 s apart.
+    const glm::dmat4 root(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);  // Node 0's matrix.
+    const glm::dmat4 node2 = root * trs({0.0, -3.156060017772689e-7, -4.1803297996521},
+                                        {-0.7094652056694031, -0.7047404050827026, -0.0, -0.0},
+                                        {1.0, 0.9999998807907105, 0.9999998807907105});
+    const glm::dvec3 t3(0.0, 4.18717098236084, 0.0);
+    const glm::dvec3 s3(1.0, 1.0, 1.0000001192092896);
+    // node3's rotation keys (w, x, y, z), at 0.0416666, 1.0416670 and 2.0833330 s.
+    const glm::dquat q0(-0.9999978542327881, -0.0020521103870123625, -9.947898149675893e-08,
+                        -0.00029137087403796613);
+    const glm::dquat q1(-0.9559963345527649, 0.2933785021305084, -8.614854596089572e-05,
+                        -0.0002783441450446844);
+    const double key0 = 0.04166661947965622, key1 = 1.0416669845581055, key2 = 2.0833330154418945;
+    EXPECT_NEAR(m.clip().duration(), 31 * 2.0 / 30, 1e-9);  // 62 frames cover 2.0416664 s.
+    EXPECT_NEAR3(at(m, "node2"), glm::vec3(node2[3]));
+    const std::pair<double, glm::dquat> moments[] = {
+        {0.0, q0},
+        {0.5, glm::slerp(q0, q1, (key0 + 0.5 - key0) / (key1 - key0))},
+        {key1 - key0, q1},
+        {1.7, glm::slerp(q1, q0, (key0 + 1.7 - key1) / (key2 - key1))},
+        {key2 - key0, q0}};
+    for (const auto& [t, q] : moments) {
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "RiggedSimple.gltf", o);
+        m.setTime(t);
+        const glm::dmat4 node3 = node2 * trs(t3, q, s3);
+        const std::string what = "node3 at " + std::to_string(t) + " s";
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(node2[3]));
+        EXPECT_NEAR3(at(m, "node3"), glm::vec3(node3[3]));
+        // Both frames are rotations to 2e-7: the scales are 1 to a float's ulp.
+        expectFrame(m, 0, glm::dmat3(node2), ("node2 at " + std::to_string(t) + " s").c_str());
+        expectFrame(m, 1, glm::dmat3(node3), what.c_str());
+    }
+}
+
+// The summary `check` prints: skin and animation names and durations.
+TEST(GltfSamples, SummariesNameTheSkinAndTheAnimation) {
+    skel::GltfSummary summary;
+    skel::Diagnostic diag;
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("RiggedSimple.gltf"), {}, summary, diag))
+        << diag.str();
+    ASSERT_EQ(summary.skins.size(), 1u);
+    EXPECT_EQ(summary.skins[0], "Armature");
+    ASSERT_EQ(summary.animations.size(), 1u);
+    EXPECT_NEAR(summary.animations[0].duration, 2.0833330154418945 - 0.04166661947965622, 1e-12);
+    EXPECT_FALSE(summary.keyRate);
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("SimpleSkin.gltf"), {}, summary, diag))
+        << diag.str();
+    EXPECT_EQ(summary.skins.back(), "");
+    EXPECT_DOUBLE_EQ(summary.animations.back().duration, 5.5);
+    EXPECT_TRUE(summary.keyRate);
+}
