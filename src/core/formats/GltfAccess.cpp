@@ -3,10 +3,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstring>
-
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -174,7 +170,7 @@ int componentsOf(int type) {
 
 // One component as the accessor stores it; normalised integers as the
 // specification maps them to [-1, 1] or [0, 1].
-double component(const unsigned char* p, int type) {
+float component(const unsigned char* p, int type) {
     switch (type) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: {
             float f;
@@ -182,18 +178,18 @@ double component(const unsigned char* p, int type) {
             return f;
         }
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-            return std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0);
+            return static_cast<float>(std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0));
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            return *p / 255.0;
+            return static_cast<float>(*p / 255.0);
         case TINYGLTF_COMPONENT_TYPE_SHORT: {
             std::int16_t s;
             std::memcpy(&s, p, 2);
-            return std::max(s / 32767.0, -1.0);
+            return static_cast<float>(std::max(s / 32767.0, -1.0));
         }
         default: {
             std::uint16_t u;
             std::memcpy(&u, p, 2);
-            return u / 65535.0;
+            return static_cast<float>(u / 65535.0);
         }
     }
 }
@@ -238,7 +234,7 @@ bool locate(const tinygltf::Model& m, const tinygltf::Accessor& a, std::size_t e
 }  // namespace
 
 bool readAccessor(const tinygltf::Model& m, int index, int width, bool rotation,
-                  std::vector<double>& out, std::string& why) {
+                  std::vector<float>& out, std::string& why) {
     const std::string label = "accessor " + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) {
         why = label + " does not exist";
@@ -273,16 +269,17 @@ bool readAccessor(const tinygltf::Model& m, int index, int width, bool rotation,
         why = label + ": " + why;
         return false;
     }
-    out.resize(a.count * static_cast<std::size_t>(width));
+    out.clear();  // Filled in one pass: no zeroing first.
+    out.reserve(a.count * static_cast<std::size_t>(width));
     for (std::size_t e = 0; e < a.count; ++e) {
         for (int c = 0; c < width; ++c) {
-            const double value =
+            const float value =
                 component(at + e * stride + static_cast<std::size_t>(c) * size, type);
             if (!std::isfinite(value)) {
                 why = label + " holds a non-finite value (element " + std::to_string(e) + ")";
                 return false;
             }
-            out[e * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] = value;
+            out.push_back(value);
         }
     }
     return true;

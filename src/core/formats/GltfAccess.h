@@ -38,11 +38,11 @@ bool loadModel(std::string_view bytes, const std::string& baseDir, tinygltf::Mod
 
 // Reads accessor `index` into `out`: `width` numbers an element (1 SCALAR,
 // 3 VEC3, 4 VEC4), floats, or for a rotation also normalised integers mapped
-// as the specification says. Refuses, with `why` naming the accessor: a
+// as the specification says (to the nearest float). Refuses, with `why` naming the accessor: a
 // missing accessor, bufferView or buffer, the wrong type, a sparse or empty
 // accessor, elements past the end of their bufferView or of its buffer, a
 // non-finite value.
 bool readAccessor(const tinygltf::Model& m, int index, int width, bool rotation,
-                  std::vector<double>& out, std::string& why);
+                  std::vector<float>& out, std::string& why);
 
 }  // namespace skel::gltf

@@ -131,8 +131,10 @@ class Reader {
     bool readTracks();
     bool readTrack(int channel, Track& track, bool& used);
     bool makeGrid(const GltfOptions& options);
-    bool sampleFrame(double time, bool rest, float* row, std::vector<glm::vec3>& previous);
-    glm::dmat4 localMatrix(int node, double time, bool rest) const;
+    bool sampleFrame(double time, double snap, bool rest, float* row,
+                     std::vector<glm::vec3>& previous);
+    glm::dmat4 localMatrix(int node, double time, double snap, bool rest);
+    void sample(int track, double time, double snap, double* out);
     void summarise(GltfSummary& summary) const;
 
     const tinygltf::Model& m_model;
@@ -155,7 +157,10 @@ class Reader {
     double m_frameTime = 1.0 / kGltfDefaultRate;
     int m_frames = 1;
     bool m_keyRate = false;
-    std::vector<glm::dmat4> m_world;  // Scratch: per node.
+    std::vector<gltf::Cursor> m_cursors;  // Per track, as the frames advance.
+    std::vector<glm::dmat4> m_world;      // Scratch: per node.
+    std::vector<glm::dmat3> m_rotation;   // Scratch: per joint, its world frame.
+    std::vector<glm::dvec3> m_position;   // Scratch: per joint, its world position.
 };
 
 bool Reader::readRest(int node) {
@@ -516,8 +521,10 @@ bool Reader::readTracks() {
             return false;
         }
         if (!track.times.empty()) {
-            m_start = anyKeys ? std::min(m_start, track.times.front()) : track.times.front();
-            m_end = anyKeys ? std::max(m_end, track.times.back()) : track.times.back();
+            const double first = track.times.front();
+            const double last = track.times.back();
+            m_start = anyKeys ? std::min(m_start, first) : first;
+            m_end = anyKeys ? std::max(m_end, last) : last;
             anyKeys = true;
         }
         if (!used) {
@@ -543,7 +550,7 @@ bool Reader::makeGrid(const GltfOptions& options) {
     double step = 0.0;
     for (const Track& track : m_tracks) {
         if (track.times.size() >= 2) {
-            const double gap = (track.times.back() - track.times.front()) /
+            const double gap = (static_cast<double>(track.times.back()) - track.times.front()) /
                                static_cast<double>(track.times.size() - 1);
             step = step == 0.0 ? gap : std::min(step, gap);
         }
@@ -551,14 +558,15 @@ bool Reader::makeGrid(const GltfOptions& options) {
     // Even: each track's keys equally spaced, and every key on the grid.
     bool even = step > 0.0;
     for (std::size_t i = 0; i < m_tracks.size() && even; ++i) {
-        const std::vector<double>& times = m_tracks[i].times;
+        const std::vector<float>& times = m_tracks[i].times;
         const double d = times.size() < 2 ? step
-                                          : (times.back() - times.front()) /
+                                          : (static_cast<double>(times.back()) - times.front()) /
                                                 static_cast<double>(times.size() - 1);
         for (std::size_t k = 0; k < times.size() && even; ++k) {
             const double onGrid = (times[k] - m_start) / step;
-            even = std::abs(onGrid - std::round(onGrid)) <= 1e-3 &&
-                   (k == 0 || std::abs(times[k] - times[k - 1] - d) <= 1e-3 * d);
+            even =
+                std::abs(onGrid - std::round(onGrid)) <= 1e-3 &&
+                (k == 0 || std::abs(static_cast<double>(times[k]) - times[k - 1] - d) <= 1e-3 * d);
         }
     }
     m_keyRate = even && step > 0.0;
@@ -592,7 +600,12 @@ bool Reader::makeGrid(const GltfOptions& options) {
     return true;
 }
 
-glm::dmat4 Reader::localMatrix(int node, double time, bool rest) const {
+void Reader::sample(int track, double time, double snap, double* out) {
+    const std::size_t i = static_cast<std::size_t>(track);
+    gltf::sampleTrack(m_tracks[i], time, out, snap, &m_cursors[i]);
+}
+
+glm::dmat4 Reader::localMatrix(int node, double time, double snap, bool rest) {
     const NodeRest& r = m_rest[static_cast<std::size_t>(node)];
     if (r.hasMatrix) {
         return r.matrix;
@@ -604,15 +617,15 @@ glm::dmat4 Reader::localMatrix(int node, double time, bool rest) const {
     if (!rest) {
         double v[4];
         if (tracks.t >= 0) {
-            gltf::sampleTrack(m_tracks[static_cast<std::size_t>(tracks.t)], time, v);
+            sample(tracks.t, time, snap, v);
             t = glm::dvec3(v[0], v[1], v[2]);
         }
         if (tracks.r >= 0) {
-            gltf::sampleTrack(m_tracks[static_cast<std::size_t>(tracks.r)], time, v);
+            sample(tracks.r, time, snap, v);
             q = glm::dquat(v[3], v[0], v[1], v[2]);
         }
         if (tracks.s >= 0) {
-            gltf::sampleTrack(m_tracks[static_cast<std::size_t>(tracks.s)], time, v);
+            sample(tracks.s, time, snap, v);
             s = glm::dvec3(v[0], v[1], v[2]);
         }
     }
@@ -624,17 +637,21 @@ glm::dmat4 Reader::localMatrix(int node, double time, bool rest) const {
     return m;
 }
 
-// One row of channel values at `time` (the rest pose when `rest`).
-bool Reader::sampleFrame(double time, bool rest, float* row, std::vector<glm::vec3>& previous) {
+// One row of channel values at `time` (a key within `snap` of it taken as
+// at it; the rest pose when `rest`).
+bool Reader::sampleFrame(double time, double snap, bool rest, float* row,
+                         std::vector<glm::vec3>& previous) {
     for (const int node : m_order) {
         const int p = m_parent[static_cast<std::size_t>(node)];
-        const glm::dmat4 local = localMatrix(node, time, rest);
+        const glm::dmat4 local = localMatrix(node, time, snap, rest);
         m_world[static_cast<std::size_t>(node)] =
             p < 0 ? local : m_world[static_cast<std::size_t>(p)] * local;
     }
     const std::size_t joints = m_jointNode.size();
-    std::vector<glm::dmat3> rotation(joints);
-    std::vector<glm::dvec3> position(joints);
+    std::vector<glm::dmat3>& rotation = m_rotation;
+    std::vector<glm::dvec3>& position = m_position;
+    rotation.resize(joints);
+    position.resize(joints);
     const ChannelList channels = gltfChannels();
     for (std::size_t j = 0; j < joints; ++j) {
         const int node = m_jointNode[j];
@@ -679,14 +696,14 @@ void Reader::summarise(GltfSummary& summary) const {
         bool any = false;
         bool readable = true;
         for (const tinygltf::AnimationSampler& s : anim.samplers) {
-            std::vector<double> times;
+            std::vector<float> times;
             std::string why;
             if (!gltf::readAccessor(m_model, s.input, 1, false, times, why)) {
                 readable = false;
                 break;
             }
-            first = any ? std::min(first, times.front()) : times.front();
-            last = any ? std::max(last, times.back()) : times.back();
+            first = any ? std::min(first, static_cast<double>(times.front())) : times.front();
+            last = any ? std::max(last, static_cast<double>(times.back())) : times.back();
             any = true;
         }
         summary.animations.push_back(
@@ -709,21 +726,23 @@ bool Reader::read(const GltfOptions& options, SkelData& out, Clip& clip, GltfSum
     motion.channelCount = static_cast<int>(6 * joints);
     motion.frameCount = m_frames;
     motion.frameTime = m_frameTime;
-    motion.values.resize(static_cast<std::size_t>(m_frames) * 6 * joints);
+    motion.values.reserve(static_cast<std::size_t>(m_frames) * 6 * joints);
+    m_cursors.assign(m_tracks.size(), gltf::Cursor{});
     std::vector<glm::vec3> previous(joints, glm::vec3(0.0f));
     std::vector<float> restRow(6 * joints);
-    if (!sampleFrame(0.0, true, restRow.data(), previous)) {
+    std::vector<float> row(6 * joints);
+    if (!sampleFrame(0.0, 0.0, true, restRow.data(), previous)) {
         return false;
     }
     for (int f = 0; f < m_frames; ++f) {
         // A frame that float key times miss by their rounding is on the key
-        // (a STEP takes its value): a millionth of a frame, and a float's
-        // relative precision, later.
+        // (a STEP takes its value): within a millionth of a frame, and a
+        // float's relative precision.
         const double t = m_start + f * m_frameTime;
-        const double onKey = t + 1e-6 * m_frameTime + 2e-7 * std::abs(t);
-        if (!sampleFrame(onKey, false, motion.frame(f), previous)) {
+        if (!sampleFrame(t, 1e-6 * m_frameTime + 2e-7 * std::abs(t), false, row.data(), previous)) {
             return false;
         }
+        motion.values.insert(motion.values.end(), row.begin(), row.end());
     }
     data.parents = m_jointParent;
     data.root = 0;

@@ -108,7 +108,9 @@ bool readAndParse(const std::string& path, const std::string& name, const skel::
         return parser.finish(data, clip, diag, &warnings);
     }
     if (skel::isGltfText(head)) {
-        // tinygltf reads whole texts: the rest, within the same limit.
+        // tinygltf reads whole texts: the rest, within the same limit (in
+        // one allocation when the size is known).
+        head.reserve(std::max(head.size(), in.sizeHint()));
         while (!chunk.empty()) {
             if (!in.read(chunk, diag)) {
                 return false;

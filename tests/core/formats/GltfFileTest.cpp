@@ -128,7 +128,7 @@ TEST(GltfSampler, CubicSplineIsHermiteWithScaledTangents) {
 }
 
 TEST(GltfSampler, RotationsSlerpTheShorterArcAndCubicIsNormalised) {
-    const double s = std::sqrt(0.5);
+    const float s = kS45;  // Keys are the file's floats: sqrt(0.5) to 3e-8.
     skel::gltf::Track t;
     t.rotation = true;
     t.width = 4;
@@ -136,13 +136,49 @@ TEST(GltfSampler, RotationsSlerpTheShorterArcAndCubicIsNormalised) {
     t.values = {0, 0, 0, 1, 0, 0, -s, -s};  // 90 degrees about z, written negated.
     double q[4];
     skel::gltf::sampleTrack(t, 0.5, q);  // 45 degrees, not 135.
-    EXPECT_NEAR(std::abs(q[2]), std::sin(M_PI / 8), 1e-12);
-    EXPECT_NEAR(std::abs(q[3]), std::cos(M_PI / 8), 1e-12);
+    EXPECT_NEAR(std::abs(q[2]), std::sin(M_PI / 8), 1e-7);
+    EXPECT_NEAR(std::abs(q[3]), std::cos(M_PI / 8), 1e-7);
     t.interpolation = skel::gltf::Interpolation::kCubicSpline;
     t.values = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, s, s, 0, 0, 0, 0};
     skel::gltf::sampleTrack(t, 0.5, q);  // Halfway sum, normalised: 45 degrees.
-    EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-12);
-    EXPECT_NEAR(q[3], std::cos(M_PI / 8), 1e-12);
+    EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-7);
+    EXPECT_NEAR(q[3], std::cos(M_PI / 8), 1e-7);
+}
+
+// A key within `snap` of t is t's value, STEP's next key included; a cursor
+// changes no value, at increasing times or in any order.
+TEST(GltfSampler, SnapTakesTheNearKeyAndACursorChangesNothing) {
+    skel::gltf::Track t;
+    t.times = {0, 1, 2.5f, 3};
+    t.values = {0, 0, 0, 2, 0, 0, 2, 4, 0, 8, 4, 0};
+    double v[3];
+    skel::gltf::sampleTrack(t, 1 - 1e-7, v, 1e-6);
+    EXPECT_EQ(v[0], 2.0);  // Key 1 exactly, where LINEAR alone gives 2 - 2e-7.
+    t.interpolation = skel::gltf::Interpolation::kStep;
+    skel::gltf::sampleTrack(t, 2.5 - 1e-7, v, 1e-6);
+    EXPECT_EQ(v[1], 4.0);  // STEP: the key it nearly reached.
+    skel::gltf::sampleTrack(t, 2.5 - 1e-5, v, 1e-6);
+    EXPECT_EQ(v[1], 0.0);  // Beyond the snap: still key 1's.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 4.0);
+    for (const auto kind : {skel::gltf::Interpolation::kLinear, skel::gltf::Interpolation::kStep}) {
+        t.interpolation = kind;
+        skel::gltf::Cursor forward;
+        skel::gltf::Cursor anyOrder;
+        for (int i = 0; i < 200; ++i) {
+            const double time = -1.0 + 5.0 * i / 199.0;
+            const double jump = u(rng);
+            double a[3], b[3], c[3], d[3];
+            skel::gltf::sampleTrack(t, time, a);
+            skel::gltf::sampleTrack(t, time, b, 0.0, &forward);
+            skel::gltf::sampleTrack(t, jump, c);
+            skel::gltf::sampleTrack(t, jump, d, 0.0, &anyOrder);
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_EQ(a[k], b[k]) << time;
+                EXPECT_EQ(c[k], d[k]) << jump;
+            }
+        }
+    }
 }
 
 // ---- Skeletons.
