@@ -46,9 +46,9 @@ bool Session::openSkeletonText(std::string_view text, std::string_view name) {
     return m_model.loadSkeletonFromText(text, name, &d) ? adoptSkeleton("") : failWith(d);
 }
 
-bool Session::openSkeleton(const std::string& path) {
+bool Session::openSkeleton(const std::string& path, const GltfOptions& gltf) {
     Diagnostic d;
-    return m_model.loadSkeleton(path.c_str(), &d) ? adoptSkeleton(path) : failWith(d);
+    return m_model.loadSkeleton(path.c_str(), gltf, &d) ? adoptSkeleton(path) : failWith(d);
 }
 
 // After a new skeleton is in (with its matrices, on frame 0): a new history

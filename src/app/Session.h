@@ -19,6 +19,7 @@
 #include "app/MotionEdits.h"
 #include "app/Player.h"
 #include "app/PoseHistory.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/model/SkeletalModel.h"
 #include "skeleton/posing/Limits.h"
 #include "skeleton/posing/Mirror.h"
@@ -29,8 +30,9 @@ class Session {
   public:
     const SkeletalModel& model() const { return m_model; }
 
-    // Replace the skeleton (pose at rest, history and selection cleared).
-    bool openSkeleton(const std::string& path);
+    // Replace the skeleton (pose at rest, history and selection cleared); a
+    // glTF file by `gltf`'s choices (skin, animation, rate).
+    bool openSkeleton(const std::string& path, const GltfOptions& gltf = {});
     bool openSkeletonText(std::string_view text, std::string_view name);
     // Apply a .pose file as one undo step.
     bool openPose(const std::string& path);

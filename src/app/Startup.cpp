@@ -14,12 +14,12 @@ namespace skel::app {
 std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
     std::string up = "y";
     CLI::App cli{
-        "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
-        "window.\n\n" +
+        "skeleton: view, pose and play a hierarchical skeleton (.skel, .bvh, .gltf or .glb) in "
+        "a window.\n\n" +
         std::string(kControlsHelp)};
     cli.add_option("FILE", out.skelPath,
-                   "Skeleton (.skel) or motion (.bvh) file; without it the terminal asks "
-                   "(Enter: the built-in figure)");
+                   "Skeleton (.skel) or motion (.bvh, .gltf, .glb) file; without it the "
+                   "terminal asks (Enter: the built-in figure)");
     cli.add_flag("--builtin", out.builtin,
                  "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
@@ -29,6 +29,16 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
         ->check(CLI::IsMember({"y", "z"}));
     cli.add_option("--screenshot-dir", out.settings.screenshotDir, "Folder for screenshots ('s')")
         ->capture_default_str();
+    // A glTF FILE's choices, as skeleton-cli's (docs/formats.md, "glTF").
+    cli.add_option("--skin", out.gltf.skin,
+                   "glTF: the skin whose joints are the skeleton, from 0 (default: the first the "
+                   "animation moves)")
+        ->check(CLI::NonNegativeNumber);
+    cli.add_option("--animation", out.gltf.animation,
+                   "glTF: the animation, by index from 0 or by name (default: the first)");
+    cli.add_option("--rate", out.gltf.rate,
+                   "glTF: frames per second when the keys are not evenly spaced (default 30)")
+        ->check(CLI::Range(1e-3, kGltfMaxRate));
     cli.add_flag("--frame-stats", out.frameStats,
                  "At exit, print how long the window's frames took to draw (mean, median)");
     try {
@@ -49,7 +59,7 @@ bool openAtStart(const StartOptions& start, Session& session) {
         openBuiltin(session);
     } else if (start.skelPath.empty()) {
         askForSkeleton(session);
-    } else if (!session.openSkeleton(start.skelPath)) {
+    } else if (!session.openSkeleton(start.skelPath, start.gltf)) {
         std::cerr << session.message() << '\n';
         if (!::isatty(STDIN_FILENO)) {
             return false;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/App.h"
+#include "skeleton/formats/GltfFile.h"
 
 namespace skel::app {
 
@@ -15,6 +16,7 @@ struct StartOptions {
     std::string limitsPath;  // --limits: IK limits (.limits) for the figure.
     bool builtin = false;
     bool frameStats = false;
+    GltfOptions gltf;  // --skin, --animation, --rate: for FILE (not for files dropped later).
     AppSettings settings;
 };
 

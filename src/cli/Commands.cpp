@@ -132,20 +132,25 @@ std::string g(double v) {
 
 // ---- check [FILE]: a summary line and a symmetry line.
 
-// For a glTF file (not standard input, read once), the line of what it
-// holds: its skins and animations, which of them was read, the end joints.
-bool printGltfSummary(const Inputs& in, const SkeletalModel& model) {
+// A glTF file's summary (not standard input, read once): false, with the
+// error printed, when it cannot be read; `gltf` false when it is no glTF.
+bool readSummary(const Inputs& in, GltfSummary& summary, bool& gltf) {
+    gltf = false;
     if (in.skelPath.empty() || in.skelPath == "-") {
         return true;
     }
-    GltfSummary summary;
     Diagnostic diag;
-    if (!readGltfSummary(in.skelPath, in.gltf, summary, diag)) {
-        if (!diag.message.empty()) {
-            std::cerr << diag.str() << '\n';
-        }
-        return diag.message.empty();
+    gltf = readGltfSummary(in.skelPath, in.gltf, summary, diag);
+    if (!gltf && !diag.message.empty()) {
+        std::cerr << diag.str() << '\n';
+        return false;
     }
+    return true;
+}
+
+// The line of what a glTF file holds: its skins and animations, which of
+// them was read, the end joints.
+void printGltfSummary(const GltfSummary& summary, const SkeletalModel& model) {
     const auto quoted = [](const std::string& name, std::size_t i) {
         return name.empty() ? "#" + std::to_string(i) : "#" + std::to_string(i) + " '" + name + "'";
     };
@@ -172,7 +177,6 @@ bool printGltfSummary(const Inputs& in, const SkeletalModel& model) {
                   : summary.keyRate     ? "at the keys' own rate"
                                         : "at --rate (the keys are uneven)")
               << '\n';
-    return true;
 }
 
 void declareCheck(CLI::App& command, Args& args) {
@@ -186,7 +190,9 @@ void declareCheck(CLI::App& command, Args& args) {
 // One file's block: its two lines, or its error.
 int checkFile(const Inputs& in) {
     SkeletalModel model;
-    if (!loadSkeletonInput(in, model)) {
+    GltfSummary summary;
+    bool gltf = false;
+    if (!loadSkeletonInput(in, model) || !readSummary(in, summary, gltf)) {
         return kExitInput;
     }
     std::cout << model.sourceName() << ": " << counted(model.jointCount(), "joint") << ", "
@@ -198,16 +204,17 @@ int checkFile(const Inputs& in) {
             ends += model.joint(j).endSite ? 1 : 0;
         }
         const Clip& clip = model.clip();
+        // glTF has no End Sites: its line below counts the end joints.
         std::cout << " (" << model.jointName(model.rootIndex()) << "); "
-                  << counted(ends, "End Site") << ", "
+                  << (gltf ? "" : counted(ends, "End Site") + ", ")
                   << counted(static_cast<std::size_t>(clip.channelCount), "channel") << ", "
                   << counted(static_cast<std::size_t>(clip.frameCount), "frame") << " of "
                   << g(clip.frameTime) << " s (" << g(1.0 / clip.frameTime) << " fps), "
                   << g(clip.duration()) << " s";
     }
     std::cout << '\n';
-    if (!printGltfSummary(in, model)) {
-        return kExitInput;
+    if (gltf) {
+        printGltfSummary(summary, model);
     }
     std::cout << model.sourceName() << ": " << findSymmetry(model).describe() << '\n';
     return 0;
@@ -617,7 +624,8 @@ int runRender(const Args& given) {
                             kind == RenderOutput::kVideo    ? SceneOutput::kVideo
                             : kind == RenderOutput::kFolder ? SceneOutput::kFolder
                                                             : SceneOutput::kPng,
-                            videoOptions, args.output, settings, pictures.ground});
+                            videoOptions, args.output, settings, pictures.ground,
+                            args.inputs.gltf});
     }
     switch (kind) {
         case RenderOutput::kVideo:

@@ -42,7 +42,8 @@ void warnOfUnits(const SkeletalModel& a, const SkeletalModel& b) {
 
 void declareCompare(CLI::App& command, Args& args) {
     command
-        .add_option("A", args.compare.a, "The clip compared against (BVH, or - for standard input)")
+        .add_option("A", args.compare.a,
+                    "The clip compared against (BVH or glTF, or - for standard input)")
         ->required();
     command
         .add_option("B", args.compare.b, "The clip compared with it, sampled at A's frame times")
@@ -55,6 +56,7 @@ void declareCompare(CLI::App& command, Args& args) {
     command.add_option("--joints", args.compare.joints,
                        "Compare only these joints of A, names separated by commas (default: all)");
     command.add_flag("--json", args.compare.json, "Print JSON instead of text");
+    addGltfOptions(command, args);  // For A and B alike.
 }
 
 int runCompare(const Args& args) {
@@ -68,7 +70,9 @@ int runCompare(const Args& args) {
     }
     SkeletalModel a;
     SkeletalModel b;
-    if (!loadSkeletonInput(Inputs{t.a, "", {}}, a) || !loadSkeletonInput(Inputs{t.b, "", {}}, b)) {
+    const GltfOptions& gltf = args.inputs.gltf;
+    if (!loadSkeletonInput(Inputs{t.a, "", gltf}, a) ||
+        !loadSkeletonInput(Inputs{t.b, "", gltf}, b)) {
         return kExitInput;
     }
     std::vector<int> joints;

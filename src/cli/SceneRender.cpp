@@ -60,10 +60,10 @@ std::string parseColours(const std::string& text, std::size_t files, std::vector
     return "";
 }
 
-bool loadScene(const std::vector<std::string>& files, Scene& scene) {
+bool loadScene(const std::vector<std::string>& files, const GltfOptions& gltf, Scene& scene) {
     for (const std::string& path : files) {
         SkeletalModel model;
-        if (!loadSkeletonInput(Inputs{path, "", {}}, model)) {
+        if (!loadSkeletonInput(Inputs{path, "", gltf}, model)) {
             return false;
         }
         scene.add(std::move(model), path);
@@ -250,7 +250,7 @@ int renderScene(const SceneJob& job) {
         return usageError(why, "render");
     }
     Scene scene;
-    if (!loadScene(job.files.empty() ? std::vector<std::string>{""} : job.files, scene)) {
+    if (!loadScene(job.files.empty() ? std::vector<std::string>{""} : job.files, job.gltf, scene)) {
         return kExitInput;
     }
     for (std::size_t i = 0; i < colours.size(); ++i) {

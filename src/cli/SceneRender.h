@@ -19,6 +19,7 @@
 #include "cli/Options.h"
 #include "cli/VideoPlan.h"
 #include "headless/OffscreenRender.h"
+#include "skeleton/formats/GltfFile.h"
 #include "skeleton/scene/Scene.h"
 
 namespace skel::cli {
@@ -43,7 +44,8 @@ struct SceneJob {
     VideoOptions video;
     std::string path;  // --output
     RenderSettings settings;
-    int ground = -1;  // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    int ground = -1;   // --ground 1, --no-ground 0, -1: on when a character has a clip.
+    GltfOptions gltf;  // --skin, --animation, --rate: for every glTF file of the scene.
 };
 
 // Renders the scene and prints what it wrote; the exit status.
@@ -64,8 +66,9 @@ int encodeVideo(const std::string& output, const VideoOptions& options,
                 const RenderSettings& settings, const VideoPlan& plan,
                 const std::function<bool(video::VideoWriter&, const InterruptGuard&)>& encode);
 
-// Loads every file (at most one "-") as a character of `scene`, in order:
-// false, having printed the first failure, when any fails.
-bool loadScene(const std::vector<std::string>& files, Scene& scene);
+// Loads every file (at most one "-") as a character of `scene`, in order,
+// each glTF file with `gltf`'s choices: false, having printed the first
+// failure, when any fails.
+bool loadScene(const std::vector<std::string>& files, const GltfOptions& gltf, Scene& scene);
 
 }  // namespace skel::cli

@@ -360,3 +360,20 @@ TEST(LabelLayout, ZeroIsShownWithoutASign) {
     std::snprintf(text, sizeof text, "%.1f", skel::app::shownValue(-0.0001f, 0.1f));
     EXPECT_STREQ(text, "0.0");
 }
+
+// The window's --skin, --animation and --rate (Startup.cpp) reach the glTF
+// reader through openSkeleton, as the CLI's do; a bad choice changes nothing.
+TEST(Session, OpensAGltfFileByItsChoices) {
+    Session s = humanSession();
+    const std::string file = skeltest::gltfPath("RiggedSimple.gltf");
+    skel::GltfOptions options;
+    options.animation = "walk";
+    EXPECT_FALSE(s.openSkeleton(file, options));
+    EXPECT_NE(s.message().find("no animation is named 'walk'"), std::string::npos) << s.message();
+    EXPECT_EQ(s.model().jointCount(), 13u);
+    options.animation = "0";
+    options.rate = 10;
+    ASSERT_TRUE(s.openSkeleton(file, options)) << s.message();
+    EXPECT_DOUBLE_EQ(s.model().clip().frameTime, 0.1);  // Uneven keys: at --rate.
+    EXPECT_EQ(s.model().jointName(1), "node3");
+}

@@ -1,11 +1,19 @@
-// Prints the world position of every bone of a GLB's skin as three.js's
+// Prints the world position of every bone of a glTF file's skin as three.js's
 // GLTFLoader reads it and its AnimationMixer plays the first animation: for
 // each time given, one "name x y z" line a bone, in the skin's joint order.
-//   node three_gltf_positions.mjs THREE_DIR FILE.glb SECONDS...
+//   node three_gltf_positions.mjs THREE_DIR FILE.glb|FILE.gltf SECONDS...
 import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import { join } from 'node:path';
 const [threeDir, file, ...times] = process.argv.slice(2);
+// three.js reads a .gltf's data: URIs with fetch and reports progress with the
+// browser's ProgressEvent, which node lacks.
+globalThis.ProgressEvent ??= class extends Event {
+    constructor(type, init = {}) {
+        super(type);
+        Object.assign(this, init);
+    }
+};
 const three = join(threeDir, 'node_modules', 'three');
 const THREE = await import(pathToFileURL(join(three, 'build', 'three.module.js')).href);
 const { GLTFLoader } = await import(
