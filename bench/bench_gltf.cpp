@@ -9,6 +9,7 @@
 //                 precision, build the tree and the first frame's matrices
 //   Assimp/gltf   Assimp::Importer::ReadFile(FILE, 0): read, parse, and build
 //                 an aiScene with an aiAnimation of every key (no sampling)
+// three.js's GLTFLoader.parse of the same file is bench/three_gltf.mjs.
 // Usage: bench_gltf [benchmark flags] [OUT.glb]   (default /tmp/bench-1000.glb)
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
