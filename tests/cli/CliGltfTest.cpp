@@ -120,7 +120,8 @@ TEST(CliGltf, TheKhronosValidatorReportsNothing) {
     // min and max checked against the data); the warnings are the originals'.
     const std::string simple = gltfPath("SimpleSkin.gltf");
     const std::string rigged = gltfPath("RiggedSimple.gltf");
-    files += " " + simple + " " + rigged;
+    const std::string box = gltfPath("BoxAnimated.gltf");
+    files += " " + simple + " " + rigged + " " + box;
     const std::string zeroWeight =
         "warning ACCESSOR_JOINTS_USED_ZERO_WEIGHT /meshes/0/primitives/0/attributes/JOINTS_0: "
         "Joints accessor element at index ";
@@ -130,7 +131,8 @@ TEST(CliGltf, TheKhronosValidatorReportsNothing) {
                 "5 (component index 1) is used with zero weight but has non-zero value (1).\n" +
                 rigged + ": errors 0 warnings 1 infos 0 hints 0\n" +
                 "warning NODE_SKINNED_MESH_NON_ROOT /nodes/1: Node with a skinned mesh is not "
-                "root. Parent transforms will not affect a skinned mesh.\n";
+                "root. Parent transforms will not affect a skinned mesh.\n" +
+                box + ": errors 0 warnings 0 infos 0 hints 0\n";
     // One node for every file: the validator takes a second to load.
     const CliRun v = shell(std::string(SKELETON_NODE) + " " + SKELETON_GLTF_VALIDATE_SCRIPT + " " +
                            SKELETON_GLTF_VALIDATOR_DIR + files);

@@ -576,3 +576,61 @@ TEST(GltfSamples, SummariesNameTheSkinAndTheAnimation) {
     EXPECT_DOUBLE_EQ(summary.animations.back().duration, 5.5);
     EXPECT_TRUE(summary.keyRate);
 }
+
+// BoxAnimated (CC BY 4.0, Cesium): no skin, so the scene's node tree, whose
+// two roots (node3, node0 > node1 > node2) get a root above them; two
+// animations. #1 moves node0 up 2.52 and back down over four uneven keys
+// (0, 1.25, 2.5, 3.7083 s: 30 fps); #0, the default, turns node2 from -1
+// (the identity) to (1, 0, 0, ~0), half a turn about x, over 1.25 s from
+// 1.25 s: its two keys give their own rate, and slerp takes the arc the
+// sign of their dot product picks, here +x.
+TEST(GltfSamples, BoxAnimatedIsItsNodeTreeAndEitherAnimation) {
+    SkeletalModel m;
+    loadSample(m, "BoxAnimated.gltf", {});
+    ASSERT_EQ(m.jointCount(), 5u);
+    const char* names[] = {"root", "node3", "node0", "node1", "node2"};
+    const int parents[] = {-1, 0, 0, 2, 3};
+    for (int j = 0; j < 5; ++j) {
+        EXPECT_EQ(m.jointName(j), names[j]);
+        EXPECT_EQ(m.parent(j), parents[j]) << names[j];
+    }
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 1.25);
+    EXPECT_EQ(m.clip().frameCount, 2);
+    const double pi = std::acos(-1.0);
+    for (const double t : {0.0, 0.3, 0.625, 1.0, 1.25, 2.0}) {
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "BoxAnimated.gltf", o);
+        m.setTime(t);
+        const double angle = pi * std::min(t / 1.25, 1.0);
+        const glm::dmat3 want = glm::mat3_cast(glm::angleAxis(angle, glm::dvec3(1, 0, 0)));
+        expectFrame(m, 4, want, ("node2 at " + std::to_string(t) + " s").c_str());
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 0, 0));
+    }
+    const double keys[] = {0.0, 1.25, 2.5, 3.708329916000366};
+    const double heights[] = {0.0, 2.5199999809265137, 2.5199999809265137, 0.0};
+    for (const double t : {0.0, 0.625, 1.25, 2.0, 3.0, 3.7, 5.0}) {
+        skel::GltfOptions o;
+        o.animation = "1";
+        o.exactTime = t;
+        loadSample(m, "BoxAnimated.gltf", o);
+        EXPECT_NEAR(m.clip().frameTime, 1.0 / 30, 0.5 / 30);  // Uneven: 30 fps, T made a frame.
+        m.setTime(t);
+        const std::size_t k = t >= keys[3] ? 2 : t >= keys[2] ? 2 : t >= keys[1] ? 1 : 0;
+        const double s = std::min((t - keys[k]) / (keys[k + 1] - keys[k]), 1.0);
+        const float y = static_cast<float>(heights[k] + s * (heights[k + 1] - heights[k]));
+        for (const char* name : {"node0", "node1", "node2"}) {
+            EXPECT_NEAR3(at(m, name), glm::vec3(0, y, 0));
+        }
+        EXPECT_NEAR3(at(m, "node3"), glm::vec3(0, 0, 0));
+    }
+    skel::GltfSummary summary;
+    skel::Diagnostic diag;
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("BoxAnimated.gltf"), {}, summary, diag))
+        << diag.str();
+    EXPECT_TRUE(summary.skins.empty());
+    EXPECT_EQ(summary.skin, -1);
+    ASSERT_EQ(summary.animations.size(), 2u);
+    EXPECT_DOUBLE_EQ(summary.animations[0].duration, 1.25);
+    EXPECT_NEAR(summary.animations[1].duration, 3.708329916000366, 1e-12);
+}
