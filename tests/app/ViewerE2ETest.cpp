@@ -561,6 +561,17 @@ TEST(ViewerInput, BadStartPoseExitsOneAndOpensNoWindow) {
               bad + ":2: error: expected 4 fields 'joint angleX angleY angleZ', found 3\n");
 }
 
+// --skin, --animation and --rate reach a glTF FILE: a choice the file lacks
+// is its error, before any window.
+TEST(ViewerInput, AGltfChoiceTheFileLacksExitsOne) {
+    const std::string file = skeltest::gltfPath("BoxAnimated.gltf");
+    Viewer viewer(SKELETON_VIEWER, {file, "--animation", "2"}, {"DISPLAY="},
+                  skeltest::tmpPath("stderr.txt"));
+    EXPECT_EQ(viewer.waitForExit(20s), 1);
+    EXPECT_EQ(skeltest::readAll(skeltest::tmpPath("stderr.txt")),
+              file + ": error: --animation 2 is out of range: the file has 2 animations (0..1)\n");
+}
+
 TEST(ViewerInput, HelpOption) {
     Viewer viewer(SKELETON_VIEWER, {"--help"}, {}, skeltest::tmpPath("stderr.txt"));
     EXPECT_EQ(viewer.waitForExit(20s), 0);
