@@ -109,9 +109,10 @@ class App {
     // Opens `path` as a new character beside the others (File > Add, a drop
     // of several files, the command line's files after the first); a file
     // that fails to load adds nothing and the panel says why.
-    bool addCharacter(const std::string& path);
-    // Adds each as a character; the selection stays where it was.
-    void addCharacters(const std::vector<std::string>& paths);
+    bool addCharacter(const std::string& path, const GltfOptions& gltf = {});
+    // Adds each as a character (a glTF file read with `gltf`); the
+    // selection stays where it was.
+    void addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf = {});
     // Removes character i (the last one stays), asking first when it has
     // unsaved changes (Ask.h). Every removal goes through here.
     void removeCharacter(std::size_t i);

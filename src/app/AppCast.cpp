@@ -17,9 +17,9 @@
 
 namespace skel::app {
 
-bool App::addCharacter(const std::string& path) {
+bool App::addCharacter(const std::string& path, const GltfOptions& gltf) {
     Session added;
-    if (!Session::opensSkeleton(path) || !added.openSkeleton(path)) {
+    if (!Session::opensSkeleton(path) || !added.openSkeleton(path, gltf)) {
         const std::string why = Session::opensSkeleton(path)
                                     ? added.message()
                                     : path + ": error: not a .skel, .bvh, .gltf or .glb file";
@@ -35,11 +35,11 @@ bool App::addCharacter(const std::string& path) {
     return true;
 }
 
-void App::addCharacters(const std::vector<std::string>& paths) {
+void App::addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf) {
     const std::size_t selected = m_cast.selected();
     std::size_t added = 0;
     for (const std::string& path : paths) {
-        added += addCharacter(path) ? 1 : 0;
+        added += addCharacter(path, gltf) ? 1 : 0;
     }
     m_cast.select(selected);
     if (added > 0) {

@@ -14,13 +14,13 @@ namespace skel::app {
 std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
     std::string up = "y";
     CLI::App cli{
-        "skeleton: view, pose and play a hierarchical skeleton (.skel or .bvh) in a "
-        "window.\n\n" +
+        "skeleton: view, pose and play a hierarchical skeleton (.skel, .bvh, .gltf or .glb) in "
+        "a window.\n\n" +
         std::string(kControlsHelp)};
     std::vector<std::string> files;
     cli.add_option("FILE", files,
-                   "Skeleton (.skel) or motion (.bvh) files, each a character; without any "
-                   "the terminal asks (Enter: the built-in figure)");
+                   "Skeleton (.skel) or motion (.bvh, .gltf, .glb) files, each a character; "
+                   "without any the terminal asks (Enter: the built-in figure)");
     cli.add_flag("--builtin", out.builtin,
                  "Show the built-in 13-joint human figure without asking");
     cli.add_option("--pose", out.posePath, "Pose file (.pose) to apply at start");
@@ -30,6 +30,16 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
         ->check(CLI::IsMember({"y", "z"}));
     cli.add_option("--screenshot-dir", out.settings.screenshotDir, "Folder for screenshots ('s')")
         ->capture_default_str();
+    // A glTF FILE's choices, as skeleton-cli's (docs/formats.md, "glTF").
+    cli.add_option("--skin", out.gltf.skin,
+                   "glTF: the skin whose joints are the skeleton, from 0 (default: the first the "
+                   "animation moves)")
+        ->check(CLI::NonNegativeNumber);
+    cli.add_option("--animation", out.gltf.animation,
+                   "glTF: the animation, by index from 0 or by name (default: the first)");
+    cli.add_option("--rate", out.gltf.rate,
+                   "glTF: frames per second when the keys are not evenly spaced (default 30)")
+        ->check(CLI::Range(1e-3, kGltfMaxRate));
     cli.add_flag("--frame-stats", out.frameStats,
                  "At exit, print how long the window's frames took to draw (mean, median)");
     try {
@@ -50,13 +60,14 @@ std::optional<int> parseArguments(int argc, char** argv, StartOptions& out) {
 }
 
 bool openAtStart(StartOptions& start, Session& session) {
-    bool opened = start.builtin || start.skelPath.empty() || session.openSkeleton(start.skelPath);
+    bool opened =
+        start.builtin || start.skelPath.empty() || session.openSkeleton(start.skelPath, start.gltf);
     // With several files, the first that opens is the first character.
     while (!opened && !start.morePaths.empty()) {
         std::cerr << session.message() << '\n';
         start.skelPath = start.morePaths.front();
         start.morePaths.erase(start.morePaths.begin());
-        opened = session.openSkeleton(start.skelPath);
+        opened = session.openSkeleton(start.skelPath, start.gltf);
     }
     if (start.builtin) {
         openBuiltin(session);

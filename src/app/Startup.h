@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/App.h"
+#include "skeleton/formats/GltfFile.h"
 
 namespace skel::app {
 
@@ -17,6 +18,7 @@ struct StartOptions {
     std::string limitsPath;  // --limits: IK limits (.limits) for the figure.
     bool builtin = false;
     bool frameStats = false;
+    GltfOptions gltf;  // --skin, --animation, --rate: for the FILEs (not for files dropped later).
     AppSettings settings;
 };
 

@@ -128,7 +128,7 @@ TEST(GltfSampler, CubicSplineIsHermiteWithScaledTangents) {
 }
 
 TEST(GltfSampler, RotationsSlerpTheShorterArcAndCubicIsNormalised) {
-    const double s = std::sqrt(0.5);
+    const float s = kS45;  // Keys are the file's floats: sqrt(0.5) to 3e-8.
     skel::gltf::Track t;
     t.rotation = true;
     t.width = 4;
@@ -136,13 +136,49 @@ TEST(GltfSampler, RotationsSlerpTheShorterArcAndCubicIsNormalised) {
     t.values = {0, 0, 0, 1, 0, 0, -s, -s};  // 90 degrees about z, written negated.
     double q[4];
     skel::gltf::sampleTrack(t, 0.5, q);  // 45 degrees, not 135.
-    EXPECT_NEAR(std::abs(q[2]), std::sin(M_PI / 8), 1e-12);
-    EXPECT_NEAR(std::abs(q[3]), std::cos(M_PI / 8), 1e-12);
+    EXPECT_NEAR(std::abs(q[2]), std::sin(M_PI / 8), 1e-7);
+    EXPECT_NEAR(std::abs(q[3]), std::cos(M_PI / 8), 1e-7);
     t.interpolation = skel::gltf::Interpolation::kCubicSpline;
     t.values = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, s, s, 0, 0, 0, 0};
     skel::gltf::sampleTrack(t, 0.5, q);  // Halfway sum, normalised: 45 degrees.
-    EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-12);
-    EXPECT_NEAR(q[3], std::cos(M_PI / 8), 1e-12);
+    EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-7);
+    EXPECT_NEAR(q[3], std::cos(M_PI / 8), 1e-7);
+}
+
+// A key within `snap` of t is t's value, STEP's next key included; a cursor
+// changes no value, at increasing times or in any order.
+TEST(GltfSampler, SnapTakesTheNearKeyAndACursorChangesNothing) {
+    skel::gltf::Track t;
+    t.times = {0, 1, 2.5f, 3};
+    t.values = {0, 0, 0, 2, 0, 0, 2, 4, 0, 8, 4, 0};
+    double v[3];
+    skel::gltf::sampleTrack(t, 1 - 1e-7, v, 1e-6);
+    EXPECT_EQ(v[0], 2.0);  // Key 1 exactly, where LINEAR alone gives 2 - 2e-7.
+    t.interpolation = skel::gltf::Interpolation::kStep;
+    skel::gltf::sampleTrack(t, 2.5 - 1e-7, v, 1e-6);
+    EXPECT_EQ(v[1], 4.0);  // STEP: the key it nearly reached.
+    skel::gltf::sampleTrack(t, 2.5 - 1e-5, v, 1e-6);
+    EXPECT_EQ(v[1], 0.0);  // Beyond the snap: still key 1's.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 4.0);
+    for (const auto kind : {skel::gltf::Interpolation::kLinear, skel::gltf::Interpolation::kStep}) {
+        t.interpolation = kind;
+        skel::gltf::Cursor forward;
+        skel::gltf::Cursor anyOrder;
+        for (int i = 0; i < 200; ++i) {
+            const double time = -1.0 + 5.0 * i / 199.0;
+            const double jump = u(rng);
+            double a[3], b[3], c[3], d[3];
+            skel::gltf::sampleTrack(t, time, a);
+            skel::gltf::sampleTrack(t, time, b, 0.0, &forward);
+            skel::gltf::sampleTrack(t, jump, c);
+            skel::gltf::sampleTrack(t, jump, d, 0.0, &anyOrder);
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_EQ(a[k], b[k]) << time;
+                EXPECT_EQ(c[k], d[k]) << jump;
+            }
+        }
+    }
 }
 
 // ---- Skeletons.
@@ -413,4 +449,188 @@ TEST(GltfFile, ContentDecidesAndAnExtensionNamesItsFormatWhenNothingFits) {
     GltfBuilder b = chain();
     const std::string named = skeltest::writeTmp("chain.dat", b.write(true));
     EXPECT_TRUE(m.loadSkeleton(named.c_str(), &diag)) << diag.str();  // By content.
+}
+
+// ---- The Khronos sample files of tests/data/gltf/ (SOURCES.md), against
+// values worked out from the numbers in the files.
+
+namespace {
+
+void loadSample(SkeletalModel& model, const std::string& name, const skel::GltfOptions& options) {
+    skel::Diagnostic diag;
+    ASSERT_TRUE(model.loadSkeleton(skeltest::gltfPath(name).c_str(), options, &diag)) << diag.str();
+}
+
+// Joint j's frame (its world matrix's rotation) against `want`.
+void expectFrame(const SkeletalModel& model, int j, const glm::dmat3& want, const char* what) {
+    const glm::mat4& w = model.jointMatList[static_cast<std::size_t>(j)];
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) {
+            EXPECT_NEAR(w[c][r], want[c][r], 2e-5) << what << " column " << c << " row " << r;
+        }
+    }
+}
+
+glm::dmat4 trs(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s) {
+    return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(glm::normalize(r)) *
+           glm::scale(glm::dmat4(1.0), s);
+}
+
+}  // namespace
+
+// SimpleSkin (CC0): node1 at (0,1,0) > node2 with no translation; its one
+// LINEAR sampler turns node2 about z through 12 keys 0.5 s apart, keys whose
+// quaternions (0, 0, z, w) are each a turn of 2 atan2(z, w). Between two keys
+// about one axis, slerp turns by the angles' linear interpolation.
+TEST(GltfSamples, SimpleSkinTurnsAboutZAsItsKeysSay) {
+    SkeletalModel m;
+    loadSample(m, "SimpleSkin.gltf", {});
+    ASSERT_EQ(m.jointCount(), 2u);
+    EXPECT_EQ(m.jointName(0), "node1");
+    EXPECT_EQ(m.jointName(1), "node2");
+    EXPECT_EQ(m.parent(1), 0);
+    EXPECT_NEAR3(at(m, "node1"), glm::vec3(0, 1, 0));
+    EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 1, 0));
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 0.5);  // Even keys: their own rate.
+    EXPECT_EQ(m.clip().frameCount, 12);
+    const double z45 = 0.382999986410141, w45 = 0.9240000247955322;  // Keys 1, 4, 7, 10.
+    const double a45 = 2 * std::atan2(z45, w45);
+    const double pi = std::acos(-1.0);
+    const double keys[12] = {0, a45, pi / 2, pi / 2, a45, 0, 0, -a45, -pi / 2, -pi / 2, -a45, 0};
+    const double times[] = {0.0, 0.25, 0.5, 1.1, 1.25, 2.75, 3.6, 3.75, 4.3, 5.5, 7.0};
+    for (const double t : times) {
+        const double k = std::min(t / 0.5, 11.0);
+        const std::size_t i = std::min(static_cast<std::size_t>(k), std::size_t{10});
+        const double angle = keys[i] + (k - static_cast<double>(i)) * (keys[i + 1] - keys[i]);
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "SimpleSkin.gltf", o);
+        m.setTime(t);
+        const glm::dmat3 want = glm::mat3_cast(glm::angleAxis(angle, glm::dvec3(0, 0, 1)));
+        expectFrame(m, 1, want, ("node2 at " + std::to_string(t) + " s").c_str());
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 1, 0));
+    }
+}
+
+// RiggedSimple (CC BY 4.0, Cesium): a root node with a matrix (z up to y
+// up) > a node that is no joint > node2 (joint; TRS with a scale a hair off
+// 1) > node3 (joint). The animation's samplers hold node2 still and bend
+// node3 about x and back over three uneven keys, so the clip is at 30 fps.
+TEST(GltfSamples, RiggedSimpleThroughItsMatrixRootAndScaledJoint) {
+    SkeletalModel m;
+    loadSample(m, "RiggedSimple.gltf", {});
+    ASSERT_EQ(m.jointCount(), 2u);
+    EXPECT_EQ(m.jointName(0), "node2");
+    EXPECT_EQ(m.jointName(1), "node3");
+    EXPECT_EQ(m.parent(1), 0);
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 1.0 / 30);  // Keys 1.0000004 s, then 1.0416663 s apart.
+    const glm::dmat4 root(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);  // Node 0's matrix.
+    const glm::dmat4 node2 = root * trs({0.0, -3.156060017772689e-7, -4.1803297996521},
+                                        {-0.7094652056694031, -0.7047404050827026, -0.0, -0.0},
+                                        {1.0, 0.9999998807907105, 0.9999998807907105});
+    const glm::dvec3 t3(0.0, 4.18717098236084, 0.0);
+    const glm::dvec3 s3(1.0, 1.0, 1.0000001192092896);
+    // node3's rotation keys (w, x, y, z), at 0.0416666, 1.0416670 and 2.0833330 s.
+    const glm::dquat q0(-0.9999978542327881, -0.0020521103870123625, -9.947898149675893e-08,
+                        -0.00029137087403796613);
+    const glm::dquat q1(-0.9559963345527649, 0.2933785021305084, -8.614854596089572e-05,
+                        -0.0002783441450446844);
+    const double key0 = 0.04166661947965622, key1 = 1.0416669845581055, key2 = 2.0833330154418945;
+    EXPECT_NEAR(m.clip().duration(), 31 * 2.0 / 30, 1e-9);  // 62 frames cover 2.0416664 s.
+    EXPECT_NEAR3(at(m, "node2"), glm::vec3(node2[3]));
+    const std::pair<double, glm::dquat> moments[] = {
+        {0.0, q0},
+        {0.5, glm::slerp(q0, q1, (key0 + 0.5 - key0) / (key1 - key0))},
+        {key1 - key0, q1},
+        {1.7, glm::slerp(q1, q0, (key0 + 1.7 - key1) / (key2 - key1))},
+        {key2 - key0, q0}};
+    for (const auto& [t, q] : moments) {
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "RiggedSimple.gltf", o);
+        m.setTime(t);
+        const glm::dmat4 node3 = node2 * trs(t3, q, s3);
+        const std::string what = "node3 at " + std::to_string(t) + " s";
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(node2[3]));
+        EXPECT_NEAR3(at(m, "node3"), glm::vec3(node3[3]));
+        // Both frames are rotations to 2e-7: the scales are 1 to a float's ulp.
+        expectFrame(m, 0, glm::dmat3(node2), ("node2 at " + std::to_string(t) + " s").c_str());
+        expectFrame(m, 1, glm::dmat3(node3), what.c_str());
+    }
+}
+
+// The summary `check` prints: skin and animation names and durations.
+TEST(GltfSamples, SummariesNameTheSkinAndTheAnimation) {
+    skel::GltfSummary summary;
+    skel::Diagnostic diag;
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("RiggedSimple.gltf"), {}, summary, diag))
+        << diag.str();
+    ASSERT_EQ(summary.skins.size(), 1u);
+    EXPECT_EQ(summary.skins[0], "Armature");
+    ASSERT_EQ(summary.animations.size(), 1u);
+    EXPECT_NEAR(summary.animations[0].duration, 2.0833330154418945 - 0.04166661947965622, 1e-12);
+    EXPECT_FALSE(summary.keyRate);
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("SimpleSkin.gltf"), {}, summary, diag))
+        << diag.str();
+    EXPECT_EQ(summary.skins.back(), "");
+    EXPECT_DOUBLE_EQ(summary.animations.back().duration, 5.5);
+    EXPECT_TRUE(summary.keyRate);
+}
+
+// BoxAnimated (CC BY 4.0, Cesium): no skin, so the scene's node tree, whose
+// two roots (node3, node0 > node1 > node2) get a root above them; two
+// animations. #1 moves node0 up 2.52 and back down over four uneven keys
+// (0, 1.25, 2.5, 3.7083 s: 30 fps); #0, the default, turns node2 from -1
+// (the identity) to (1, 0, 0, ~0), half a turn about x, over 1.25 s from
+// 1.25 s: its two keys give their own rate, and slerp takes the arc the
+// sign of their dot product picks, here +x.
+TEST(GltfSamples, BoxAnimatedIsItsNodeTreeAndEitherAnimation) {
+    SkeletalModel m;
+    loadSample(m, "BoxAnimated.gltf", {});
+    ASSERT_EQ(m.jointCount(), 5u);
+    const char* names[] = {"root", "node3", "node0", "node1", "node2"};
+    const int parents[] = {-1, 0, 0, 2, 3};
+    for (int j = 0; j < 5; ++j) {
+        EXPECT_EQ(m.jointName(j), names[j]);
+        EXPECT_EQ(m.parent(j), parents[j]) << names[j];
+    }
+    EXPECT_DOUBLE_EQ(m.clip().frameTime, 1.25);
+    EXPECT_EQ(m.clip().frameCount, 2);
+    const double pi = std::acos(-1.0);
+    for (const double t : {0.0, 0.3, 0.625, 1.0, 1.25, 2.0}) {
+        skel::GltfOptions o;
+        o.exactTime = t;
+        loadSample(m, "BoxAnimated.gltf", o);
+        m.setTime(t);
+        const double angle = pi * std::min(t / 1.25, 1.0);
+        const glm::dmat3 want = glm::mat3_cast(glm::angleAxis(angle, glm::dvec3(1, 0, 0)));
+        expectFrame(m, 4, want, ("node2 at " + std::to_string(t) + " s").c_str());
+        EXPECT_NEAR3(at(m, "node2"), glm::vec3(0, 0, 0));
+    }
+    const double keys[] = {0.0, 1.25, 2.5, 3.708329916000366};
+    const double heights[] = {0.0, 2.5199999809265137, 2.5199999809265137, 0.0};
+    for (const double t : {0.0, 0.625, 1.25, 2.0, 3.0, 3.7, 5.0}) {
+        skel::GltfOptions o;
+        o.animation = "1";
+        o.exactTime = t;
+        loadSample(m, "BoxAnimated.gltf", o);
+        EXPECT_NEAR(m.clip().frameTime, 1.0 / 30, 0.5 / 30);  // Uneven: 30 fps, T made a frame.
+        m.setTime(t);
+        const std::size_t k = t >= keys[3] ? 2 : t >= keys[2] ? 2 : t >= keys[1] ? 1 : 0;
+        const double s = std::min((t - keys[k]) / (keys[k + 1] - keys[k]), 1.0);
+        const float y = static_cast<float>(heights[k] + s * (heights[k + 1] - heights[k]));
+        for (const char* name : {"node0", "node1", "node2"}) {
+            EXPECT_NEAR3(at(m, name), glm::vec3(0, y, 0));
+        }
+        EXPECT_NEAR3(at(m, "node3"), glm::vec3(0, 0, 0));
+    }
+    skel::GltfSummary summary;
+    skel::Diagnostic diag;
+    ASSERT_TRUE(skel::readGltfSummary(skeltest::gltfPath("BoxAnimated.gltf"), {}, summary, diag))
+        << diag.str();
+    EXPECT_TRUE(summary.skins.empty());
+    EXPECT_EQ(summary.skin, -1);
+    ASSERT_EQ(summary.animations.size(), 2u);
+    EXPECT_DOUBLE_EQ(summary.animations[0].duration, 1.25);
+    EXPECT_NEAR(summary.animations[1].duration, 3.708329916000366, 1e-12);
 }
