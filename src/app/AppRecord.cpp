@@ -16,15 +16,10 @@ void App::toggleRecording() {
         m_panel.setRecording(m_recorder.progress());
         return;
     }
-    const SkeletalModel& m = session().model();
+    const Player& clock = m_cast.clock();  // One clip's, or the scene's.
     const PixelRect view = viewPixels();
-    if (m.clip().empty()) {
+    if (!clock.hasClip()) {
         say("record: the model has no motion to record\n");
-        return;
-    }
-    if (m_cast.several()) {
-        say("record: the window records one character; for several, use skeleton-cli render "
-            "FILE... -o OUT.mp4\n");
         return;
     }
     if (view.width < 2 || view.height < 2) {
@@ -36,12 +31,17 @@ void App::toggleRecording() {
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     const std::string path =
         m_screenshotDir + "/skeleton-" + stamp + "-" + std::to_string(++m_screenshots) + ".mp4";
-    session().player().pause();
+    m_cast.clock().pause();
     Diagnostic diag;
-    // The timeline's range, when one is set; else the whole clip.
-    const std::optional<EditRange>& range = session().motionEdits().range;
-    if (!m_recorder.start(path, m.clip(), view.width & ~1, view.height & ~1, diag,
-                          range ? range->first : 0, range ? range->last : -1)) {
+    // The timeline's range, when one is set (one character: a scene's
+    // timeline has none); else the whole timeline.
+    std::optional<EditRange> range = session().motionEdits().range;
+    if (m_cast.several()) {
+        range.reset();
+    }
+    if (!m_recorder.start(path, clock.frames(), clock.frameTime(), view.width & ~1,
+                          view.height & ~1, diag, range ? range->first : 0,
+                          range ? range->last : -1)) {
         std::cerr << diag.str() << '\n';
         return;
     }
@@ -58,7 +58,8 @@ void App::updateRecording(const RecordRequest& request) {
     bool failed = false;
     if (m_recorder.poll(message, failed)) {
         (failed ? std::cerr : std::cout) << message << std::endl;
-        session().showFrame();  // Back to the player's frame.
+        session().showFrame();  // Back to the player's frame (the clock's, with several).
+        m_cast.sync();
         m_frames.touch();
     }
     m_panel.setRecording(m_recorder.progress());
@@ -71,7 +72,7 @@ void App::recordFrame(bool before) {
         return;
     }
     if (before) {
-        session().showTime(m_recorder.nextTime());
+        m_cast.showTime(m_recorder.nextTime());
         return;
     }
     Image image = evenPart(Image{m_target.width(), m_target.height(), m_target.readPixels()});

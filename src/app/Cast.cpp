@@ -157,6 +157,16 @@ void Cast::tick(double wallSeconds) {
     sync();
 }
 
+void Cast::showTime(double t) {
+    for (std::size_t i = 0; i < m_sessions.size(); ++i) {
+        if (m_sessions[i]->player().hasClip()) {
+            m_sessions[i]->showTime(several() ? skel::Scene::localTime(m_scene[i], t) : t);
+        }
+        skel::Character& c = m_scene[i];
+        skel::sceneMatrices(m_sessions[i]->model(), c.scale, c.placement, c.joints, c.bones);
+    }
+}
+
 void Cast::followClock() {
     const Session& chosen = selectedSession();
     const Player& own = chosen.player();

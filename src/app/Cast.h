@@ -86,6 +86,10 @@ class Cast {
     const Player& clock() const { return several() ? m_clock : selectedSession().player(); }
     // Moves the clock on by `wallSeconds` and shows every character at it.
     void tick(double wallSeconds);
+    // Shows every character at clock time `t` (Session::showTime at its
+    // local time: a recording's frames), the clock left where it is; the
+    // next sync() shows the clock's moment again.
+    void showTime(double t);
     // Takes any model a session opened since, or a clip it trimmed or
     // resampled (its copy, name and scale anew), follows the clock (see the top) and makes every
     // character's scene matrices from its model now.

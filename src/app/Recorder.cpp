@@ -10,14 +10,14 @@ Recorder::~Recorder() {
     cancel();
 }
 
-bool Recorder::start(const std::string& path, const Clip& clip, int width, int height,
+bool Recorder::start(const std::string& path, int frames, double frameTime, int width, int height,
                      Diagnostic& diag, int first, int last) {
     cancel();
-    const int end = last < 0 ? clip.frameCount - 1 : std::min(last, clip.frameCount - 1);
+    const int end = last < 0 ? frames - 1 : std::min(last, frames - 1);
     first = std::clamp(first, 0, end);
-    m_rate = video::rateFor(std::min(1.0 / clip.frameTime, video::kMaxDefaultFps));
-    m_start = first * clip.frameTime;
-    m_total = video::framesBetween(m_start, end * clip.frameTime, m_rate);
+    m_rate = video::rateFor(std::min(1.0 / frameTime, video::kMaxDefaultFps));
+    m_start = first * frameTime;
+    m_total = video::framesBetween(m_start, end * frameTime, m_rate);
     video::Settings settings;
     settings.container = video::Container::kMp4;
     settings.width = width;

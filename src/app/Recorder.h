@@ -39,15 +39,16 @@ class Recorder {
     Recorder(const Recorder&) = delete;
     Recorder& operator=(const Recorder&) = delete;
 
-    // Starts a video of `clip` (not empty) at `path`, each frame width x
-    // height (the even part of the view: see evenPart), from clip frame
-    // `first` to `last` (both included; -1: the clip's last frame), frame k
-    // at motion time first * frameTime + k / fps, as skeleton-cli render
-    // --time-range of that span (or --frames first:last, for a clip of at
-    // most kMaxDefaultFps). False, with `diag`, when the video cannot be
+    // Starts a video of a timeline of `frames` frames (> 0) `frameTime`
+    // seconds apart (a clip's, or a scene's clock) at `path`, each frame
+    // width x height (the even part of the view: see evenPart), from frame
+    // `first` to `last` (both included; -1: the last frame), frame k at
+    // motion time first * frameTime + k / fps, as skeleton-cli render
+    // --time-range of that span (or --frames first:last, for a timeline of
+    // at most kMaxDefaultFps). False, with `diag`, when the video cannot be
     // opened.
-    bool start(const std::string& path, const Clip& clip, int width, int height, Diagnostic& diag,
-               int first = 0, int last = -1);
+    bool start(const std::string& path, int frames, double frameTime, int width, int height,
+               Diagnostic& diag, int first = 0, int last = -1);
 
     // Whether a frame is to be taken now, and its motion time in seconds.
     bool wantsFrame() const { return m_active && !m_finishing && m_taken < m_total; }

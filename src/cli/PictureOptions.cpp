@@ -144,7 +144,7 @@ std::string resolvePictures(const PictureChoice& choice, const SkeletalModel& mo
     usage = false;
     const Clip& clip = model.clip();
     if ((choice.strobe || choice.contacts || !out.trails.empty()) && clip.empty()) {
-        return "no motion: --strobe, --trail and --contacts need a BVH file with frames";
+        return "no motion: --strobe, --trail and --contacts need a clip with frames (BVH or glTF)";
     }
     if (choice.strobe) {
         if (choice.last >= clip.frameCount) {

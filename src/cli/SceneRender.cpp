@@ -152,7 +152,7 @@ std::string resolveScenePictures(Scene& scene, const SceneJob& job, const Clip& 
         moving = moving || !scene[i].model.clip().empty();
     }
     if ((choice.strobe || choice.contacts || !o.trails.empty()) && !moving) {
-        return "no motion: --strobe, --trail and --contacts need a BVH file with frames";
+        return "no motion: --strobe, --trail and --contacts need a clip with frames (BVH or glTF)";
     }
     if (choice.strobe) {
         if (choice.last >= line.frameCount) {

@@ -101,7 +101,7 @@ int runStats(const Args& args) {
     }
     if (model.clip().empty()) {
         std::cerr << model.sourceName()
-                  << ": error: no motion to measure: stats needs a BVH file with frames\n";
+                  << ": error: no motion to measure: stats needs a clip with frames (BVH or glTF)\n";
         return kExitInput;
     }
     if (const std::string why = namedJoints("--feet", args.stats.feet, model, options.feet);

@@ -90,10 +90,18 @@ Fit fitFor(const SkeletalModel& model, UpAxis up, const skel::Bounds& clip) {
         return Fit{};
     }
     const glm::vec3 first = skel::clipBounds(model, 0).size();
+    const glm::vec3 whole = clip.size();
+    float size = std::max({first.x, first.y, first.z});
+    if (!(size > 0.0f)) {
+        size = std::max({whole.x, whole.y, whole.z});
+    }
+    if (!(size > 0.0f)) {
+        size = 1.0f;
+    }
     const int vertical = up == UpAxis::kZ ? 2 : 1;
     glm::vec3 centre = skel::currentBounds(model).center();
     centre[vertical] = clip.center()[vertical];
-    return fitToAssignmentFigure(std::max({first.x, first.y, first.z}), centre, up);
+    return fitToAssignmentFigure(size, centre, up);
 }
 
 glm::mat4 modelMatrix(const ViewState& view, const glm::vec3& pivot) {

@@ -92,7 +92,10 @@ Fit fitToAssignmentFigure(float size, const glm::vec3& centre, UpAxis up);
 // sized by the largest side of its box in the clip's first frame (the rest
 // pose without a clip): rest poses in the wild may lie along an axis or
 // leave the hips far from the root, as Bandai-Namco's do, and a figure
-// stands, walks or spreads its arms to about its height. It is centred on
+// stands, walks or spreads its arms to about its height. A first frame that
+// is one point (joints that coincide, as in some glTF skins) is sized by the
+// whole clip's box instead, and a figure that is one point in every frame
+// as one unit, so it is always in the picture. It is centred on
 // its current pose across the up axis and on its whole clip's box along it,
 // so that a sequence of frames follows the figure and keeps the ground still.
 Fit fitFor(const SkeletalModel& model, UpAxis up);

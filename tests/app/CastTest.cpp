@@ -114,6 +114,32 @@ TEST(Cast, SceneTimeIsEachCharactersLocalTime) {
     EXPECT_DOUBLE_EQ(cast.localTime(1), skel::Scene::localTime(cast.character(1), 1.05));
 }
 
+// A recording's frames: every character at its local time of any moment,
+// between frames too, in its scene matrices; the clock stays where it is and
+// the next sync() shows its moment again.
+TEST(Cast, ShowTimeShowsEveryCharacterAtAnyMomentAndLeavesTheClock) {
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));
+    cast.character(1).timeOffset = 0.5;
+    cast.retime();
+    cast.clock().seek(3);
+    cast.sync();
+    for (const double t : {0.0, 0.37, 1.05, 2.5}) {
+        cast.showTime(t);
+        for (std::size_t i = 0; i < 2; ++i) {
+            const double local = skel::Scene::localTime(cast.character(i), t);
+            const float frame = static_cast<float>(local / cast.session(i).player().frameTime());
+            EXPECT_NEAR(rootX(cast.session(i)), frame, 1e-4f) << "character " << i << " at " << t;
+            const skel::Character& c = cast.character(i);
+            EXPECT_NEAR(c.joints[0][3].x, c.scale * frame + c.placement.x, 1e-4f);
+        }
+        EXPECT_EQ(cast.clock().frame(), 3);
+    }
+    cast.sync();
+    EXPECT_FLOAT_EQ(rootX(cast.session(0)), 3.0f);
+    EXPECT_FLOAT_EQ(rootX(cast.session(1)), 0.0f);  // 0.3 s: before its clip, at its first frame.
+}
+
 TEST(Cast, AnEditWhilePlayingPausesTheSceneOnThatFrame) {
     Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
     cast.add(opened(clipFile("four.bvh", 9, 0.25)));  // Selected.

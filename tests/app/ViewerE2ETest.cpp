@@ -1226,8 +1226,7 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     const auto isBlue = [](const std::uint8_t* p) { return p[2] > p[0] + 60 && p[2] > p[1] + 20; };
     double greens = 0.0, blues = 0.0;
     double greenX = 0.0, blueX = 0.0;
-    glm::ivec2 densest(0);
-    int most = 0;
+    std::vector<glm::ivec2> spheres;  // Blue pixels inside a joint's sphere.
     for (int y = 3; y + 3 < shot.height; ++y) {
         for (int x = 3; x + 3 < shot.width; ++x) {
             if (isGreen(shot.pixel(x, y))) {
@@ -1243,14 +1242,24 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
                     around += isBlue(shot.pixel(x + dx, y + dy)) ? 1 : 0;
                 }
             }
-            if (around > most) {
-                most = around, densest = {x, y};
+            if (around == 49) {
+                spheres.emplace_back(x, y);
             }
         }
     }
     ASSERT_GT(greens, 200);
     ASSERT_GT(blues, 200);
     EXPECT_LT(greenX / greens + 50.0, blueX / blues) << "the row puts the second to the right";
+    // The sphere nearest the blue figure's middle: a joint of its spine, which
+    // picking takes (a cluster of End Sites at the fingertips it skips).
+    ASSERT_FALSE(spheres.empty());
+    const glm::vec2 middle(blueX / blues, 0.5 * shot.height);
+    glm::ivec2 densest = spheres.front();
+    for (const glm::ivec2& p : spheres) {
+        if (glm::distance(glm::vec2(p), middle) < glm::distance(glm::vec2(densest), middle)) {
+            densest = p;
+        }
+    }
     click(inWindow(densest));
     ASSERT_NE(viewer->waitFor("selected character cmu_01_01_zyx\n"), std::string::npos)
         << viewer->output();

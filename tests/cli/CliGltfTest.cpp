@@ -200,7 +200,8 @@ TEST(CliGltf, ThreeJsPutsTheSamplesBonesWhereDumpDoes) {
         for (const double t : times) {
             const CliRun dump = cli("dump " + file + " --time " + std::to_string(t));
             ASSERT_EQ(dump.status, 0) << dump.err;
-            for (const auto& joint : nlohmann::json::parse(dump.out)["joints"]) {
+            const nlohmann::json parsed = nlohmann::json::parse(dump.out);
+            for (const auto& joint : parsed["joints"]) {
                 std::string line;
                 ASSERT_TRUE(std::getline(lines, line)) << name << " " << t;
                 std::istringstream words(line.substr(line.find(' ')));  // Unnamed bones: "".

@@ -175,8 +175,8 @@ TEST(CliStats, ReadsStandardInput) {
 TEST(CliStats, AFileWithoutMotionIsBadInput) {
     const std::string skel = skeltest::dataPath("human.skel");
     EXPECT_TRUE(isInputError(cli("stats " + skel),
-                             skel + ": error: no motion to measure: stats needs a BVH file with "
-                                    "frames\n"));
+                             skel + ": error: no motion to measure: stats needs a clip with "
+                                    "frames (BVH or glTF)\n"));
     std::string still = slideBvh(1);
     still.replace(still.find("Frames: 1"), 9, "Frames: 0");
     still.erase(still.rfind("0 1 0"));

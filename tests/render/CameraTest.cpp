@@ -118,6 +118,27 @@ TEST(Fit, SkelModelsKeepTheAssignmentsViewAndBvhFiguresFit) {
                                glm::vec3(0, -0.18f, 0.5f), 1e-5f));
 }
 
+// A figure whose joints coincide in its first frame (some glTF skins) is
+// sized by its clip's box, and one that is a point throughout as one unit:
+// never the identity, which would leave it wherever its units put it.
+TEST(Fit, APointInTheFirstFrameIsSizedByTheClipOrAsOneUnit) {
+    const auto fitOf = [](const std::string& frames, int count) {
+        const std::string bvh =
+            "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n "
+            "JOINT b\n {\n  OFFSET 0 0 0\n  CHANNELS 0\n }\n}\nMOTION\nFrames: " +
+            std::to_string(count) + "\nFrame Time: 0.1\n" + frames;
+        SkeletalModel m;
+        skel::Diagnostic d;
+        EXPECT_TRUE(m.loadSkeletonFromText(bvh, "point.bvh", &d)) << d.str();
+        return fitFor(m, UpAxis::kY);
+    };
+    EXPECT_FLOAT_EQ(fitOf("0 0 0\n30 0 0\n", 2).scale, 0.84f / 30.0f);
+    const Fit still = fitOf("400 0 7\n", 1);
+    EXPECT_FLOAT_EQ(still.scale, 0.84f);
+    EXPECT_TRUE(skeltest::near(glm::vec3(still.matrix * glm::vec4(400, 0, 7, 1)),
+                               glm::vec3(0, -0.18f, 0.5f), 1e-5f));
+}
+
 // The presets turn the figure's +x (side) and +y (top) toward the eye.
 TEST(ViewPreset, FrontSideAndTopFaceTheirAxes) {
     const auto toEye = [](ViewPreset p, const glm::vec3& axis) {
