@@ -100,8 +100,9 @@ int runStats(const Args& args) {
         return kExitInput;
     }
     if (model.clip().empty()) {
-        std::cerr << model.sourceName()
-                  << ": error: no motion to measure: stats needs a clip with frames (BVH or glTF)\n";
+        std::cerr
+            << model.sourceName()
+            << ": error: no motion to measure: stats needs a clip with frames (BVH or glTF)\n";
         return kExitInput;
     }
     if (const std::string why = namedJoints("--feet", args.stats.feet, model, options.feet);

@@ -155,6 +155,15 @@ class ViewerE2E : public ::testing::Test {
                                  << expected.height << " / " << actual.width << "x" << actual.height
                                  << ")";
     }
+    // File > Save motion as `path`, typed into its field: whether it said so.
+    bool saveMotionAs(const std::string& path) {
+        click(widget("motion-path"));
+        hold("ctrl+a");
+        xdo("type --delay 5 '" + path + "'");
+        hold("Return");
+        click(widget("save-motion"));
+        return viewer->waitFor("Saved the motion") != std::string::npos;
+    }
     void expectDiffers(const skel::Image& a, const skel::Image& b, const char* what) {
         EXPECT_FALSE(skeltest::compareImages(a, b).matches()) << what;
     }
@@ -951,12 +960,7 @@ TEST_F(ViewerE2E, ARangeEditChangesTheFramesOfTheRangeOnly) {
     key("0");
     ASSERT_NE(viewer->waitFor("Every joint at rest", mark), std::string::npos);
     const std::string saved = skeltest::tmpPath("range-edit.bvh");
-    click(widget("motion-path"));
-    hold("ctrl+a");
-    xdo("type --delay 5 '" + saved + "'");
-    hold("Return");
-    click(widget("save-motion"));
-    ASSERT_NE(viewer->waitFor("Saved the motion"), std::string::npos) << viewer->output();
+    ASSERT_TRUE(saveMotionAs(saved)) << viewer->output();
     SkeletalModel before, after;
     ASSERT_TRUE(before.loadSkeleton(kCmu.c_str()));
     ASSERT_TRUE(after.loadSkeleton(saved.c_str()));
@@ -1276,12 +1280,7 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
         viewer->drain(150);
     }
     ASSERT_LT(widget("motion-path").y, kViewHeight - 20);
-    click(widget("motion-path"));
-    hold("ctrl+a");
-    xdo("type --delay 5 '" + saved + "'");
-    hold("Return");
-    click(widget("save-motion"));
-    ASSERT_NE(viewer->waitFor("Saved the motion"), std::string::npos) << viewer->output();
+    ASSERT_TRUE(saveMotionAs(saved)) << viewer->output();
     SkeletalModel original, written;
     ASSERT_TRUE(original.loadSkeleton(kCmu.c_str()));
     ASSERT_TRUE(written.loadSkeleton(saved.c_str()));
