@@ -85,6 +85,7 @@ bool App::beginFrame(double now) {
 
 void App::buildUi() {
     PanelActions actions;
+    m_panel.clearWindows();
     if (m_options.panel) {
         const std::string waiting = m_prompt.active() ? m_prompt.status() : "";
         m_panel.setClock(m_cast.several() ? &m_cast.clock() : nullptr);

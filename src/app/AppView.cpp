@@ -88,8 +88,14 @@ PickInput App::pickInput() const {
 // ImGui's WantCaptureMouse is only updated when a frame is built, and frames
 // are built on events, so it can be a motion behind: the view's rectangle is
 // checked as well.
+// Outside the view (the panel's column), on a window drawn over it, or while
+// a widget is held or a popup (the recent files) is open: decided by the
+// last pass's layout, not by Dear ImGui's hover state, which is as old as
+// that pass (a press right after a quick move from the panel to a joint
+// would go to the panel).
 bool App::overUi(glm::vec2 cursor) const {
-    return ImGui::GetIO().WantCaptureMouse || !m_layout.view.contains(cursor);
+    return !m_layout.view.contains(cursor) || m_panel.windowAt(cursor) ||
+           ImGui::IsAnyItemActive() || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
 // A window position in the view's framebuffer pixels.

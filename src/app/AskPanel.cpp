@@ -26,6 +26,7 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove);
     ImGui::TextUnformatted(ask.headline().c_str());
     trace("question");
+    noteWindow();
     if (session.messageIsError()) {  // Saving failed: why, and it still asks.
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
         ImGui::TextUnformatted(session.message().c_str());

@@ -66,6 +66,24 @@ void Panel::trace(const char* name) {
     }
 }
 
+// The current window's rectangle, for windowAt.
+void Panel::noteWindow() {
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    Rect r;
+    r.origin = glm::vec2(at.x, at.y);
+    r.size = glm::vec2(size.x, size.y);
+    m_windows.push_back(r);
+}
+
+bool Panel::windowAt(glm::vec2 point) const {
+    for (const Rect& r : m_windows) {
+        if (r.contains(point)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 void Panel::fileSection(Session& session, Ask& ask) {
     ImGui::SetNextItemWidth(-100.0f);
     const bool enter = ImGui::InputTextWithHint("##open-path", ".skel, .bvh or .gltf/.glb file",
@@ -575,6 +593,7 @@ void Panel::drawOverlay(const Session& session, const PickInput& view, const Rec
             ImGui::TextUnformatted(kControlsHelp);
         }
         trace("help");
+        noteWindow();
         ImGui::End();
     }
 }

@@ -96,7 +96,16 @@ class Panel {
     // still asks).
     void question(Ask& ask, Session& session, const Rect& area);
 
+    // Whether `point` (window pixels) is on a window the panel drew in the
+    // view in the last pass (the help, the question). The pass's own
+    // rectangles, not Dear ImGui's hover state, which is as old as the last
+    // pass: a press right after a quick move decides by where it lands.
+    bool windowAt(glm::vec2 point) const;
+    // Forgets the windows of the last pass (called before each pass).
+    void clearWindows() { m_windows.clear(); }
+
   private:
+    void noteWindow();
     void follow(const Session& session);
     void header(const Session& session, const std::string& waiting);
     void poseSection(Session& session, ViewOptions& options);
@@ -117,6 +126,7 @@ class Panel {
     std::string m_addPath;  // File > Add pressed this pass.
     RecordProgress m_record;
     std::map<std::string, std::string> m_traced;
+    std::vector<Rect> m_windows;  // The windows drawn over the view this pass.
     int m_tracedFrame = -1;
     MotionPanelState m_motionPanel;
     int m_tracedJoint = -1;  // And the sliders' joint and angles.

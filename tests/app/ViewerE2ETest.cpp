@@ -661,10 +661,15 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     key("End");
     ASSERT_NE(viewer->waitFor("state: frame 2751\n", mark), std::string::npos);
     click(widget("onion-skin"));
-    // Ctrl+click types a slider's value: no ghosts after the frame.
+    // Ctrl+click types a slider's value: no ghosts after the frame. Ctrl is
+    // held until a frame has seen the click (Dear ImGui 1.86 reads Ctrl's
+    // state once a frame, so a Ctrl let go first makes it a plain click, and
+    // the '0' below would reach the view and reset the pose: a CI run did).
     const glm::ivec2 after = widget("onion-after");
     xdo("keydown ctrl mousemove --window " + window + " " + std::to_string(after.x) + " " +
-        std::to_string(after.y) + " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1 keyup ctrl");
+        std::to_string(after.y) + " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1");
+    viewer->drain(400);
+    xdo("keyup ctrl");
     viewer->drain(150);
     hold("ctrl+a");
     xdo("type --delay 5 '0'");
