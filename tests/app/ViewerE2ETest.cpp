@@ -42,6 +42,12 @@ const std::string kReady = "press h in the window for help\n";
 constexpr int kPanel = static_cast<int>(skel::app::Panel::kWidth);
 constexpr int kViewWidth = 800, kViewHeight = 600;
 
+// The number after `tag` in the viewer's output from `from` on (-1: none).
+int numberAfter(const std::string& out, const std::string& tag, std::size_t from = 0) {
+    const std::size_t at = out.find(tag, from);
+    return at == std::string::npos ? -1 : std::stoi(out.substr(at + tag.size()));
+}
+
 // A point of the view (its pixels, as a headless render has them) in the
 // window.
 glm::ivec2 inWindow(glm::ivec2 viewPoint) {
@@ -154,6 +160,21 @@ class ViewerE2E : public ::testing::Test {
                                  << " pixels differ (sizes " << expected.width << "x"
                                  << expected.height << " / " << actual.width << "x" << actual.height
                                  << ")";
+    }
+    // Shift + drag on the timeline from `from` to `to` pixels off its slider's
+    // middle: the range's first and last frames as the viewer says them (-1
+    // when it says none).
+    std::pair<int, int> markRange(int from, int to) {
+        const glm::ivec2 slider = widget("frame-slider");
+        const std::size_t mark = viewer->output().size();
+        drag(slider + glm::ivec2(from, 0), slider + glm::ivec2(to, 0), "Shift_L");
+        if (viewer->waitFor("Edits go into frames ", mark) == std::string::npos) {
+            return {-1, -1};
+        }
+        viewer->drain(200);
+        const std::string& out = viewer->output();
+        const std::size_t said = out.rfind("Edits go into frames ");
+        return {numberAfter(out, "Edits go into frames ", said), numberAfter(out, " to ", said)};
     }
     // File > Save motion as `path`, typed into its field: whether it said so.
     bool saveMotionAs(const std::string& path) {
@@ -925,35 +946,16 @@ TEST_F(ViewerE2E, MirrorFromThePanelFlipsThePoseAndUndoes) {
 
 // --- Editing motion over frames (issue 41) -----------------------------------
 
-namespace {
-
-// The number after `tag` in the viewer's output from `from` on (-1: none).
-int numberAfter(const std::string& out, const std::string& tag, std::size_t from = 0) {
-    const std::size_t at = out.find(tag, from);
-    return at == std::string::npos ? -1 : std::stoi(out.substr(at + tag.size()));
-}
-
-}  // namespace
-
 // Shift-drag on the timeline marks a range; a reset inside it goes into the
 // range with its eases, and the saved motion differs from the clip in those
 // frames and only those.
 TEST_F(ViewerE2E, ARangeEditChangesTheFramesOfTheRangeOnly) {
     start({kCmu, "--screenshot-dir", skeltest::tmpDir()});
     ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos);
-    const glm::ivec2 slider = widget("frame-slider");
-    std::size_t mark = viewer->output().size();
-    drag(slider - glm::ivec2(60, 0), slider - glm::ivec2(20, 0), "Shift_L");
-    ASSERT_NE(viewer->waitFor("Edits go into frames ", mark), std::string::npos)
-        << viewer->output().substr(mark);
-    viewer->drain(200);
-    const std::string out = viewer->output();
-    const std::size_t said = out.rfind("Edits go into frames ");
-    const int first = numberAfter(out, "Edits go into frames ", said);
-    const int last = numberAfter(out, " to ", said);
-    ASSERT_LT(first + 100, last) << out.substr(said);
+    const auto [first, last] = markRange(-60, -20);
+    ASSERT_LT(first + 100, last) << viewer->output();
     // Into the range, off its ends.
-    mark = viewer->output().size();
+    std::size_t mark = viewer->output().size();
     for (int k = 0; k < 3; ++k) {
         key("shift+Left");
     }
@@ -1060,21 +1062,12 @@ TEST_F(ViewerE2E, RecordMakesTheVideoTheCliMakesAndCancelLeavesNothing) {
     std::filesystem::create_directories(dir);
     start({clip, "--screenshot-dir", dir});
     ASSERT_NE(viewer->waitFor("state: frame 0\n"), std::string::npos) << viewer->output();
-    const glm::ivec2 slider = widget("frame-slider");
-    std::size_t mark = viewer->output().size();
-    drag(slider - glm::ivec2(60, 0), slider + glm::ivec2(40, 0), "Shift_L");
-    ASSERT_NE(viewer->waitFor("Edits go into frames ", mark), std::string::npos)
-        << viewer->output().substr(mark);
-    viewer->drain(200);
-    const std::string out = viewer->output();
-    const std::size_t said = out.rfind("Edits go into frames ");
-    const int first = numberAfter(out, "Edits go into frames ", said);
-    const int last = numberAfter(out, " to ", said);
+    const auto [first, last] = markRange(-60, 40);
     ASSERT_GT(first, 0);
     ASSERT_LT(first + 10, last);
     ASSERT_LT(last, 59);
     click(inWindow({700, 80}));  // The keys back to the view.
-    mark = viewer->output().size();
+    std::size_t mark = viewer->output().size();
     key("v");
     ASSERT_NE(viewer->waitFor("recording: ", mark), std::string::npos) << viewer->output();
     const std::size_t at = viewer->waitFor("video: ", mark, 60s);
