@@ -120,6 +120,7 @@ void App::buildUi() {
     m_frames.passBuilt(session().version() != m_versionAtPass || m_cast.loads() != m_loadsAtPass ||
                        actions.refit || actions.frame || m_ask.asked() != m_askedAtPass ||
                        m_ask.pending() != m_askingAtPass);
+    m_panel.endPass();
 }
 
 bool App::render() {

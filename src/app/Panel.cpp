@@ -61,8 +61,15 @@ void Panel::trace(const char* name) {
     std::string& last = m_traced[name];
     if (last != line) {
         last = line;
-        std::fputs(line, stdout);
+        m_traceOut += line;
+    }
+}
+
+void Panel::endPass() {
+    if (!m_traceOut.empty()) {
+        std::fwrite(m_traceOut.data(), 1, m_traceOut.size(), stdout);
         std::fflush(stdout);
+        m_traceOut.clear();
     }
 }
 
@@ -171,8 +178,7 @@ void Panel::motionSection(Session& session, ViewOptions& options) {
     trace("frame-counter");
     if (m_trace && m_tracedFrame != player.frame()) {
         m_tracedFrame = player.frame();
-        std::printf("state: frame %d\n", m_tracedFrame);
-        std::fflush(stdout);
+        m_traceOut += "state: frame " + std::to_string(m_tracedFrame) + "\n";
     }
     float speed = player.speed();
     ImGui::SetNextItemWidth(120.0f);
@@ -228,8 +234,10 @@ void Panel::jointEditor(Session& session) {
     if (m_trace && (m_tracedJoint != joint || m_tracedAngles != angles)) {
         m_tracedJoint = joint;
         m_tracedAngles = angles;
-        std::printf("state: joint %d angles %g %g %g\n", joint, angles.x, angles.y, angles.z);
-        std::fflush(stdout);
+        char line[160];
+        std::snprintf(line, sizeof line, "state: joint %d angles %g %g %g\n", joint, angles.x,
+                      angles.y, angles.z);
+        m_traceOut += line;
     }
     glm::vec3 shown = angles;
     for (int k = 0; k < 3; ++k) {

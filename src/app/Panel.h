@@ -103,6 +103,9 @@ class Panel {
     bool windowAt(glm::vec2 point) const;
     // Forgets the windows of the last pass (called before each pass).
     void clearWindows() { m_windows.clear(); }
+    // Prints the pass's trace lines in one write (called after each pass), so
+    // a test that reads a "state:" line also has the layout of that pass.
+    void endPass();
 
   private:
     void noteWindow();
@@ -126,6 +129,7 @@ class Panel {
     std::string m_addPath;  // File > Add pressed this pass.
     RecordProgress m_record;
     std::map<std::string, std::string> m_traced;
+    std::string m_traceOut;       // This pass's trace lines, printed by endPass.
     std::vector<Rect> m_windows;  // The windows drawn over the view this pass.
     int m_tracedFrame = -1;
     MotionPanelState m_motionPanel;
