@@ -45,6 +45,7 @@
 #include "render/Picture.h"
 #include "render/RenderTarget.h"
 #include "render/Renderer.h"
+#include "render/ScenePicture.h"
 #include "skeleton/posing/Ik.h"
 
 namespace skel::app {
@@ -171,6 +172,7 @@ class App {
     // The pictures of a motion (AppPictures.cpp).
     bool drawsPicture() const;
     void composeView(render::Picture& picture, const PixelRect& view);
+    void composeScene(render::ScenePicture& picture, const PixelRect& view);
 
     // Input's effects (AppInput.cpp).
     void perform(const Command& c);
@@ -236,6 +238,11 @@ class App {
     std::uint64_t m_motionClip = ~std::uint64_t{0};  // Session::clipVersion of m_motion.
     std::uint64_t m_motionLoad = ~std::uint64_t{0};  // Cast::loads of m_motion.
     bool m_motionFootprints = false;
+    // With several characters, every character's, and per character the
+    // clip version, placement and scale they were made for.
+    std::vector<render::MotionSamples> m_sceneMotion;
+    std::vector<double> m_sceneMotionKey;
+    // The fit of the view's units (with several characters, the scene's).
     std::optional<render::Fit> m_pictureFit;
     glm::vec3 m_picturePivot{0.0f};
     Layout m_layout;

@@ -172,22 +172,41 @@ void App::applyCastRequest() {
     m_cast.sync();
 }
 
-// The scene: one figure per drawn character in its colour, the selected
-// joint highlighted, the ground under them all.
+// The scene: one figure per drawn character in its colour (or its
+// pictures: composeScene), the selected joint highlighted, the ground under
+// them all.
 void App::drawScene(const PixelRect& view, bool screenshot) {
     m_pictureFit.reset();
+    render::ScenePicture picture;
+    render::Frame frame;
+    render::LineList lines;
+    if (drawsPicture()) {
+        composeScene(picture, view);
+        frame = picture.frame;
+        lines = picture.lines;
+    } else {
+        frame = render::sceneFrame(m_cast.scene(), m_controls.view(), view.width, view.height,
+                                   baseFit());
+        if (m_options.ground) {
+            render::appendSceneGround(m_cast.scene(), frame, up(), lines);
+        }
+    }
     const skel::Scene& scene = m_cast.scene();
-    render::Frame frame =
-        render::sceneFrame(scene, m_controls.view(), view.width, view.height, baseFit());
-    for (std::size_t i = 0, k = 0; i < scene.size(); ++i) {
-        if (scene.drawn(i) && k < frame.figures.size()) {
+    // The figures of the moment shown are the last ones, one per drawn
+    // character in the scene's order (a strobe's newest).
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        drawn += scene.drawn(i) ? 1 : 0;
+    }
+    const std::size_t first = frame.figures.size() - std::min(drawn, frame.figures.size());
+    for (std::size_t i = 0, k = first; i < scene.size() && k < frame.figures.size(); ++i) {
+        if (scene.drawn(i)) {
             frame.figures[k++].highlightJoint = i == m_cast.selected() ? session().selected() : -1;
         }
     }
-    render::LineList lines;
-    if (m_options.ground) {
-        render::appendSceneGround(scene, frame, up(), lines);
-    }
+    render::Frame now = frame;
+    now.figures.erase(now.figures.begin(),
+                      now.figures.begin() + static_cast<std::ptrdiff_t>(first));
     const float unit = 1.0f / frame.fit.scale;
     if (m_options.worldAxes) {
         render::appendAxes(lines, 0.25f * unit);
@@ -201,10 +220,10 @@ void App::drawScene(const PixelRect& view, bool screenshot) {
     frame.lineCount = lines.size();
     std::vector<render::Label> labels;
     if (m_options.names) {
-        render::appendCharacterNames(scene, frame, up(), labels);
+        render::appendCharacterNames(scene, now, up(), labels);
     }
     if (m_options.labels) {
-        render::appendSceneLabels(scene, frame, labels);
+        render::appendSceneLabels(scene, now, labels);
     }
     drawFrame(frame, labels, screenshot);
 }

@@ -7,7 +7,7 @@ namespace skel::app {
 
 bool App::drawsPicture() const {
     const MotionPictures& p = m_options.pictures;
-    return session().player().hasClip() &&
+    return m_cast.clock().hasClip() &&
            (p.onionSkin || p.footprints || p.trail != MotionPictures::Trail::kOff);
 }
 
@@ -77,6 +77,56 @@ void App::composeView(render::Picture& picture, const PixelRect& view) {
     picture.lines.insert(picture.lines.begin(), extra.begin(), extra.end());
     picture.frame.lines = picture.lines.data();
     picture.frame.lineCount = picture.lines.size();
+}
+
+// With several characters: the scene's picture, as skeleton-cli render
+// draws one of the same files (render::composeScenePicture, each
+// character's clip as edited: Cast::pictureScene). The onion skin's
+// moments are the scene clock's frames; the trail of the selected joint is
+// the selected character's, End Sites' trails every character's.
+void App::composeScene(render::ScenePicture& picture, const PixelRect& view) {
+    const MotionPictures& p = m_options.pictures;
+    const Player& clock = m_cast.clock();
+    render::ScenePictureOptions options;
+    options.up = up();
+    options.ground = m_options.ground;
+    for (std::size_t i = 0; i < m_cast.size(); ++i) {
+        const int selected = i == m_cast.selected() ? session().selected() : -1;
+        options.trails.push_back(trailJoints(m_cast.session(i).model(), p.trail, selected));
+    }
+    options.trailWindow = p.trailSeconds;
+    options.footprints = p.footprints;
+    if (p.onionSkin) {
+        options.strobe = render::planOnionSkin(clock.frame(), clock.frames(), p.ghostsBefore,
+                                               p.ghostsAfter, p.ghostStep, clock.frameTime(),
+                                               p.fade, render::kSkeletonColour, options.background);
+    }
+    skel::Scene& scene = m_cast.pictureScene();
+    // Sampled again when a clip, placement or scale changed, once no edit
+    // is under way.
+    std::vector<double> key{double(m_cast.loads()), double(options.footprints)};
+    bool editing = false;
+    for (std::size_t i = 0; i < m_cast.size(); ++i) {
+        const skel::Character& c = scene[i];
+        key.insert(key.end(), {double(m_cast.session(i).clipVersion()), c.placement.x,
+                               c.placement.y, c.placement.z, c.scale});
+        editing = editing || m_cast.session(i).editing();
+    }
+    const bool wantsSamples = p.trail != MotionPictures::Trail::kOff || options.footprints;
+    if (wantsSamples && key != m_sceneMotionKey && (!editing || m_sceneMotion.empty())) {
+        m_sceneMotion = render::sampleSceneMotion(scene, options);
+        m_sceneMotionKey = key;
+    }
+    render::composeScenePicture(scene, options, wantsSamples ? &m_sceneMotion : nullptr,
+                                m_controls.view(), view.width, view.height,
+                                clock.frame() * clock.frameTime(), picture);
+    // The figures as the sessions show them (a picture without a strobe
+    // points into the scene), for the names, picking and the next pass.
+    m_cast.showSessions();
+    if (p.onionSkin) {
+        m_pictureFit = picture.frame.fit;
+        m_picturePivot = picture.frame.pivot;
+    }
 }
 
 }  // namespace skel::app

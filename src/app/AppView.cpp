@@ -31,9 +31,6 @@ render::UpAxis App::up() const {
 // matrices: the view's (baseFit), and with several characters its place in
 // the scene after it (Cast::placementMatrix).
 render::Fit App::fit() const {
-    if (m_pictureFit) {
-        return *m_pictureFit;  // The onion skin's, as drawn.
-    }
     render::Fit f = baseFit();
     if (m_cast.several()) {
         f.matrix = f.matrix * m_cast.placementMatrix(m_cast.selected());
@@ -45,6 +42,9 @@ render::Fit App::fit() const {
 // The fit of the view: the framing's, or one that follows the figure (with
 // several, the whole scene: render::sceneFit) as it moves.
 render::Fit App::baseFit() const {
+    if (m_pictureFit) {
+        return *m_pictureFit;  // The onion skin's, as drawn.
+    }
     if (holdsFit()) {
         return m_heldFit->fit;  // After an IK drag: the figure does not slide.
     }

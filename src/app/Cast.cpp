@@ -23,6 +23,12 @@ SkeletalModel measuredCopy(const SkeletalModel& m) {
     return copy;
 }
 
+// What a copy of the session's model shows changed when this did: its
+// clip's version (every edit), or without a clip its version (every pose).
+std::uint64_t pictureVersion(const Session& s) {
+    return s.player().hasClip() ? s.clipVersion() : s.version();
+}
+
 }  // namespace
 
 Cast::Cast(Session first) {
@@ -44,6 +50,8 @@ void Cast::adopt(std::size_t i) {
     if (i == m_scene.size()) {
         m_scene.add(measuredCopy(m), m.sourceName());
         m_loads.push_back(0);
+        m_pictured.push_back(0);
+        m_measured.push_back(0);
         m_unpickable.emplace_back();
     } else {
         std::vector<std::string> taken;
@@ -56,6 +64,7 @@ void Cast::adopt(std::size_t i) {
         m_scene[i].name = skel::displayName(m.sourceName(), taken);
     }
     m_loads[i] = m_sessions[i]->loads();
+    m_pictured[i] = m_measured[i] = pictureVersion(*m_sessions[i]);
     m_unpickable[i].assign(m.jointCount(), 0);
     for (std::size_t j = 0; j < m.jointCount(); ++j) {
         m_unpickable[i][j] = !m.joint(j).channels.hasRotation();
@@ -87,6 +96,8 @@ bool Cast::remove(std::size_t i) {
     m_changes += m_sessions[i]->loads() + 1;
     m_sessions.erase(m_sessions.begin() + at);
     m_loads.erase(m_loads.begin() + at);
+    m_pictured.erase(m_pictured.begin() + at);
+    m_measured.erase(m_measured.begin() + at);
     m_unpickable.erase(m_unpickable.begin() + at);
     m_scene.remove(i);
     if (m_selected > i || m_selected == m_sessions.size()) {
@@ -162,9 +173,8 @@ void Cast::showTime(double t) {
         if (m_sessions[i]->player().hasClip()) {
             m_sessions[i]->showTime(several() ? skel::Scene::localTime(m_scene[i], t) : t);
         }
-        skel::Character& c = m_scene[i];
-        skel::sceneMatrices(m_sessions[i]->model(), c.scale, c.placement, c.joints, c.bones);
     }
+    showSessions();
 }
 
 void Cast::followClock() {
@@ -197,6 +207,8 @@ void Cast::sync() {
              (p.frames() != measured.frameCount || p.frameTime() != measured.frameTime))) {
             adopt(i);
             opened = true;
+        } else {
+            refreshCopy(i);
         }
     }
     if (opened) {
@@ -205,9 +217,33 @@ void Cast::sync() {
     if (several()) {
         followClock();
     }
+    showSessions();
+}
+
+void Cast::showSessions() {
     for (std::size_t i = 0; i < m_sessions.size(); ++i) {
         skel::Character& c = m_scene[i];
         skel::sceneMatrices(m_sessions[i]->model(), c.scale, c.placement, c.joints, c.bones);
+    }
+}
+
+// Character i's copy given its session's clip (or pose) when it changed.
+void Cast::refreshCopy(std::size_t i) {
+    const Session& s = *m_sessions[i];
+    const std::uint64_t version = pictureVersion(s);
+    if (version != m_pictured[i]) {
+        // A clip of the same skeleton is copied; a pose, or a clip the copy
+        // refuses, makes a new copy (its box measured with it).
+        const bool copied = s.player().hasClip() && m_scene[i].model.replaceClip(s.model().clip());
+        if (!copied) {
+            m_scene.replace(i, measuredCopy(s.model()));
+            m_measured[i] = version;
+        }
+        m_pictured[i] = version;
+    }
+    if (m_measured[i] != m_pictured[i] && !s.editing()) {
+        m_scene.remeasure(i);
+        m_measured[i] = m_pictured[i];
     }
 }
 

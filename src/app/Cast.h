@@ -5,10 +5,11 @@
 // what the scene adds: its display name, colour, visible and solo flags,
 // placement on the ground, time offset and scale (Scene.h's rules), and its
 // scene matrices. The scene character's model is a copy of the session's
-// skeleton and clip as loaded (skel::exportRecords; a .skel model's pose as
-// one frame), made when the session opens a model, that only the scene's
-// boxes, scale and duration read; what is drawn is always the session's
-// model now.
+// skeleton and clip (skel::exportRecords; a .skel model's pose as one
+// frame), made when the session opens a model and given each edit's clip
+// (its box measured again once the edit ends). The scene's boxes, scale and
+// duration read it, and pictures of other moments pose it; the figures drawn
+// are always the session's model now.
 //
 // Time. With one character the clock is that session's player, so the
 // window behaves exactly as with no cast. With several, the clock is the
@@ -91,9 +92,16 @@ class Cast {
     // next sync() shows the clock's moment again.
     void showTime(double t);
     // Takes any model a session opened since, or a clip it trimmed or
-    // resampled (its copy, name and scale anew), follows the clock (see the top) and makes every
-    // character's scene matrices from its model now.
+    // resampled (its copy, name and scale anew), or edited (its copy's
+    // clip), follows the clock (see the top) and makes every character's
+    // scene matrices from its model now.
     void sync();
+    // The scene to pose at other moments, for pictures (the onion skin's
+    // ghosts, trails, footprints: render/ScenePicture.h). Posing it moves
+    // the scene matrices: showSessions() after.
+    skel::Scene& pictureScene() { return m_scene; }
+    // Makes every character's scene matrices from its session's model now.
+    void showSessions();
     // After a time offset or a clip's length changed: the clock spans the
     // scene again, at the same time.
     void retime();
@@ -129,6 +137,7 @@ class Cast {
 
   private:
     void adopt(std::size_t i);
+    void refreshCopy(std::size_t i);
     void followClock();
 
     // Each session stays where it is while others are added or removed, so
@@ -136,6 +145,9 @@ class Cast {
     std::vector<std::unique_ptr<Session>> m_sessions;
     skel::Scene m_scene;
     std::vector<std::uint64_t> m_loads;  // Each session's loads() its copy was taken at.
+    // The clip version (without a clip: the version) each copy holds, and
+    // the one its box was measured at (refreshCopy).
+    std::vector<std::uint64_t> m_pictured, m_measured;
     std::vector<std::vector<std::uint8_t>> m_unpickable;
     std::size_t m_selected = 0;
     bool m_playedSelected = false;  // The selected one's player played when last synced.

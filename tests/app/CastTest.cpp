@@ -251,3 +251,30 @@ TEST(Cast, LoadsCountOpensAddsAndRemovesButNotSelecting) {
     cast.sync();
     EXPECT_FALSE(grew());
 }
+
+// Pictures of other moments pose the scene's copies: they follow every
+// edit, and the box is measured again once the edit ends.
+TEST(Cast, TheScenesCopiesFollowEditsAndAreMeasuredWhenTheyEnd) {
+    Cast cast(opened(clipFile("ten.bvh", 11, 0.1)));
+    cast.add(opened(clipFile("four.bvh", 9, 0.25)));  // Selected.
+    const skel::Bounds before = cast.scene().clipBox(1);
+    Session& s = cast.selectedSession();
+    s.beginEdit();
+    s.editJoint(1, {0, 0, 90});  // The spine lies along -x at frame 0.
+    cast.sync();
+    const skel::Clip& copy = cast.pictureScene()[1].model.clip();
+    ASSERT_EQ(copy.frameCount, s.model().clip().frameCount);
+    for (std::size_t k = 0; k < copy.values.size(); ++k) {
+        ASSERT_EQ(copy.values[k], s.model().clip().values[k]) << k;
+    }
+    EXPECT_EQ(cast.scene().clipBox(1).min, before.min) << "measured while the edit goes on";
+    s.endEdit();
+    cast.sync();
+    EXPECT_LT(cast.scene().clipBox(1).min.x, before.min.x - 0.5f);
+    // Posing the copy moves the scene's matrices; showSessions puts the
+    // session's pose back.
+    const glm::mat4 shown = cast.scene()[1].joints[2];
+    cast.pictureScene().setTime(1.0);
+    cast.showSessions();
+    EXPECT_EQ(cast.scene()[1].joints[2], shown);
+}

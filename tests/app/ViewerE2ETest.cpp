@@ -219,6 +219,23 @@ class ViewerE2E : public ::testing::Test {
         viewer->drain(100);
     }
 
+    // Ctrl+click types a slider's value. Ctrl is held until a frame has seen
+    // the click (Dear ImGui 1.86 reads Ctrl's state once a frame, so a Ctrl
+    // let go first makes it a plain click, and the text would reach the view:
+    // a '0' there resets the pose, as a CI run did).
+    void typeIntoSlider(const std::string& name, const std::string& text) {
+        const glm::ivec2 at = widget(name);
+        xdo("keydown ctrl mousemove --window " + window + " " + std::to_string(at.x) + " " +
+            std::to_string(at.y) + " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1");
+        viewer->drain(400);
+        xdo("keyup ctrl");
+        viewer->drain(150);
+        hold("ctrl+a");
+        xdo("type --delay 5 '" + text + "'");
+        hold("Return");
+        viewer->drain(200);
+    }
+
     void drag(glm::ivec2 from, glm::ivec2 to, const std::string& modifier = "") {
         const std::string down = modifier.empty() ? "" : "keydown " + modifier + " ";
         const std::string up = modifier.empty() ? "" : " keyup " + modifier;
@@ -682,20 +699,7 @@ TEST_F(ViewerE2E, TheOnionSkinIsTheCliStrobeOfTheSameFrames) {
     key("End");
     ASSERT_NE(viewer->waitFor("state: frame 2751\n", mark), std::string::npos);
     click(widget("onion-skin"));
-    // Ctrl+click types a slider's value: no ghosts after the frame. Ctrl is
-    // held until a frame has seen the click (Dear ImGui 1.86 reads Ctrl's
-    // state once a frame, so a Ctrl let go first makes it a plain click, and
-    // the '0' below would reach the view and reset the pose: a CI run did).
-    const glm::ivec2 after = widget("onion-after");
-    xdo("keydown ctrl mousemove --window " + window + " " + std::to_string(after.x) + " " +
-        std::to_string(after.y) + " sleep 0.1 mousedown 1 sleep 0.1 mouseup 1");
-    viewer->drain(400);
-    xdo("keyup ctrl");
-    viewer->drain(150);
-    hold("ctrl+a");
-    xdo("type --delay 5 '0'");
-    hold("Return");
-    viewer->drain(200);
+    typeIntoSlider("onion-after", "0");  // No ghosts after the frame.
     const std::string out = skeltest::tmpPath("cli-strobe.png");
     const std::string command = std::string(SKELETON_CLI) + " render '" + kCmu +
                                 "' --strobe 2721:2751:10 -o '" + out + "' 2>&1";
@@ -1270,6 +1274,19 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     key("c");
     answer("Enter a joint", "cmu_01_01_zyx:LeftArm 0 0 40");
     ASSERT_NE(viewer->waitFor("set to 0 0 40"), std::string::npos) << viewer->output();
+    viewer->drain(300);  // The pass after the answer lays the panel out without the prompt's line.
+    // The scene's onion skin, its edit included (the ghost of frame 0 shows
+    // it), is the CLI's strobe of the files as saved below: the scene
+    // timeline's frames 0, 10, 20 and 30 (at the first file's rate). The row
+    // is laid out again for the edited clip's box, as the CLI lays it out.
+    click(widget("layout-row"));
+    click(widget("onion-skin"));
+    typeIntoSlider("onion-after", "0");
+    std::size_t mark = viewer->output().size();
+    typeIntoSlider("frame-slider", "30");
+    ASSERT_NE(viewer->waitFor("state: frame 30\n", mark), std::string::npos) << viewer->output();
+    click(inWindow({700, 80}));  // The keys back to the view ('s' is the view's).
+    const skel::Image onion = screenshot();
     const std::string saved = skeltest::tmpPath("second-character.bvh");
     // The Characters section pushes the File section below the window: the
     // panel scrolls (the wheel over it) until its field is in view.
@@ -1295,6 +1312,8 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
             written.jointAngles(static_cast<int>(j)) - original.jointAngles(static_cast<int>(j));
         EXPECT_LT(glm::length(d), 1e-3f) << "only the frame shown was edited: joint " << j;
     }
+    expectMatches(cliRender("'" + walk + "' '" + saved + "' --layout row --strobe 0:30:10"), onion,
+                  "the scene's onion skin");
     // Removing a character with unsaved changes asks first; Esc keeps it.
     key("c");
     answer("Enter a joint", "cmu_01_01_zyx:LeftArm 0 0 50");
@@ -1303,7 +1322,7 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
         xdo("mousemove --window " + window + " 150 300 click 4");
         viewer->drain(150);
     }
-    std::size_t mark = viewer->output().size();
+    mark = viewer->output().size();
     click(widget("remove-1"));
     ASSERT_NE(viewer->waitFor("Unsaved changes in cmu_01_01_zyx: press Enter in the window to "
                               "remove cmu_01_01_zyx without saving, Esc to cancel.",
