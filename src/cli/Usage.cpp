@@ -106,6 +106,59 @@ std::string mismatch(const CLI::App& app, int argc, const char* const* argv) {
     return "an option's values do not match it";
 }
 
+// What an option of CLI11's type name `type` takes ("INT:NONNEGATIVE": "a
+// whole number >= 0"): its type, then its check.
+std::string takes(const std::string& type) {
+    const std::size_t colon = type.find(':');
+    const std::string base = type.substr(0, colon);
+    std::string check = colon == std::string::npos ? "" : type.substr(colon + 1);
+    const std::string kind = base == "INT"     ? "a whole number"
+                             : base == "UINT"  ? "a whole number >= 0"
+                             : base == "FLOAT" ? "a number"
+                                               : "a value";
+    if (check == "NONNEGATIVE") {
+        check = ">= 0";
+    } else if (check.rfind(base + " in ", 0) == 0) {
+        check = check.substr(base.size() + 1);  // "FLOAT in [1 - 240]": "in [1 - 240]".
+    }
+    return kind + (check.empty() ? "" : " " + check);
+}
+
+// ConversionError ("Could not convert: --skin = x") and ValidationError
+// ("--skin: Value x not in range ..."): CLI11 names the option first.
+std::string badValue(const CLI::ParseError& error, const CLI::App& app, int argc,
+                     const char* const* argv) {
+    const CLI::App* command = enteredCommand(app);
+    const std::string what = error.what();
+    const CLI::Option* named = nullptr;
+    std::size_t longest = 0;
+    for (const CLI::Option* o : (command ? command : &app)->get_options()) {
+        const std::string name = optionName(*o);
+        const std::size_t at = what.find(name);
+        const char after = at == std::string::npos || at + name.size() >= what.size()
+                               ? '\0'
+                               : what[at + name.size()];
+        if (at != std::string::npos && (after == ':' || after == ' ') && name.size() > longest) {
+            named = o;
+            longest = name.size();
+        }
+    }
+    if (named == nullptr) {
+        return "an option's value is not one it takes";
+    }
+    const std::string name = optionName(*named);
+    std::string value;
+    for (int i = 1; i < argc; ++i) {
+        const std::string word = argv[i];
+        if (word == name && i + 1 < argc) {
+            value = argv[i + 1];
+        } else if (word.rfind(name + "=", 0) == 0) {
+            value = word.substr(name.size() + 1);
+        }
+    }
+    return name + " does not take '" + value + "': it takes " + takes(named->get_type_name());
+}
+
 }  // namespace
 
 int usageError(const std::string& what, const std::string& command) {
@@ -132,7 +185,7 @@ std::string usageMessage(const CLI::ParseError& error, const CLI::App& app, int 
     }
     if (dynamic_cast<const CLI::ConversionError*>(&error) ||
         dynamic_cast<const CLI::ValidationError*>(&error)) {
-        return "an option's value is not one it takes";
+        return badValue(error, app, argc, argv);
     }
     if (dynamic_cast<const CLI::RequiresError*>(&error)) {
         return "an option is given without the one it needs";

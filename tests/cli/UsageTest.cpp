@@ -26,12 +26,15 @@ struct Program {
     CLI::App* run = app.add_subcommand("run");
     CLI::App* stop = app.add_subcommand("stop");
     std::string file, name;
-    int count = 0;
+    int count = 0, index = 0;
+    double scale = 1.0;
     Program() {
         app.require_subcommand(1);
         run->add_option("FILE", file);
         run->add_option("--name", name);
         run->add_option("--count", count)->check(CLI::Range(1, 9));
+        run->add_option("--index", index)->check(CLI::NonNegativeNumber);
+        run->add_option("--scale", scale);
     }
 };
 
@@ -47,8 +50,10 @@ TEST(CliUsageMessage, NamesWhatTheParserHolds) {
         {{"run", "--name", "a", "--name", "b"}, "--name is given 2 times: give it once"},
         {{"run", "--name"}, "--name needs a value"},
         {{"run", "--name="}, "--name needs a value"},
-        {{"run", "--count", "x"}, "an option's value is not one it takes"},
-        {{"run", "--count", "12"}, "an option's value is not one it takes"},
+        {{"run", "--count", "x"}, "--count does not take 'x': it takes a whole number in [1 - 9]"},
+        {{"run", "--count=12"}, "--count does not take '12': it takes a whole number in [1 - 9]"},
+        {{"run", "--index", "-1"}, "--index does not take '-1': it takes a whole number >= 0"},
+        {{"run", "--scale", "big"}, "--scale does not take 'big': it takes a number"},
         {{"run", "--name", "a"}, "no error"},
     };
     for (const auto& [words, message] : cases) {
