@@ -8,6 +8,7 @@
 // the words; a parse error becomes one usage line (Usage.h), and otherwise
 // the command entered checks its options as text and runs.
 #include <CLI/CLI.hpp>
+#include <csignal>
 
 #include "cli/Commands.h"
 #include "cli/Usage.h"
@@ -17,6 +18,10 @@ int main(int argc, char** argv) {
         "skeleton-cli: check, dump, render, convert, mirror and measure hierarchical skeletons "
         "(.skel and BVH files)."};
     app.require_subcommand(1);
+    // A write past the file size limit (ulimit -f) fails (EFBIG) and its
+    // writer removes the temporary file, where SIGXFSZ would end the process
+    // and leave it.
+    std::signal(SIGXFSZ, SIG_IGN);
     skel::cli::Args args;
     for (const skel::cli::Command& command : skel::cli::commands()) {
         command.declare(*app.add_subcommand(command.name, command.help), args);

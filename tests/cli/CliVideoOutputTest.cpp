@@ -60,12 +60,13 @@ TEST(CliVideoOutput, StandardOutputTakesAStreamByFormat) {
     EXPECT_FALSE(fs::exists(skeltest::tmpPath("x.mp4")));
 }
 
-// skeleton-cli `args`, its files at most `limit` bytes (RLIMIT_FSIZE: a
-// write past it fails with EFBIG, as on a full disk), its stderr to `err`.
+// skeleton-cli `args`, its files at most `limit` bytes (RLIMIT_FSIZE, as
+// `ulimit -f` sets it: skeleton-cli ignores SIGXFSZ, so a write past it
+// fails with EFBIG, as on a full disk), its stderr to `err`.
 int runLimited(const std::vector<std::string>& args, rlim_t limit, const std::string& err) {
     const pid_t pid = ::fork();
     if (pid == 0) {
-        ::signal(SIGXFSZ, SIG_IGN);  // The write fails instead of killing the process.
+        ::signal(SIGXFSZ, SIG_DFL);  // As a shell leaves it.
         const rlimit rl{limit, limit};
         ::setrlimit(RLIMIT_FSIZE, &rl);
         const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
