@@ -21,6 +21,7 @@
 #include <string>
 
 #include "GltfBuilder.h"
+#include "Stats.h"
 #include "skeleton/model/SkeletalModel.h"
 
 namespace {
@@ -87,8 +88,14 @@ void AssimpLoad(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(Project)->Name("Project/gltf")->Unit(benchmark::kMillisecond);
-BENCHMARK(AssimpLoad)->Name("Assimp/gltf")->Unit(benchmark::kMillisecond);
+BENCHMARK(Project)
+    ->Name("Project/gltf")
+    ->Unit(benchmark::kMillisecond)
+    ->Apply(skelbench::reportMinimum);
+BENCHMARK(AssimpLoad)
+    ->Name("Assimp/gltf")
+    ->Unit(benchmark::kMillisecond)
+    ->Apply(skelbench::reportMinimum);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "Stats.h"
 #include "skeleton/formats/Files.h"
 #include "skeleton/formats/GltfExport.h"
 #include "skeleton/model/SkeletalModel.h"
@@ -76,7 +77,10 @@ void FormatGltf(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(FormatGlb)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(WriteGlb)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(FormatGltf)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(FormatGlb)->Unit(benchmark::kMillisecond)->UseRealTime()->Apply(skelbench::reportMinimum);
+BENCHMARK(WriteGlb)->Unit(benchmark::kMillisecond)->UseRealTime()->Apply(skelbench::reportMinimum);
+BENCHMARK(FormatGltf)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Apply(skelbench::reportMinimum);
 BENCHMARK_MAIN();

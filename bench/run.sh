@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark (the bench preset, Release) and prints one table: each
 # figure, the peer's or textbook baseline's and the floor's from the same
-# run, the ratio, and whether issues 27's and 31's targets are met. Installs
+# run, the ratio, and whether the issues' targets are met. Installs
 # what it needs first: Debian packages (assimp among them) by
 # scripts/deps.sh, three.js from npm into a cache folder by scripts/three.sh.
 # A few minutes in all.
@@ -74,6 +74,20 @@ blender -b --factory-startup --python-exit-code 1 -P bench/blender_peer.py -- \
     "$cmu" "$tmp/video/blender.mp4" 4 2>/dev/null | grep '^{' >"$out/blender.json"
 # The window's own frame, playing the CMU clip with the panel shown.
 bash bench/viewer_frame.sh build/bench/src/app/skeleton "$cmu" >"$out/viewer.json"
+
+# Sixteen characters playing in the window against one (issue 37).
+bash bench/viewer_frame.sh build/bench/src/app/skeleton $(printf "$cmu %.0s" $(seq 16)) \
+    >"$out/viewer16.json"
+# Stats of the 20,000-frame clip against sampling it (issue 39).
+"$b/bench_stats" --benchmark_filter=StatsRatio --benchmark_format=json >"$out/stats.json"
+# glTF: load against assimp (bench_gltf writes the GLB) and three.js, and
+# writing the CMU clip as GLB (issue 40).
+glb=$tmp/bench-1000.glb
+"$b/bench_gltf" --benchmark_repetitions=5 "${reps[@]}" --benchmark_format=json "$glb" \
+    >"$out/gltf.json"
+node bench/three_gltf.mjs "$three_dir" 6 "$glb" >"$out/three_gltf.json"
+"$b/bench_gltf_write" --benchmark_repetitions=5 "${reps[@]}" --benchmark_format=json \
+    >"$out/gltf_write.json"
 
 "$b/bench_load" --write "$big"
 # Peak resident memory, each in a fresh process.

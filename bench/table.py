@@ -21,7 +21,7 @@ def by_name(data):
     runs = {}
     for b in data["benchmarks"]:
         name = "/".join(p for p in b.get("run_name", b["name"]).split("/")
-                        if not p.startswith(("min_time:", "iterations:", "real_time")))
+                        if not p.startswith(("min_time:", "iterations:", "real_time", "process_time")))
         if b.get("aggregate_name") == "min":
             runs[name] = b
         elif b.get("run_type", "iteration") == "iteration":
@@ -189,6 +189,32 @@ rows.append((f"render --each over {video['each_copies']} copies (400x300) vs one
 rows.append((f"peak RSS of a 20,000-frame clip's video ({video['long_clip_video_frames']} frames "
              "at 30 fps, 800x600)", f"{video['long_clip_peak_rss_bytes'] / 1e6:.0f} MB", "", "",
              "", "", ""))
+
+# --- this round: many characters, strobes, stats, glTF ------------------------
+viewer16 = load("viewer16.json")
+rows.append(("the viewer's frame, 16 CMU characters playing (median), vs one character's",
+             f"{viewer16['median_ms']:.2f} ms", f"{viewer['median_ms']:.2f}", "",
+             f"{viewer16['median_ms'] / viewer['median_ms']:.2f}", "<= 2",
+             "met" if viewer16["median_ms"] <= 2 * viewer["median_ms"] else "NOT met"))
+s1, s100 = r["Strobe/1"]["real_time"], r["Strobe/100"]["real_time"]
+rows.append(("render --strobe of 100 CMU frames vs one frame (bound: bench/NOTES.md)",
+             f"{s100:.1f} ms", f"{s1:.1f}", "", f"{s100 / s1:.1f}", "<= 3",
+             "met" if s100 <= 3 * s1 else "NOT met"))
+st = by_name(load("stats.json"))["StatsRatio"]
+rows.append(("stats of a 20,000-frame clip vs sampling every frame of it",
+             f"{st['stats_ms']:.0f} ms", f"{st['sampling_ms']:.0f}", "", f"{st['ratio']:.2f}",
+             "<= 2", "met" if st["ratio"] <= 2 else "NOT met"))
+gl = by_name(load("gltf.json"))
+three_gltf = load("three_gltf.json")
+gp, ga = gl["Project/gltf"]["real_time"], gl["Assimp/gltf"]["real_time"]
+warm = min(three_gltf["parse_ms"][1:])
+rows.append(("glTF load, 1,000 joints x 1,000 keys (bound: bench/NOTES.md): vs assimp ReadFile",
+             f"{gp:.0f} ms", f"{ga:.1f}", "", f"{ga / gp:.2f}x", "", ""))
+rows.append(("  vs three.js GLTFLoader.parse, warm", f"{gp:.0f} ms", f"{warm:.1f}", "",
+             f"{warm / gp:.2f}x", "", ""))
+gw = by_name(load("gltf_write.json"))["WriteGlb"]["real_time"]
+rows.append(("convert the CMU clip to .glb (no process start)", f"{gw:.1f} ms", "", "", "",
+             "< 50 ms", "met" if gw < 50 else "NOT met"))
 
 header = ("figure", "project", "peer / baseline", "floor", "ratio", "target", "")
 widths = [max(len(str(x[i])) for x in rows + [header]) for i in range(len(header))]
