@@ -32,15 +32,17 @@ endforeach()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 
-# The pure half: meshes, camera math and label glyphs (GLM, the font atlas),
-# testable without GL.
-add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp Lines.cpp Labels.cpp)
+# The pure half: meshes, camera math, label glyphs (GLM, the font atlas) and
+# the pictures composed as Frames (Frame.h) for the Renderer, testable
+# without GL.
+add_library(skeleton_render_math STATIC Mesh.cpp Camera.cpp Lines.cpp Labels.cpp JointLabels.cpp
+            Strobe.cpp Trails.cpp Picture.cpp SceneFrame.cpp ScenePicture.cpp)
 target_include_directories(skeleton_render_math PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skeleton_render_math PUBLIC skeleton::core PkgConfig::IMGUI)
 skeleton_warnings(skeleton_render_math)
 
-add_library(skeleton_render STATIC Renderer.cpp Shader.cpp RenderTarget.cpp GlCheck.cpp LabelPass.cpp JointLabels.cpp
-            Strobe.cpp Trails.cpp Picture.cpp SceneFrame.cpp ScenePicture.cpp ${shader_cpp})
+add_library(skeleton_render STATIC Renderer.cpp Shader.cpp RenderTarget.cpp GlCheck.cpp LabelPass.cpp
+            ${shader_cpp})
 add_library(skeleton::render ALIAS skeleton_render)
 target_link_libraries(skeleton_render PUBLIC skeleton_render_math skeleton_glad)
 skeleton_warnings(skeleton_render)

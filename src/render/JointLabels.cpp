@@ -2,8 +2,8 @@
 // Frame and Figure (the rest of Labels.h is in the GL-free skeleton_render_math).
 #include <algorithm>
 
+#include "render/Frame.h"
 #include "render/Labels.h"
-#include "render/Renderer.h"
 #include "skeleton/model/SkeletalModel.h"
 #include "skeleton/scene/Scene.h"
 

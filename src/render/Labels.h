@@ -119,7 +119,7 @@ glm::vec3 projectToPixels(const ViewState& view, const Fit& fit, const glm::vec3
 
 // The labels of `figure`'s joints (the first kMaxJointLabels of them, those
 // in front of the eye), named from `model` (jointLabelText), where `frame`
-// shows them, appended to `out`. (In skeleton_render, beside the Frame.)
+// shows them, appended to `out` (JointLabels.cpp).
 void appendJointLabels(const SkeletalModel& model, const Figure& figure, const Frame& frame,
                        std::vector<Label>& out);
 

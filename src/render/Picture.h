@@ -6,9 +6,9 @@
 
 #include <vector>
 
+#include "render/Frame.h"
 #include "render/Labels.h"
 #include "render/Lines.h"
-#include "render/Renderer.h"
 #include "render/Strobe.h"
 #include "render/Trails.h"
 #include "skeleton/formats/Pose.h"

@@ -17,8 +17,8 @@
 #pragma once
 
 #include "render/Camera.h"
+#include "render/Frame.h"
 #include "render/Lines.h"
-#include "render/Renderer.h"
 #include "skeleton/scene/Scene.h"
 
 namespace skel::render {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "render/Camera.h"
-#include "render/Renderer.h"
+#include "render/Frame.h"
 #include "skeleton/formats/Pose.h"
 #include "skeleton/model/Bounds.h"
 
