@@ -27,6 +27,18 @@ std::vector<int> trailJoints(const SkeletalModel& m, MotionPictures::Trail trail
     return joints;
 }
 
+// The onion skin's moments around the frame `player` is on (none when it
+// is off), the current one in the skeleton's colour.
+std::vector<render::StrobeFigure> onionSkin(const MotionPictures& p, const Player& player,
+                                            const glm::vec3& background) {
+    if (!p.onionSkin) {
+        return {};
+    }
+    return render::planOnionSkin(player.frame(), player.frames(), p.ghostsBefore, p.ghostsAfter,
+                                 p.ghostStep, player.frameTime(), p.fade, render::kSkeletonColour,
+                                 background);
+}
+
 }  // namespace
 
 // The onion skin is framed as render --strobe frames it (every ghost in
@@ -41,11 +53,7 @@ void App::composeView(render::Picture& picture, const PixelRect& view) {
     options.trails = trailJoints(session().model(), p.trail, session().selected());
     options.trailWindow = p.trailSeconds;
     options.footprints = p.footprints;
-    if (p.onionSkin) {
-        options.strobe = render::planOnionSkin(player.frame(), player.frames(), p.ghostsBefore,
-                                               p.ghostsAfter, p.ghostStep, player.frameTime(),
-                                               p.fade, render::kSkeletonColour, options.background);
-    }
+    options.strobe = onionSkin(p, player, options.background);
     // Sampled again after the clip changed, once a drag or slider is let go.
     const bool wantsSamples = !options.trails.empty() || options.footprints;
     const bool stale = (m_motionClip != session().clipVersion() && !session().editing()) ||
@@ -96,11 +104,7 @@ void App::composeScene(render::ScenePicture& picture, const PixelRect& view) {
     }
     options.trailWindow = p.trailSeconds;
     options.footprints = p.footprints;
-    if (p.onionSkin) {
-        options.strobe = render::planOnionSkin(clock.frame(), clock.frames(), p.ghostsBefore,
-                                               p.ghostsAfter, p.ghostStep, clock.frameTime(),
-                                               p.fade, render::kSkeletonColour, options.background);
-    }
+    options.strobe = onionSkin(p, clock, options.background);
     skel::Scene& scene = m_cast.pictureScene();
     // Sampled again when a clip, placement or scale changed, once no edit
     // is under way.
