@@ -100,8 +100,14 @@ void App::buildUi() {
     const bool busy = m_input.gesture() != Gesture::kNone;
     m_panel.drawOverlay(session(), pickInput(), m_layout.view, m_framebufferScale,
                         busy || overUi(m_input.cursor()) ? -1 : m_hovered, m_options, m_ik.chain);
-    m_panel.question(m_ask, session(), m_layout.view);
+    const std::string answered = m_panel.question(m_ask, session(), m_layout.view);
     adoptOpenModel();  // Its answer may have opened another model.
+    if (!answered.empty()) {
+        // Both are said: the saves, then what followed (if it said anything).
+        const bool followed = !session().messageIsError() && !session().message().empty() &&
+                              answered.find(session().message()) == std::string::npos;
+        session().note(followed ? answered + "\n" + session().message() : answered);
+    }
     // What a press over the panel landed on, now that a pass has seen it.
     m_keyFocus.passBuilt(ImGui::IsMouseClicked(ImGuiMouseButton_Left), ImGui::IsAnyItemActive());
     if (actions.refit) {

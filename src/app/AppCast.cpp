@@ -53,16 +53,17 @@ void App::removeCharacter(std::size_t i) {
     }
     // The answer finds the character by its session, which stays in place
     // while others come and go (Cast.h).
-    const Session* target = &m_cast.session(i);
+    Session* target = &m_cast.session(i);
     const std::string name = m_cast.character(i).name;
-    m_ask.request(target->unsaved(), Question{name, "Remove " + name}, [this, target] {
-        for (std::size_t k = 0; k < m_cast.size(); ++k) {
-            if (&m_cast.session(k) == target) {
-                removeCharacterNow(k);
-                return;
-            }
-        }
-    });
+    m_ask.request(target->unsaved(), Question{name, "Remove " + name, false, {target}},
+                  [this, target] {
+                      for (std::size_t k = 0; k < m_cast.size(); ++k) {
+                          if (&m_cast.session(k) == target) {
+                              removeCharacterNow(k);
+                              return;
+                          }
+                      }
+                  });
 }
 
 void App::removeCharacterNow(std::size_t i) {

@@ -312,7 +312,13 @@ void App::askToQuit() {
     for (std::size_t i = 0; i < names.size(); ++i) {
         subject += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
     }
-    m_ask.request(true, Question{subject, kQuitAction, names.size() > 1},
+    std::vector<Session*> unsaved;
+    for (std::size_t i = 0; i < m_cast.size(); ++i) {
+        if (m_cast.session(i).unsaved()) {
+            unsaved.push_back(&m_cast.session(i));
+        }
+    }
+    m_ask.request(true, Question{subject, kQuitAction, names.size() > 1, unsaved},
                   [this] { m_quit = true; });
 }
 

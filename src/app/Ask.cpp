@@ -27,7 +27,7 @@ std::string lowered(std::string s) {
 void openFrom(Ask& ask, Session& session, std::vector<std::string> paths, std::size_t from) {
     for (std::size_t i = from; i < paths.size(); ++i) {
         if (session.unsaved() && Session::opensSkeleton(paths[i])) {
-            const Question question{unsavedName(session), openAction(paths[i])};
+            const Question question{unsavedName(session), openAction(paths[i]), false, {&session}};
             ask.request(true, question, [&ask, &session, paths = std::move(paths), i]() {
                 session.openFile(paths[i]);
                 openFrom(ask, session, paths, i + 1);
@@ -89,7 +89,8 @@ void openAsking(Ask& ask, Session& session, std::vector<std::string> paths) {
 }
 
 void openSkeletonAsking(Ask& ask, Session& session, const std::string& path) {
-    ask.request(session.unsaved(), Question{unsavedName(session), openAction(path)},
+    ask.request(session.unsaved(),
+                Question{unsavedName(session), openAction(path), false, {&session}},
                 [&session, path]() { session.openSkeleton(path); });
 }
 

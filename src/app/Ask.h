@@ -23,6 +23,9 @@ struct Question {
     std::string subject;  // What has the unsaved changes: a name as shown ("walk").
     std::string action;   // What loses them, as a button says it: "Open run.bvh", "Quit".
     bool plural = false;  // The subject is several ("walk and run"): "have", not "has".
+    // The sessions whose changes would be lost, which "Save first" saves,
+    // each to its own file (they outlive the question, as the window's do).
+    std::vector<Session*> sessions;
 };
 
 class Ask {

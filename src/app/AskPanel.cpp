@@ -1,10 +1,12 @@
 // Panel: the question Ask.h holds, asked in a window in the middle of the view.
 #include <imgui.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/Ask.h"
 #include "app/Panel.h"
+#include "app/SaveName.h"
 
 namespace skel::app {
 
@@ -14,11 +16,23 @@ const ImVec4 kErrorColor(0.85f, 0.15f, 0.1f, 1.0f);
 
 }  // namespace
 
-void Panel::question(Ask& ask, Session& session, const Rect& area) {
+std::string Panel::question(Ask& ask, Session& selected, const Rect& area) {
     if (!ask.pending()) {
-        return;
+        m_askError.clear();
+        return "";
     }
-    follow(session);  // The motion path is the open model's, the panel hidden or not.
+    follow(selected);  // The motion path is the open model's, the panel hidden or not.
+    // "Save first" saves each session the question is about: the selected
+    // one to the File section's path, as "Save motion as" would, the others
+    // to their own save names.
+    const std::vector<Session*> targets = ask.question().sessions;
+    std::vector<std::string> paths;
+    for (const Session* s : targets) {
+        paths.push_back(s == &selected ? m_motionPath : defaultMotionPath(s->model().sourceName()));
+    }
+    const bool canSave =
+        !targets.empty() &&
+        std::none_of(paths.begin(), paths.end(), [](const std::string& p) { return p.empty(); });
     const ImVec2 middle(area.origin.x + 0.5f * area.size.x, area.origin.y + 0.5f * area.size.y);
     ImGui::SetNextWindowPos(middle, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::Begin("Unsaved changes", nullptr,
@@ -27,9 +41,9 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
     ImGui::TextUnformatted(ask.headline().c_str());
     trace("question");
     noteWindow();
-    if (session.messageIsError()) {  // Saving failed: why, and it still asks.
+    if (!m_askError.empty()) {  // Saving failed: why, and it still asks.
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
-        ImGui::TextUnformatted(session.message().c_str());
+        ImGui::TextUnformatted(m_askError.c_str());
         ImGui::PopStyleColor();
     }
     const bool discard = ImGui::Button((ask.discardLabel() + " (Enter)").c_str());
@@ -37,28 +51,37 @@ void Panel::question(Ask& ask, Session& session, const Rect& area) {
     ImGui::SameLine();
     const bool cancel = ImGui::Button("Cancel (Esc)");
     trace("cancel");
-    // The motion path of the File section, as "Save motion as" writes it.
     bool save = false;
-    if (!m_motionPath.empty()) {
-        save = ImGui::Button(
-            ("Save motion as " + std::filesystem::path(m_motionPath).filename().string() + " first")
-                .c_str());
+    if (canSave) {
+        save = ImGui::Button(targets.size() == 1 ? "Save first" : "Save all first");
         trace("save-first");
+        for (const std::string& path : paths) {  // Where, in full.
+            ImGui::TextDisabled("  to %s", std::filesystem::absolute(path).string().c_str());
+        }
     }
     ImGui::End();
-    if (save && session.saveMotion(m_motionPath)) {
-        const std::string saved = session.message();
-        ask.discard();
-        // Both are said: the save, then what followed (if it said anything).
-        if (!session.messageIsError() && session.message() != saved) {
-            session.note(saved + "\n" + session.message());
+    if (save) {
+        std::string saved;
+        for (std::size_t i = 0; i < targets.size(); ++i) {
+            if (!targets[i]->saveMotion(paths[i])) {
+                m_askError = targets[i]->message();
+                return "";
+            }
+            saved += (saved.empty() ? "" : "\n") + targets[i]->message();
         }
-    } else if (discard) {
+        m_askError.clear();
+        ask.discard();  // Which may remove the sessions saved: not touched after it.
+        return saved;
+    }
+    if (discard) {
+        m_askError.clear();
         ask.discard();
     } else if (cancel) {
+        m_askError.clear();
         ask.cancel();
-        session.note("Cancelled: nothing changed.");
+        selected.note("Cancelled: nothing changed.");
     }
+    return "";
 }
 
 }  // namespace skel::app

@@ -432,7 +432,8 @@ void Panel::jointTree(Session& session, const Joint* joint, int depth) {
 // outside the tree.
 void Panel::follow(const Session& session) {
     const SkeletalModel& m = session.model();
-    if (session.loads() != m_loads) {
+    if (&session != m_followed || session.loads() != m_loads) {
+        m_followed = &session;  // With several characters: another one selected.
         m_loads = session.loads();
         m_motionPath = defaultMotionPath(m.sourceName());
         m_revealed = -1;

@@ -91,10 +91,13 @@ class Panel {
                      int hovered, ViewOptions& options, const std::vector<int>& ikChain);
     // In the middle of the view's rectangle, the question `ask` waits with
     // (AskPanel.cpp; nothing when none): its buttons discard (Enter), cancel
-    // (Esc; the status line says nothing changed) or save the motion to the
-    // File section's path first and then go on (a failed save says why and
-    // still asks).
-    void question(Ask& ask, Session& session, const Rect& area);
+    // (Esc) or save first and then go on. Save first saves every session the
+    // question is about, each to its own file shown in full (`selected` to
+    // the File section's path); a failed save says why and still asks.
+    // Returns what the saves said ("" when nothing was saved), for the
+    // status line after the answer, which may remove sessions, `selected`
+    // among them.
+    std::string question(Ask& ask, Session& selected, const Rect& area);
 
     // Whether `point` (window pixels) is on a window the panel drew in the
     // view in the last pass (the help, the question). The pass's own
@@ -136,6 +139,8 @@ class Panel {
     int m_tracedJoint = -1;  // And the sliders' joint and angles.
     glm::vec3 m_tracedAngles{0.0f};
     std::string m_openPath;
+    std::string m_askError;               // Why the question's Save first failed.
+    const Session* m_followed = nullptr;  // The session m_motionPath is for.
     std::string m_posePath = "pose.pose";
     std::string m_motionPath;
     std::uint64_t m_loads = ~std::uint64_t{0};

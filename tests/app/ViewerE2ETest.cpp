@@ -1332,10 +1332,16 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     key("Escape");
     ASSERT_NE(viewer->waitFor("Cancelled: nothing changed.", mark), std::string::npos);
     EXPECT_EQ(viewer->output().find("Removed cmu_01_01_zyx.", mark), std::string::npos);
+    // Save first saves the character the question is about, to the File
+    // section's path, then removes it.
     mark = viewer->output().size();
     click(widget("remove-1"));
     ASSERT_NE(viewer->waitFor("Unsaved changes in cmu_01_01_zyx", mark), std::string::npos);
-    key("Return");
+    click(widget("save-first"));
     EXPECT_NE(viewer->waitFor("Removed cmu_01_01_zyx.", mark), std::string::npos)
         << viewer->output().substr(mark);
+    ASSERT_TRUE(written.loadSkeleton(saved.c_str()));
+    written.setFrame(150);  // Scene frame 30 at 24 fps: 1.25 s, the CMU clip's frame 150.
+    EXPECT_NEAR(written.jointAngles(arm).z, 50.0f, 1e-3f);
+    EXPECT_EQ(screenshot().width, kViewWidth) << "the window goes on";
 }
