@@ -112,8 +112,11 @@ class App {
     // that fails to load adds nothing and the panel says why.
     bool addCharacter(const std::string& path, const GltfOptions& gltf = {});
     // Adds each as a character (a glTF file read with `gltf`); the
-    // selection stays where it was.
-    void addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf = {});
+    // selection stays where it was. The panel says how many were added and
+    // why each that failed did not open, `failed` (why files given before
+    // did not open) first.
+    void addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf = {},
+                       std::vector<std::string> failed = {});
     // Removes character i (the last one stays), asking first when it has
     // unsaved changes (Ask.h). Every removal goes through here.
     void removeCharacter(std::size_t i);

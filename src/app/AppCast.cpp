@@ -35,15 +35,27 @@ bool App::addCharacter(const std::string& path, const GltfOptions& gltf) {
     return true;
 }
 
-void App::addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf) {
+void App::addCharacters(const std::vector<std::string>& paths, const GltfOptions& gltf,
+                        std::vector<std::string> failed) {
     const std::size_t selected = m_cast.selected();
     std::size_t added = 0;
     for (const std::string& path : paths) {
-        added += addCharacter(path, gltf) ? 1 : 0;
+        if (addCharacter(path, gltf)) {
+            ++added;
+        } else {
+            failed.push_back(m_toldMessage.substr(0, m_toldMessage.rfind("; no character")));
+        }
     }
     m_cast.select(selected);
-    if (added > 0) {
-        session().note("Added " + skel::counted(added, "character") + ".");
+    const std::string done = added > 0 ? "Added " + skel::counted(added, "character") + ". " : "";
+    if (!failed.empty()) {
+        std::string why = done + skel::counted(failed.size(), "file") + " did not open:";
+        for (const std::string& f : failed) {
+            why += "\n" + f;
+        }
+        session().warn(why);
+    } else if (added > 0) {
+        session().note(done.substr(0, done.size() - 1));
     }
 }
 

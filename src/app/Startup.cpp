@@ -65,6 +65,7 @@ bool openAtStart(StartOptions& start, Session& session) {
     // With several files, the first that opens is the first character.
     while (!opened && !start.morePaths.empty()) {
         std::cerr << session.message() << '\n';
+        start.failed.push_back(session.message());
         start.skelPath = start.morePaths.front();
         start.morePaths.erase(start.morePaths.begin());
         opened = session.openSkeleton(start.skelPath, start.gltf);

@@ -14,6 +14,7 @@ namespace skel::app {
 struct StartOptions {
     std::string skelPath;                // Empty: ask on the terminal.
     std::vector<std::string> morePaths;  // The files after the first: more characters.
+    std::vector<std::string> failed;     // Why each file openAtStart skipped did not open.
     std::string posePath;
     std::string limitsPath;  // --limits: IK limits (.limits) for the figure.
     bool builtin = false;

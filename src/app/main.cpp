@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     attachUi(window, *app);
-    app->addCharacters(start.morePaths, start.gltf);
+    app->addCharacters(start.morePaths, start.gltf, start.failed);
 
     // Paused, the loop sleeps until something happens: an input event, a
     // terminal line (the reader posts an empty event) or a frame the last

@@ -1224,6 +1224,12 @@ TEST_F(ViewerE2E, TwoCharactersDrawPickAndSaveApart) {
     ASSERT_NE(viewer->waitFor("ui: character-1 "), std::string::npos) << viewer->output();
     EXPECT_NE(skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt")).find(missing + ": error: "),
               std::string::npos);
+    // The panel's status line says it too, once the others are added.
+    viewer->drain(200);
+    EXPECT_NE(skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"))
+                  .find("Added 1 character. 1 file did not open:\n" + missing + ": error: "),
+              std::string::npos)
+        << skeltest::readAll(skeltest::tmpPath("viewer-stderr.txt"));
     EXPECT_EQ(viewer->output().find("ui: character-2 "), std::string::npos);
     click(widget("layout-row"));
     const skel::Image shot = screenshot();
