@@ -589,6 +589,9 @@ int runRender(const Args& given) {
     if (why.empty()) {
         why = parsePictures(args.picture, pictures);
     }
+    if (SceneLayout layout{}; why.empty()) {
+        why = parseLayout(args.layout, layout);  // With one file too: a typo is said.
+    }
     if (why.empty()) {
         why = renderOutput(args, moment, kind);
     }

@@ -1,5 +1,6 @@
 #include "cli/Usage.h"
 
+#include <algorithm>
 #include <iostream>
 #include <vector>
 
@@ -36,23 +37,6 @@ const CLI::App* enteredCommand(const CLI::App& app) {
     return entered.empty() ? nullptr : entered.front();
 }
 
-// RequiredError: no command, or a required option of the command missing.
-std::string missing(const CLI::App& app, int argc, const char* const* argv) {
-    const CLI::App* command = enteredCommand(app);
-    if (command == nullptr) {
-        if (argc > 1 && argv[1][0] != '-') {
-            return std::string("unknown command '") + argv[1] + "': expected " + commandList(app);
-        }
-        return "a command is required: " + commandList(app);
-    }
-    for (const CLI::Option* option : command->get_options()) {
-        if (option->get_required() && option->count() == 0) {
-            return optionName(*option) + " is required";
-        }
-    }
-    return "a required argument is missing";
-}
-
 // The words `app` did not take, in the order given, without the "--" that
 // ended its options (remaining_size does not count it).
 std::vector<std::string> leftOver(const CLI::App& app) {
@@ -81,6 +65,45 @@ std::string unexpected(const CLI::App& app) {
         list += (list.empty() ? "" : " ") + word;
     }
     return std::string("unexpected argument") + (words.size() == 1 ? "" : "s") + " '" + list + "'";
+}
+
+// RequiredError: no command, or a required option of the command missing
+// (after the words no option took, which CLI11 finds later, and saying which
+// option took the missing one's name as its value).
+std::string missing(const CLI::App& app, int argc, const char* const* argv) {
+    const CLI::App* command = enteredCommand(app);
+    if (command && (!leftOver(app).empty() || !leftOver(*command).empty())) {
+        return unexpected(app);
+    }
+    if (command == nullptr) {
+        if (argc > 1 && argv[1][0] != '-') {
+            return std::string("unknown command '") + argv[1] + "': expected " + commandList(app);
+        }
+        return "a command is required: " + commandList(app);
+    }
+    for (const CLI::Option* option : command->get_options()) {
+        if (!option->get_required() || option->count() != 0) {
+            continue;
+        }
+        std::vector<std::string> names;
+        for (const std::string& n : option->get_snames()) {
+            names.push_back("-" + n);
+        }
+        for (const std::string& n : option->get_lnames()) {
+            names.push_back("--" + n);
+        }
+        for (const CLI::Option* taker : command->get_options()) {
+            for (const std::string& value : taker->results()) {
+                if (std::find(names.begin(), names.end(), value) != names.end()) {
+                    return optionName(*option) + " is required: '" + value +
+                           "' was read as a value of " + optionName(*taker) + " (give " + value +
+                           " before " + optionName(*taker) + ")";
+                }
+            }
+        }
+        return optionName(*option) + " is required";
+    }
+    return "a required argument is missing";
 }
 
 // ArgumentMismatch: an option with no value, or given more than once. CLI11

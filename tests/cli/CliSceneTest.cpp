@@ -152,6 +152,9 @@ TEST(CliScene, BadInputAmongSeveralWritesNothing) {
         1);
     EXPECT_FALSE(fs::exists(skeltest::tmpPath("d")));
     EXPECT_TRUE(isUsageError(cli("render " + both() + " --layout diagonal -o " + out)));
+    EXPECT_TRUE(
+        isUsageError(cli("render " + skeltest::bvhPath(kWalk) + " --layout diagonal -o " + out)))
+        << "one file: the typo is said all the same";
     EXPECT_TRUE(isUsageError(cli("render " + both() + " --pose " +
                                  skeltest::dataPath("poses/human-wave.pose") + " -o " + out)));
     EXPECT_TRUE(isUsageError(cli("render - - -o " + out)));

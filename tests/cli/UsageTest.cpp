@@ -76,3 +76,25 @@ TEST(CliUsageMessage, RequiredNeedsAndExcludes) {
     EXPECT_EQ(messageFor(q.app, {"stop", "--first", "x", "--second", "y"}),
               "options are given together that exclude each other");
 }
+
+// A required option missing because another took its name as a value, and
+// unknown words, which CLI11 finds only after the required ones, come first.
+TEST(CliUsageMessage, RequiredSaysWhyItIsMissing) {
+    const std::pair<std::vector<const char*>, std::string> cases[] = {
+        {{"make", "--each", "-o", "out", "a"},
+         "--output is required: '-o' was read as a value of --each (give -o before --each)"},
+        {{"make", "--bogus"}, "unexpected argument '--bogus'"},
+        {{"make", "a"}, "--output is required"},
+        {{"make", "-o", "out", "--each", "a", "b"}, "no error"},
+    };
+    for (const auto& [words, message] : cases) {
+        CLI::App app;
+        CLI::App* make = app.add_subcommand("make");
+        std::string out;
+        std::vector<std::string> each, files;
+        make->add_option("FILE", files);
+        make->add_option("-o,--output", out)->required();
+        make->add_option("--each", each)->expected(1, CLI::detail::expected_max_vector_size);
+        EXPECT_EQ(messageFor(app, words), message) << words.back();
+    }
+}
