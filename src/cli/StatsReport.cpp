@@ -33,8 +33,10 @@ std::string jointText(const SkeletalModel& model, int joint) {
 std::string thresholdsText(const MotionStats& s) {
     std::ostringstream out;
     out << "ground " << g(s.ground) << " along " << axisName(s.up)
-        << (s.groundGiven ? " (given)"
-                          : " (estimated: the 5th percentile of the lowest foot's height)")
+        << (s.groundGiven    ? " (given)"
+            : s.feet.empty() ? " (estimated: the 5th percentile of the lowest joint's height, "
+                               "there being no feet)"
+                             : " (estimated: the 5th percentile of the lowest foot's height)")
         << "\ncontact height " << g(s.contactHeight)
         << (s.contactHeightGiven ? " (given)" : " (default: 0.03 of the size)") << ", skate speed "
         << g(s.skateSpeed) << "/s"

@@ -110,6 +110,19 @@ TEST(CliStats, TheTextReportSaysTheSame) {
     }
 }
 
+// Without feet the ground comes from the lowest joint, and the report says so.
+TEST(CliStats, WithoutFeetTheGroundIsTheLowestJoints) {
+    const CliRun r = cli("stats " + skeltest::bvhPath("sinusoidal_tiny_xyz.bvh"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("feet: none found (no mirror symmetry found): give --feet\n"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("(estimated: the 5th percentile of the lowest joint's height, there "
+                         "being no feet)\n"),
+              std::string::npos)
+        << r.out;
+}
+
 TEST(CliStats, WhatAShortClipCannotMeasureIsAbsent) {
     const std::string file = skeltest::writeTmp("short.bvh", slideBvh(3));
     const json s = json::parse(cli("stats --json " + file).out);
