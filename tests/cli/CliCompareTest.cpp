@@ -49,7 +49,7 @@ TEST(CliCompare, ItselfIsZeroAndShiftedIsTheShift) {
     for (const char* align : {"root", "first"}) {
         r = cli(std::string("compare --json --align ") + align + " " + a + " " + b);
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_NEAR(json::parse(r.out)["mpjpe"].get<double>(), 0.0, 1e-5) << align;
+        EXPECT_EQ(json::parse(r.out)["mpjpe"].get<double>(), 0.0) << align;
     }
     // --joints, and the text report's lines.
     r = cli("compare --joints Chest_End " + a + " " + b);

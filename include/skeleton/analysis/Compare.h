@@ -22,6 +22,12 @@ class SkeletalModel;
 
 namespace skel {
 
+// A distance under this times the largest coordinate of the frame's
+// positions (both clips') is float rounding and counts as 0: the world
+// positions are floats, about 7 digits, and the forward kinematics rounds
+// at every level of the tree.
+inline constexpr double kPositionResolution = 1e-6;
+
 // What is removed from every position before measuring.
 enum class Align {
     kNone,   // nothing: positions as the clips put them

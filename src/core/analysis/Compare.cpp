@@ -156,10 +156,22 @@ Comparison compareClips(SkeletalModel& a, SkeletalModel& b, const JointMatch& ma
         }
         const glm::dvec3 oa = originOf(a, align, firstA);
         const glm::dvec3 ob = originOf(b, align, firstB);
+        // The positions' float resolution this frame: a difference below it
+        // is the FK's rounding, not the clips' (docs/compare.md).
+        float largest = 0.0f;
+        for (std::size_t k = 0; k < match.a.size(); ++k) {
+            const glm::vec4& pa = a.jointMatList[static_cast<std::size_t>(match.a[k])][3];
+            const glm::vec4& pb = b.jointMatList[static_cast<std::size_t>(match.b[k])][3];
+            for (int c = 0; c < 3; ++c) {
+                largest = std::max({largest, std::abs(pa[c]), std::abs(pb[c])});
+            }
+        }
+        const double resolution = kPositionResolution * largest;
         for (std::size_t k = 0; k < match.a.size(); ++k) {
             const glm::mat4& ma = a.jointMatList[static_cast<std::size_t>(match.a[k])];
             const glm::mat4& mb = b.jointMatList[static_cast<std::size_t>(match.b[k])];
-            const double d = glm::length((glm::dvec3(ma[3]) - oa) - (glm::dvec3(mb[3]) - ob));
+            double d = glm::length((glm::dvec3(ma[3]) - oa) - (glm::dvec3(mb[3]) - ob));
+            d = d < resolution ? 0.0 : d;
             JointDifference& j = out.joints[k];
             j.meanDistance += d;
             if (d > j.maxDistance) {

@@ -118,8 +118,8 @@ TEST(Compare, ShiftedByDIsDWithoutAlignmentAndZeroWithIt) {
     }
     for (const Align align : {Align::kRoot, Align::kFirst}) {
         const Comparison aligned = compare(a, b, align);
-        EXPECT_NEAR(aligned.mpjpe, 0.0, 1e-3);
-        EXPECT_NEAR(aligned.joints[aligned.worst].maxDistance, 0.0, 1e-3);
+        EXPECT_EQ(aligned.mpjpe, 0.0) << "float rounding is not a distance";
+        EXPECT_EQ(aligned.joints[aligned.worst].maxDistance, 0.0);
     }
 }
 
