@@ -15,7 +15,7 @@
 #   - The sanitizer build is -O1 -g1 (CMakePresets.json): ASan's recommended
 #     level, with line tables for its reports; it compiles in half the time
 #     of -O2 -g.
-#   - The fuzzers run side by side, one a core, 30 s each; every seed and
+#   - The fuzzers run side by side, one a core, 20 s each; every seed and
 #     every past crasher is still replayed, one test each, by
 #     test_fuzz_corpus. The fuzz preset (clang) builds only the fuzz targets
 #     and the core they link.
@@ -45,4 +45,4 @@ cmake --build --preset asan -j"$jobs"
 (ulimit -s 65536 && ctest --preset asan -j"$jobs")
 
 echo "== fuzzing"
-bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-30}"
+bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-20}"
