@@ -25,7 +25,7 @@ struct Question {
     bool plural = false;  // The subject is several ("walk and run"): "have", not "has".
     // The sessions whose changes would be lost, which "Save first" saves,
     // each to its own file (they outlive the question, as the window's do).
-    std::vector<Session*> sessions;
+    std::vector<Session*> sessions{};
 };
 
 class Ask {

@@ -110,7 +110,11 @@ std::string parseMoment(const MomentText& text, Moment& out) {
         if (ok && second != std::string::npos) {
             ok = parseIndex(view.substr(second + 1), out.step) && out.step >= 1;
         }
-        if (!ok || out.last < out.frame) {
+        if (ok && out.last < out.frame) {
+            return "--frames '" + s + "' is reversed: LAST " + std::to_string(out.last) +
+                   " is before FIRST " + std::to_string(out.frame) + " (expected FIRST <= LAST)";
+        }
+        if (!ok) {
             return "--frames '" + s +
                    "' is invalid: expected FIRST:LAST or FIRST:LAST:STEP, frame numbers with "
                    "FIRST <= LAST and STEP >= 1 (e.g. 0:299)";

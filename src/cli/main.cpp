@@ -15,8 +15,8 @@
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "skeleton-cli: check, dump, render, convert, mirror and measure hierarchical skeletons "
-        "(.skel and BVH files)."};
+        "skeleton-cli: check, dump, render, convert, mirror, compare and measure hierarchical "
+        "skeletons and their motion (.skel, BVH and glTF files)."};
     app.require_subcommand(1);
     // A write past the file size limit (ulimit -f) fails (EFBIG) and its
     // writer removes the temporary file, where SIGXFSZ would end the process

@@ -187,8 +187,11 @@ TEST(CliBvh, RenderFramesWritesOnePngAFrame) {
     const CliRun notDir = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 0:1 -o " + plain);
     EXPECT_EQ(notDir.status, 1);
     EXPECT_NE(notDir.err.find("not a folder"), std::string::npos) << notDir.err;
-    EXPECT_TRUE(
-        isUsageError(cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 5:2 -o " + dir)));
+    const CliRun reversed = cli("render " + bvhPath("walk01_zxy.bvh") + " --frames 5:2 -o " + dir);
+    EXPECT_TRUE(isUsageError(reversed));
+    EXPECT_NE(reversed.err.find("--frames '5:2' is reversed: LAST 2 is before FIRST 5"),
+              std::string::npos)
+        << reversed.err;
     EXPECT_TRUE(isUsageError(cli("render " + bvhPath("walk01_zxy.bvh") + " --up x -o " + single)));
     // A step past the last frame ends the sequence (and cannot overflow).
     fs::remove_all(dir);
