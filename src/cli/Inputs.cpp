@@ -1,5 +1,6 @@
 #include "cli/Inputs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string_view>
@@ -88,6 +89,7 @@ std::string namedJoints(const std::string& option, const std::string& text,
         names.push_back(model.jointName(static_cast<int>(j)));
     }
     const JointNames lookup(std::move(names));
+    const std::size_t first = out.size();
     std::string_view rest(text);
     while (!text.empty()) {
         const std::size_t comma = rest.find(',');
@@ -101,6 +103,10 @@ std::string namedJoints(const std::string& option, const std::string& text,
             return option + " '" + text + "': several joints of " + model.sourceName() +
                    " are called '" + name + "' (" + std::to_string(match.first) + " and " +
                    std::to_string(match.second) + ")";
+        }
+        if (std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), match.first) !=
+            out.end()) {
+            return option + " '" + text + "': '" + name + "' is named twice";
         }
         out.push_back(match.first);
         if (comma == std::string_view::npos) {

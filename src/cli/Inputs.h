@@ -36,8 +36,8 @@ bool loadPoseInput(const Inputs& in, SkeletalModel& model);
 
 // The joints a comma-separated list of names (`option`'s value, e.g.
 // stats --feet, compare --joints) names in `model`, in order: "" when each
-// names exactly one joint, else the usage message naming the first that
-// does not ("--feet 'a,b': no joint of FILE is called 'b'").
+// names exactly one joint, once, else the usage message naming the first
+// that does not ("--feet 'a,b': no joint of FILE is called 'b'").
 std::string namedJoints(const std::string& option, const std::string& text,
                         const SkeletalModel& model, std::vector<int>& out);
 

@@ -156,6 +156,7 @@ TEST(CliStats, BadValuesAreUsageErrorsThatNameThem) {
     refused("--feet Nope", "no joint of " + file + " is called 'Nope'");
     refused("--feet LeftFoot,Nope", "'Nope'");
     refused("--feet LeftFoot,", "is called ''");
+    refused("--feet LeftFoot,LeftFoot", "'LeftFoot' is named twice");
     refused("--contact-height -1", "--contact-height '-1' is out of range");
     refused("--skate-speed fast", "--skate-speed 'fast' is invalid");
     refused("--ground inf", "--ground 'inf' is out of range");
