@@ -27,8 +27,8 @@ cmu=tests/data/bvh/cmu_01_01_zyx.bvh
     -o screenshots/strobe.png
 "$cli" render "$cmu" --frame 1500 --contacts --trail LeftToeBase_End,RightToeBase_End:3 \
     --rotate 45,0,0 -o screenshots/footprints.png
-# screenshots/onion-trails.png is the window's view ('s') in the onion-skin window test
-# (ViewerE2E.TheOnionSkinIsTheCliStrobeOfTheSameFrames), with trails of the End Sites.
+# screenshots/onion-trails.png is the window's view ('s'), taken by hand: the CMU clip at
+# frame 1500, Onion skin every 20 frames (3 before, 3 after), Trail: End Sites, side view ('3').
 # Two clips at once (issue 37): side by side, and overlaid where they walk.
 clips="tests/data/bvh/cmu_01_01_zyx.bvh tests/data/bvh/walk01_zxy.bvh"
 "$cli" render $clips --layout row --time 1 --rotate 10,-20,0 -o screenshots/scene-row.png

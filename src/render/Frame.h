@@ -40,9 +40,14 @@ struct Figure {
 
 // One frame's input: the figures, the view and the size of the framebuffer
 // it is drawn into. The figures are drawn with the depth test, all in the
-// same world: one for a model, several for a scene or a strobe.
+// same world: one for a model, several for a scene or a strobe (its newest
+// in front: frontFrom).
 struct Frame {
     std::vector<Figure> figures;
+    // The figures from this index on are drawn over the others and the
+    // lines, as if nothing else were in front of them: a strobe's newest
+    // moment, an onion skin's current frame. Past the end: all alike.
+    std::size_t frontFrom = ~std::size_t{0};
     ViewState view;
     // The figure's fit (Camera.h): the matrix lists are in model units, and
     // joints and bones are drawn as thick on screen as the assignment's

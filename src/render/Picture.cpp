@@ -51,6 +51,9 @@ void placeFigures(SkeletalModel& model, const PictureOptions& options, const Bou
     }
     out.strobe = poseStrobe(model, options.strobe, pose);
     frame.figures = out.strobe.figures();
+    if (frame.figures.size() > 1) {
+        frame.frontFrom = frame.figures.size() - 1;  // The newest in front.
+    }
     frame.fit = strobeFit(model, options.up, clip, out.strobe);
     // Each figure as thick for its size as one figure alone (Frame::fit's
     // scale sets the thickness), however far the strobe's fit zooms out.

@@ -355,9 +355,23 @@ void Renderer::draw(const Frame& frame, const Style& style) {
     const float pixelsPerUnit = pixelsPerUnitAtPivot(frame.view, frame.pivot, frame.height);
     const int cylinderLevel = detailLevel(kBoneRadius * pixelsPerUnit);
 
-    drawFigures(frame, style, modelView, projection, cylinderLevel);
-    if (frame.lineCount > 0) {
-        drawLines(frame, modelView, projection);
+    if (frame.frontFrom < frame.figures.size()) {
+        Frame back = frame;
+        back.figures.resize(frame.frontFrom);
+        Frame front = frame;
+        front.figures.erase(front.figures.begin(),
+                            front.figures.begin() + static_cast<std::ptrdiff_t>(frame.frontFrom));
+        drawFigures(back, style, modelView, projection, cylinderLevel);
+        if (frame.lineCount > 0) {
+            drawLines(frame, modelView, projection);
+        }
+        glClear(GL_DEPTH_BUFFER_BIT);  // The front figures hide all that is drawn.
+        drawFigures(front, style, modelView, projection, cylinderLevel);
+    } else {
+        drawFigures(frame, style, modelView, projection, cylinderLevel);
+        if (frame.lineCount > 0) {
+            drawLines(frame, modelView, projection);
+        }
     }
     m_labels.draw(frame.glyphs, frame.glyphCount, frame.width, frame.height);
     glBindVertexArray(0);

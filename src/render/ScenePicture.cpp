@@ -95,6 +95,13 @@ void placeSceneStrobe(const Scene& scene, const ScenePictureOptions& options, co
     // sceneFrame gives the thickness a lone figure of this size would have.
     out.frame = sceneFrame(scene, view, width, height, fit);
     out.frame.figures = out.strobe.figures();
+    std::size_t drawn = 0;  // The newest moment's figures, one a drawn character, in front.
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        drawn += scene.drawn(i) ? 1 : 0;
+    }
+    if (out.frame.figures.size() > drawn) {
+        out.frame.frontFrom = out.frame.figures.size() - drawn;
+    }
     out.frame.pivot = glm::vec3(fit.matrix * glm::vec4(out.strobe.box.center(), 1.0f));
     if (options.ground) {
         appendGround(out.lines, groundOf(scene, out.strobe.box, out.frame.fit.scale, options.up),

@@ -387,3 +387,30 @@ TEST_F(RendererTest, LabelsAreDrawnOverEverythingAndOnlyInTheirQuads) {
     EXPECT_GT(red0, 10) << "over the joint";
     EXPECT_GT(red1, 10) << "in the corner";
 }
+
+// The figures from Frame::frontFrom on are drawn over the others (a
+// strobe's newest moment): one sphere behind another shows through it.
+TEST_F(RendererTest, FrontFiguresAreDrawnOverTheOthers) {
+    const SkeletalModel m = load("0 0 0 -1\n");
+    const int w = 201, h = 151;
+    render::Frame frame = headless::frameFor(m, {}, w, h);
+    const std::vector<glm::mat4> near{glm::mat4(1.0f)};
+    const std::vector<glm::mat4> far{glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -0.01f))};
+    render::Figure front = frame.figures[0], back = frame.figures[0];
+    front.joints = near.data();
+    front.colour = glm::vec3(1.0f, 0.0f, 0.0f);
+    back.joints = far.data();
+    back.colour = glm::vec3(0.0f, 0.0f, 1.0f);
+    frame.figures = {front, back};
+    const auto centre = [&] {
+        Image image;
+        std::string error;
+        EXPECT_TRUE(renderer->draw(frame, Style{}, image, &error)) << error;
+        return rgb(image, w / 2, h / 2);
+    };
+    const glm::ivec3 depthTested = centre();
+    EXPECT_GT(depthTested.r, depthTested.b + 60) << "the nearer sphere, red";
+    frame.frontFrom = 1;
+    const glm::ivec3 inFront = centre();
+    EXPECT_GT(inFront.b, inFront.r + 60) << "the farther sphere, blue, drawn over it";
+}
