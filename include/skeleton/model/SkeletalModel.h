@@ -37,7 +37,9 @@ inline constexpr float kBoneRadius = 0.01f;
 // builds it: translate z by 0.5, scale (r, r, d), then rotate z onto the
 // offset direction with y = (z x r).normalized(), x = (y x z).normalized(),
 // r = (0,0,1) - or (0,1,0) when the offset is (anti)parallel to that. A
-// zero-length offset gives the zero scale: finite, and it draws nothing.
+// zero-length offset, or one shorter than kShortestBone (whose normalisation
+// would overflow a float), gives the zero scale: finite, and it draws nothing.
+inline constexpr float kShortestBone = 1e-15f;
 glm::mat4 boneLocalMatrix(const glm::vec3& offset);
 
 }  // namespace skel

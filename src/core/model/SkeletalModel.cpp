@@ -27,9 +27,9 @@ glm::mat4 boneLocalMatrix(const glm::vec3& offset) {
     const float c = offset.z;
     const float s2 = a * a + b * b;
     const float d2 = s2 + c * c;
-    if (!(d2 > 0.0f)) {
+    if (!(d2 > kShortestBone * kShortestBone)) {
         // The zero scale; the last two columns are the general case's, of a
-        // zero offset.
+        // zero offset. (Shorter offsets too: 1 / (s d) would overflow.)
         return glm::mat4(glm::vec4(0.0f), glm::vec4(0.0f), glm::vec4(offset, 0.0f),
                          glm::vec4(offset * 0.5f, 1.0f));
     }

@@ -213,6 +213,21 @@ TEST(BoneMatrix, ZeroLengthDrawsNothing) {
     EXPECT_TRUE(skeltest::allFinite(m.boneMatList[0]));
 }
 
+// An offset so short that 1 / its length overflows a float (a fuzzed glTF
+// file's) is a zero-length bone; just above kShortestBone it is a bone.
+TEST(BoneMatrix, TooShortToNormaliseDrawsNothing) {
+    for (const float c : {1e-20f, -2.2e-19f, 1e-38f, 1e-45f}) {
+        for (const glm::vec3 offset : {glm::vec3(0, 0, c), glm::vec3(c, c, 0), glm::vec3(c)}) {
+            const glm::mat4 b = skel::boneLocalMatrix(offset);
+            EXPECT_TRUE(skeltest::allFinite(b)) << c;
+            EXPECT_EQ(glm::mat3(b)[0], glm::vec3(0.0f)) << c;
+        }
+    }
+    const glm::mat4 b = skel::boneLocalMatrix(glm::vec3(0, 0, 2 * skel::kShortestBone));
+    EXPECT_TRUE(skeltest::allFinite(b));
+    EXPECT_NEAR(glm::length(glm::vec3(b[0])), skel::kBoneRadius, 1e-7f);
+}
+
 TEST(Posing, SetsNeverAccumulates) {
     SkeletalModel m = load(kChain);
     ASSERT_TRUE(m.setJointTransform(1, 10, 20, 30));
