@@ -50,7 +50,7 @@ void appendCharacterNames(const Scene& scene, const Frame& frame, UpAxis up,
             Label label;
             label.anchor = glm::vec2(p);
             label.text = scene[i].name;
-            label.colour = glm::vec4(0.55f * scene[i].colour, 1.0f);
+            label.colour = glm::vec4(0.4f * scene[i].colour, 1.0f);
             out.push_back(std::move(label));
         }
     }
