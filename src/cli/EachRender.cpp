@@ -42,7 +42,9 @@ std::string checkEach(const Args& args, const std::string& video, bool sequence)
     if (video != "mp4" && video != "mkv" && video != "png") {
         return "--video '" + video + "' is not one render --each writes: expected mp4, mkv or png";
     }
-    if (args.output.empty() || isStandardOutput(args.output)) {
+    const std::string ext = extensionOf(args.output);
+    if (args.output.empty() || isStandardOutput(args.output) || ext == "png" || ext == "mp4" ||
+        ext == "mkv") {
         return "--each writes a file each into the --output folder: give a folder, not '" +
                args.output + "'";
     }

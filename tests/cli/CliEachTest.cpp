@@ -89,6 +89,7 @@ TEST(CliEach, BadUsageIsOneLineAndStartsNothing) {
              "render --each " + walk + " --video gif -o " + out,
              "render " + walk + " --each " + walk + " -o " + out,
              "render --each " + walk + " -o -",
+             "render --each " + walk + " -o " + out + ".mp4",  // A file's name, not a folder's.
              "render --each - -o " + out,
              "render " + walk + " --video png -o " + out,  // --video without --each.
              // The render's own usage error, said once for all.
@@ -98,6 +99,7 @@ TEST(CliEach, BadUsageIsOneLineAndStartsNothing) {
         EXPECT_TRUE(isUsageError(r)) << args;
         EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out)) << args;
     }
+    EXPECT_FALSE(fs::exists(out + ".mp4"));
 }
 
 }  // namespace
