@@ -14,6 +14,34 @@ namespace {
 
 const ImVec4 kErrorColor(0.85f, 0.15f, 0.1f, 1.0f);
 
+// Where "Save first" saves each session the question is about: the
+// selected one to the File section's path (`motionPath`), as "Save motion
+// as" would, the others to their own save names.
+std::vector<std::string> savePaths(const std::vector<Session*>& targets, const Session& selected,
+                                   const std::string& motionPath) {
+    std::vector<std::string> paths;
+    for (const Session* s : targets) {
+        paths.push_back(s == &selected ? motionPath : defaultMotionPath(s->model().sourceName()));
+    }
+    return paths;
+}
+
+// Saves each target to its path: what the saves said, or "" with `error`
+// the first failure's message (error "" when all were saved).
+std::string saveAll(const std::vector<Session*>& targets, const std::vector<std::string>& paths,
+                    std::string& error) {
+    std::string saved;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        if (!targets[i]->saveMotion(paths[i])) {
+            error = targets[i]->message();
+            return "";
+        }
+        saved += (saved.empty() ? "" : "\n") + targets[i]->message();
+    }
+    error.clear();
+    return saved;
+}
+
 }  // namespace
 
 std::string Panel::question(Ask& ask, Session& selected, const Rect& area) {
@@ -22,14 +50,8 @@ std::string Panel::question(Ask& ask, Session& selected, const Rect& area) {
         return "";
     }
     follow(selected);  // The motion path is the open model's, the panel hidden or not.
-    // "Save first" saves each session the question is about: the selected
-    // one to the File section's path, as "Save motion as" would, the others
-    // to their own save names.
     const std::vector<Session*> targets = ask.question().sessions;
-    std::vector<std::string> paths;
-    for (const Session* s : targets) {
-        paths.push_back(s == &selected ? m_motionPath : defaultMotionPath(s->model().sourceName()));
-    }
+    const std::vector<std::string> paths = savePaths(targets, selected, m_motionPath);
     const bool canSave =
         !targets.empty() &&
         std::none_of(paths.begin(), paths.end(), [](const std::string& p) { return p.empty(); });
@@ -61,16 +83,10 @@ std::string Panel::question(Ask& ask, Session& selected, const Rect& area) {
     }
     ImGui::End();
     if (save) {
-        std::string saved;
-        for (std::size_t i = 0; i < targets.size(); ++i) {
-            if (!targets[i]->saveMotion(paths[i])) {
-                m_askError = targets[i]->message();
-                return "";
-            }
-            saved += (saved.empty() ? "" : "\n") + targets[i]->message();
+        const std::string saved = saveAll(targets, paths, m_askError);
+        if (m_askError.empty()) {
+            ask.discard();  // Which may remove the sessions saved: not touched after it.
         }
-        m_askError.clear();
-        ask.discard();  // Which may remove the sessions saved: not touched after it.
         return saved;
     }
     if (discard) {
