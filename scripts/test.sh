@@ -42,7 +42,18 @@ cmake --build --preset asan -j"$jobs"
 # ASan's stack frames are about three times a release build's: the deepest
 # skeleton allowed (16,384 levels, about 4.5 MB of the 8 MB main-thread stack
 # in a release build) needs more than 8 MB there, so this run gets 64 MB.
-(ulimit -s 65536 && ctest --preset asan -j"$jobs")
+log=build/asan/ctest-output.txt
+status=0
+(ulimit -s 65536 && ctest --preset asan -j"$jobs" 2>&1 | tee "$log") || status=$?
+if [ "$status" -ne 0 ]; then
+    # LeakSanitizer's own stop-the-world tracer now and then crashes as a
+    # process exits ("Tracer caught signal 11", google/sanitizers#1353): no
+    # leak and no failed assertion. Only then are the failed tests run once
+    # more, and they must pass; any other failure ends the run here.
+    grep -q "LeakSanitizer has encountered a fatal error" "$log" || exit "$status"
+    echo "== LeakSanitizer's tracer crashed: the failed tests once more"
+    (ulimit -s 65536 && ctest --preset asan --rerun-failed)
+fi
 
 echo "== fuzzing"
 bash scripts/fuzz.sh "${SKELETON_FUZZ_SECONDS:-20}"
